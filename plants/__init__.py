@@ -1,0 +1,1 @@
+"""Physics of the soft robots: closed-form models and Drake plant builders."""

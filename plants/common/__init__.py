@@ -1,0 +1,1 @@
+"""Small pieces shared by every plant: unit factors and argument checks."""

@@ -1,0 +1,1 @@
+"""Everting vine robots (Haggerty 2023, Ch. 2-3): closed-form environment models."""

@@ -1,0 +1,21 @@
+"""Study scripts that reproduce the dissertation's numbers; see ``python -m studies list``.
+
+Each study is a module with ``NAME``, ``TITLE``, a parameter dataclass
+``Params`` with its default YAML file ``DEFAULT_PARAMS``, ``run(params, *,
+quick, seed, out_dir) -> StudyResult`` and ``main(argv=None) -> int``.
+"""
+
+import importlib
+
+# Study name -> module; modules are imported only when a study is run.
+STUDIES = {
+    "vine-environment": "studies.vine_environment",
+    "bench": "studies.bench",
+}
+
+
+def load_study(name: str):
+    """Imports the module of study ``name``; raises KeyError for an unknown name."""
+    if name not in STUDIES:
+        raise KeyError(name)
+    return importlib.import_module(STUDIES[name])

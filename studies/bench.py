@@ -1,0 +1,137 @@
+"""Study ``bench``: speed and memory of the package's models, measured in one run.
+
+Entries register themselves with ``@bench_entry(name)``; each returns a dict
+of figures (seconds, memory, rates) and, where a peer implementation of the
+same computation exists, the ratio ours / peer measured side by side. Later
+issues add entries for their models here.
+"""
+
+
+import dataclasses as dc
+import sys
+import time
+import tracemalloc
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+from tqdm import tqdm
+
+from plants.common.units import CM, KPA
+from plants.vine.path import (
+    PathSection,
+    PathSpec,
+    VineProperties,
+    compile_path,
+    required_pressure,
+)
+from studies.cli import run_study
+from studies.report import Metric, StudyResult
+
+NAME = "bench"
+TITLE = "Speed and memory of the models"
+DEFAULT_PARAMS = Path(__file__).parent / "params" / "bench.yaml"
+
+_ENTRIES: dict[str, Callable] = {}
+
+
+@dc.dataclass
+class Params:
+    repeats: int = 5
+    composite_batch: int = 100_000
+    composite_sections: int = 20
+
+
+def validate(params: Params) -> None:
+    """Workload sizes must be positive integers."""
+    for key in ("repeats", "composite_batch", "composite_sections"):
+        value = getattr(params, key)
+        if value < 1:
+            raise ValueError(f"{key} must be an integer >= 1, got {value}")
+
+
+def bench_entry(name: str):
+    """Registers ``fn(params, quick) -> {key: Metric}`` as a bench entry."""
+
+    def register(fn):
+        _ENTRIES[name] = fn
+        return fn
+
+    return register
+
+
+def entries() -> dict[str, Callable]:
+    return dict(_ENTRIES)
+
+
+def best_time(fn, repeats: int) -> float:
+    """Shortest wall time (s) of ``repeats`` calls of ``fn``."""
+    times = []
+    for _ in range(max(1, repeats)):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def peak_memory(fn) -> float:
+    """Peak Python-heap allocation (bytes) while ``fn`` runs, from tracemalloc."""
+    tracemalloc.start()
+    try:
+        fn()
+        return float(tracemalloc.get_traced_memory()[1])
+    finally:
+        tracemalloc.stop()
+
+
+def _bench_path(sections: int) -> PathSpec:
+    rng = np.random.default_rng(0)
+    return PathSpec(name="bench", sections=[
+        PathSection(length_cm=float(rng.uniform(10, 40)), turn_deg=float(rng.choice([-90, 90])),
+                    contact_angle_deg=float(rng.uniform(0, 60)))
+        for _ in range(sections)
+    ])
+
+
+@bench_entry("composite_path")
+def _composite_path(params: Params, quick: bool) -> dict[str, Metric]:
+    geometry = compile_path(_bench_path(params.composite_sections))
+    vine = VineProperties(radius=1.2 * CM, yield_pressure=3.21 * KPA, hold_tension=0.08,
+                          capstan_mu=0.2, wall_mu=0.3, axial_stiffness=2.5e4,
+                          shear_stiffness=5e2, material_length=2 * geometry.length)
+    batch = params.composite_batch // (10 if quick else 1)
+    positions = np.linspace(0.0, geometry.length, batch)
+    loop_positions = positions[:: max(1, batch // 200)]
+    repeats = 1 if quick else params.repeats
+    vectorized = best_time(lambda: required_pressure(positions, geometry, vine), repeats)
+    looped = best_time(lambda: [required_pressure([p], geometry, vine) for p in loop_positions],
+                       repeats)
+    rate = batch / vectorized
+    loop_rate = loop_positions.size / looped
+    memory = peak_memory(lambda: required_pressure(positions, geometry, vine))
+    note = f"{batch} tip positions, {params.composite_sections} sections"
+    return {
+        "composite_evals_per_s": Metric(rate, "1/s", "composite model (eq. 2.10), vectorized",
+                                        note),
+        "composite_vectorized_over_loop": Metric(
+            rate / loop_rate, "", "speed-up of the batch over one call per position",
+            "no peer library implements eq. 2.10; the baseline is our own scalar use"),
+        "composite_peak_memory_mb": Metric(memory / 1e6, "MB", "peak heap of one batch", note),
+    }
+
+
+def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
+    metrics: dict[str, Metric] = {}
+    for fn in tqdm(entries().values(), desc=NAME, file=sys.stderr, leave=False,
+              disable=None):
+        metrics.update(fn(params, quick))
+    return StudyResult(study=NAME, title=TITLE, quick=quick, seed=seed,
+                       params=dc.asdict(params), metrics=metrics)
+
+
+def main(argv=None) -> int:
+    return run_study(sys.modules[__name__], argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

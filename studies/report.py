@@ -1,0 +1,205 @@
+"""Study results: metrics beside the dissertation's numbers, summary.json, report.md.
+
+The dissertation's values live in ``studies/data/dissertation.yaml`` keyed by
+study and metric key, each with its place in the text; a study only states
+what its models computed, and the paper column is filled from that file.
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+from typing import Any, Optional
+
+import numpy as np
+import yaml
+
+DISSERTATION_FILE = Path(__file__).parent / "data" / "dissertation.yaml"
+
+
+@dc.dataclass
+class Metric:
+    """One reported quantity.
+
+    Attributes:
+        value: what this package computed (number, bool or list).
+        unit: unit of ``value`` and ``paper``; "" for dimensionless.
+        label: human-readable quantity name for the report table.
+        note: how it was computed, and why it differs from the paper.
+        paper: the dissertation's number; filled from the data file.
+        source: where in the dissertation ``paper`` is stated.
+    """
+
+    value: Any
+    unit: str = ""
+    label: str = ""
+    note: str = ""
+    paper: Optional[Any] = None
+    source: str = ""
+
+
+@dc.dataclass
+class Figure:
+    """A PNG written by the study into its output folder."""
+
+    filename: str
+    caption: str
+
+
+@dc.dataclass
+class StudyResult:
+    """Everything a study run reports."""
+
+    study: str
+    title: str
+    quick: bool
+    seed: int
+    params: dict
+    metrics: dict[str, Metric]
+    figures: list[Figure] = dc.field(default_factory=list)
+    sections: list[tuple[str, str]] = dc.field(default_factory=list)
+
+
+def load_dissertation_numbers(study: str) -> dict[str, dict]:
+    """The dissertation's numbers for ``study``: {key: {paper, source}}."""
+    with open(DISSERTATION_FILE) as f:
+        data = yaml.safe_load(f) or {}
+    return data.get(study, {}) or {}
+
+
+def attach_paper_values(study: str, metrics: dict[str, Metric]) -> None:
+    """Fills ``paper`` and ``source`` of each metric from the data file."""
+    for key, entry in load_dissertation_numbers(study).items():
+        if key in metrics:
+            metrics[key].paper = entry.get("paper")
+            metrics[key].source = entry.get("source", "")
+
+
+def _plain(value):
+    """Converts numpy scalars and arrays to JSON-ready Python values."""
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return _plain(value.tolist())
+    if isinstance(value, np.bool_):
+        return bool(value)
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        value = float(value)
+        return value if math.isfinite(value) else None
+    return value
+
+
+def summary_dict(result: StudyResult) -> dict:
+    """The summary.json document (schema in DESIGN.md section 4)."""
+    return {
+        "study": result.study,
+        "quick": result.quick,
+        "seed": result.seed,
+        "params": _plain(result.params),
+        "metrics": {
+            key: {
+                "value": _plain(m.value),
+                "paper": _plain(m.paper),
+                "unit": m.unit,
+                "note": m.note,
+            }
+            for key, m in result.metrics.items()
+        },
+    }
+
+
+def write_atomic(path: Path, text: str) -> None:
+    """Writes ``text`` to ``path`` through a temporary file and a rename."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def format_value(value, digits: int = 4) -> str:
+    """Compact text for a table cell."""
+    value = _plain(value)
+    if value is None:
+        return "—"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, float):
+        return f"{value:.{digits}g}"
+    if isinstance(value, list):
+        return "[" + ", ".join(format_value(v, 3) for v in value) + "]"
+    return str(value)
+
+
+def metrics_table(result: StudyResult) -> str:
+    """Markdown table: quantity | dissertation | this package | unit | note."""
+    lines = [
+        "| quantity | dissertation | this package | unit | note |",
+        "| --- | --- | --- | --- | --- |",
+    ]
+    for key, m in result.metrics.items():
+        label = m.label or key
+        paper = format_value(m.paper)
+        if m.source and m.paper is not None:
+            paper = f"{paper} ({m.source})"
+        note = m.note.replace("|", "\\|").replace("\n", " ")
+        lines.append(
+            f"| {label} (`{key}`) | {paper} | {format_value(m.value)} | {m.unit} | {note} |"
+        )
+    return "\n".join(lines)
+
+
+def report_markdown(result: StudyResult, figure_prefix: str = "") -> str:
+    """The study's report.md text; figure links are prefixed by ``figure_prefix``."""
+    parts = [
+        f"# {result.title} (`{result.study}`)",
+        "",
+        f"Run: quick={result.quick}, seed={result.seed}.",
+        "",
+        metrics_table(result),
+        "",
+    ]
+    for heading, body in result.sections:
+        parts += [f"## {heading}", "", body.strip(), ""]
+    if result.figures:
+        parts += ["## Figures", ""]
+        for fig in result.figures:
+            link = f"![{fig.caption}]({figure_prefix}{fig.filename})"
+            parts += [link, "", f"*{fig.caption}*", ""]
+    return "\n".join(parts)
+
+
+def write_result(result: StudyResult, out_dir: Path) -> None:
+    """Writes report.md, then summary.json last, each atomically."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    write_atomic(out_dir / "report.md", report_markdown(result))
+    write_atomic(out_dir / "summary.json", json.dumps(summary_dict(result), indent=2) + "\n")
+
+
+def index_markdown(results: list[StudyResult], study_dirs: list[str]) -> str:
+    """results/index.md: every study's table and figures, side by side."""
+    parts = [
+        "# Results: the dissertation's numbers beside this package's",
+        "",
+        "Each section is one study; its folder holds summary.json and report.md.",
+        "",
+    ]
+    for result, folder in zip(results, study_dirs):
+        parts += [f"## {result.title} (`{result.study}`)", "", f"Folder: `{folder}/`", ""]
+        parts += [metrics_table(result), ""]
+        for fig in result.figures:
+            parts += [f"![{fig.caption}]({folder}/{fig.filename})", ""]
+    return "\n".join(parts)

@@ -1,0 +1,756 @@
+"""Study ``vine-environment``: vine robots in constrained paths (Haggerty 2023, Ch. 2).
+
+Reproduces, from the closed-form models in ``plants.vine``: the capstan fit
+of the wrap test (Table 2.1, Fig. 2.4), the transverse-buckling condition
+(Fig. 2.5), the axial-buckling pressure calibrated to Table 2.2 (Fig. 2.6),
+the composite model along a tortuous path with the yield-pressure band
+(Fig. 2.7), and the three design insights of Sec. 2.5 (scale, rolled tail,
+membrane compliance).
+"""
+
+
+import dataclasses as dc
+import sys
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+from tqdm import tqdm
+
+from plants.common.units import CM, GRAM, KPA, MPA, STANDARD_GRAVITY, UM
+from plants.common.validation import (
+    require_friction,
+    require_in_range,
+    require_nonnegative,
+    require_positive,
+)
+from plants.vine.buckling import critical_pressure, critical_pressure_root, theta_min
+from plants.vine.calibration import (
+    AxialFit,
+    WrapTestFit,
+    calibrate_wrap_test,
+    fit_membrane_stiffness,
+    fit_wall_thickness,
+    wrap_test_pressure,
+)
+from plants.vine.membrane import burst_pressure, off_axis_stiffness
+from plants.vine.path import (
+    PathGeometry,
+    PathSpec,
+    VineProperties,
+    axial_contacts,
+    body_curvature,
+    centerline,
+    compile_path,
+    concentric_wrap_path,
+    evaluation_positions,
+    required_pressure,
+    tail_tension,
+)
+from studies.cli import run_study
+from studies.plotting import new_figure, save
+from studies.report import (
+    Metric,
+    StudyResult,
+    attach_paper_values,
+    format_value,
+    load_dissertation_numbers,
+)
+
+NAME = "vine-environment"
+TITLE = "Vine robots in constrained paths (Ch. 2)"
+DEFAULT_PARAMS = Path(__file__).parent / "params" / "vine_environment.yaml"
+
+
+@dc.dataclass
+class YieldStats:
+    mean_kpa: float = 3.210
+    sd_kpa: float = 0.509
+    min_kpa: float = 2.301
+    max_kpa: float = 4.036
+    trials: int = 27
+
+
+@dc.dataclass
+class WrapTestData:
+    wrap_angle_pi: list[float] = dc.field(default_factory=list)
+    loaded_mass_g: list[float] = dc.field(default_factory=list)
+    loaded_pressure_kpa: list[list[float]] = dc.field(default_factory=list)
+    unloaded_pressure_kpa: list[float] = dc.field(default_factory=list)
+    diameter_cm: Optional[float] = None
+
+
+@dc.dataclass
+class TransverseTest:
+    diameter_cm: float = 2.4
+    wall_mu: float = 0.3
+    free_length_cm: list[float] = dc.field(default_factory=list)
+    incidence_deg: list[float] = dc.field(default_factory=list)
+
+
+@dc.dataclass
+class AxialTest:
+    diameter_cm: float = 2.4
+    youngs_modulus_mpa: float = 303.0
+    shear_modulus_mpa: float = 206.0
+    buckle_length_cm: list[float] = dc.field(default_factory=list)
+    measured_kpa: list[float] = dc.field(default_factory=list)
+    printed_predicted_kpa: list[float] = dc.field(default_factory=list)
+
+
+@dc.dataclass
+class Robot:
+    diameter_cm: float = 2.4
+    tensile_strength_mpa: float = 10.0
+    wall_thickness_um: Optional[float] = None
+
+
+@dc.dataclass
+class PathCase:
+    material_length_cm: float = 200.0
+    step_cm: float = 1.0
+    path: PathSpec = dc.field(default_factory=PathSpec)
+
+
+@dc.dataclass
+class ScaleStudy:
+    diameters_cm: list[float] = dc.field(default_factory=list)
+    yield_scaling_exponent: float = 2.0
+
+
+@dc.dataclass
+class TailStudy:
+    mean_radius_cm: float = 10.0
+    revolutions: float = 6.0
+    bends_per_revolution: int = 16
+    inverted_material_revolutions: float = 12.0
+    rolled_inverted_length_cm: float = 15.0
+    rolled_extra_pressure_kpa: float = 1.0
+
+
+@dc.dataclass
+class ComplianceStudy:
+    diameter_cm: float = 2.4
+    thread_stiffness_n_per_m: float = 25000.0
+    weave_shear_stiffness_n_per_m: float = 300.0
+    poisson_ratio: float = 0.3
+    rigid_thread_angle_deg: float = 0.0
+    compliant_thread_angle_deg: float = 45.0
+    shear_ratio_sweep: list[float] = dc.field(default_factory=list)
+
+
+@dc.dataclass
+class Params:
+    yield_pressure: YieldStats = dc.field(default_factory=YieldStats)
+    wrap_test: WrapTestData = dc.field(default_factory=WrapTestData)
+    transverse: TransverseTest = dc.field(default_factory=TransverseTest)
+    axial: AxialTest = dc.field(default_factory=AxialTest)
+    robot: Robot = dc.field(default_factory=Robot)
+    tortuous_path: PathCase = dc.field(default_factory=PathCase)
+    all_axial_path: PathCase = dc.field(default_factory=PathCase)
+    scale: ScaleStudy = dc.field(default_factory=ScaleStudy)
+    tail: TailStudy = dc.field(default_factory=TailStudy)
+    compliance: ComplianceStudy = dc.field(default_factory=ComplianceStudy)
+
+
+@dc.dataclass
+class Calibration:
+    """What the wrap and axial fits hand to the path models (SI)."""
+
+    wrap: WrapTestFit
+    axial: AxialFit
+    thickness_fit: AxialFit
+    yield_pressure: float
+
+    @property
+    def wall_thickness(self) -> float:
+        return self.thickness_fit.thickness
+
+
+def validate(params: Params) -> None:
+    """Checks every parameter up front; errors name the YAML key, value and domain."""
+    y = params.yield_pressure
+    for key in ("mean_kpa", "sd_kpa", "min_kpa", "max_kpa"):
+        require_positive(f"yield_pressure.{key}", getattr(y, key))
+    if not y.min_kpa <= y.mean_kpa <= y.max_kpa:
+        raise ValueError(f"yield_pressure: need min_kpa <= mean_kpa <= max_kpa, got "
+                         f"{y.min_kpa}, {y.mean_kpa}, {y.max_kpa}")
+    w = params.wrap_test
+    require_positive("wrap_test.wrap_angle_pi", w.wrap_angle_pi)
+    require_positive("wrap_test.loaded_mass_g", w.loaded_mass_g)
+    require_positive("wrap_test.loaded_pressure_kpa", np.ravel(w.loaded_pressure_kpa))
+    require_positive("wrap_test.unloaded_pressure_kpa", w.unloaded_pressure_kpa)
+    if np.shape(w.loaded_pressure_kpa) != (len(w.loaded_mass_g), len(w.wrap_angle_pi)):
+        raise ValueError("wrap_test.loaded_pressure_kpa must have one row per loaded_mass_g and "
+                         "one column per wrap_angle_pi, got shape "
+                         f"{np.shape(w.loaded_pressure_kpa)}")
+    if len(w.unloaded_pressure_kpa) != len(w.wrap_angle_pi):
+        raise ValueError("wrap_test.unloaded_pressure_kpa needs one value per wrap_angle_pi, got "
+                         f"{len(w.unloaded_pressure_kpa)}")
+    if w.diameter_cm is not None:
+        require_positive("wrap_test.diameter_cm", w.diameter_cm)
+    t = params.transverse
+    require_positive("transverse.diameter_cm", t.diameter_cm)
+    require_friction("transverse.wall_mu", t.wall_mu)
+    require_positive("transverse.free_length_cm", t.free_length_cm)
+    require_in_range("transverse.incidence_deg", t.incidence_deg, 0.0, 90.0)
+    a = params.axial
+    for key in ("diameter_cm", "youngs_modulus_mpa", "shear_modulus_mpa"):
+        require_positive(f"axial.{key}", getattr(a, key))
+    for key in ("buckle_length_cm", "measured_kpa", "printed_predicted_kpa"):
+        values = getattr(a, key)
+        require_positive(f"axial.{key}", values)
+        if len(values) != len(a.buckle_length_cm) or len(values) < 2:
+            raise ValueError(f"axial.{key} needs one value per buckle length (>= 2), "
+                             f"got {len(values)}")
+    r = params.robot
+    require_positive("robot.diameter_cm", r.diameter_cm)
+    require_positive("robot.tensile_strength_mpa", r.tensile_strength_mpa)
+    if r.wall_thickness_um is not None:
+        require_positive("robot.wall_thickness_um", r.wall_thickness_um)
+    for name in ("tortuous_path", "all_axial_path"):
+        case = getattr(params, name)
+        require_positive(f"{name}.material_length_cm", case.material_length_cm)
+        require_positive(f"{name}.step_cm", case.step_cm)
+        compile_path(case.path)
+    require_positive("scale.diameters_cm", params.scale.diameters_cm)
+    require_nonnegative("scale.yield_scaling_exponent", params.scale.yield_scaling_exponent)
+    tail = params.tail
+    for key in ("mean_radius_cm", "revolutions", "inverted_material_revolutions",
+                "rolled_inverted_length_cm"):
+        require_positive(f"tail.{key}", getattr(tail, key))
+    require_nonnegative("tail.rolled_extra_pressure_kpa", tail.rolled_extra_pressure_kpa)
+    if tail.bends_per_revolution < 1:
+        raise ValueError(f"tail.bends_per_revolution must be >= 1, got {tail.bends_per_revolution}")
+    c = params.compliance
+    for key in ("diameter_cm", "thread_stiffness_n_per_m", "weave_shear_stiffness_n_per_m"):
+        require_positive(f"compliance.{key}", getattr(c, key))
+    require_in_range("compliance.poisson_ratio", c.poisson_ratio, 0.0, 0.5, closed_high=True)
+    for key in ("rigid_thread_angle_deg", "compliant_thread_angle_deg"):
+        require_in_range(f"compliance.{key}", getattr(c, key), 0.0, 90.0, closed_high=True)
+    require_positive("compliance.shear_ratio_sweep", c.shear_ratio_sweep)
+
+
+class _Run:
+    """State shared by the parts of one study run."""
+
+    def __init__(self, params: Params, quick: bool, out_dir: Path):
+        self.p = params
+        self.quick = quick
+        self.out_dir = Path(out_dir)
+        self.metrics: dict[str, Metric] = {}
+        self.figures = []
+        self.sections: list[tuple[str, str]] = []
+        self.cal: Calibration | None = None
+        self.diag: dict = {}
+
+    def metric(self, key, value, unit="", label="", note=""):
+        self.metrics[key] = Metric(value=value, unit=unit, label=label, note=note)
+
+    def step(self, path_step_cm: float) -> float:
+        return (5.0 if self.quick else 1.0) * path_step_cm * CM
+
+    # ------------------------------------------------------------------ fits
+    def wrap_test(self):
+        w = self.p.wrap_test
+        angles = np.asarray(w.wrap_angle_pi) * np.pi
+        loaded = np.asarray(w.loaded_pressure_kpa) * KPA
+        tensions = np.asarray(w.loaded_mass_g) * GRAM * STANDARD_GRAVITY
+        unloaded = np.asarray(w.unloaded_pressure_kpa) * KPA
+        radius = None if w.diameter_cm is None else w.diameter_cm * CM / 2
+        y = self.p.yield_pressure.mean_kpa * KPA
+        fit = calibrate_wrap_test(angles, loaded, tensions, unloaded, y, radius=radius)
+        at_stated = calibrate_wrap_test(
+            angles, loaded, tensions, unloaded, y, radius=self.p.robot.diameter_cm * CM / 2
+        )
+        scan_d = np.linspace(0.8, 2.6, 10 if self.quick else 37)
+        scan = [calibrate_wrap_test(angles, loaded, tensions, unloaded, y, radius=d * CM / 2)
+                for d in scan_d]
+        self.diag["wrap_scan"] = (scan_d, np.array([f.mu_mean for f in scan]),
+                                  np.array([f.rmse for f in scan]) / KPA)
+        masses = list(w.loaded_mass_g)
+        for mass, mu in zip(masses, fit.mu_loaded):
+            key = f"capstan_mu_{mass:g}g"
+            self.metric(key, mu, "", f"capstan mu_c, {mass:g} g row",
+                        "least squares in pressure with T_hold = m g and Y = mean yield")
+        self.metric("capstan_mu_mean", fit.mu_mean, "", "capstan mu_c, mean of loaded rows",
+                    f"at a {self.p.robot.diameter_cm:g} cm robot the same fit gives "
+                    f"{at_stated.mu_mean:.3f}; the paper's values need D of about 1.6-1.8 cm")
+        self.metric("tail_tension_0g_n", fit.hold_tension, "N", "T_hold with no added mass",
+                    "fitted to the 0 g row with the mean mu_c")
+        self.metric("wrap_rmse_kpa", fit.rmse / KPA, "kPa", "wrap-test fit RMSE, 12 points",
+                    f"at D = {self.p.robot.diameter_cm:g} cm the RMSE is "
+                    f"{at_stated.rmse / KPA:.2f} kPa")
+        self.metric("wrap_test_diameter_cm", 2 * fit.radius / CM, "cm",
+                    "wrap-test robot diameter",
+                    "fitted: minimises the 12-point RMSE of the whole procedure"
+                    if fit.radius_fitted else "chosen in the parameter file")
+        fig, axes = new_figure(ncols=2)
+        ax = axes[0, 0]
+        fine = np.linspace(angles.min() * 0.8, angles.max() * 1.05, 200)
+        rows = [*zip(masses, loaded, tensions, fit.mu_loaded),
+                (0.0, unloaded, fit.hold_tension, fit.mu_mean)]
+        for mass, data, tension, mu in rows:
+            line = ax.plot(fine / np.pi, wrap_test_pressure(fine, tension, mu, y, fit.radius) / KPA,
+                           label=f"{mass:g} g model (mu_c={mu:.3f})")
+            ax.plot(angles / np.pi, data / KPA, "o", color=line[0].get_color())
+        ax.set_xlabel("wrap angle (pi rad)")
+        ax.set_ylabel("growth pressure (kPa)")
+        ax.set_title(f"Wrap test, Table 2.1 (fitted D = {2 * fit.radius / CM:.2f} cm)")
+        ax.legend()
+        ax = axes[0, 1]
+        ax.plot(scan_d, self.diag["wrap_scan"][1], "b-", label="mean mu_c")
+        ax.set_xlabel("assumed wrap-test robot diameter (cm)")
+        ax.set_ylabel("mean mu_c", color="b")
+        twin = ax.twinx()
+        twin.plot(scan_d, self.diag["wrap_scan"][2], "r--", label="12-point RMSE")
+        twin.set_ylabel("12-point RMSE (kPa)", color="r")
+        ax.axvline(2 * fit.radius / CM, color="k", lw=0.8)
+        ax.set_title("the fit depends on the unstated diameter")
+        self.figures.append(save(fig, self.out_dir, "wrap_test.png",
+                                 "Fig. 2.4 analogue: Table 2.1 (dots) and the capstan fits"))
+        return fit
+
+    def axial_buckling(self):
+        a = self.p.axial
+        radius = a.diameter_cm * CM / 2
+        lengths = np.asarray(a.buckle_length_cm) * CM
+        measured = np.asarray(a.measured_kpa) * KPA
+        printed = np.asarray(a.printed_predicted_kpa) * KPA
+        e, g = a.youngs_modulus_mpa * MPA, a.shear_modulus_mpa * MPA
+        two = fit_membrane_stiffness(radius, lengths, measured)
+        one = fit_wall_thickness(radius, lengths, measured, e, g)
+        printed_one = fit_wall_thickness(radius, lengths, printed, e, g)
+        printed_two = fit_membrane_stiffness(radius, lengths, printed)
+        roots = np.array([critical_pressure_root(radius, L, two.axial_stiffness,
+                                                 two.shear_stiffness) for L in lengths])
+        root_error = np.max(np.abs(roots / two.predicted - 1.0))
+
+        def slope(p):
+            return float(np.polyfit(np.log(lengths), np.log(p), 1)[0])
+
+        self.metric("axial_pcr_mape_measured", two.mape, "%",
+                    "eq. 2.9 fit to measured P_cr, MAPE",
+                    f"fitted membrane E t = {two.axial_stiffness:.0f} N/m "
+                    f"(+/- {100 * two.relative_std[0]:.0f} %), G t = {two.shear_stiffness:.0f} N/m "
+                    f"(+/- {100 * two.relative_std[1]:.0f} %); one wall thickness with the "
+                    f"literature moduli fits at {one.mape:.1f} %")
+        self.metric("axial_pcr_25cm_kpa", float(two.predicted[0] / KPA), "kPa",
+                    f"P_cr at {a.buckle_length_cm[0]:g} cm", "calibrated eq. 2.9")
+        self.metric("axial_pcr_printed_25cm_kpa", float(one.predicted[0] / KPA), "kPa",
+                    f"P_cr at {a.buckle_length_cm[0]:g} cm, one thickness, literature moduli",
+                    f"thickness fitted to the measured row: {one.thickness / UM:.1f} um")
+        self.metric("axial_wall_thickness_um", one.thickness / UM, "um",
+                    "wall thickness fitted with E = 303 MPa, G = 206 MPa",
+                    "used for the burst pressure of the design studies")
+        self.metric("axial_printed_row_one_thickness_mape", printed_one.mape, "%",
+                    "best one-thickness eq. 2.9 vs the printed predicted row",
+                    f"best t = {printed_one.thickness / UM:.1f} um; even two free stiffnesses "
+                    f"leave {printed_two.mape:.1f} %: the printed row is not eq. 2.9")
+        self.metric("axial_loglog_slope_measured", slope(measured), "",
+                    "log-log slope of measured P_cr vs L",
+                    f"printed row {slope(printed):.2f}; eq. 2.9 with G t >> E t / L^2 gives -2")
+        self.metric("axial_eq29_vs_root_max_rel_error", float(root_error), "",
+                    "eq. 2.9 closed form vs direct root of eq. 2.8", "brentq on eq. 2.8")
+
+        fig, axes = new_figure()
+        ax = axes[0, 0]
+        fine = np.linspace(lengths.min() * 0.8, lengths.max() * 1.1, 200)
+        ax.plot(lengths / CM, measured / KPA, "ko", label="measured (Table 2.2)")
+        ax.plot(lengths / CM, printed / KPA, "rs", mfc="none", label="printed prediction")
+        ax.plot(fine / CM, critical_pressure(radius, fine, two.axial_stiffness,
+                                             two.shear_stiffness) / KPA,
+                label=f"eq. 2.9, fitted E t, G t (MAPE {two.mape:.1f} %)")
+        ax.plot(fine / CM, critical_pressure(radius, fine, one.axial_stiffness,
+                                             one.shear_stiffness) / KPA, "--",
+                label=f"eq. 2.9, t = {one.thickness / UM:.0f} um (MAPE {one.mape:.1f} %)")
+        ax.set_xlabel("free length (cm)")
+        ax.set_ylabel("critical pressure P_cr (kPa)")
+        ax.set_title(f"Axial self-buckling, D = {a.diameter_cm:g} cm")
+        ax.legend()
+        self.figures.append(save(fig, self.out_dir, "axial_buckling.png",
+                                 "Fig. 2.6 analogue: eq. 2.9 calibrated to Table 2.2"))
+        self.sections.append(("Axial buckling: the printed prediction row", (
+            "Eq. 2.9 with E = 303 MPa and G = 206 MPa has G pi R t >> E I pi^2 / L^2 for any "
+            "plausible wall, so P_cr falls as L^-2. The measured row falls as "
+            f"L^{slope(measured):.2f} and the printed 'predicted' row as L^{slope(printed):.2f}; "
+            f"no single thickness reproduces the printed row (best MAPE {printed_one.mape:.1f} %). "
+            "We therefore fit eq. 2.9 to the measured row through the two membrane stiffnesses "
+            f"E t and G t; the fitted G t is {two.shear_stiffness:.0f} N/m, about "
+            f"{two.shear_stiffness / (g * one.thickness) * 100:.1f} % of the literature G times "
+            "the fitted thickness, which we read as the low shear stiffness of a thin film that "
+            "wrinkles before it shears.")))
+        return two, one
+
+    # ------------------------------------------------------------ buckling
+    def transverse(self):
+        t = self.p.transverse
+        radius = t.diameter_cm * CM / 2
+        lengths = np.asarray(t.free_length_cm) * CM
+        incidences = np.deg2rad(t.incidence_deg)
+        first = theta_min(radius, lengths[0], t.wall_mu)
+        self.metric("theta_min_deg_15cm_mu", float(np.rad2deg(first)), "deg",
+                    f"theta_min at L = {t.free_length_cm[0]:g} cm, mu = {t.wall_mu:g}",
+                    "eq. 2.6 in closed form: atan(R/L) + atan(mu); wall friction chosen")
+        grid = incidences[None, :] > theta_min(radius, lengths, t.wall_mu)[:, None]
+        self.metric("transverse_grid_buckles", grid.astype(int).tolist(), "",
+                    "predicted buckle (1) per free length (rows) and angle (columns)",
+                    f"angles {t.incidence_deg} deg are chosen; the tested ones are only drawn")
+        fig, axes = new_figure()
+        ax = axes[0, 0]
+        fine = np.linspace(lengths.min() * 0.5, lengths.max() * 1.2, 60 if self.quick else 300)
+        for mu in sorted({0.0, t.wall_mu, 2 * t.wall_mu}):
+            ax.plot(fine / CM, np.rad2deg(theta_min(radius, fine, mu)),
+                    label=f"theta_min, mu={mu:g}")
+        L, S = np.meshgrid(lengths, incidences, indexing="ij")
+        ax.plot(L[grid] / CM, np.rad2deg(S[grid]), "go", label="predicted buckle")
+        ax.plot(L[~grid] / CM, np.rad2deg(S[~grid]), "rx", label="predicted no buckle")
+        ax.set_xlabel("unsupported length L (cm)")
+        ax.set_ylabel("angle of incidence (deg)")
+        ax.set_title(f"Transverse buckling, D = {t.diameter_cm:g} cm")
+        ax.legend()
+        self.figures.append(save(fig, self.out_dir, "transverse_buckling.png",
+                                 "Fig. 2.5 analogue: theta_min (eq. 2.6) and the test grid"))
+
+    # ------------------------------------------------------------ paths
+    def yield_at(self, diameter_cm: float) -> float:
+        """Y (Pa) at ``diameter_cm``, scaled from the robot's measured Y."""
+        ratio = self.p.robot.diameter_cm / diameter_cm
+        return self.cal.yield_pressure * ratio**self.p.scale.yield_scaling_exponent
+
+    def burst_at(self, diameter_cm: float) -> float:
+        return burst_pressure(diameter_cm * CM / 2, self.cal.wall_thickness,
+                              self.p.robot.tensile_strength_mpa * MPA)
+
+    def vine(self, diameter_cm: float, material_length: float, **overrides) -> VineProperties:
+        values = dict(
+            radius=diameter_cm * CM / 2,
+            yield_pressure=self.yield_at(diameter_cm),
+            hold_tension=self.cal.wrap.hold_tension,
+            capstan_mu=self.cal.wrap.mu_mean,
+            wall_mu=self.p.transverse.wall_mu,
+            axial_stiffness=self.cal.axial.axial_stiffness,
+            shear_stiffness=self.cal.axial.shear_stiffness,
+            material_length=material_length,
+        )
+        values.update(overrides)
+        return VineProperties(**values)
+
+    def tortuous_path(self):
+        case = self.p.tortuous_path
+        geometry = compile_path(case.path)
+        d = self.p.robot.diameter_cm
+        vine = self.vine(d, case.material_length_cm * CM)
+        s = evaluation_positions(geometry, self.step(case.step_cm))
+        pressure = required_pressure(s, geometry, vine)
+        y = self.p.yield_pressure
+        band = {}
+        for name, value in (("sd_low", y.mean_kpa - y.sd_kpa), ("sd_high", y.mean_kpa + y.sd_kpa),
+                            ("min", y.min_kpa), ("max", y.max_kpa)):
+            band[name] = required_pressure(s, geometry,
+                                           dc.replace(vine, yield_pressure=value * KPA))
+        axial = axial_contacts(geometry, vine)
+        per_bend = required_pressure(s, geometry, dc.replace(vine, capstan_model="per_bend"))
+        self.metric("tortuous_peak_pressure_kpa", float(pressure.max() / KPA), "kPa",
+                    "peak pressure along the representative path",
+                    f"yield +/- 1 SD gives {band['sd_low'].max() / KPA:.2f}-"
+                    f"{band['sd_high'].max() / KPA:.2f} kPa")
+        self.metric("tortuous_end_pressure_kpa", float(pressure[-1] / KPA), "kPa",
+                    "pressure at the end of the path",
+                    "eq. 2.10's printed per-bend capstan sum differs from the compounded capstan "
+                    f"by at most {np.max(np.abs(per_bend - pressure)) / KPA:.3f} kPa on this path")
+        self.metric("tortuous_axial_buckles", int(axial.sum()), "", "axial buckles on the path",
+                    f"of {axial.size} wall contacts; the rest buckle sideways")
+        self._plot_path(geometry, vine, s, pressure, band)
+
+    def _plot_path(self, geometry: PathGeometry, vine: VineProperties, s, pressure, band):
+        fig, axes = new_figure(ncols=2)
+        xy = centerline(geometry)
+        ax = axes[0, 0]
+        ax.plot(xy[:, 0] / CM, xy[:, 1] / CM, "k-", lw=3, alpha=0.4)
+        axial = axial_contacts(geometry, vine)
+        idx = np.clip(np.searchsorted(np.linspace(0, geometry.length, len(xy)),
+                                      geometry.contact_position), 0, len(xy) - 1)
+        for i, label in enumerate(geometry.labels):
+            marker = "rs" if axial[i] else "g^"
+            ax.plot(xy[idx[i], 0] / CM, xy[idx[i], 1] / CM, marker)
+            ax.annotate(label, xy[idx[i]] / CM, textcoords="offset points", xytext=(4, 4),
+                        fontsize=8)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (cm)")
+        ax.set_ylabel("y (cm)")
+        ax.set_title("path (red: axial buckle, green: transverse)")
+        ax = axes[0, 1]
+        ax.fill_between(s / CM, band["min"] / KPA, band["max"] / KPA, alpha=0.15,
+                        label="yield min-max")
+        ax.fill_between(s / CM, band["sd_low"] / KPA, band["sd_high"] / KPA, alpha=0.3,
+                        label="yield +/- 1 SD")
+        ax.plot(s / CM, pressure / KPA, "b-", label="eq. 2.10, mean yield")
+        ax.set_xlabel("tip position along the path (cm)")
+        ax.set_ylabel("required pressure (kPa)")
+        twin = ax.twinx()
+        twin.plot(s / CM, np.rad2deg(body_curvature(s, geometry)), "k:",
+                  label="accumulated curvature")
+        twin.set_ylabel("accumulated curvature (deg)")
+        ax.legend(loc="upper left")
+        twin.legend(loc="lower right")
+        ax.set_title(f"composite model, D = {2 * vine.radius / CM:g} cm")
+        self.figures.append(save(fig, self.out_dir, "tortuous_path.png",
+                                 "Fig. 2.7 analogue: pressure to grow along a tortuous path"))
+
+    # ------------------------------------------------------------ design
+    def scale(self):
+        case = self.p.all_axial_path
+        geometry = compile_path(case.path)
+        if not axial_contacts(geometry, self.vine(self.p.robot.diameter_cm, 1.0)).any():
+            raise ValueError("all_axial_path has no axial-buckle contact for the robot")
+        s = evaluation_positions(geometry, self.step(case.step_cm))
+        first = geometry.contact_position[axial_contacts(geometry, self.vine(
+            self.p.robot.diameter_cm, 1.0))][0]
+        rows = []
+        fig, axes = new_figure()
+        ax = axes[0, 0]
+        for d in self.p.scale.diameters_cm:
+            vine = self.vine(d, case.material_length_cm * CM)
+            pressure = required_pressure(s, geometry, vine)
+            burst = self.burst_at(d)
+            over = np.nonzero(pressure >= burst)[0]
+            reach = s[over[0]] if over.size else geometry.length
+            at_first = float(required_pressure([first], geometry, vine)[0])
+            rows.append(dict(diameter=d, peak=pressure.max(), burst=burst, completes=not over.size,
+                             bursts_first=at_first >= burst, fraction=pressure.max() / burst))
+            shown = s <= reach
+            line = ax.plot(s[shown] / CM, pressure[shown] / KPA,
+                           label=f"D = {d:g} cm" + ("" if not over.size else " (bursts)"))
+            ax.axhline(burst / KPA, color=line[0].get_color(), ls="--", lw=0.8)
+        ax.set_xlabel("tip position along the path (cm)")
+        ax.set_ylabel("required pressure (kPa); dashed: burst")
+        ax.set_title("scale on an all-axial-buckle path")
+        ax.legend()
+        self.figures.append(save(fig, self.out_dir, "scale.png",
+                                 "Fig. 2.9 analogue: three diameters vs their burst pressures"))
+        self.diag["scale_rows"] = rows
+        done = [r for r in rows if r["completes"]]
+        lowest = min(done, key=lambda r: r["peak"])["diameter"] if done else None
+        self.metric("scale_lowest_pressure_diameter_cm", lowest, "cm",
+                    "diameter that traverses at the lowest peak pressure",
+                    "peaks: " + ", ".join(f"{r['diameter']:g} cm {r['peak'] / KPA:.1f} kPa "
+                                          f"(burst {r['burst'] / KPA:.1f})" for r in rows))
+        big = [r for r in rows if np.isclose(r["diameter"], 4.86)]
+        self.metric("scale_4p86_bursts_at_first_buckle",
+                    bool(big[0]["bursts_first"]) if big else None, "",
+                    "4.86 cm robot bursts at its first axial buckle",
+                    "burst from hoop stress with the fitted thickness and chosen strength")
+        small = [r for r in rows if r["completes"] and not np.isclose(r["diameter"], 4.86)]
+        self.metric("scale_fraction_of_burst_1p62_2p4", [float(r["fraction"]) for r in small], "",
+                    "peak pressure / burst pressure of the robots that complete",
+                    "Y ~ 1/D^2 (constant yield force), P_cr from the calibrated eq. 2.9, "
+                    "burst ~ 1/D")
+
+    def tail(self):
+        t = self.p.tail
+        d = self.p.robot.diameter_cm
+        turn_length = 2 * np.pi * t.mean_radius_cm * CM
+        geometry = compile_path(concentric_wrap_path(t.mean_radius_cm, t.revolutions,
+                                                     t.bends_per_revolution))
+        s = evaluation_positions(geometry, turn_length / (40 if self.quick else 400))
+        burst = self.burst_at(d)
+        inverted = self.vine(d, t.inverted_material_revolutions * turn_length)
+        rolled = self.vine(d, t.revolutions * turn_length, tail="rolled",
+                           rolled_inverted_length=t.rolled_inverted_length_cm * CM,
+                           rolled_extra_pressure=t.rolled_extra_pressure_kpa * KPA)
+        revs = s / turn_length
+        out = {}
+        fig, axes = new_figure()
+        ax = axes[0, 0]
+        for name, vine in (("inverted", inverted), ("rolled", rolled)):
+            pressure = required_pressure(s, geometry, vine)
+            over = np.nonzero(pressure >= burst)[0]
+            out[name] = (pressure, float(revs[over[0]]) if over.size else None)
+            shown = revs <= (revs[over[0]] if over.size else revs[-1])
+            ax.plot(revs[shown], pressure[shown] / KPA, label=f"{name} tail")
+        ax.axhline(burst / KPA, color="k", ls="--", label="burst")
+        ax.set_xlabel("revolutions between the cylinders")
+        ax.set_ylabel("required pressure (kPa)")
+        ax.set_yscale("log")
+        ax.set_title(f"rolled vs inverted tail, D = {d:g} cm")
+        ax.legend()
+        self.figures.append(save(fig, self.out_dir, "tail.png",
+                                 "Fig. 2.11 analogue: concentric-cylinder wrap"))
+        burst_rev = out["inverted"][1]
+        # What-if with the text's capstan friction, to separate its share of the difference.
+        paper_mu = load_dissertation_numbers(NAME)["capstan_mu_mean"]["paper"]
+        self.diag["paper_mu"] = paper_mu
+        self.diag["burst_rev_paper_mu"] = self._burst_revolutions(inverted, paper_mu, burst)
+        self.metric("inverted_tail_burst_revolutions", burst_rev, "rev",
+                    "revolutions at which the inverted-tail robot bursts",
+                    f"capstan with fitted mu_c = {self.cal.wrap.mu_mean:.3f}; burst "
+                    f"{burst / KPA:.1f} kPa; with mu_c = {paper_mu} it would burst at "
+                    f"{self.diag['burst_rev_paper_mu']:.2f} rev")
+        rolled_pressure, rolled_burst = out["rolled"]
+        reached = rolled_burst if rolled_burst is not None else float(revs[-1])
+        self.metric("rolled_tail_max_revolutions", reached, "rev",
+                    "revolutions the rolled-tail robot reaches",
+                    f"pressure {rolled_pressure.min() / KPA:.2f}-{rolled_pressure.max() / KPA:.2f} "
+                    "kPa; the path ends at the robot's full length")
+
+    def _burst_revolutions(self, vine: VineProperties, mu: float, burst: float) -> float:
+        """Wrap (rev) at which Y + C exp(mu theta) / A reaches ``burst``."""
+        excess = (burst - vine.yield_pressure) * vine.area / vine.hold_tension
+        return float(np.log(excess) / mu / (2 * np.pi))
+
+    def compliance(self):
+        c = self.p.compliance
+        case = self.p.all_axial_path
+        geometry = compile_path(case.path)
+        s = evaluation_positions(geometry, self.step(case.step_cm))
+
+        def peaks(shear_12):
+            result = {}
+            for name, angle in (("rigid", c.rigid_thread_angle_deg),
+                                ("compliant", c.compliant_thread_angle_deg)):
+                axial, shear = off_axis_stiffness(c.thread_stiffness_n_per_m,
+                                                  c.thread_stiffness_n_per_m, shear_12,
+                                                  c.poisson_ratio, np.deg2rad(angle))
+                vine = self.vine(c.diameter_cm, case.material_length_cm * CM,
+                                 axial_stiffness=axial, shear_stiffness=shear)
+                result[name] = (vine, required_pressure(s, geometry, vine))
+            return result
+
+        base = peaks(c.weave_shear_stiffness_n_per_m)
+        rigid_peak = base["rigid"][1].max()
+        compliant_vine, compliant_pressure = base["compliant"]
+        ratio = rigid_peak / compliant_pressure.max()
+        sideways = compliant_vine.yield_pressure + tail_tension(s, geometry, compliant_vine) / (
+            compliant_vine.area)
+        sweep = np.asarray(c.shear_ratio_sweep[::2] if self.quick else c.shear_ratio_sweep)
+        ratios = []
+        for r in sweep:
+            p = peaks(r * c.thread_stiffness_n_per_m)
+            ratios.append(p["rigid"][1].max() / p["compliant"][1].max())
+        self.metric("compliance_peak_pressure_ratio", float(ratio), "",
+                    "peak pressure, rigid / compliant body, all-axial path",
+                    "orthotropic fabric rotated 0 vs 45 deg, then Fichter eq. 2.9; "
+                    f"if the compliant body's walls all turned into transverse buckles the "
+                    f"ratio would be {rigid_peak / sideways.max():.1f}")
+        self.metric("compliance_ratio_vs_shear_ratio", [float(v) for v in ratios], "",
+                    "peak ratio for G_12 / E_1 in the sweep",
+                    f"G_12 / E_1 = {sweep.tolist()}; chosen fabric at "
+                    f"{c.weave_shear_stiffness_n_per_m / c.thread_stiffness_n_per_m:g}")
+        fig, axes = new_figure(ncols=2)
+        ax = axes[0, 0]
+        for name, (vine, pressure) in base.items():
+            ax.plot(s / CM, pressure / KPA, label=f"{name} (E t = {vine.axial_stiffness:.0f}, "
+                                                  f"G t = {vine.shear_stiffness:.0f} N/m)")
+        ax.set_xlabel("tip position along the path (cm)")
+        ax.set_ylabel("required pressure (kPa)")
+        ax.set_title("membrane compliance on an all-axial path")
+        ax.legend(fontsize=8)
+        ax = axes[0, 1]
+        ax.semilogx(sweep, ratios, "o-")
+        ax.set_xlabel("weave shear / thread stiffness, G_12 / E_1")
+        ax.set_ylabel("peak pressure ratio, rigid / compliant")
+        ax.set_title("sensitivity to the unmeasured fabric shear")
+        self.figures.append(save(fig, self.out_dir, "compliance.png",
+                                 "Fig. 2.8 analogue: rigid vs bias-cut compliant fabric"))
+
+    def differences(self) -> str:
+        """Report text explaining where and why our numbers differ from the text's."""
+        m = self.metrics
+        v = {k: metric.value for k, metric in m.items()}
+        paper = {k: metric.paper for k, metric in m.items()}
+        return "\n".join([
+            self._capstan_difference(v, paper),
+            f"- **Axial buckling.** See the section above: the printed prediction row is not "
+            f"eq. 2.9 with one thickness; the measured row is fitted through E t and G t to "
+            f"{v['axial_pcr_mape_measured']:.1f} % MAPE.",
+            self._scale_difference(),
+            self._tail_difference(v),
+            f"- **Compliance.** Rotating an orthotropic fabric from 0 to 45 deg and using eq. 2.9 "
+            f"gives a peak ratio of {v['compliance_peak_pressure_ratio']:.1f} (text: "
+            f"{format_value(paper['compliance_peak_pressure_ratio'])}). The text attributes part "
+            f"of the gain to bending that turns axial buckles into transverse ones; with every "
+            f"wall turned into a transverse buckle the ratio is the bound in that row's note. The "
+            f"fabric's shear stiffness is not measured; the figure's second panel shows how the "
+            f"ratio depends on it.",
+        ])
+
+    def _capstan_difference(self, v, paper) -> str:
+        scan_d, scan_mu, scan_rmse = self.diag["wrap_scan"]
+        target = paper.get("capstan_mu_mean")
+        if target is not None and scan_mu.min() <= target <= scan_mu.max():
+            d_paper = float(np.interp(target, scan_mu, scan_d))
+            at_paper = (f"The printed mean {target} is reached at D = {d_paper:.2f} cm, where the "
+                        f"12-point RMSE is {np.interp(d_paper, scan_d, scan_rmse):.2f} kPa "
+                        f"instead of {v['wrap_rmse_kpa']:.2f} kPa.")
+        else:
+            at_paper = "No diameter in the scan reproduces the printed mean."
+        keys = [k for k in v if k.startswith("capstan_mu_") and k.endswith("g")]
+        ours = " / ".join(f"{v[k]:.3f}" for k in keys)
+        printed = " / ".join(format_value(paper.get(k)) for k in keys)
+        return (f"- **Capstan fit.** The wrap-test robot's diameter is not stated. Fitting it as "
+                f"the diameter for which the Sec. 2.4.1 procedure fits all 12 points best gives "
+                f"{v['wrap_test_diameter_cm']:.2f} cm and mu_c = {ours} for the loaded rows, "
+                f"against the printed {printed}. {at_paper} The first figure's right panel "
+                f"shows mu_c and the RMSE against the assumed diameter.")
+
+    def _scale_difference(self) -> str:
+        rows = self.diag["scale_rows"]
+        peaks = "; ".join(
+            f"{r['diameter']:g} cm: peak {r['peak'] / KPA:.1f} kPa, burst {r['burst'] / KPA:.1f} "
+            f"kPa ({'completes' if r['completes'] else 'bursts'})" for r in rows)
+        text = (f"- **Scale.** With a constant yield force (Y ~ 1/D^2), the calibrated eq. 2.9 "
+                f"and burst ~ 1/D: {peaks}. The text reports that the 4.86 cm robot burst at the "
+                f"first buckle, that the 2.4 cm robot traversed at the lowest pressure, and that "
+                f"the two smaller robots finished at about 65 % of burst each.")
+        done = [r for r in rows if r["completes"]]
+        if len(done) >= 2:
+            a, b = done[0], done[1]
+            text += (f" The burst strength is chosen ({self.p.robot.tensile_strength_mpa:g} MPa), "
+                     f"but the ratio of two robots' burst fractions does not depend on it: equal "
+                     f"fractions for {a['diameter']:g} and {b['diameter']:g} cm need a peak ratio "
+                     f"of {b['diameter'] / a['diameter']:.2f}, while our models give "
+                     f"{a['peak'] / b['peak']:.2f}. The yields of the three robots are not "
+                     f"given; a smaller robot with a higher yield than Y ~ 1/D^2 would close it.")
+        return text
+
+    def _tail_difference(self, v) -> str:
+        burst = v["inverted_tail_burst_revolutions"]
+        bursts = (f"bursts after {burst:.2f} revolutions" if burst is not None
+                  else "does not burst within the path")
+        return (f"- **Rolled tail.** The inverted-tail robot {bursts} (text: after 3); with the "
+                f"text's mu_c of {self.diag['paper_mu']} it would burst after "
+                f"{self.diag['burst_rev_paper_mu']:.2f}. "
+                f"The rest of the gap rests on the unstated diameter and burst strength. The "
+                f"rolled-tail robot reaches {v['rolled_tail_max_revolutions']:.1f} revolutions at "
+                f"near-constant pressure.")
+
+def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
+    """Computes every metric and figure of the study into ``out_dir``."""
+    state = _Run(params, quick, out_dir)
+    parts = [state.transverse, state.tortuous_path, state.scale, state.tail, state.compliance]
+    with tqdm(total=2 + len(parts), desc=NAME, file=sys.stderr, leave=False,
+              disable=None) as bar:
+        wrap = state.wrap_test()
+        bar.update()
+        axial, thickness = state.axial_buckling()
+        bar.update()
+        state.cal = Calibration(wrap=wrap, axial=axial, thickness_fit=thickness,
+                                yield_pressure=params.yield_pressure.mean_kpa * KPA)
+        for part in parts:
+            part()
+            bar.update()
+    attach_paper_values(NAME, state.metrics)
+    state.sections.append(("Where we differ from the dissertation, and why",
+                           state.differences()))
+    return StudyResult(study=NAME, title=TITLE, quick=quick, seed=seed,
+                       params=dc.asdict(params), metrics=state.metrics, figures=state.figures,
+                       sections=state.sections)
+
+
+def main(argv=None) -> int:
+    return run_study(sys.modules[__name__], argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,104 @@
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from plants.vine.buckling import critical_pressure
+from plants.vine.calibration import (
+    calibrate_wrap_test,
+    fit_capstan_mu,
+    fit_hold_tension,
+    fit_membrane_stiffness,
+    fit_wall_thickness,
+    wrap_test_pressure,
+)
+
+ANGLES = np.pi * np.arange(1, 5)
+Y = 3210.0
+
+
+def test_exact_data_give_exact_mu_and_tension():
+    p = wrap_test_pressure(ANGLES, 0.15, 0.23, Y, 0.009)
+    assert fit_capstan_mu(ANGLES, p, 0.15, Y, 0.009) == pytest.approx(0.23, rel=1e-8)
+    assert fit_hold_tension(ANGLES, p, 0.23, Y, 0.009) == pytest.approx(0.15, rel=1e-10)
+
+
+def test_procedure_recovers_known_radius():
+    r, mu, hold = 0.009, 0.21, 0.07
+    tensions = np.array([0.147, 0.196])
+    loaded = np.vstack([wrap_test_pressure(ANGLES, t, mu, Y, r) for t in tensions])
+    unloaded = wrap_test_pressure(ANGLES, hold, mu, Y, r)
+    fit = calibrate_wrap_test(ANGLES, loaded, tensions, unloaded, Y)
+    assert fit.radius_fitted
+    assert fit.radius == pytest.approx(r, rel=1e-4)
+    assert fit.mu_mean == pytest.approx(mu, rel=1e-4)
+    assert fit.hold_tension == pytest.approx(hold, rel=1e-3)
+    assert fit.rmse < 1.0
+
+
+def test_given_radius_is_kept():
+    tensions = np.array([0.147, 0.196])
+    loaded = np.vstack([wrap_test_pressure(ANGLES, t, 0.2, Y, 0.012) for t in tensions])
+    fit = calibrate_wrap_test(ANGLES, loaded, tensions, loaded[0], Y, radius=0.012)
+    assert not fit.radius_fitted and fit.radius == 0.012
+    assert fit.predicted.shape == (3, 4)
+
+
+def test_shape_mismatch_is_reported():
+    with pytest.raises(ValueError, match="loaded_pressures must have shape"):
+        calibrate_wrap_test(ANGLES, np.ones((3, 4)) * 5e3, [0.1, 0.2], np.ones(4) * 4e3, Y)
+
+
+@settings(max_examples=30, deadline=None)
+@given(mu=st.floats(0.1, 0.4), hold=st.floats(0.05, 0.3), seed=st.integers(0, 2**32 - 1))
+def test_mu_recovered_from_noisy_data(mu, hold, seed):
+    # The fit sees the capstan excess P - Y; noise is 1 % of that excess.
+    rng = np.random.default_rng(seed)
+    p = wrap_test_pressure(ANGLES, hold, mu, Y, 0.012)
+    noisy = p + 0.01 * (p - Y) * rng.standard_normal(p.shape)
+    assert fit_capstan_mu(ANGLES, noisy, hold, Y, 0.012) == pytest.approx(mu, rel=0.03)
+    assert fit_hold_tension(ANGLES, noisy, mu, Y, 0.012) == pytest.approx(hold, rel=0.03)
+
+
+LENGTHS = np.array([25.4, 38.1, 50.8, 63.5, 76.2]) * 1e-2
+
+
+@settings(max_examples=30, deadline=None)
+@given(t=st.floats(20e-6, 150e-6), seed=st.integers(0, 2**32 - 1))
+def test_thickness_recovered_from_noisy_data(t, seed):
+    rng = np.random.default_rng(seed)
+    p = critical_pressure(0.012, LENGTHS, 303e6 * t, 206e6 * t)
+    noisy = p * (1 + 0.01 * rng.standard_normal(p.shape))
+    fit = fit_wall_thickness(0.012, LENGTHS, noisy, 303e6, 206e6)
+    assert fit.thickness == pytest.approx(t, rel=0.03)
+
+
+@pytest.mark.parametrize("axial, shear", [(1e4, 200.0), (2.5e4, 543.0), (5e4, 1500.0)])
+def test_membrane_stiffness_recovered_from_exact_data(axial, shear):
+    p = critical_pressure(0.012, LENGTHS, axial, shear)
+    fit = fit_membrane_stiffness(0.012, LENGTHS, p)
+    assert fit.axial_stiffness == pytest.approx(axial, rel=1e-6)
+    assert fit.shear_stiffness == pytest.approx(shear, rel=1e-6)
+
+
+@settings(max_examples=30, deadline=None)
+@given(axial=st.floats(1e4, 5e4), shear=st.floats(200.0, 1500.0), seed=st.integers(0, 2**32 - 1))
+def test_membrane_fit_recovers_the_curve_from_noisy_data(axial, shear, seed):
+    # With five lengths the two stiffnesses trade off (G t is known to about 5 % per
+    # 1 % noise, see ``relative_std``), but the fitted curve is recovered within 3 %.
+    rng = np.random.default_rng(seed)
+    p = critical_pressure(0.012, LENGTHS, axial, shear)
+    noisy = p * (1 + 0.01 * rng.standard_normal(p.shape))
+    fit = fit_membrane_stiffness(0.012, LENGTHS, noisy)
+    np.testing.assert_allclose(fit.predicted, p, rtol=0.03)
+    assert fit.relative_std[1] > fit.relative_std[0]
+
+
+def test_table_2_2_measured_row_fit_quality():
+    measured = np.array([27.689, 15.763, 9.993, 6.170, 4.654]) * 1e3
+    two = fit_membrane_stiffness(0.012, LENGTHS, measured)
+    one = fit_wall_thickness(0.012, LENGTHS, measured, 303e6, 206e6)
+    # Two free stiffnesses fit the measured row much better than one thickness.
+    assert two.mape < 5.0
+    assert one.mape > 2 * two.mape
+    assert 20e-6 < one.thickness < 150e-6

@@ -1,0 +1,23 @@
+import json
+
+from studies import bench
+
+
+def test_registry_has_the_composite_entry():
+    assert "composite_path" in bench.entries()
+
+
+def test_quick_bench(tmp_path):
+    out = tmp_path / "bench"
+    assert bench.main(["--quick", "--out", str(out)]) == 0
+    metrics = json.loads((out / "summary.json").read_text())["metrics"]
+    assert metrics["composite_evals_per_s"]["value"] > 0
+    assert metrics["composite_evals_per_s"]["unit"] == "1/s"
+    # A batch must beat one call per position: the model is vectorized.
+    assert metrics["composite_vectorized_over_loop"]["value"] > 1
+    assert metrics["composite_peak_memory_mb"]["value"] > 0
+
+
+def test_best_time_and_memory():
+    assert bench.best_time(lambda: sum(range(1000)), 3) >= 0
+    assert bench.peak_memory(lambda: bytearray(10**6)) >= 10**6
