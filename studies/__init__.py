@@ -1,8 +1,10 @@
 """Study scripts that reproduce the dissertation's numbers; see ``python -m studies list``.
 
-Each study is a module with ``NAME``, ``TITLE``, a parameter dataclass
-``Params`` with its default YAML file ``DEFAULT_PARAMS``, ``run(params, *,
-quick, seed, out_dir) -> StudyResult`` and ``main(argv=None) -> int``.
+Each study is a module (or package) with ``NAME``, ``TITLE``, a parameter
+dataclass ``Params`` with its default YAML file ``DEFAULT_PARAMS``,
+``validate(params)`` that raises ``ValueError`` naming the bad YAML key,
+``run(params, *, quick, seed, out_dir) -> StudyResult`` and
+``main(argv=None) -> int``.
 """
 
 import importlib

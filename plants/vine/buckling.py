@@ -50,6 +50,18 @@ def incidence_residual(theta, radius, free_length, mu):
     return radius / free_length - ratio
 
 
+def incidence_threshold(radius, free_length, mu):
+    """atan(R / L) + atan(mu) (rad), the root of eq. 2.6; may reach pi/2 or more.
+
+    Where it is >= pi/2 no incidence below 90 degrees buckles the body
+    sideways. ``theta_min`` is the checked form that raises there.
+    """
+    radius = require_positive("radius", radius)
+    free_length = require_positive("free_length", free_length)
+    mu = require_friction("mu", mu)
+    return np.arctan(radius / free_length) + np.arctan(mu)
+
+
 def theta_min(radius, free_length, mu):
     """Smallest incidence angle (rad) that buckles the body sideways (eq. 2.6).
 
@@ -63,13 +75,10 @@ def theta_min(radius, free_length, mu):
         ValueError: if the geometry cannot buckle sideways at any incidence
             below 90 degrees (mu R / L >= 1).
     """
-    radius = require_positive("radius", radius)
-    free_length = require_positive("free_length", free_length)
-    mu = require_friction("mu", mu)
-    angle = np.arctan(radius / free_length) + np.arctan(mu)
+    angle = incidence_threshold(radius, free_length, mu)
     if np.any(angle >= np.pi / 2):
-        bad = np.broadcast_to(angle >= np.pi / 2, np.shape(angle))
-        ratio = np.broadcast_to(radius / free_length, np.shape(angle))[bad].flat[0]
+        ratio = np.asarray(radius, dtype=float) / np.asarray(free_length, dtype=float)
+        ratio = np.broadcast_to(ratio, np.shape(angle))[angle >= np.pi / 2].flat[0]
         raise ValueError(
             "radius/free_length and mu cannot buckle transversely: theta_min would be "
             f">= 90 deg (R/L = {ratio:g}, need mu * R/L < 1)"

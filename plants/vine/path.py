@@ -42,7 +42,7 @@ from plants.common.validation import (
     require_nonnegative,
     require_positive,
 )
-from plants.vine.buckling import critical_pressure
+from plants.vine.buckling import critical_pressure, incidence_threshold
 
 TAIL_MODELS = ("loose", "rolled")
 CAPSTAN_MODELS = ("compound", "per_bend")
@@ -256,7 +256,7 @@ def tail_tension(positions, geometry: PathGeometry, vine: VineProperties) -> np.
 
 def contact_theta_min(geometry: PathGeometry, vine: VineProperties) -> np.ndarray:
     """theta_min (rad) of eq. 2.6 at each contact; pi/2 where none exists."""
-    angle = np.arctan(vine.radius / geometry.contact_free_length) + np.arctan(vine.wall_mu)
+    angle = incidence_threshold(vine.radius, geometry.contact_free_length, vine.wall_mu)
     return np.minimum(angle, np.pi / 2)
 
 

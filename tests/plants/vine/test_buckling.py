@@ -134,3 +134,8 @@ def test_critical_pressure_bad_input(args, name):
 def test_bad_thickness():
     with pytest.raises(ValueError, match="thickness"):
         critical_pressure_from_moduli(0.012, 0.3, 303e6, 206e6, -1e-6)
+
+
+def test_cannot_buckle_message_names_the_ratio():
+    with pytest.raises(ValueError, match=r"R/L = 2"):
+        theta_min([0.01, 0.2], [0.2, 0.1], 0.8)

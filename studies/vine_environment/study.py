@@ -8,22 +8,14 @@ the composite model along a tortuous path with the yield-pressure band
 membrane compliance).
 """
 
-
 import dataclasses as dc
 import sys
 from pathlib import Path
-from typing import Optional
 
 import numpy as np
 from tqdm import tqdm
 
 from plants.common.units import CM, GRAM, KPA, MPA, STANDARD_GRAVITY, UM
-from plants.common.validation import (
-    require_friction,
-    require_in_range,
-    require_nonnegative,
-    require_positive,
-)
 from plants.vine.buckling import critical_pressure, critical_pressure_root, theta_min
 from plants.vine.calibration import (
     AxialFit,
@@ -36,7 +28,6 @@ from plants.vine.calibration import (
 from plants.vine.membrane import burst_pressure, off_axis_stiffness
 from plants.vine.path import (
     PathGeometry,
-    PathSpec,
     VineProperties,
     axial_contacts,
     body_curvature,
@@ -47,7 +38,6 @@ from plants.vine.path import (
     required_pressure,
     tail_tension,
 )
-from studies.cli import run_study
 from studies.plotting import new_figure, save
 from studies.report import (
     Metric,
@@ -56,101 +46,10 @@ from studies.report import (
     format_value,
     load_dissertation_numbers,
 )
+from studies.vine_environment.params import Params
 
 NAME = "vine-environment"
 TITLE = "Vine robots in constrained paths (Ch. 2)"
-DEFAULT_PARAMS = Path(__file__).parent / "params" / "vine_environment.yaml"
-
-
-@dc.dataclass
-class YieldStats:
-    mean_kpa: float = 3.210
-    sd_kpa: float = 0.509
-    min_kpa: float = 2.301
-    max_kpa: float = 4.036
-    trials: int = 27
-
-
-@dc.dataclass
-class WrapTestData:
-    wrap_angle_pi: list[float] = dc.field(default_factory=list)
-    loaded_mass_g: list[float] = dc.field(default_factory=list)
-    loaded_pressure_kpa: list[list[float]] = dc.field(default_factory=list)
-    unloaded_pressure_kpa: list[float] = dc.field(default_factory=list)
-    diameter_cm: Optional[float] = None
-
-
-@dc.dataclass
-class TransverseTest:
-    diameter_cm: float = 2.4
-    wall_mu: float = 0.3
-    free_length_cm: list[float] = dc.field(default_factory=list)
-    incidence_deg: list[float] = dc.field(default_factory=list)
-
-
-@dc.dataclass
-class AxialTest:
-    diameter_cm: float = 2.4
-    youngs_modulus_mpa: float = 303.0
-    shear_modulus_mpa: float = 206.0
-    buckle_length_cm: list[float] = dc.field(default_factory=list)
-    measured_kpa: list[float] = dc.field(default_factory=list)
-    printed_predicted_kpa: list[float] = dc.field(default_factory=list)
-
-
-@dc.dataclass
-class Robot:
-    diameter_cm: float = 2.4
-    tensile_strength_mpa: float = 10.0
-    wall_thickness_um: Optional[float] = None
-
-
-@dc.dataclass
-class PathCase:
-    material_length_cm: float = 200.0
-    step_cm: float = 1.0
-    path: PathSpec = dc.field(default_factory=PathSpec)
-
-
-@dc.dataclass
-class ScaleStudy:
-    diameters_cm: list[float] = dc.field(default_factory=list)
-    yield_scaling_exponent: float = 2.0
-
-
-@dc.dataclass
-class TailStudy:
-    mean_radius_cm: float = 10.0
-    revolutions: float = 6.0
-    bends_per_revolution: int = 16
-    inverted_material_revolutions: float = 12.0
-    rolled_inverted_length_cm: float = 15.0
-    rolled_extra_pressure_kpa: float = 1.0
-
-
-@dc.dataclass
-class ComplianceStudy:
-    diameter_cm: float = 2.4
-    thread_stiffness_n_per_m: float = 25000.0
-    weave_shear_stiffness_n_per_m: float = 300.0
-    poisson_ratio: float = 0.3
-    rigid_thread_angle_deg: float = 0.0
-    compliant_thread_angle_deg: float = 45.0
-    shear_ratio_sweep: list[float] = dc.field(default_factory=list)
-
-
-@dc.dataclass
-class Params:
-    yield_pressure: YieldStats = dc.field(default_factory=YieldStats)
-    wrap_test: WrapTestData = dc.field(default_factory=WrapTestData)
-    transverse: TransverseTest = dc.field(default_factory=TransverseTest)
-    axial: AxialTest = dc.field(default_factory=AxialTest)
-    robot: Robot = dc.field(default_factory=Robot)
-    tortuous_path: PathCase = dc.field(default_factory=PathCase)
-    all_axial_path: PathCase = dc.field(default_factory=PathCase)
-    scale: ScaleStudy = dc.field(default_factory=ScaleStudy)
-    tail: TailStudy = dc.field(default_factory=TailStudy)
-    compliance: ComplianceStudy = dc.field(default_factory=ComplianceStudy)
 
 
 @dc.dataclass
@@ -159,76 +58,9 @@ class Calibration:
 
     wrap: WrapTestFit
     axial: AxialFit
-    thickness_fit: AxialFit
     yield_pressure: float
 
-    @property
-    def wall_thickness(self) -> float:
-        return self.thickness_fit.thickness
-
-
-def validate(params: Params) -> None:
-    """Checks every parameter up front; errors name the YAML key, value and domain."""
-    y = params.yield_pressure
-    for key in ("mean_kpa", "sd_kpa", "min_kpa", "max_kpa"):
-        require_positive(f"yield_pressure.{key}", getattr(y, key))
-    if not y.min_kpa <= y.mean_kpa <= y.max_kpa:
-        raise ValueError(f"yield_pressure: need min_kpa <= mean_kpa <= max_kpa, got "
-                         f"{y.min_kpa}, {y.mean_kpa}, {y.max_kpa}")
-    w = params.wrap_test
-    require_positive("wrap_test.wrap_angle_pi", w.wrap_angle_pi)
-    require_positive("wrap_test.loaded_mass_g", w.loaded_mass_g)
-    require_positive("wrap_test.loaded_pressure_kpa", np.ravel(w.loaded_pressure_kpa))
-    require_positive("wrap_test.unloaded_pressure_kpa", w.unloaded_pressure_kpa)
-    if np.shape(w.loaded_pressure_kpa) != (len(w.loaded_mass_g), len(w.wrap_angle_pi)):
-        raise ValueError("wrap_test.loaded_pressure_kpa must have one row per loaded_mass_g and "
-                         "one column per wrap_angle_pi, got shape "
-                         f"{np.shape(w.loaded_pressure_kpa)}")
-    if len(w.unloaded_pressure_kpa) != len(w.wrap_angle_pi):
-        raise ValueError("wrap_test.unloaded_pressure_kpa needs one value per wrap_angle_pi, got "
-                         f"{len(w.unloaded_pressure_kpa)}")
-    if w.diameter_cm is not None:
-        require_positive("wrap_test.diameter_cm", w.diameter_cm)
-    t = params.transverse
-    require_positive("transverse.diameter_cm", t.diameter_cm)
-    require_friction("transverse.wall_mu", t.wall_mu)
-    require_positive("transverse.free_length_cm", t.free_length_cm)
-    require_in_range("transverse.incidence_deg", t.incidence_deg, 0.0, 90.0)
-    a = params.axial
-    for key in ("diameter_cm", "youngs_modulus_mpa", "shear_modulus_mpa"):
-        require_positive(f"axial.{key}", getattr(a, key))
-    for key in ("buckle_length_cm", "measured_kpa", "printed_predicted_kpa"):
-        values = getattr(a, key)
-        require_positive(f"axial.{key}", values)
-        if len(values) != len(a.buckle_length_cm) or len(values) < 2:
-            raise ValueError(f"axial.{key} needs one value per buckle length (>= 2), "
-                             f"got {len(values)}")
-    r = params.robot
-    require_positive("robot.diameter_cm", r.diameter_cm)
-    require_positive("robot.tensile_strength_mpa", r.tensile_strength_mpa)
-    if r.wall_thickness_um is not None:
-        require_positive("robot.wall_thickness_um", r.wall_thickness_um)
-    for name in ("tortuous_path", "all_axial_path"):
-        case = getattr(params, name)
-        require_positive(f"{name}.material_length_cm", case.material_length_cm)
-        require_positive(f"{name}.step_cm", case.step_cm)
-        compile_path(case.path)
-    require_positive("scale.diameters_cm", params.scale.diameters_cm)
-    require_nonnegative("scale.yield_scaling_exponent", params.scale.yield_scaling_exponent)
-    tail = params.tail
-    for key in ("mean_radius_cm", "revolutions", "inverted_material_revolutions",
-                "rolled_inverted_length_cm"):
-        require_positive(f"tail.{key}", getattr(tail, key))
-    require_nonnegative("tail.rolled_extra_pressure_kpa", tail.rolled_extra_pressure_kpa)
-    if tail.bends_per_revolution < 1:
-        raise ValueError(f"tail.bends_per_revolution must be >= 1, got {tail.bends_per_revolution}")
-    c = params.compliance
-    for key in ("diameter_cm", "thread_stiffness_n_per_m", "weave_shear_stiffness_n_per_m"):
-        require_positive(f"compliance.{key}", getattr(c, key))
-    require_in_range("compliance.poisson_ratio", c.poisson_ratio, 0.0, 0.5, closed_high=True)
-    for key in ("rigid_thread_angle_deg", "compliant_thread_angle_deg"):
-        require_in_range(f"compliance.{key}", getattr(c, key), 0.0, 90.0, closed_high=True)
-    require_positive("compliance.shear_ratio_sweep", c.shear_ratio_sweep)
+    wall_thickness: float
 
 
 class _Run:
@@ -275,7 +107,7 @@ class _Run:
                         "least squares in pressure with T_hold = m g and Y = mean yield")
         self.metric("capstan_mu_mean", fit.mu_mean, "", "capstan mu_c, mean of loaded rows",
                     f"at a {self.p.robot.diameter_cm:g} cm robot the same fit gives "
-                    f"{at_stated.mu_mean:.3f}; the paper's values need D of about 1.6-1.8 cm")
+                    f"{at_stated.mu_mean:.3f}; the report scans the assumed diameter")
         self.metric("tail_tension_0g_n", fit.hold_tension, "N", "T_hold with no added mass",
                     "fitted to the 0 g row with the mean mu_c")
         self.metric("wrap_rmse_kpa", fit.rmse / KPA, "kPa", "wrap-test fit RMSE, 12 points",
@@ -502,11 +334,7 @@ class _Run:
     def scale(self):
         case = self.p.all_axial_path
         geometry = compile_path(case.path)
-        if not axial_contacts(geometry, self.vine(self.p.robot.diameter_cm, 1.0)).any():
-            raise ValueError("all_axial_path has no axial-buckle contact for the robot")
         s = evaluation_positions(geometry, self.step(case.step_cm))
-        first = geometry.contact_position[axial_contacts(geometry, self.vine(
-            self.p.robot.diameter_cm, 1.0))][0]
         rows = []
         fig, axes = new_figure()
         ax = axes[0, 0]
@@ -516,9 +344,11 @@ class _Run:
             burst = self.burst_at(d)
             over = np.nonzero(pressure >= burst)[0]
             reach = s[over[0]] if over.size else geometry.length
-            at_first = float(required_pressure([first], geometry, vine)[0])
+            axial = geometry.contact_position[axial_contacts(geometry, vine)]
+            at_first = required_pressure(axial[:1], geometry, vine)
             rows.append(dict(diameter=d, peak=pressure.max(), burst=burst, completes=not over.size,
-                             bursts_first=at_first >= burst, fraction=pressure.max() / burst))
+                             bursts_first=bool(np.any(at_first >= burst)),
+                             fraction=pressure.max() / burst))
             shown = s <= reach
             line = ax.plot(s[shown] / CM, pressure[shown] / KPA,
                            label=f"D = {d:g} cm" + ("" if not over.size else " (bursts)"))
@@ -735,8 +565,11 @@ def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult
         bar.update()
         axial, thickness = state.axial_buckling()
         bar.update()
-        state.cal = Calibration(wrap=wrap, axial=axial, thickness_fit=thickness,
-                                yield_pressure=params.yield_pressure.mean_kpa * KPA)
+        wall = params.robot.wall_thickness_um
+        state.cal = Calibration(
+            wrap=wrap, axial=axial,
+            yield_pressure=params.yield_pressure.mean_kpa * KPA,
+            wall_thickness=thickness.thickness if wall is None else wall * UM)
         for part in parts:
             part()
             bar.update()
@@ -747,10 +580,3 @@ def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult
                        params=dc.asdict(params), metrics=state.metrics, figures=state.figures,
                        sections=state.sections)
 
-
-def main(argv=None) -> int:
-    return run_study(sys.modules[__name__], argv)
-
-
-if __name__ == "__main__":
-    sys.exit(main())
