@@ -59,7 +59,6 @@ class Calibration:
     wrap: WrapTestFit
     axial: AxialFit
     yield_pressure: float
-
     wall_thickness: float
 
 
@@ -128,7 +127,7 @@ class _Run:
             ax.plot(angles / np.pi, data / KPA, "o", color=line[0].get_color())
         ax.set_xlabel("wrap angle (pi rad)")
         ax.set_ylabel("growth pressure (kPa)")
-        ax.set_title(f"Wrap test, Table 2.1 (fitted D = {2 * fit.radius / CM:.2f} cm)")
+        ax.set_title(f"Wrap test, Table 2.1 (D = {2 * fit.radius / CM:.2f} cm)")
         ax.legend()
         ax = axes[0, 1]
         ax.plot(scan_d, self.diag["wrap_scan"][1], "b-", label="mean mu_c")
