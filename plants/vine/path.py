@@ -18,9 +18,12 @@ still-inverted tail passes (Sec. 2.3.3, 2.4.3):
 * ``loose`` tail: the tail runs from the tip back along the body. With L_m of
   material and s everted, min(s, L_m - s) of tail lies inside the body, over
   arc lengths [max(0, 2 s - L_m), s].
-* ``rolled`` tail: the material is rolled up and rides at the tip; only a
-  short inverted length over the roll, [s - L_inv, s], is inside the body,
-  and the roll adds a constant pressure at the tip.
+* ``base_reel``: the tail runs from a reel at the base through the whole
+  body, over [0, s], whatever the material left (Sec. 3.4.1, eq. 3.1).
+* ``tip_store``: the material is stored near the tip (a rolled tail riding
+  at the tip, Sec. 2.5.3, or the SRM's reel, Ch. 3); only the short length
+  between the store and the tip, [s - L_tip, s], is inside the body, and the
+  store may add a constant pressure at the tip.
 
 Two tail-tension laws are offered. ``compound`` (the default) is the capstan
 law applied to the whole wrap the tail passes, T = C exp(mu_c sum theta_i),
@@ -44,7 +47,7 @@ from plants.common.validation import (
 )
 from plants.vine.buckling import critical_pressure, incidence_threshold
 
-TAIL_MODELS = ("loose", "rolled")
+TAIL_MODELS = ("loose", "base_reel", "tip_store")
 CAPSTAN_MODELS = ("compound", "per_bend")
 
 
@@ -90,9 +93,11 @@ class VineProperties:
         axial_stiffness: membrane E t (N/m), for eq. 2.9.
         shear_stiffness: membrane G t (N/m), for eq. 2.9.
         material_length: total length of body material L_m (m).
-        tail: ``loose`` or ``rolled``.
-        rolled_inverted_length: inverted length over the roll (m).
-        rolled_extra_pressure: pressure the riding roll adds at the tip (Pa).
+        tail: ``loose``, ``base_reel`` or ``tip_store``.
+        tip_tail_length: for ``tip_store``, the tail length between the
+            store and the tip (m).
+        tip_store_extra_pressure: for ``tip_store``, pressure the store adds
+            at the tip (Pa), e.g. a roll riding at the tip.
         capstan_model: ``compound`` or ``per_bend``.
     """
 
@@ -105,8 +110,8 @@ class VineProperties:
     shear_stiffness: float
     material_length: float
     tail: str = "loose"
-    rolled_inverted_length: float = 0.15
-    rolled_extra_pressure: float = 0.0
+    tip_tail_length: float = 0.15
+    tip_store_extra_pressure: float = 0.0
     capstan_model: str = "compound"
 
     def __post_init__(self):
@@ -118,8 +123,8 @@ class VineProperties:
         require_positive("axial_stiffness", self.axial_stiffness)
         require_positive("shear_stiffness", self.shear_stiffness)
         require_positive("material_length", self.material_length)
-        require_positive("rolled_inverted_length", self.rolled_inverted_length)
-        require_nonnegative("rolled_extra_pressure", self.rolled_extra_pressure)
+        require_nonnegative("tip_tail_length", self.tip_tail_length)
+        require_nonnegative("tip_store_extra_pressure", self.tip_store_extra_pressure)
         if self.tail not in TAIL_MODELS:
             raise ValueError(f"tail must be one of {TAIL_MODELS}, got {self.tail!r}")
         if self.capstan_model not in CAPSTAN_MODELS:
@@ -227,8 +232,10 @@ def tail_window(positions, vine: VineProperties):
     positions = np.asarray(positions, dtype=float)
     if vine.tail == "loose":
         start = np.maximum(0.0, 2.0 * positions - vine.material_length)
+    elif vine.tail == "base_reel":
+        start = np.zeros_like(positions)
     else:
-        start = np.maximum(0.0, positions - vine.rolled_inverted_length)
+        start = np.maximum(0.0, positions - vine.tip_tail_length)
     return start, positions
 
 
@@ -283,8 +290,8 @@ def required_pressure(positions, geometry: PathGeometry, vine: VineProperties) -
     positions = require_in_range("positions", positions, 0.0, geometry.length, closed_high=True)
     positions = np.atleast_1d(positions)
     base = vine.yield_pressure + tail_tension(positions, geometry, vine) / vine.area
-    if vine.tail == "rolled":
-        base = base + vine.rolled_extra_pressure
+    if vine.tail == "tip_store":
+        base = base + vine.tip_store_extra_pressure
     axial = axial_contacts(geometry, vine)
     if not axial.any():
         return base

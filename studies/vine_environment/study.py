@@ -385,9 +385,9 @@ class _Run:
         s = evaluation_positions(geometry, turn_length / (40 if self.quick else 400))
         burst = self.burst_at(d)
         inverted = self.vine(d, t.inverted_material_revolutions * turn_length)
-        rolled = self.vine(d, t.revolutions * turn_length, tail="rolled",
-                           rolled_inverted_length=t.rolled_inverted_length_cm * CM,
-                           rolled_extra_pressure=t.rolled_extra_pressure_kpa * KPA)
+        rolled = self.vine(d, t.revolutions * turn_length, tail="tip_store",
+                           tip_tail_length=t.rolled_inverted_length_cm * CM,
+                           tip_store_extra_pressure=t.rolled_extra_pressure_kpa * KPA)
         revs = s / turn_length
         out = {}
         fig, axes = new_figure()

@@ -80,7 +80,7 @@ def test_loose_tail_leaves_bends_behind():
 
 def test_rolled_tail_only_feels_recent_curvature():
     g = two_bends()
-    rolled = vine(tail="rolled", rolled_inverted_length=0.08, rolled_extra_pressure=500.0)
+    rolled = vine(tail="tip_store", tip_tail_length=0.08, tip_store_extra_pressure=500.0)
     p = required_pressure([0.15, 0.25, 0.29], g, rolled)
     expected = Y + 500.0 + C * np.exp(MU * np.array([np.pi / 2, np.pi / 4, 0.0])) / AREA
     np.testing.assert_allclose(p, expected)
@@ -187,6 +187,13 @@ def test_bad_vine_properties(kw, name):
         vine(**kw)
 
 
+def test_base_reel_tail_spans_the_whole_body():
+    g = two_bends()
+    # Even with little material left, a base reel pulls the tail over every bend.
+    base = vine(tail="base_reel", material_length=0.3)
+    assert tail_wrap_angle([0.25], g, base)[0] == pytest.approx(3 * np.pi / 4)
+
+
 def test_positions_outside_path():
     with pytest.raises(ValueError, match="positions must lie"):
         required_pressure([0.5], two_bends(), vine())
@@ -206,7 +213,7 @@ sections = st.lists(
 
 
 @settings(max_examples=50, deadline=None)
-@given(sections=sections, material=st.floats(0.2, 5.0), tail=st.sampled_from(["loose", "rolled"]))
+@given(sections=sections, material=st.floats(0.2, 5.0), tail=st.sampled_from(["loose", "base_reel", "tip_store"]))
 def test_path_invariants(sections, material, tail):
     g = compile_path(PathSpec(sections=sections))
     v = vine(material_length=material, tail=tail)
