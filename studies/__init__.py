@@ -12,6 +12,7 @@ import importlib
 # Study name -> module; modules are imported only when a study is run.
 STUDIES = {
     "vine-environment": "studies.vine_environment",
+    "srm": "studies.srm",
     "bench": "studies.bench",
 }
 

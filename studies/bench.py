@@ -18,6 +18,7 @@ import numpy as np
 from tqdm import tqdm
 
 from plants.common.units import CM, KPA
+from plants.vine.kinematics import JointLimits, ObstacleSupport, orientation_feasibility
 from plants.vine.path import (
     PathSection,
     PathSpec,
@@ -40,11 +41,14 @@ class Params:
     repeats: int = 5
     composite_batch: int = 100_000
     composite_sections: int = 20
+    heatmap_points: int = 4000
+    heatmap_orientations: int = 450
 
 
 def validate(params: Params) -> None:
     """Workload sizes must be positive integers."""
-    for key in ("repeats", "composite_batch", "composite_sections"):
+    for key in ("repeats", "composite_batch", "composite_sections", "heatmap_points",
+                "heatmap_orientations"):
         value = getattr(params, key)
         if value < 1:
             raise ValueError(f"{key} must be an integer >= 1, got {value}")
@@ -117,6 +121,26 @@ def _composite_path(params: Params, quick: bool) -> dict[str, Metric]:
             rate / loop_rate, "", "speed-up of the batch over one call per position",
             "no peer library implements eq. 2.10; the baseline is our own scalar use"),
         "composite_peak_memory_mb": Metric(memory / 1e6, "MB", "peak heap of one batch", note),
+    }
+
+
+@bench_entry("orientation_heatmap")
+def _orientation_heatmap(params: Params, quick: bool) -> dict[str, Metric]:
+    rng = np.random.default_rng(0)
+    count = params.heatmap_points // (10 if quick else 1)
+    points = rng.uniform([-0.6, -0.6], [1.0, 0.9], size=(count, 2))
+    phi = np.linspace(-np.pi, 1.5 * np.pi, params.heatmap_orientations)
+    limits = JointLimits.from_degrees(-105.0, 105.0)
+    obstacle = ObstacleSupport(0.3, np.pi / 4, np.pi / 4)
+    repeats = 1 if quick else params.repeats
+    seconds = best_time(lambda: orientation_feasibility(points, phi, 1.0, limits, obstacle,
+                                                        min_last_length=0.0625), repeats)
+    note = f"{count} points x {phi.size} orientations, one obstacle (Fig. 3.5 map)"
+    return {
+        "heatmap_points_per_s": Metric(count / seconds, "1/s",
+                                       "workspace points per second, orientation heat map", note),
+        "heatmap_orientation_tests_per_s": Metric(count * phi.size / seconds, "1/s",
+                                                  "point-orientation tests per second", note),
     }
 
 

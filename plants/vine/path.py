@@ -344,3 +344,36 @@ def concentric_wrap_path(mean_radius_cm: float, revolutions: float,
         for _ in range(count)
     ]
     return PathSpec(name="concentric wrap", sections=sections)
+
+
+def serpentine_peg_path(pegs: int, row_gap_cm: float, peg_spacing_cm: float,
+                        wrap_radius_cm: float, lead_cm: float) -> PathSpec:
+    """The serpentine peg course of Sec. 3.6.1 as a PathSpec.
+
+    The body runs ``lead_cm`` to the first peg and turns 90 deg around it,
+    then crosses between the two rows and turns 180 deg around each further
+    peg, alternating sides; the path angle after k pegs is 90 + 180 (k - 1)
+    deg. Each crossing is taken as the straight line between staggered pegs,
+    hypot(row gap, spacing / 2), and a last half crossing leads to the tip.
+
+    Args:
+        pegs: number of pegs wrapped (>= 0).
+        row_gap_cm: distance between the rows (30 cm in the text).
+        peg_spacing_cm: spacing of the pegs in a row (28 cm in the text).
+        wrap_radius_cm: radius of the body's centreline around a peg.
+        lead_cm: straight run before the first peg.
+    """
+    if pegs < 0:
+        raise ValueError(f"pegs must be >= 0, got {pegs}")
+    row_gap_cm = require_positive("row_gap_cm", row_gap_cm)
+    peg_spacing_cm = require_positive("peg_spacing_cm", peg_spacing_cm)
+    wrap_radius_cm = require_nonnegative("wrap_radius_cm", wrap_radius_cm)
+    lead_cm = require_positive("lead_cm", lead_cm)
+    crossing = float(np.hypot(row_gap_cm, peg_spacing_cm / 2.0))
+    sections = []
+    for k in range(pegs):
+        turn = 90.0 if k == 0 else 180.0 * (-1.0) ** k
+        sections.append(PathSection(length_cm=lead_cm if k == 0 else crossing, turn_deg=turn,
+                                    turn_radius_cm=wrap_radius_cm, label=f"peg {k + 1}"))
+    sections.append(PathSection(length_cm=crossing / 2.0 if pegs else lead_cm, label="tip"))
+    return PathSpec(name=f"serpentine, {pegs} pegs", sections=sections)

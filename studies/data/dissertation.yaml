@@ -15,3 +15,21 @@ vine-environment:
   inverted_tail_burst_revolutions: {paper: 3, source: "Sec. 2.5.3"}
   rolled_tail_max_revolutions: {paper: 6, source: "Sec. 2.5.3"}
   compliance_peak_pressure_ratio: {paper: 7, source: "Sec. 2.5.1 (nearly 7)"}
+
+srm:
+  spool_diameter_mm_for_2p4m: {paper: 42, source: "Sec. 3.5.1"}
+  spool_length_m_42mm: {paper: 3, source: "Sec. 3.5.2 (reel of up to 3 m)"}
+  min_robot_diameter_mm: {paper: 68, source: "Sec. 3.5.1"}
+  reel_torque_nm: {paper: 0.30, source: "Sec. 3.5.1"}
+  steer_torque_nm: {paper: 0.84, source: "Sec. 3.5.1"}
+  spool_length_scaling_exponent: {paper: 2, source: "Sec. 3.5.1 (L ~ r^2)"}
+  reel_torque_scaling_exponent: {paper: 3, source: "Sec. 3.5.1 (~ r^3)"}
+  steer_torque_scaling_exponent: {paper: 3, source: "Sec. 3.5.1 (~ r^3)"}
+  srm_advance_threshold_kpa: {paper: 0.41, source: "Sec. 3.6.3, predicted; measured 0.39 +/- 0.04"}
+  srm_advance_threshold_sd_kpa: {paper: 0.04, source: "Sec. 3.6.3, SD of the measured threshold"}
+  peg_pressure_ratio_srm_630deg: {paper: 1, source: "Sec. 3.6.1, Fig. 3.6 (roughly constant)"}
+  orientation_range_max_deg: {paper: 110, source: "Sec. 3.6.4 (model, Fig. 3.5)"}
+  orientation_range_near_obstacle_deg: {paper: 130, source: "Sec. 3.6.4, measured"}
+  orientation_range_away_deg: {paper: 80, source: "Sec. 3.6.4, measured"}
+  constant_curvature_orientations_per_point: {paper: 1, source: "Sec. 3.4.3"}
+  constant_curvature_max_orientations: {paper: 2, source: "Sec. 3.4.3 (near an obstacle)"}

@@ -2,3 +2,5 @@
 repeats: 5                 # best of this many timings
 composite_batch: 100000    # tip positions per composite-model batch
 composite_sections: 20     # path sections of the benchmark path
+heatmap_points: 4000       # workspace points of the orientation heat-map entry
+heatmap_orientations: 450  # tip orientations tested per point

@@ -213,7 +213,8 @@ sections = st.lists(
 
 
 @settings(max_examples=50, deadline=None)
-@given(sections=sections, material=st.floats(0.2, 5.0), tail=st.sampled_from(["loose", "base_reel", "tip_store"]))
+@given(sections=sections, material=st.floats(0.2, 5.0),
+       tail=st.sampled_from(["loose", "base_reel", "tip_store"]))
 def test_path_invariants(sections, material, tail):
     g = compile_path(PathSpec(sections=sections))
     v = vine(material_length=material, tail=tail)

@@ -1,0 +1,189 @@
+"""The steering-reeling mechanism (SRM) of Haggerty 2023, Ch. 3: spool, torques, movement.
+
+Spool (Sec. 3.4.1): the tail wound on the SRM's reel is an Archimedes spiral
+r = a alpha + b (eq. 3.2), with 2 pi a the thickness of one wrap of folded
+tail and b the radius of the reel bar. Its arc length from r = b to r_max
+(eq. 3.3) is, with u = r,
+
+    L = (1/a) [F(r_max) - F(b)],  F(u) = u/2 sqrt(u^2 + a^2) + a^2/2 ln(u + sqrt(u^2 + a^2)),
+
+which for r_max >> a is close to (r_max^2 - b^2) / (2 a): length grows as the
+square of the spool radius. Eq. 3.4 as printed adds 1 to a squared length
+and is not dimensionally consistent; ``spool_length_as_printed`` evaluates it
+in SI only to show the discrepancy.
+
+Torques (Sec. 3.4.2): retraction needs F_R = P A / 2 + F_I + F_fric at the
+spool's outer radius (eqs. 3.5-3.6); steering needs the wrinkling moment
+pi P r^3 of the body (eqs. 3.7-3.8).
+
+Movement (eq. 3.9): with the reel locked, the SRM is pulled to the tip when
+P A / 2 > F_fric + F_I; it holds its place (and reeling retracts the body)
+when P A / 2 < F_fric - F_I; in between, reeling drags the SRM forward
+without retracting the body.
+"""
+
+import dataclasses as dc
+import enum
+
+import numpy as np
+from scipy.optimize import brentq
+
+from plants.common.validation import require_in_range, require_nonnegative, require_positive
+
+
+def layer_pitch(thickness, folds=1, packing=1.0):
+    """Spiral constant a (m) of eq. 3.2: 2 pi a is the thickness of one wrap.
+
+    A flattened tube is two layers thick; each fold of the flat tail doubles
+    that, so one wrap is 2 * 2^folds layers. ``packing`` is the measured
+    packing density as a fraction of that limit (0.572 in Sec. 3.6.2), which
+    makes each wrap thicker by 1 / packing.
+
+    Args:
+        thickness: fabric thickness t (m).
+        folds: times the flat tail is folded to fit the reel (>= 0).
+        packing: fraction of the theoretical density reached, in (0, 1].
+    """
+    thickness = require_positive("thickness", thickness)
+    folds = require_nonnegative("folds", folds)
+    packing = require_in_range("packing", packing, 1e-9, 1.0, closed_high=True)
+    return 2.0 * 2.0**folds * thickness / (2.0 * np.pi) / packing
+
+
+def folds_needed(robot_diameter, reel_width):
+    """Smallest number of folds for a lay-flat tail (width pi D / 2) to fit a reel."""
+    robot_diameter = require_positive("robot_diameter", robot_diameter)
+    reel_width = require_positive("reel_width", reel_width)
+    flat_width = np.pi * robot_diameter / 2.0
+    return int(max(0, np.ceil(np.log2(flat_width / reel_width))))
+
+
+def _check_spiral(outer_radius, pitch, bar_radius):
+    outer_radius = require_positive("outer_radius", outer_radius)
+    pitch = require_positive("pitch", pitch)
+    bar_radius = require_nonnegative("bar_radius", bar_radius)
+    if np.any(outer_radius < bar_radius):
+        raise ValueError(
+            f"outer_radius must be >= bar_radius ({bar_radius!r} m), got {outer_radius!r}"
+        )
+    return outer_radius, pitch, bar_radius
+
+
+def spiral_angle(radius, pitch, bar_radius):
+    """Swept angle alpha (rad) at which the spiral of eq. 3.2 reaches ``radius``."""
+    radius, pitch, bar_radius = _check_spiral(radius, pitch, bar_radius)
+    return (radius - bar_radius) / pitch
+
+
+def _primitive(u, pitch):
+    root = np.sqrt(u**2 + pitch**2)
+    return 0.5 * u * root + 0.5 * pitch**2 * np.log(u + root)
+
+
+def spool_length(outer_radius, pitch, bar_radius):
+    """Tail length (m) on a spool of outer radius ``outer_radius``: eq. 3.3, exactly.
+
+    Args:
+        outer_radius: r_max, outer radius of the wound spool (m).
+        pitch: spiral constant a (m), see ``layer_pitch``.
+        bar_radius: b, radius of the reel bar (m).
+    """
+    outer_radius, pitch, bar_radius = _check_spiral(outer_radius, pitch, bar_radius)
+    return (_primitive(outer_radius, pitch) - _primitive(bar_radius, pitch)) / pitch
+
+
+def spool_length_as_printed(outer_radius, pitch, bar_radius):
+    """Eq. 3.4 exactly as printed, in SI (not dimensionally consistent)."""
+    outer_radius, pitch, bar_radius = _check_spiral(outer_radius, pitch, bar_radius)
+    u = outer_radius - bar_radius
+    return (0.5 * u * np.sqrt(u**2 + 1.0) + 0.5 * np.log(u + np.sqrt(u**2 + 1.0))) / pitch
+
+
+def spool_radius_for_length(length, pitch, bar_radius):
+    """Outer spool radius (m) that holds ``length`` (m) of tail (inverse of eq. 3.3)."""
+    length = float(require_positive("length", length))
+    pitch = float(require_positive("pitch", pitch))
+    bar_radius = float(require_nonnegative("bar_radius", bar_radius))
+    upper = np.sqrt(2.0 * pitch * length + bar_radius**2) + 2.0 * pitch
+    return brentq(lambda r: spool_length(r, pitch, bar_radius) - length, bar_radius, upper,
+                  xtol=1e-12)
+
+
+def retraction_force(pressure, area, inversion_force, friction_force):
+    """Largest force (N) needed to retract: P A / 2 + F_I + F_fric (eq. 3.5)."""
+    pressure = require_nonnegative("pressure", pressure)
+    area = require_positive("area", area)
+    inversion_force = require_nonnegative("inversion_force", inversion_force)
+    friction_force = require_nonnegative("friction_force", friction_force)
+    return 0.5 * pressure * area + inversion_force + friction_force
+
+
+def retraction_torque(max_pressure, robot_radius, spool_radius, inversion_force, friction_force):
+    """Reel motor torque (N m) with the spool full and the SRM at the tip (eq. 3.6)."""
+    robot_radius = require_positive("robot_radius", robot_radius)
+    spool_radius = require_positive("spool_radius", spool_radius)
+    area = np.pi * robot_radius**2
+    return retraction_force(max_pressure, area, inversion_force, friction_force) * spool_radius
+
+
+def steering_torque(max_pressure, robot_radius):
+    """Bending motor torque (N m) that holds any bend: pi P_max r^3 (eqs. 3.7-3.8)."""
+    max_pressure = require_positive("max_pressure", max_pressure)
+    robot_radius = require_positive("robot_radius", robot_radius)
+    return np.pi * max_pressure * robot_radius**3
+
+
+class SrmRegime(enum.Enum):
+    """What the SRM does at a body pressure, with its reel locked or reeling (eq. 3.9)."""
+
+    HOLDS = "holds"  # stays put; reeling retracts the body
+    CREEPS = "creeps"  # reeling drags the SRM forward; the body does not retract
+    ADVANCES = "advances"  # the everting body pulls the SRM to the tip
+
+
+@dc.dataclass(frozen=True)
+class SrmContact:
+    """Forces between the SRM and the body (N), Sec. 3.6.3.
+
+    Attributes:
+        friction_force: F_fric, sliding friction between SRM and skin.
+        inversion_force: F_I, force to start inverting the skin.
+    """
+
+    friction_force: float
+    inversion_force: float
+
+    def __post_init__(self):
+        require_positive("friction_force", self.friction_force)
+        require_nonnegative("inversion_force", self.inversion_force)
+
+    def advance_pressure(self, area):
+        """Pressure (Pa) above which the SRM is pulled to the tip: 2 (F_fric + F_I) / A."""
+        area = require_positive("area", area)
+        return 2.0 * (self.friction_force + self.inversion_force) / area
+
+    def hold_pressure(self, area):
+        """Pressure (Pa) below which the SRM holds: 2 (F_fric - F_I) / A, at least 0."""
+        area = require_positive("area", area)
+        return max(0.0, 2.0 * (self.friction_force - self.inversion_force)) / area
+
+    def regime(self, pressure, area) -> SrmRegime:
+        """The regime of eq. 3.9 at ``pressure`` (Pa) for a body of cross-section ``area``."""
+        pressure = float(require_nonnegative("pressure", pressure))
+        if pressure > self.advance_pressure(area):
+            return SrmRegime.ADVANCES
+        if pressure < self.hold_pressure(area):
+            return SrmRegime.HOLDS
+        return SrmRegime.CREEPS
+
+
+def advance_pressure_spread(friction_mean, friction_sd, inversion_mean, inversion_sd, area):
+    """Mean and SD (Pa) of the advance threshold 2 (F_fric + F_I) / A.
+
+    The threshold is linear in the two forces, so with independent errors the
+    SD is 2 sqrt(sd_fric^2 + sd_I^2) / A exactly.
+    """
+    friction_sd = require_nonnegative("friction_sd", friction_sd)
+    inversion_sd = require_nonnegative("inversion_sd", inversion_sd)
+    mean = SrmContact(friction_mean, inversion_mean).advance_pressure(area)
+    return mean, 2.0 * np.hypot(friction_sd, inversion_sd) / area

@@ -1,0 +1,457 @@
+"""Study ``srm``: the steering-reeling mechanism's closed-form models (Haggerty 2023, Ch. 3).
+
+Spool capacity (eqs. 3.2-3.4), motor torques (eqs. 3.5-3.8), the SRM
+movement condition (eq. 3.9) with its force uncertainty, base-reel vs tip-reel
+pressure on the serpentine peg course (eq. 3.1), and the PRP workspace and
+tip-orientation ranges (eqs. 3.10-3.11) against a constant-curvature robot.
+"""
+
+import dataclasses as dc
+import sys
+from pathlib import Path
+
+import numpy as np
+from pydrake.common.yaml import yaml_load_typed
+from tqdm import tqdm
+
+from plants.common.units import CM, KPA, MM, UM
+from plants.vine.calibration import calibrate_wrap_test
+from plants.vine.kinematics import (
+    JointLimits,
+    ObstacleSupport,
+    constant_curvature_orientations,
+    orientation_feasibility,
+    orientation_range,
+    sample_configurations,
+)
+from plants.vine.path import (
+    VineProperties,
+    body_curvature,
+    compile_path,
+    required_pressure,
+    serpentine_peg_path,
+)
+from plants.vine.srm import (
+    SrmContact,
+    SrmRegime,
+    advance_pressure_spread,
+    folds_needed,
+    layer_pitch,
+    retraction_torque,
+    spool_length,
+    spool_length_as_printed,
+    spool_radius_for_length,
+    steering_torque,
+)
+from studies.plotting import new_figure, save
+from studies.report import Metric, StudyResult, attach_paper_values
+from studies.srm.params import Params
+
+NAME = "srm"
+TITLE = "Vine robot with a steering-reeling mechanism: closed-form models (Ch. 3)"
+
+
+def _slope(x, y) -> float:
+    """Log-log slope of y against x."""
+    return float(np.polyfit(np.log(x), np.log(y), 1)[0])
+
+
+def _chapter2_constants():
+    """mu_c, C (N) and yield force (N) from the Ch. 2 wrap-test fit and yield data."""
+    from studies import vine_environment
+
+    ch2 = yaml_load_typed(schema=vine_environment.Params,
+                          filename=str(vine_environment.DEFAULT_PARAMS))
+    w = ch2.wrap_test
+    y = ch2.yield_pressure.mean_kpa * KPA
+    fit = calibrate_wrap_test(
+        np.asarray(w.wrap_angle_pi) * np.pi, np.asarray(w.loaded_pressure_kpa) * KPA,
+        np.asarray(w.loaded_mass_g) * 1e-3 * 9.80665, np.asarray(w.unloaded_pressure_kpa) * KPA,
+        y, radius=None if w.diameter_cm is None else w.diameter_cm * CM / 2)
+    yield_force = y * np.pi * (ch2.robot.diameter_cm * CM / 2) ** 2
+    return fit.mu_mean, fit.hold_tension, yield_force
+
+
+class _Run:
+    """State shared by the parts of one study run."""
+
+    def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
+        self.p = params
+        self.quick = quick
+        self.rng = np.random.default_rng(seed)
+        self.out_dir = Path(out_dir)
+        self.metrics: dict[str, Metric] = {}
+        self.figures = []
+        self.sections: list[tuple[str, str]] = []
+
+    def metric(self, key, value, unit="", label="", note=""):
+        self.metrics[key] = Metric(value=value, unit=unit, label=label, note=note)
+
+    # ---------------------------------------------------------------- spool
+    def spool(self):
+        d = self.p.design
+        folds = folds_needed(d.skin_diameter_mm * MM, d.srm_diameter_mm * MM)
+        pitch = layer_pitch(d.skin_thickness_um * UM, folds, d.packing_fraction)
+        ideal = layer_pitch(d.skin_thickness_um * UM, folds, 1.0)
+        bar = d.reel_bar_diameter_mm * MM / 2
+        design_r = d.design_spool_diameter_mm * MM / 2
+        needed_r = spool_radius_for_length(d.target_length_m, pitch, bar)
+        self.pitch, self.bar = pitch, bar
+        self.metric("spool_layer_pitch_um", pitch / UM, "um", "spiral constant a (eq. 3.2)",
+                    f"{folds} fold(s) so the lay-flat tail fits the SRM; 4 t / 2 pi / "
+                    f"{d.packing_fraction:g} packing")
+        self.metric("spool_length_m_42mm", spool_length(design_r, pitch, bar), "m",
+                    f"tail on a {d.design_spool_diameter_mm:g} mm spool, exact eq. 3.3",
+                    f"perfect packing would hold {spool_length(design_r, ideal, bar):.2f} m")
+        self.metric("spool_length_eq34_as_printed_m",
+                    spool_length_as_printed(design_r, pitch, bar), "m",
+                    "eq. 3.4 as printed, in SI",
+                    "adds 1 to a squared length: not dimensionally consistent")
+        self.metric("spool_diameter_mm_for_2p4m", 2 * needed_r / MM, "mm",
+                    f"spool diameter for {d.target_length_m:g} m", "exact arc length, measured "
+                    "packing; the text's 42 mm holds the length above, about the 'up to 3 m'")
+        robot_d = 2 * needed_r / MM + d.frame_allowance_mm
+        self.metric("min_robot_diameter_mm", robot_d, "mm", "minimum robot diameter",
+                    f"our spool plus the {d.frame_allowance_mm:g} mm frame allowance (chosen)")
+        radii = np.linspace(5, 40, 8 if self.quick else 36) * MM
+        self.metric("spool_length_scaling_exponent",
+                    _slope(radii[2:], spool_length(radii[2:], pitch, bar)), "",
+                    "log-log slope of length vs spool radius", "10-40 mm spools")
+        fig, axes = new_figure()
+        ax = axes[0, 0]
+        ax.plot(radii / MM, spool_length(radii, ideal, bar), "m--", label="perfect packing")
+        ax.plot(radii / MM, spool_length(radii, pitch, bar), "b-",
+                label=f"measured packing ({100 * d.packing_fraction:.1f} %)")
+        ax.axhline(d.target_length_m, color="k", lw=0.8, label=f"{d.target_length_m:g} m target")
+        ax.axvline(design_r / MM, color="gray", ls=":", label="the text's 42 mm spool")
+        ax.set_xlabel("spool outer radius (mm)")
+        ax.set_ylabel("tail length on the spool (m)")
+        ax.set_title("Spool capacity, exact Archimedes arc length")
+        ax.legend()
+        self.figures.append(save(fig, self.out_dir, "spool.png",
+                                 "Fig. 3.8 analogue: spool length vs radius"))
+
+    # -------------------------------------------------------------- torques
+    def torques(self):
+        d, c = self.p.design, self.p.srm_contact
+        p_max = d.max_operating_pressure_kpa * KPA
+        robot_r = d.design_robot_diameter_mm * MM / 2
+        spool_r = d.design_spool_diameter_mm * MM / 2
+        reel = retraction_torque(p_max, robot_r, spool_r, c.inversion_force_mean_n,
+                                 c.friction_force_mean_n)
+        steer = steering_torque(p_max, robot_r)
+        self.metric("max_operating_pressure_kpa", d.max_operating_pressure_kpa, "kPa",
+                    "maximum operating pressure P_max", "chosen: not stated in the text")
+        self.metric("reel_torque_nm", reel, "N m", "reel motor torque (eq. 3.6)",
+                    f"{d.design_robot_diameter_mm:g} mm robot, {d.design_spool_diameter_mm:g} mm "
+                    f"spool, F_fric + F_I = {c.friction_force_mean_n + c.inversion_force_mean_n:g}"
+                    f" N; the rated {d.motor_rated_torque_nm:g} N m motor has "
+                    f"{d.motor_rated_torque_nm / reel:.1f}x margin")
+        self.metric("steer_torque_nm", steer, "N m", "steering motor torque (eq. 3.8)",
+                    f"pi P_max r^3; {d.motor_rated_torque_nm / steer:.1f}x margin on the motor")
+        diameters = np.asarray(d.scaling_diameters_mm) * MM
+        ratio = d.design_spool_diameter_mm / d.design_robot_diameter_mm
+        reel_scaled = retraction_torque(p_max, diameters / 2, ratio * diameters / 2,
+                                        c.inversion_force_mean_n, c.friction_force_mean_n)
+        self.metric("reel_torque_scaling_exponent", _slope(diameters, reel_scaled), "",
+                    "log-log slope of reel torque vs robot diameter",
+                    "spool scaled with the robot; the constant forces pull it below 3 for "
+                    "small robots")
+        self.metric("steer_torque_scaling_exponent",
+                    _slope(diameters, steering_torque(p_max, diameters / 2)), "",
+                    "log-log slope of steering torque vs robot diameter", "pi P r^3")
+        self.metric("length_vs_robot_diameter_exponent",
+                    _slope(diameters, spool_length(ratio * diameters / 2, self.pitch, self.bar)),
+                    "", "log-log slope of spool length vs robot diameter",
+                    "the spool scaled with the robot")
+        rows = ["| robot diameter (mm) | reel torque (N m) | steering torque (N m) | "
+                "spool length (m) |", "| --- | --- | --- | --- |"]
+        for dia, tr in zip(diameters, reel_scaled):
+            rows.append(f"| {dia / MM:g} | {tr:.3g} | {steering_torque(p_max, dia / 2):.3g} | "
+                        f"{spool_length(ratio * dia / 2, self.pitch, self.bar):.3g} |")
+        self.sections.append(("Torques and capacity vs scale", (
+            f"At P_max = {d.max_operating_pressure_kpa:g} kPa, with the spool "
+            f"{ratio:.2f} of the robot's diameter as in the text's design:\n\n" + "\n".join(rows))))
+
+    # ------------------------------------------------------------- movement
+    def movement(self):
+        d, c = self.p.design, self.p.srm_contact
+        area = np.pi * (d.skin_diameter_mm * MM / 2) ** 2
+        contact = SrmContact(c.friction_force_mean_n, c.inversion_force_mean_n)
+        advance, sd = advance_pressure_spread(c.friction_force_mean_n, c.friction_force_sd_n,
+                                              c.inversion_force_mean_n, c.inversion_force_sd_n,
+                                              area)
+        hold = contact.hold_pressure(area)
+        n = c.monte_carlo_samples // (10 if self.quick else 1)
+        friction = np.clip(self.rng.normal(c.friction_force_mean_n, c.friction_force_sd_n, n),
+                           1e-6, None)
+        inversion = np.clip(self.rng.normal(c.inversion_force_mean_n, c.inversion_force_sd_n, n),
+                            0.0, None)
+        samples = 2 * (friction + inversion) / area
+        low, high = np.percentile(samples, [2.5, 97.5])
+        regimes = {p: contact.regime(p, area).value for p in
+                   (0.5 * hold, 0.5 * (hold + advance), 1.5 * advance)}
+        self.metric("srm_advance_threshold_kpa", advance / KPA, "kPa",
+                    "pressure above which the SRM is pulled to the tip (eq. 3.9)",
+                    f"{d.skin_diameter_mm:g} mm skin; Monte Carlo 95 % interval "
+                    f"{low / KPA:.3f}-{high / KPA:.3f} kPa from the force SDs")
+        self.metric("srm_advance_threshold_sd_kpa", sd / KPA, "kPa",
+                    "SD of the threshold from the force uncertainty",
+                    f"linear propagation; Monte Carlo ({n} samples) gives "
+                    f"{np.std(samples) / KPA:.3f} kPa")
+        self.metric("srm_hold_threshold_kpa", hold / KPA, "kPa",
+                    "pressure below which the SRM holds and reeling retracts",
+                    "between the two thresholds reeling drags the SRM forward")
+        self.metric("srm_regimes_check", list(regimes.values()), "",
+                    "regime at half the hold, mid-band and 1.5x advance pressure",
+                    "expected: holds, creeps, advances")
+        fig, axes = new_figure(ncols=2)
+        ax = axes[0, 0]
+        pressure = np.linspace(0, 2 * advance, 200)
+        ax.plot(pressure / KPA, pressure * area / 2, "k-", label="P A / 2")
+        ax.axhspan(0, c.friction_force_mean_n - c.inversion_force_mean_n, color="g", alpha=0.2,
+                   label=SrmRegime.HOLDS.value)
+        ax.axhspan(c.friction_force_mean_n - c.inversion_force_mean_n,
+                   c.friction_force_mean_n + c.inversion_force_mean_n, color="y", alpha=0.2,
+                   label=SrmRegime.CREEPS.value)
+        ax.axhspan(c.friction_force_mean_n + c.inversion_force_mean_n,
+                   pressure[-1] * area / 2, color="r", alpha=0.15, label=SrmRegime.ADVANCES.value)
+        ax.set_xlabel("body pressure (kPa)")
+        ax.set_ylabel("force (N)")
+        ax.set_title(f"SRM movement regimes (eq. 3.9), D = {d.skin_diameter_mm:g} mm")
+        ax.legend()
+        ax = axes[0, 1]
+        ax.hist(samples / KPA, bins=40, color="gray")
+        ax.axvline(advance / KPA, color="r", label="nominal threshold")
+        ax.set_xlabel("advance threshold (kPa)")
+        ax.set_ylabel("Monte Carlo samples")
+        ax.set_title("threshold from F_fric, F_I uncertainty")
+        ax.legend()
+        self.figures.append(save(fig, self.out_dir, "srm_movement.png",
+                                 "SRM movement condition and its uncertainty"))
+
+    # ------------------------------------------------------------ peg course
+    def peg_course(self):
+        pc, d = self.p.peg_course, self.p.design
+        mu, hold, yield_force = _chapter2_constants()
+        mu = mu if pc.capstan_mu is None else pc.capstan_mu
+        hold = hold if pc.hold_tension_n is None else pc.hold_tension_n
+        yield_force = yield_force if pc.yield_force_n is None else pc.yield_force_n
+        radius = d.skin_diameter_mm * MM / 2
+        wrap = pc.peg_diameter_cm / 2 + radius / CM
+        spec = serpentine_peg_path(pc.max_pegs, pc.row_gap_cm, pc.peg_spacing_cm, wrap,
+                                   pc.lead_cm)
+        geometry = compile_path(spec)
+        common = dict(radius=radius, yield_pressure=yield_force / (np.pi * radius**2),
+                      hold_tension=hold, capstan_mu=mu, wall_mu=0.3, axial_stiffness=1.0,
+                      shear_stiffness=1.0, material_length=10 * geometry.length)
+        robots = {"base reel": VineProperties(tail="base_reel", **common),
+                  "SRM (tip reel)": VineProperties(tail="tip_store",
+                                                   tip_tail_length=pc.srm_tip_gap_cm * CM,
+                                                   **common)}
+        starts = np.concatenate([[0.0], geometry.bend_end])
+        ends = np.concatenate([geometry.bend_start, [geometry.length]])
+        angles = np.rad2deg(body_curvature(ends, geometry))
+        peaks = {}
+        for name, vine in robots.items():
+            peaks[name] = np.array([
+                required_pressure(np.linspace(a, b, 20 if self.quick else 100), geometry,
+                                  vine).max() for a, b in zip(starts, ends)])
+        base, srm = peaks["base reel"], peaks["SRM (tip reel)"]
+        note = (f"mu_c = {mu:.3f}, C = {hold:.3f} N, yield force {yield_force:.2f} N from the "
+                f"Ch. 2 fits (the Ch. 3 robots' are not given); {pc.max_pegs} pegs")
+        self.metric("peg_pressure_ratio_base_630deg", float(base[-1] / base[0]), "",
+                    f"base-reel pressure at {angles[-1]:.0f} deg / at 0 deg", note)
+        self.metric("peg_pressure_ratio_srm_630deg", float(srm[-1] / srm[0]), "",
+                    f"SRM pressure at {angles[-1]:.0f} deg / at 0 deg",
+                    f"tail only between the reel and the tip ({pc.srm_tip_gap_cm:g} cm)")
+        self.metric("peg_srm_growth_below_advance_threshold",
+                    bool(srm.max() < self.metrics["srm_advance_threshold_kpa"].value * KPA), "",
+                    "SRM robot grows below its advance threshold",
+                    "needed so that the SRM holds while it unreels")
+        fig, axes = new_figure()
+        ax = axes[0, 0]
+        for name, values in peaks.items():
+            ax.plot(angles, values / KPA, "o-", label=name)
+        ax.set_xlabel("path angle (deg)")
+        ax.set_ylabel("pressure to grow (kPa)")
+        ax.set_title(f"Serpentine peg course, D = {d.skin_diameter_mm:g} mm")
+        ax.legend()
+        self.figures.append(save(fig, self.out_dir, "peg_course.png",
+                                 "Fig. 3.6 analogue: base reel vs SRM on the peg course"))
+
+    # ------------------------------------------------------------- workspace
+    def workspace(self):
+        w = self.p.workspace
+        total = w.total_length
+        model = JointLimits.from_degrees(*w.model_limits_deg)
+        device = JointLimits.from_degrees(*w.device_limits_deg)
+        obstacle = ObstacleSupport(w.obstacle_distance, np.deg2rad(w.obstacle_support_deg),
+                                   np.deg2rad(w.obstacle_support_deg))
+        step = w.grid_step * (2.5 if self.quick else 1.0)
+        xs = np.arange(w.x_range[0], w.x_range[1] + 1e-12, step)
+        ys = np.arange(w.y_range[0], w.y_range[1] + 1e-12, step)
+        grid = np.column_stack([g.ravel() for g in np.meshgrid(xs, ys)])
+        phi = np.deg2rad(np.arange(-180.0, 270.0, w.phi_step_deg * (2 if self.quick else 1)))
+
+        def ranges(points, limits, obs):
+            feasible = orientation_feasibility(points, phi, total, limits, obs,
+                                               min_last_length=w.min_last_length)
+            return np.rad2deg(orientation_range(feasible, phi))
+
+        with_obstacle = ranges(grid, model, obstacle)
+        free = ranges(grid, model, None)
+        self.metric("orientation_range_max_deg", float(with_obstacle.max()), "deg",
+                    "largest tip-orientation range, one obstacle, model limits",
+                    f"limits {w.model_limits_deg} deg; the union of reaching past the obstacle "
+                    f"and not using it; without the obstacle the largest is {free.max():.0f} deg")
+        self.metric("orientation_range_max_free_deg",
+                    float(ranges(grid, device, None).max()), "deg",
+                    "largest tip-orientation range, no obstacle, device limits",
+                    f"limits {w.device_limits_deg} deg")
+        reachable = with_obstacle > 0
+        self.metric("orientation_range_median_deg", float(np.median(with_obstacle[reachable])),
+                    "deg", "median range over the reachable grid, one obstacle", "model limits")
+        for key, point in (("near_obstacle", w.target_near), ("away", w.target_away),
+                           ("extent", w.target_extent)):
+            value = float(ranges(np.array([point]), device, obstacle)[0])
+            self.metric(f"orientation_range_{key}_deg", value, "deg",
+                        f"orientation range at the '{key.replace('_', ' ')}' target {point}",
+                        f"device limits {w.device_limits_deg} deg; targets chosen in the YAML")
+        cc_free = constant_curvature_orientations(grid, total,
+                                                  np.deg2rad(w.constant_curvature_max_bend_deg))
+        cc_obstacle = constant_curvature_orientations(
+            grid, total, np.deg2rad(w.constant_curvature_max_bend_deg), w.obstacle_distance)
+        count_free = np.isfinite(cc_free).sum(axis=1)
+        count_obstacle = np.isfinite(cc_obstacle).sum(axis=1)
+        self.metric("constant_curvature_orientations_per_point",
+                    int(np.median(count_free[count_free > 0])), "",
+                    "orientations per reachable point, constant curvature, no obstacle",
+                    f"{int(np.max(count_free))} at most; checked against a brute-force arc "
+                    "search in the tests")
+        self.metric("constant_curvature_max_orientations", int(count_obstacle.max()), "",
+                    "most orientations at a point, constant curvature with the obstacle",
+                    f"{100 * np.mean(count_obstacle[count_obstacle > 0] == 2):.0f} % of its "
+                    "reachable points have two")
+        self._workspace_figure(total, model, obstacle)
+        self._heatmap_figure(xs, ys, with_obstacle, count_obstacle, obstacle)
+
+    def _workspace_figure(self, total, limits, obstacle):
+        w = self.p.workspace
+        fig, axes = new_figure(ncols=2, width=5.5, height=5.0)
+        ax = axes[0, 0]
+        theta = np.linspace(limits.lower, limits.upper, 60)
+        for fraction in w.l1_fractions:
+            l1 = fraction * total
+            l2 = np.linspace(w.min_last_length, (total - l1) / 2, 25)
+            if l2[-1] < w.min_last_length:
+                continue
+            L2, TH = np.meshgrid(l2, theta)
+            ax.plot((l1 + L2 * np.cos(TH)).ravel(), (L2 * np.sin(TH)).ravel(), ".", ms=3,
+                    label=f"L1 = {100 * fraction:.0f} %")
+        ax.set_title("(A) no obstacle")
+        ax = axes[0, 1]
+        samples = self.p.workspace.samples // (4 if self.quick else 1)
+        free = sample_configurations(self.rng, samples, total, limits)["tip"]
+        held = sample_configurations(self.rng, samples, total, limits, obstacle)["tip"]
+        ax.plot(free[:, 0], free[:, 1], ".", ms=3, color="gray", label="W_o")
+        ax.plot(held[:, 0], held[:, 1], ".", ms=3, color="tab:orange", label="W_1 (obstacle)")
+        ax.plot([obstacle.distance], [0.0], "ks", ms=6, label="obstacle")
+        ax.set_title("(B) with one obstacle")
+        for ax in axes[0]:
+            ax.set_aspect("equal")
+            ax.set_xlabel("x (fraction of L_max)")
+            ax.set_ylabel("y (fraction of L_max)")
+            ax.legend(fontsize=8)
+        self.figures.append(save(fig, self.out_dir, "workspace.png",
+                                 "Fig. 3.4 analogue: reachable workspace"))
+
+    def _heatmap_figure(self, xs, ys, ranges, cc_counts, obstacle):
+        w = self.p.workspace
+        fig, axes = new_figure(ncols=2, width=5.5, height=5.0)
+        extent = [xs[0], xs[-1], ys[0], ys[-1]]
+        image = axes[0, 0].imshow(ranges.reshape(len(ys), len(xs)), origin="lower",
+                                  extent=extent, cmap="viridis")
+        fig.colorbar(image, ax=axes[0, 0], label="tip-orientation range (deg)")
+        axes[0, 0].set_title("SRM, one obstacle")
+        image = axes[0, 1].imshow(cc_counts.reshape(len(ys), len(xs)), origin="lower",
+                                  extent=extent, cmap="magma", vmin=0, vmax=2)
+        fig.colorbar(image, ax=axes[0, 1], label="number of orientations")
+        axes[0, 1].set_title("constant curvature, one obstacle")
+        for ax in axes[0]:
+            ax.plot([obstacle.distance], [0.0], "ws", mec="k")
+            for point in (w.target_near, w.target_away, w.target_extent):
+                ax.plot(*point, "r+", ms=10)
+            ax.set_xlabel("x (fraction of L_max)")
+            ax.set_ylabel("y (fraction of L_max)")
+        self.figures.append(save(fig, self.out_dir, "orientation_heatmap.png",
+                                 "Fig. 3.5 analogue: orientation ranges, SRM vs constant "
+                                 "curvature"))
+
+
+def _differences(state: "_Run") -> str:
+    """Report text explaining where and why our numbers differ from the text's."""
+    v = {k: m.value for k, m in state.metrics.items()}
+    paper = {k: m.paper for k, m in state.metrics.items()}
+    d, c = state.p.design, state.p.srm_contact
+    forces = c.friction_force_mean_n + c.inversion_force_mean_n
+    torque_gap = max(abs(v[k] / paper[k] - 1) for k in ("reel_torque_nm", "steer_torque_nm"))
+    lines = [
+        f"- **Spool.** With the exact arc length of eq. 3.3 and the measured packing, the "
+        f"text's {d.design_spool_diameter_mm:g} mm spool holds {v['spool_length_m_42mm']:.2f} m, "
+        f"in line with its 'reel of up to 3 m', and {d.target_length_m:g} m needs "
+        f"{v['spool_diameter_mm_for_2p4m']:.1f} mm (text: {paper['spool_diameter_mm_for_2p4m']} "
+        f"mm, a margin of about {100 * (v['spool_length_m_42mm'] / d.target_length_m - 1):.0f} "
+        f"% in length). Eq. 3.4 as printed gives {v['spool_length_eq34_as_printed_m']:.0f} m for "
+        "the same spool, which is why it is not used.",
+        f"- **Torques.** P_max is not stated; at the chosen {d.max_operating_pressure_kpa:g} kPa "
+        f"the reel and steering torques are {v['reel_torque_nm']:.3f} and "
+        f"{v['steer_torque_nm']:.3f} N m (text: {paper['reel_torque_nm']} and "
+        f"{paper['steer_torque_nm']}), so one pressure explains both of the text's "
+        f"specifications within {100 * torque_gap:.0f} %. The reel torque grows more slowly "
+        "than r^3 at small scale because F_I and F_fric do not scale.",
+        f"- **Advance threshold.** 2 (F_fric + F_I) / A with the {d.skin_diameter_mm:g} mm skin "
+        f"gives {v['srm_advance_threshold_kpa']:.3f} kPa; the text predicts "
+        f"{paper['srm_advance_threshold_kpa']} kPa, which the same forces give at a "
+        f"{2e3 * np.sqrt(2 * forces / (np.pi * paper['srm_advance_threshold_kpa'] * KPA)):.1f} mm "
+        "diameter, and measured 0.39 +/- 0.04 kPa. The force SDs alone spread the threshold by "
+        f"{v['srm_advance_threshold_sd_kpa']:.3f} kPa (measured SD: "
+        f"{paper['srm_advance_threshold_sd_kpa']} kPa).",
+        f"- **Peg course.** The Ch. 3 robots' yield and tail constants are not given, so the "
+        f"Ch. 2 fits are used: the base-reel pressure grows by "
+        f"{v['peg_pressure_ratio_base_630deg']:.2f}x over 630 deg, the SRM's by "
+        f"{v['peg_pressure_ratio_srm_630deg']:.2f}x. The base-reel growth follows exp(mu_c "
+        "theta) but its size rests on C against the yield force, both from a different (LDPE) "
+        "robot.",
+        f"- **Orientation ranges.** With symmetric +/-105 deg limits, one obstacle and the "
+        f"SRM's rigid distal segment as the shortest last link, the largest range is "
+        f"{v['orientation_range_max_deg']:.0f} deg (text: about "
+        f"{paper['orientation_range_max_deg']}): our map takes the union of configurations "
+        "that use the obstacle and those that do "
+        f"not; without the obstacle it is at most "
+        f"{state.metrics['orientation_range_max_free_deg'].value:.0f} deg with the device "
+        f"limits. At the targets chosen in the YAML (the figure's are not given) we find "
+        f"{v['orientation_range_near_obstacle_deg']:.0f} deg near the obstacle (text: "
+        f"{paper['orientation_range_near_obstacle_deg']}), "
+        f"{v['orientation_range_away_deg']:.0f} deg away from it (text: "
+        f"{paper['orientation_range_away_deg']}) and "
+        f"{v['orientation_range_extent_deg']:.0f} deg near the extent (text: little).",
+        f"- **Constant curvature.** One orientation per point without obstacles, as in the text. "
+        f"Our obstacle model (the body held straight to the obstacle, then one arc) gives a "
+        f"second orientation over a wide region, not only near the obstacle: "
+        f"{state.metrics['constant_curvature_max_orientations'].note}.",
+    ]
+    return "\n".join(lines)
+
+
+def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
+    """Computes every metric and figure of the study into ``out_dir``."""
+    state = _Run(params, quick, seed, out_dir)
+    parts = [state.spool, state.torques, state.movement, state.peg_course, state.workspace]
+    for part in tqdm(parts, desc=NAME, file=sys.stderr, leave=False, disable=None):
+        part()
+    attach_paper_values(NAME, state.metrics)
+    state.sections.append(("Where we differ from the dissertation, and why", _differences(state)))
+    return StudyResult(study=NAME, title=TITLE, quick=quick, seed=seed,
+                       params=dc.asdict(params), metrics=state.metrics, figures=state.figures,
+                       sections=state.sections)
