@@ -40,6 +40,7 @@ import numpy as np
 
 from plants.common.units import CM
 from plants.common.validation import (
+    require_finite,
     require_friction,
     require_in_range,
     require_nonnegative,
@@ -58,7 +59,8 @@ class PathSection:
     Attributes:
         length_cm: straight length grown before the feature, > 0.
         turn_deg: signed change of the body's heading at the end of the run
-            (positive to the left); its magnitude is the tail's wrap angle.
+            (positive to the left); its magnitude is the tail's wrap angle
+            and may exceed 360 deg (several wraps around a cylinder).
         turn_radius_cm: radius of the turn; 0 treats it as a point bend.
         contact_angle_deg: incidence of the tip on a wall at the end of the
             run, from the wall normal, in [0, 90); None when no wall is hit.
@@ -181,8 +183,7 @@ def compile_path(spec: PathSpec) -> PathGeometry:
         where = f"path {spec.name!r} section {i}"
         s += require_positive(f"{where} length_cm", section.length_cm) * CM
         radius = require_nonnegative(f"{where} turn_radius_cm", section.turn_radius_cm) * CM
-        turn = np.deg2rad(require_in_range(f"{where} turn_deg", section.turn_deg, -360.0, 360.0,
-                                           closed_high=True))
+        turn = np.deg2rad(require_finite(f"{where} turn_deg", section.turn_deg))
         if section.contact_angle_deg is not None:
             incidence = require_in_range(
                 f"{where} contact_angle_deg", section.contact_angle_deg, 0.0, 90.0
@@ -309,15 +310,25 @@ def evaluation_positions(geometry: PathGeometry, step: float) -> np.ndarray:
     return np.unique(np.concatenate([grid, geometry.contact_position]))
 
 
-def centerline(geometry: PathGeometry, step: float = 0.005) -> np.ndarray:
-    """Planar centerline (x, y) in m of the path, starting at the origin along +x."""
-    s = np.linspace(0.0, geometry.length, max(2, int(np.ceil(geometry.length / step)) + 1))
+def heading_at(positions, geometry: PathGeometry) -> np.ndarray:
+    """Heading (rad) of the path at arc lengths ``positions``, from 0 at the base.
+
+    A point bend turns the heading just after its position.
+    """
+    s = np.asarray(positions, dtype=float)
     heading = np.zeros_like(s)
     for start, end, turn in zip(geometry.bend_start, geometry.bend_end, geometry.bend_heading):
         if end > start:
             heading += turn * np.clip((s - start) / (end - start), 0.0, 1.0)
         else:
             heading += turn * (s > start)
+    return heading
+
+
+def centerline(geometry: PathGeometry, step: float = 0.005) -> np.ndarray:
+    """Planar centerline (x, y) in m of the path, starting at the origin along +x."""
+    s = np.linspace(0.0, geometry.length, max(2, int(np.ceil(geometry.length / step)) + 1))
+    heading = heading_at(s, geometry)
     ds = np.diff(s)
     x = np.concatenate([[0.0], np.cumsum(np.cos(heading[:-1]) * ds)])
     y = np.concatenate([[0.0], np.cumsum(np.sin(heading[:-1]) * ds)])
@@ -377,3 +388,27 @@ def serpentine_peg_path(pegs: int, row_gap_cm: float, peg_spacing_cm: float,
                                     turn_radius_cm=wrap_radius_cm, label=f"peg {k + 1}"))
     sections.append(PathSection(length_cm=crossing / 2.0 if pegs else lead_cm, label="tip"))
     return PathSpec(name=f"serpentine, {pegs} pegs", sections=sections)
+
+
+def turn_centres(geometry: PathGeometry) -> np.ndarray:
+    """(M, 2) centres (m) of the path's turns, base at the origin heading +x.
+
+    A turn of radius r turns about a point r to its inner side; point bends
+    (radius 0) have their centre at the bend.
+    """
+    centres = []
+    for start, end, turn in zip(geometry.bend_start, geometry.bend_end, geometry.bend_heading):
+        point = centerline_point(geometry, start)
+        heading = float(heading_at([start], geometry)[0])
+        radius = (end - start) / abs(turn)
+        side = np.sign(turn)
+        centres.append(point + radius * side * np.array([-np.sin(heading), np.cos(heading)]))
+    return np.array(centres).reshape(-1, 2)
+
+
+def centerline_point(geometry: PathGeometry, position: float, step: float = 5e-4) -> np.ndarray:
+    """Position (m) of the centreline at arc length ``position``."""
+    s = np.linspace(0.0, position, max(2, int(np.ceil(position / step)) + 1))
+    heading = heading_at(s[:-1], geometry)
+    ds = np.diff(s)
+    return np.array([np.sum(np.cos(heading) * ds), np.sum(np.sin(heading) * ds)])

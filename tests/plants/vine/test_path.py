@@ -157,7 +157,7 @@ def test_evaluation_positions_hold_every_contact():
         (PathSection(length_cm=0.0), "length_cm"),
         (PathSection(length_cm=10, contact_angle_deg=90.0), "contact_angle_deg"),
         (PathSection(length_cm=10, contact_angle_deg=-5.0), "contact_angle_deg"),
-        (PathSection(length_cm=10, turn_deg=400.0), "turn_deg"),
+        (PathSection(length_cm=10, turn_deg=float("nan")), "turn_deg"),
         (PathSection(length_cm=10, turn_radius_cm=-1.0), "turn_radius_cm"),
     ],
 )

@@ -1,0 +1,270 @@
+"""Parameters of the Drake vine-robot plant and of a scenario it runs (YAML units in names)."""
+
+import dataclasses as dc
+from typing import Optional
+
+import numpy as np
+
+from plants.common.units import CM, KPA, MM
+from plants.common.validation import (
+    require_friction,
+    require_in_range,
+    require_nonnegative,
+    require_positive,
+)
+from plants.vine.path import PathSpec, compile_path
+
+REEL_PLACEMENTS = ("base", "srm")
+REEL_MODES = ("out", "lock", "in")
+OBSTACLE_KINDS = ("peg", "box")
+
+
+@dc.dataclass
+class SrmParams:
+    """The steering-reeling mechanism (Sec. 3.5.2, 3.6.3).
+
+    Attributes:
+        proximal_cm, distal_cm: lengths of its two rigid parts.
+        friction_force_n: F_fric between the SRM and the skin.
+        inversion_force_n: F_I to start inverting the skin.
+        hinge_limits_deg: [negative, positive] hinge limits.
+        motor_torque_nm: hinge motor torque limit.
+        motor_gain_nm_per_rad: stiffness of the hinge's position servo.
+        reel_torque_nm: reel motor torque limit.
+        spool_radius_mm: reel radius when full, for the reel's pull.
+        advance_damping_n_s_per_m: drag that sets how fast the SRM is pulled
+            forward once eq. 3.9's threshold is passed.
+    """
+
+    proximal_cm: float = 8.0
+    distal_cm: float = 15.0
+    friction_force_n: float = 0.65
+    inversion_force_n: float = 0.30
+    hinge_limits_deg: list[float] = dc.field(default_factory=lambda: [-105.0, 120.0])
+    motor_torque_nm: float = 2.5
+    motor_gain_nm_per_rad: float = 20.0
+    reel_torque_nm: float = 2.5
+    spool_radius_mm: float = 21.0
+    advance_damping_n_s_per_m: float = 20.0
+
+
+@dc.dataclass
+class VinePlantParams:
+    """The planar vine robot.
+
+    Attributes:
+        diameter_cm: body diameter.
+        segment_count: pre-allocated segments (> 0).
+        segment_length_cm: length of each segment when full.
+        segment_mass_g: mass per segment. The skin and air weigh far less;
+            the mass is raised so that the 1 ms discrete step is stable. The
+            growth is quasi-static, so it sets transients only.
+        yield_pressure_kpa: Y of eqs. 2.1-2.2.
+        hold_tension_n: capstan holding tension C.
+        capstan_mu: capstan friction mu_c.
+        extensibility_mm_per_s_kpa: phi of eq. 2.1 (n = 1): growth speed per
+            kPa above the threshold.
+        bending_stiffness_n_m2: EI of the inflated body, sets the bend
+            joints' stiffness EI / segment length below the wrinkling cap.
+        bend_damping_ratio: damping of the bend joints relative to critical.
+        wrinkling_pressure_kpa: pressure of the wrinkling-moment cap pi P r^3
+            (eq. 2.4). Drake's actuator limits are fixed at build time, so the
+            cap uses this pressure; build a plant per operating pressure.
+        wall_friction: Coulomb friction between the body and obstacles.
+        contact_stiffness_n_per_m: point-contact stiffness of body-obstacle
+            contact (an inflated body is stiff against a local dent).
+        contact_dissipation_s_per_m: Hunt-Crossley dissipation of contact.
+        time_step_ms: discrete step of the MultibodyPlant (SAP).
+        reel: ``base`` (tail from a base reel) or ``srm`` (reel in the SRM).
+        base_pull_n: pull of a base reel's motor when retracting.
+        srm: the SRM, used when ``reel`` is ``srm``.
+    """
+
+    diameter_cm: float = 2.4
+    segment_count: int = 30
+    segment_length_cm: float = 2.0
+    segment_mass_g: float = 0.5
+    yield_pressure_kpa: float = 3.21
+    hold_tension_n: float = 0.0733
+    capstan_mu: float = 0.171
+    extensibility_mm_per_s_kpa: float = 311.0
+    bending_stiffness_n_m2: float = 0.136
+    bend_damping_ratio: float = 1.0
+    wrinkling_pressure_kpa: float = 10.0
+    wall_friction: float = 0.3
+    contact_stiffness_n_per_m: float = 2.0e4
+    contact_dissipation_s_per_m: float = 5.0
+    time_step_ms: float = 1.0
+    reel: str = "base"
+    base_pull_n: float = 20.0
+    srm: SrmParams = dc.field(default_factory=SrmParams)
+
+    # SI views -----------------------------------------------------------
+    @property
+    def radius(self) -> float:
+        return self.diameter_cm * CM / 2
+
+    @property
+    def area(self) -> float:
+        return np.pi * self.radius**2
+
+    @property
+    def segment_length(self) -> float:
+        return self.segment_length_cm * CM
+
+    @property
+    def yield_pressure(self) -> float:
+        return self.yield_pressure_kpa * KPA
+
+    @property
+    def extensibility(self) -> float:
+        """phi in m / (s Pa)."""
+        return self.extensibility_mm_per_s_kpa * MM / KPA
+
+    @property
+    def wrinkling_moment(self) -> float:
+        return np.pi * self.wrinkling_pressure_kpa * KPA * self.radius**3
+
+
+@dc.dataclass
+class Obstacle:
+    """A rigid obstacle in the plane (cm, deg).
+
+    Attributes:
+        kind: ``peg`` (vertical cylinder of ``radius_cm``) or ``box``
+            (``size_cm`` = [length, width], rotated by ``angle_deg``).
+    """
+
+    kind: str = "peg"
+    x_cm: float = 0.0
+    y_cm: float = 0.0
+    radius_cm: float = 2.5
+    size_cm: list[float] = dc.field(default_factory=lambda: [10.0, 2.0])
+    angle_deg: float = 0.0
+
+
+@dc.dataclass
+class Command:
+    """One step of an operating sequence (Fig. 3.2).
+
+    Attributes:
+        duration_s: how long the step lasts.
+        pressure_kpa: body pressure during the step.
+        reel: ``out`` (grow), ``lock`` (hold material; the SRM may be pulled
+            forward) or ``in`` (retract).
+        hinge_deg: SRM hinge command (SRM robots only).
+    """
+
+    duration_s: float = 1.0
+    pressure_kpa: float = 5.0
+    reel: str = "out"
+    hinge_deg: float = 0.0
+
+
+@dc.dataclass
+class Scenario:
+    """Where the robot starts, what it meets and what it is told to do.
+
+    Attributes:
+        base_x_cm, base_y_cm, base_heading_deg: the base pose.
+        initial_path: shape of the body already grown (None: nothing grown).
+        hold_initial_shape: whether the bends of ``initial_path`` are the
+            body's rest shape (a body laid into a path keeps it until loaded
+            past its wrinkling moment) or the body springs back to straight.
+        srm_position_cm: arc length of the SRM's front at the start (SRM
+            robots; None puts it at the tip).
+        obstacles: pegs and boxes.
+        commands: the operating sequence.
+    """
+
+    base_x_cm: float = 0.0
+    base_y_cm: float = 0.0
+    base_heading_deg: float = 0.0
+    initial_path: Optional[PathSpec] = None
+    hold_initial_shape: bool = True
+    srm_position_cm: Optional[float] = None
+    obstacles: list[Obstacle] = dc.field(default_factory=list)
+    commands: list[Command] = dc.field(default_factory=list)
+
+
+def obstacle_distance(obstacle: Obstacle, point) -> float:
+    """Distance (m) from ``point`` (m) to the obstacle's surface; 0 inside it."""
+    offset = np.asarray(point, dtype=float) - np.array([obstacle.x_cm, obstacle.y_cm]) * CM
+    if obstacle.kind == "peg":
+        return max(0.0, float(np.linalg.norm(offset)) - obstacle.radius_cm * CM)
+    angle = np.deg2rad(obstacle.angle_deg)
+    local = np.array([[np.cos(angle), np.sin(angle)], [-np.sin(angle), np.cos(angle)]]) @ offset
+    half = np.asarray(obstacle.size_cm) * CM / 2
+    return float(np.linalg.norm(np.maximum(np.abs(local) - half, 0.0)))
+
+
+def validate_plant_params(p: VinePlantParams) -> None:
+    """Raises ValueError naming the field for any bad plant parameter."""
+    if int(p.segment_count) != p.segment_count or p.segment_count < 1:
+        raise ValueError(f"segment_count must be a positive integer, got {p.segment_count!r}")
+    for key in ("diameter_cm", "segment_length_cm", "segment_mass_g", "yield_pressure_kpa",
+                "extensibility_mm_per_s_kpa", "bending_stiffness_n_m2", "wrinkling_pressure_kpa",
+                "time_step_ms", "base_pull_n", "contact_stiffness_n_per_m"):
+        require_positive(key, getattr(p, key))
+    require_nonnegative("hold_tension_n", p.hold_tension_n)
+    require_friction("capstan_mu", p.capstan_mu)
+    require_friction("wall_friction", p.wall_friction)
+    require_positive("bend_damping_ratio", p.bend_damping_ratio)
+    require_nonnegative("contact_dissipation_s_per_m", p.contact_dissipation_s_per_m)
+    if p.reel not in REEL_PLACEMENTS:
+        raise ValueError(f"reel must be one of {REEL_PLACEMENTS}, got {p.reel!r}")
+    s = p.srm
+    for key in ("proximal_cm", "distal_cm", "friction_force_n", "motor_torque_nm",
+                "motor_gain_nm_per_rad", "reel_torque_nm", "spool_radius_mm",
+                "advance_damping_n_s_per_m"):
+        require_positive(f"srm.{key}", getattr(s, key))
+    require_nonnegative("srm.inversion_force_n", s.inversion_force_n)
+    if len(s.hinge_limits_deg) != 2:
+        raise ValueError(f"srm.hinge_limits_deg needs two values, got {s.hinge_limits_deg!r}")
+    lower, upper = s.hinge_limits_deg
+    require_in_range("srm.hinge_limits_deg lower", lower, -180.0, 0.0, closed_high=True)
+    require_in_range("srm.hinge_limits_deg upper", upper, 0.0, 180.0, closed_high=True)
+    if not lower < upper:
+        raise ValueError(f"srm.hinge_limits_deg are inverted: {s.hinge_limits_deg!r}")
+
+
+def validate_scenario(scenario: Scenario, p: VinePlantParams) -> None:
+    """Raises ValueError naming the field for any bad scenario entry."""
+    total = p.segment_count * p.segment_length
+    if scenario.initial_path is not None:
+        geometry = compile_path(scenario.initial_path)
+        if geometry.length > total + 1e-9:
+            raise ValueError(
+                f"initial_path is {geometry.length / CM:.1f} cm long but the robot has only "
+                f"{total / CM:.1f} cm of segments (segment_count x segment_length_cm)")
+    if scenario.srm_position_cm is not None:
+        require_nonnegative("srm_position_cm", scenario.srm_position_cm)
+    base = np.array([scenario.base_x_cm, scenario.base_y_cm]) * CM
+    for i, obstacle in enumerate(scenario.obstacles):
+        where = f"obstacles[{i}]"
+        if obstacle.kind not in OBSTACLE_KINDS:
+            raise ValueError(f"{where}.kind must be one of {OBSTACLE_KINDS}, got {obstacle.kind!r}")
+        if obstacle.kind == "peg":
+            require_positive(f"{where}.radius_cm", obstacle.radius_cm)
+        else:
+            if len(obstacle.size_cm) != 2:
+                raise ValueError(f"{where}.size_cm needs [length, width], got {obstacle.size_cm}")
+            require_positive(f"{where}.size_cm", obstacle.size_cm)
+        gap = obstacle_distance(obstacle, base)
+        if gap < p.radius:
+            raise ValueError(
+                f"{where} overlaps the base: it comes within {gap / CM:.2f} cm of the base, "
+                f"closer than the body radius {p.radius / CM:g} cm")
+    lower, upper = p.srm.hinge_limits_deg
+    for i, command in enumerate(scenario.commands):
+        where = f"commands[{i}]"
+        require_positive(f"{where}.duration_s", command.duration_s)
+        require_nonnegative(f"{where}.pressure_kpa", command.pressure_kpa)
+        if command.reel not in REEL_MODES:
+            raise ValueError(f"{where}.reel must be one of {REEL_MODES}, got {command.reel!r}")
+        if not lower <= command.hinge_deg <= upper:
+            raise ValueError(
+                f"{where}.hinge_deg must lie within the hinge limits [{lower:g}, {upper:g}] deg, "
+                f"got {command.hinge_deg!r}")
+        if command.hinge_deg != 0.0 and p.reel != "srm":
+            raise ValueError(f"{where}.hinge_deg needs an SRM robot (reel: srm)")
