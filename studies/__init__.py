@@ -13,6 +13,7 @@ import importlib
 STUDIES = {
     "vine-environment": "studies.vine_environment",
     "srm": "studies.srm",
+    "vine-sim": "studies.vine_sim",
     "bench": "studies.bench",
 }
 

@@ -29,6 +29,7 @@ tip when P A / 2 > F_fric + F_I (eq. 3.9), at a speed set by a drag.
 import dataclasses as dc
 
 import numpy as np
+from pydrake.common.value import AbstractValue
 from pydrake.geometry import (
     AddContactMaterial,
     Box,
@@ -39,13 +40,13 @@ from pydrake.geometry import (
     Sphere,
 )
 from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import (
     AddMultibodyPlant,
     CoulombFriction,
     ExternallyAppliedSpatialForce,
     MultibodyPlantConfig,
 )
-from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.tree import (
     FixedOffsetFrame,
     PdControllerGains,
@@ -54,7 +55,6 @@ from pydrake.multibody.tree import (
     SpatialInertia,
 )
 from pydrake.systems.framework import LeafSystem
-from pydrake.common.value import AbstractValue
 from pydrake.systems.primitives import ConstantVectorSource
 
 from plants.common.units import CM, GRAM, MM
@@ -83,21 +83,26 @@ class VineActuation(LeafSystem):
     """Generalized and spatial forces of pressure, tail, reels and SRM hinge.
 
     Input ports: ``pressure`` (Pa) and ``vine_state`` (the plant's state).
-    Output ports: ``generalized_force`` (plant velocities) and
-    ``spatial_forces`` (the base reel's pull on the tip).
+    Output ports: ``generalized_force`` (plant velocities),
+    ``spatial_forces`` (the base reel's pull on the tip) and
+    ``desired_state`` for the bend joints' implicit PD: the rest shape, with
+    the SRM hinge's joint set to the hinge command.
 
     Its discrete state is the robot's mode, written by the driver between
     simulation steps: [tip segment, hinge joint (-1: none), hinge command
-    (rad), reel mode (0 out, 1 lock, 2 in), SRM front arc length (m)].
+    (rad; NaN leaves the hinge passive, following the rest shape), reel mode
+    (0 out, 1 lock, 2 in), SRM front arc length (m)].
     """
 
     TIP, HINGE, HINGE_CMD, REEL, SRM_FRONT = range(5)
 
     def __init__(self, params: VinePlantParams, nq: int, nv: int, bend_q, bend_v, grow_q,
-                 grow_v, segment_body_indices, base_heading: float = 0.0):
+                 grow_v, segment_body_indices, base_heading: float = 0.0, rest_bends=None):
         super().__init__()
         self._p = params
         self._base_heading = base_heading
+        count = params.segment_count
+        self._rest = np.zeros(count) if rest_bends is None else np.asarray(rest_bends, float)
         self._nq, self._nv = nq, nv
         self._bend_q, self._bend_v = np.asarray(bend_q), np.asarray(bend_v)
         self._grow_q, self._grow_v = np.asarray(grow_q), np.asarray(grow_v)
@@ -105,11 +110,13 @@ class VineActuation(LeafSystem):
         self._joint_s = np.arange(params.segment_count) * params.segment_length
         self.DeclareVectorInputPort("pressure", 1)
         self.DeclareVectorInputPort("vine_state", nq + nv)
-        self._mode = self.DeclareDiscreteState(np.array([0.0, -1.0, 0.0, 0.0, 0.0]))
+        self._mode = self.DeclareDiscreteState(np.array([0.0, -1.0, np.nan, 0.0, 0.0]))
         self.DeclareVectorOutputPort("generalized_force", nv, self._calc_generalized_force)
         self.DeclareAbstractOutputPort(
             "spatial_forces", lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
             self._calc_spatial_forces)
+        self.DeclareVectorOutputPort("desired_state", 2 * count, self._calc_desired_state,
+                                     {self.xd_ticket()})
 
     # -- mode, shared with the driver ------------------------------------
     def mode(self, context) -> np.ndarray:
@@ -142,11 +149,13 @@ class VineActuation(LeafSystem):
         """P A / 2 + F_I (N): what a reel must pull to invert the tip (eq. 3.5)."""
         return 0.5 * pressure * self._p.area + self._p.srm.inversion_force_n
 
-    def reel_pull(self) -> float:
-        """Largest pull (N) of the reel that retracts."""
+    def reel_pull(self, pressure: float) -> float:
+        """Pull (N) of a retracting reel: the margin over P A / 2 + F_I, within its motor."""
         if self._p.reel == "srm":
-            return self._p.srm.reel_torque_nm / (self._p.srm.spool_radius_mm * MM)
-        return self._p.base_pull_n
+            capacity = self._p.srm.reel_torque_nm / (self._p.srm.spool_radius_mm * MM)
+        else:
+            capacity = self._p.base_pull_n
+        return min(self._p.retraction_margin * self.inversion_resistance(pressure), capacity)
 
     def _inputs(self, context):
         pressure = float(self.get_input_port(0).Eval(context)[0])
@@ -163,16 +172,35 @@ class VineActuation(LeafSystem):
                 self.net_growth_force(pressure, q, tip, mode[self.SRM_FRONT]), 0.0)
         elif reel == REEL_CODES["in"]:
             resist = self.inversion_resistance(pressure)
-            pull = self.reel_pull()
+            pull = self.reel_pull(pressure)
             if pull > resist:
                 # The base reel's pull arrives as a spatial force on the tip body.
                 tau[self._grow_v[tip]] = resist - (pull if self._p.reel == "srm" else 0.0)
-        if hinge >= 0:
+        if hinge >= 0 and np.isfinite(mode[self.HINGE_CMD]):
+            # The motor's stiffness on top of the body's own implicit PD, which
+            # already tracks the command. This torque is explicit, so its gain
+            # is kept below what the inertia beyond the hinge can take in one
+            # step; its damping is left to the implicit PD.
             s = self._p.srm
             error = mode[self.HINGE_CMD] - q[self._bend_q[hinge]]
-            servo = s.motor_gain_nm_per_rad * (error - 0.05 * v[self._bend_v[hinge]])
-            tau[self._bend_v[hinge]] += np.clip(servo, -s.motor_torque_nm, s.motor_torque_nm)
+            gain = min(s.motor_gain_nm_per_rad, 0.25 * self._distal_inertia(hinge, tip)
+                       / self._p.time_step_ms**2 * 1e6)
+            tau[self._bend_v[hinge]] += np.clip(gain * error, -s.motor_torque_nm,
+                                                s.motor_torque_nm)
         output.SetFromVector(tau)
+
+    def _distal_inertia(self, hinge: int, tip: int) -> float:
+        """Rotational inertia (kg m^2) about the hinge of the segments beyond it."""
+        arms = (np.arange(hinge, tip + 1) - hinge + 1) * self._p.segment_length
+        return float(self._p.segment_mass_g * 1e-3 * np.sum(arms**2))
+
+    def _calc_desired_state(self, context, output):
+        mode = self.mode(context)
+        angles = self._rest.copy()
+        hinge = int(mode[self.HINGE])
+        if hinge >= 0 and np.isfinite(mode[self.HINGE_CMD]):
+            angles[hinge] = mode[self.HINGE_CMD]
+        output.SetFromVector(np.concatenate([angles, np.zeros_like(angles)]))
 
     def _calc_spatial_forces(self, context, output):
         pressure, q, _, mode = self._inputs(context)
@@ -181,10 +209,10 @@ class VineActuation(LeafSystem):
         force.body_index = self._bodies[tip]
         force.p_BoBq_B = np.zeros(3)
         pulling = (int(mode[self.REEL]) == REEL_CODES["in"] and self._p.reel == "base"
-                   and self.reel_pull() > self.inversion_resistance(pressure))
+                   and self.reel_pull(pressure) > self.inversion_resistance(pressure))
         if pulling:
             heading = float(np.sum(q[self._bend_q[: tip + 1]])) + self._base_heading
-            pull = -self.reel_pull() * np.array([np.cos(heading), np.sin(heading), 0.0])
+            pull = -self.reel_pull(pressure) * np.array([np.cos(heading), np.sin(heading), 0.0])
             force.F_Bq_W = SpatialForce(tau=np.zeros(3), f=pull)
         else:
             force.F_Bq_W = SpatialForce(tau=np.zeros(3), f=np.zeros(3))
@@ -278,18 +306,16 @@ def AddVineRobot(builder, params: VinePlantParams, scenario: Scenario) -> VineRo
     if scenario.hold_initial_shape:
         bends, _ = initial_bends(scenario, p)
         rest[: bends.size] = bends[:na]
-    desired = builder.AddSystem(ConstantVectorSource(np.concatenate([rest, np.zeros(na)])))
-    desired.set_name("rest_shape")
-    builder.Connect(desired.get_output_port(), plant.get_desired_state_input_port(model))
     builder.Connect(builder.AddSystem(ConstantVectorSource(np.zeros(na))).get_output_port(),
                     plant.get_actuation_input_port(model))
     actuation = builder.AddSystem(VineActuation(
         p, plant.num_positions(), plant.num_velocities(),
         [j.position_start() for j in bend_joints], [j.velocity_start() for j in bend_joints],
         [j.position_start() for j in grow_joints], [j.velocity_start() for j in grow_joints],
-        [b.index() for b in bodies], heading))
+        [b.index() for b in bodies], heading, rest))
     actuation.set_name("vine_actuation")
     builder.Connect(plant.get_state_output_port(), actuation.get_input_port(1))
     builder.Connect(actuation.get_output_port(0), plant.get_applied_generalized_force_input_port())
     builder.Connect(actuation.get_output_port(1), plant.get_applied_spatial_force_input_port())
+    builder.Connect(actuation.get_output_port(2), plant.get_desired_state_input_port(model))
     return VineRobot(plant, scene_graph, model, bend_joints, grow_joints, bodies, actuation, p)

@@ -30,6 +30,7 @@ class SrmParams:
         hinge_limits_deg: [negative, positive] hinge limits.
         motor_torque_nm: hinge motor torque limit.
         motor_gain_nm_per_rad: stiffness of the hinge's position servo.
+        hinge_speed_deg_per_s: the servo's slew rate.
         reel_torque_nm: reel motor torque limit.
         spool_radius_mm: reel radius when full, for the reel's pull.
         advance_damping_n_s_per_m: drag that sets how fast the SRM is pulled
@@ -43,6 +44,7 @@ class SrmParams:
     hinge_limits_deg: list[float] = dc.field(default_factory=lambda: [-105.0, 120.0])
     motor_torque_nm: float = 2.5
     motor_gain_nm_per_rad: float = 20.0
+    hinge_speed_deg_per_s: float = 90.0
     reel_torque_nm: float = 2.5
     spool_radius_mm: float = 21.0
     advance_damping_n_s_per_m: float = 20.0
@@ -76,7 +78,11 @@ class VinePlantParams:
         contact_dissipation_s_per_m: Hunt-Crossley dissipation of contact.
         time_step_ms: discrete step of the MultibodyPlant (SAP).
         reel: ``base`` (tail from a base reel) or ``srm`` (reel in the SRM).
-        base_pull_n: pull of a base reel's motor when retracting.
+        base_pull_n: largest pull of a base reel's motor when retracting.
+        retraction_margin: a retracting reel pulls this many times the
+            inversion resistance P A / 2 + F_I (eq. 3.5), up to what its motor
+            can give; the excess sets the retraction speed through the tip's
+            damping.
         srm: the SRM, used when ``reel`` is ``srm``.
     """
 
@@ -97,6 +103,7 @@ class VinePlantParams:
     time_step_ms: float = 1.0
     reel: str = "base"
     base_pull_n: float = 20.0
+    retraction_margin: float = 1.2
     srm: SrmParams = dc.field(default_factory=SrmParams)
 
     # SI views -----------------------------------------------------------
@@ -152,13 +159,14 @@ class Command:
         pressure_kpa: body pressure during the step.
         reel: ``out`` (grow), ``lock`` (hold material; the SRM may be pulled
             forward) or ``in`` (retract).
-        hinge_deg: SRM hinge command (SRM robots only).
+        hinge_deg: SRM hinge command (SRM robots only); None leaves the
+            hinge passive.
     """
 
     duration_s: float = 1.0
     pressure_kpa: float = 5.0
     reel: str = "out"
-    hinge_deg: float = 0.0
+    hinge_deg: Optional[float] = None
 
 
 @dc.dataclass
@@ -210,12 +218,14 @@ def validate_plant_params(p: VinePlantParams) -> None:
     require_friction("capstan_mu", p.capstan_mu)
     require_friction("wall_friction", p.wall_friction)
     require_positive("bend_damping_ratio", p.bend_damping_ratio)
+    require_in_range("retraction_margin", p.retraction_margin, 1.0, 10.0)
     require_nonnegative("contact_dissipation_s_per_m", p.contact_dissipation_s_per_m)
     if p.reel not in REEL_PLACEMENTS:
         raise ValueError(f"reel must be one of {REEL_PLACEMENTS}, got {p.reel!r}")
     s = p.srm
     for key in ("proximal_cm", "distal_cm", "friction_force_n", "motor_torque_nm",
-                "motor_gain_nm_per_rad", "reel_torque_nm", "spool_radius_mm",
+                "motor_gain_nm_per_rad", "hinge_speed_deg_per_s", "reel_torque_nm",
+                "spool_radius_mm",
                 "advance_damping_n_s_per_m"):
         require_positive(f"srm.{key}", getattr(s, key))
     require_nonnegative("srm.inversion_force_n", s.inversion_force_n)
@@ -262,9 +272,11 @@ def validate_scenario(scenario: Scenario, p: VinePlantParams) -> None:
         require_nonnegative(f"{where}.pressure_kpa", command.pressure_kpa)
         if command.reel not in REEL_MODES:
             raise ValueError(f"{where}.reel must be one of {REEL_MODES}, got {command.reel!r}")
+        if command.hinge_deg is None:
+            continue
         if not lower <= command.hinge_deg <= upper:
             raise ValueError(
                 f"{where}.hinge_deg must lie within the hinge limits [{lower:g}, {upper:g}] deg, "
                 f"got {command.hinge_deg!r}")
-        if command.hinge_deg != 0.0 and p.reel != "srm":
+        if p.reel != "srm":
             raise ValueError(f"{where}.hinge_deg needs an SRM robot (reel: srm)")

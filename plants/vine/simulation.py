@@ -79,6 +79,7 @@ class VineSimulation:
         self.log = VineLog()
         self._pressure = 0.0
         self._reel = "out"
+        self._hinge_target = None
         self.set_pressure(0.0)
         self._set_initial_state()
         self.simulator.Initialize()
@@ -115,7 +116,8 @@ class VineSimulation:
         """Tip position (m) and heading (rad) in the world."""
         body = self.robot.segment_bodies[self.tip]
         X_WT = self.plant.EvalBodyPoseInWorld(self.plant_context, body)
-        heading = np.deg2rad(self.scenario.base_heading_deg) + self.bend_angles()[: self.tip + 1].sum()
+        bends = self.bend_angles()[: self.tip + 1]
+        heading = np.deg2rad(self.scenario.base_heading_deg) + bends.sum()
         return float(X_WT.translation()[0]), float(X_WT.translation()[1]), float(heading)
 
     def segment_positions(self) -> np.ndarray:
@@ -144,14 +146,34 @@ class VineSimulation:
         self.robot.actuation.set_mode(self.actuation_context, reel=REEL_CODES[mode])
         self._update_locks()
 
-    def set_hinge(self, hinge_deg: float) -> None:
+    def set_hinge(self, hinge_deg: float | None) -> None:
+        """Commands the SRM hinge (deg); None leaves it passive, following the body."""
         lower, upper = self.params.srm.hinge_limits_deg
         if self.params.reel != "srm":
             raise ValueError("hinge_deg needs an SRM robot (reel: srm)")
+        if hinge_deg is None:
+            self._hinge_target = None
+            self.robot.actuation.set_mode(self.actuation_context, hinge_cmd=np.nan)
+            return
         if not lower <= hinge_deg <= upper:
             raise ValueError(f"hinge_deg must lie within [{lower:g}, {upper:g}] deg, "
                              f"got {hinge_deg!r}")
-        self.robot.actuation.set_mode(self.actuation_context, hinge_cmd=np.deg2rad(hinge_deg))
+        self._hinge_target = np.deg2rad(hinge_deg)
+        current = self.robot.actuation.mode(self.actuation_context)[2]
+        if not np.isfinite(current):
+            hinge = int(self.robot.actuation.mode(self.actuation_context)[1])
+            current = self.bend_angles()[hinge] if hinge >= 0 else 0.0
+            self.robot.actuation.set_mode(self.actuation_context, hinge_cmd=current)
+
+    def _slew_hinge(self) -> None:
+        """Moves the hinge command toward its target at the servo's speed."""
+        if self._hinge_target is None:
+            return
+        current = self.robot.actuation.mode(self.actuation_context)[2]
+        step = np.deg2rad(self.params.srm.hinge_speed_deg_per_s) * self.chunk_s
+        self.robot.actuation.set_mode(
+            self.actuation_context,
+            hinge_cmd=current + np.clip(self._hinge_target - current, -step, step))
 
     def run(self, commands: list[Command] | None = None) -> VineLog:
         """Runs ``commands`` (the scenario's by default) in order; returns the log."""
@@ -175,6 +197,7 @@ class VineSimulation:
                     f"t = {self.context.get_time():.3f} s: the solver failed: {err}") from err
             self._check_state()
             self._update_topology()
+            self._slew_hinge()
             self._record()
 
     # ------------------------------------------------------------ internals
@@ -188,7 +211,8 @@ class VineSimulation:
         full = int(np.floor(length / p.segment_length + 1e-9))
         tip = min(max(int(np.ceil(length / p.segment_length - 1e-9)) - 1, 0), p.segment_count - 1)
         for i, joint in enumerate(self.robot.grow_joints[: tip + 1]):
-            q[joint.position_start()] = p.segment_length if i < full else length - i * p.segment_length
+            extension = p.segment_length if i < full else length - i * p.segment_length
+            q[joint.position_start()] = extension
         for i, bend in enumerate(bends[: tip + 1]):
             q[self.robot.bend_joints[i].position_start()] = bend
         self.plant.SetPositions(self.plant_context, q)
@@ -244,7 +268,8 @@ class VineSimulation:
         p = self.params
         tip = self.tip
         extension = self.grow_lengths()[tip]
-        if self._reel == "out" and extension >= _FULL * p.segment_length and tip + 1 < p.segment_count:
+        full = extension >= _FULL * p.segment_length
+        if self._reel == "out" and full and tip + 1 < p.segment_count:
             self.robot.actuation.set_mode(self.actuation_context, tip=tip + 1)
         elif self._reel == "in" and extension <= _EMPTY * p.segment_length and tip > 0:
             self.robot.actuation.set_mode(self.actuation_context, tip=tip - 1)

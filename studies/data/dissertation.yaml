@@ -33,3 +33,8 @@ srm:
   orientation_range_away_deg: {paper: 80, source: "Sec. 3.6.4, measured"}
   constant_curvature_orientations_per_point: {paper: 1, source: "Sec. 3.4.3"}
   constant_curvature_max_orientations: {paper: 2, source: "Sec. 3.4.3 (near an obstacle)"}
+
+vine-sim:
+  srm_threshold_sim_kpa: {paper: 0.39, source: "Sec. 3.6.3, measured 0.39 +/- 0.04 (predicted 0.41)"}
+  retraction_srm_full_length: {paper: true, source: "Sec. 3.3, 3.7"}
+  retraction_base_reel_buckles: {paper: true, source: "Sec. 3.2 (ref. 68)"}

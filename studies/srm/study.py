@@ -11,11 +11,9 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from pydrake.common.yaml import yaml_load_typed
 from tqdm import tqdm
 
 from plants.common.units import CM, KPA, MM, UM
-from plants.vine.calibration import calibrate_wrap_test
 from plants.vine.kinematics import (
     JointLimits,
     ObstacleSupport,
@@ -46,6 +44,7 @@ from plants.vine.srm import (
 from studies.plotting import new_figure, save
 from studies.report import Metric, StudyResult, attach_paper_values
 from studies.srm.params import Params
+from studies.vine_environment.constants import tail_constants
 
 NAME = "srm"
 TITLE = "Vine robot with a steering-reeling mechanism: closed-form models (Ch. 3)"
@@ -54,22 +53,6 @@ TITLE = "Vine robot with a steering-reeling mechanism: closed-form models (Ch. 3
 def _slope(x, y) -> float:
     """Log-log slope of y against x."""
     return float(np.polyfit(np.log(x), np.log(y), 1)[0])
-
-
-def _chapter2_constants():
-    """mu_c, C (N) and yield force (N) from the Ch. 2 wrap-test fit and yield data."""
-    from studies import vine_environment
-
-    ch2 = yaml_load_typed(schema=vine_environment.Params,
-                          filename=str(vine_environment.DEFAULT_PARAMS))
-    w = ch2.wrap_test
-    y = ch2.yield_pressure.mean_kpa * KPA
-    fit = calibrate_wrap_test(
-        np.asarray(w.wrap_angle_pi) * np.pi, np.asarray(w.loaded_pressure_kpa) * KPA,
-        np.asarray(w.loaded_mass_g) * 1e-3 * 9.80665, np.asarray(w.unloaded_pressure_kpa) * KPA,
-        y, radius=None if w.diameter_cm is None else w.diameter_cm * CM / 2)
-    yield_force = y * np.pi * (ch2.robot.diameter_cm * CM / 2) ** 2
-    return fit.mu_mean, fit.hold_tension, yield_force
 
 
 class _Run:
@@ -233,7 +216,7 @@ class _Run:
     # ------------------------------------------------------------ peg course
     def peg_course(self):
         pc, d = self.p.peg_course, self.p.design
-        mu, hold, yield_force = _chapter2_constants()
+        mu, hold, yield_force = tail_constants()
         mu = mu if pc.capstan_mu is None else pc.capstan_mu
         hold = hold if pc.hold_tension_n is None else pc.hold_tension_n
         yield_force = yield_force if pc.yield_force_n is None else pc.yield_force_n

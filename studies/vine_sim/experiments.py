@@ -1,0 +1,279 @@
+"""Experiments run on the Drake vine robot, each beside its closed-form prediction.
+
+Every function builds its scenarios, runs ``VineSimulation`` and returns
+plain numbers; the study turns them into metrics and figures.
+"""
+
+import dataclasses as dc
+
+import numpy as np
+
+from plants.common.units import CM, KPA
+from plants.vine.buckling import theta_min
+from plants.vine.kinematics import chain_tip
+from plants.vine.path import (
+    PathSection,
+    PathSpec,
+    compile_path,
+    serpentine_peg_path,
+    turn_centres,
+)
+from plants.vine.plant_params import Obstacle, Scenario, VinePlantParams
+from plants.vine.simulation import VineSimulation
+
+
+def closed_form_onset(robot: VinePlantParams, wrap: float, tail_wrap=None) -> float:
+    """Eq. 2.2 with the capstan tail: Y + C exp(mu_c theta) / A (Pa)."""
+    theta = wrap if tail_wrap is None else tail_wrap
+    tension = robot.hold_tension_n * np.exp(robot.capstan_mu * theta)
+    return robot.yield_pressure + tension / robot.area
+
+
+def grows(robot: VinePlantParams, scenario: Scenario, pressure_kpa: float, probe_s: float,
+          min_growth_m: float) -> bool:
+    """Whether the tip grows at least ``min_growth_m`` in ``probe_s`` at that pressure."""
+    sim = VineSimulation(robot, scenario, chunk_s=0.01)
+    start = sim.length()
+    sim.set_pressure(pressure_kpa)
+    sim.set_reel("out")
+    sim.advance(probe_s)
+    return sim.length() - start > min_growth_m
+
+
+def onset_pressure(robot, scenario, low_kpa, high_kpa, iterations, probe_s,
+                   min_growth_m=1e-4) -> float:
+    """Smallest pressure (kPa) that sustains growth, by bisection on short runs."""
+    if grows(robot, scenario, low_kpa, probe_s, min_growth_m):
+        raise ValueError(f"the robot already grows at the lower bound {low_kpa:g} kPa")
+    if not grows(robot, scenario, high_kpa, probe_s, min_growth_m):
+        raise ValueError(f"the robot does not grow at the upper bound {high_kpa:g} kPa")
+    for _ in range(iterations):
+        mid = 0.5 * (low_kpa + high_kpa)
+        if grows(robot, scenario, mid, probe_s, min_growth_m):
+            high_kpa = mid
+        else:
+            low_kpa = mid
+    return high_kpa
+
+
+def _wrapped_path(lead_cm, wrap_rad, radius_cm, tail_cm) -> PathSpec:
+    return PathSpec(name="wrap", sections=[
+        PathSection(length_cm=lead_cm, turn_deg=float(np.rad2deg(wrap_rad)),
+                    turn_radius_cm=radius_cm),
+        PathSection(length_cm=tail_cm)])
+
+
+def _pegs_for(spec: PathSpec, peg_radius_cm: float) -> list[Obstacle]:
+    centres = turn_centres(compile_path(spec))
+    return [Obstacle(kind="peg", x_cm=float(x / CM), y_cm=float(y / CM), radius_cm=peg_radius_cm)
+            for x, y in centres]
+
+
+def wrap_onset(robot: VinePlantParams, cylinder_diameter_cm: float, wraps_pi, iterations: int,
+               probe_s: float) -> list[dict]:
+    """The Table 2.1 setup: growth onset with the body wrapped around a cylinder."""
+    rows = []
+    for k in wraps_pi:
+        wrap = k * np.pi
+        spec = _wrapped_path(10.0, wrap, cylinder_diameter_cm / 2 + robot.diameter_cm / 2, 4.0)
+        obstacles = _pegs_for(spec, cylinder_diameter_cm / 2) if wrap > 0 else []
+        scenario = Scenario(initial_path=spec, obstacles=obstacles)
+        live = VineSimulation(robot, scenario).tail_wrap()
+        closed = closed_form_onset(robot, wrap)
+        sim = onset_pressure(robot, scenario, robot.yield_pressure_kpa,
+                             1.5 * closed / KPA + 1.0, iterations, probe_s)
+        rows.append(dict(wrap=wrap, live_wrap=live, closed_kpa=closed / KPA, sim_kpa=sim))
+    return rows
+
+
+def wall_scenario(free_length_cm: float, incidence_deg: float, body_radius_cm: float,
+                  gap_cm: float = 0.05) -> Scenario:
+    """A straight body of ``free_length_cm`` whose tip faces a wall at ``incidence_deg``."""
+    angle = np.deg2rad(incidence_deg)
+    normal = np.array([-np.cos(angle), np.sin(angle)])
+    thickness = 2.0
+    centre = np.array([free_length_cm, 0.0]) - normal * (body_radius_cm + gap_cm + thickness / 2)
+    wall = Obstacle(kind="box", x_cm=float(centre[0]), y_cm=float(centre[1]),
+                    size_cm=[thickness, 4.0 * free_length_cm], angle_deg=-incidence_deg)
+    return Scenario(initial_path=PathSpec(sections=[PathSection(length_cm=free_length_cm)]),
+                    hold_initial_shape=False, obstacles=[wall])
+
+
+def transverse_grid(robot: VinePlantParams, pressure_kpa: float, lengths_cm, angles_deg,
+                    duration_s: float) -> list[dict]:
+    """Fig. 2.5 grid: does the tip slide along the wall (buckle) or stall?
+
+    A buckle is counted when the tip moves along the wall by more than a body
+    diameter; a stalled tip stays put.
+    """
+    robot = dc.replace(robot, wrinkling_pressure_kpa=pressure_kpa)
+    thrust = (pressure_kpa * KPA - robot.yield_pressure) * robot.area - robot.hold_tension_n
+    rows = []
+    for length in lengths_cm:
+        for angle in angles_deg:
+            sim = VineSimulation(robot, wall_scenario(length, angle, robot.diameter_cm / 2),
+                                 chunk_s=0.01)
+            x0, y0, _ = sim.tip_pose()
+            sim.set_pressure(pressure_kpa)
+            sim.set_reel("out")
+            sim.advance(duration_s)
+            x, y, _ = sim.tip_pose()
+            slide = float(np.hypot(x - x0, y - y0))
+            limit = theta_min(robot.radius, length * CM, robot.wall_friction)
+            # With the net eversion force as the thrust, eq. 2.5's balance moves
+            # R/L to R/L * P A / thrust.
+            corrected = np.arctan(robot.radius / (length * CM) * pressure_kpa * KPA * robot.area
+                                  / thrust) + np.arctan(robot.wall_friction)
+            rows.append(dict(length_cm=length, angle_deg=angle, slide_m=slide,
+                             sim_buckles=slide > 2 * robot.radius,
+                             eq26_buckles=bool(np.deg2rad(angle) > limit),
+                             thrust_corrected_buckles=bool(np.deg2rad(angle) > corrected)))
+    return rows
+
+
+def peg_scenario(robot: VinePlantParams, pegs: int, course: dict, srm_gap_cm=None) -> Scenario:
+    """The serpentine course with the body laid around ``pegs`` pegs."""
+    spec = serpentine_peg_path(pegs, course["row_gap_cm"], course["peg_spacing_cm"],
+                               course["peg_diameter_cm"] / 2 + robot.diameter_cm / 2,
+                               course["lead_cm"])
+    length = compile_path(spec).length / CM
+    srm = None if srm_gap_cm is None else max(length - srm_gap_cm, 0.0)
+    return Scenario(initial_path=spec, obstacles=_pegs_for(spec, course["peg_diameter_cm"] / 2),
+                    srm_position_cm=srm)
+
+
+def peg_course(base_robot, srm_robot, course: dict, max_pegs: int, srm_gap_cm: float,
+               iterations: int, probe_s: float) -> list[dict]:
+    """Minimum pressure to sustain growth vs path angle, base reel vs SRM (Fig. 3.6)."""
+    rows = []
+    for pegs in range(max_pegs + 1):
+        angle = 0.0 if pegs == 0 else np.pi / 2 + np.pi * (pegs - 1)
+        row = dict(pegs=pegs, path_angle=angle)
+        for name, robot, gap in (("base", base_robot, None), ("srm", srm_robot, srm_gap_cm)):
+            scenario = peg_scenario(robot, pegs, course, gap)
+            sim = VineSimulation(robot, scenario)
+            row[f"{name}_live_wrap"] = sim.tail_wrap()
+            row[f"{name}_closed_kpa"] = closed_form_onset(robot, 0.0, sim.tail_wrap()) / KPA
+            row[f"{name}_sim_kpa"] = onset_pressure(
+                robot, scenario, robot.yield_pressure_kpa,
+                2.0 * closed_form_onset(robot, angle) / KPA, iterations, probe_s)
+        rows.append(row)
+    return rows
+
+
+def srm_threshold(robot: VinePlantParams, length_cm: float, ramp_kpa_per_s: float,
+                  max_kpa: float) -> dict:
+    """Raise the pressure with the reel locked until the SRM starts to move."""
+    scenario = Scenario(initial_path=PathSpec(sections=[PathSection(length_cm=length_cm)]),
+                        hold_initial_shape=False, srm_position_cm=length_cm / 2)
+    sim = VineSimulation(robot, scenario, chunk_s=0.01)
+    sim.set_reel("lock")
+    start = sim.srm_front
+    pressure = 0.0
+    while pressure < max_kpa:
+        pressure += ramp_kpa_per_s * sim.chunk_s
+        sim.set_pressure(pressure)
+        sim.advance(sim.chunk_s)
+        if sim.srm_front > start + 1e-6:
+            break
+    s = robot.srm
+    closed = 2.0 * (s.friction_force_n + s.inversion_force_n) / robot.area
+    return dict(sim_kpa=pressure, closed_kpa=closed / KPA, moved=sim.srm_front > start)
+
+
+def retraction(robot: VinePlantParams, course: dict, pressure_kpa: float, duration_s: float,
+               pull_margin: float, pegs: int = 2, straight: bool = False) -> dict:
+    """Retract a body laid around ``pegs`` pegs; returns the share retracted and buckling.
+
+    With ``straight`` the body has the same length but no bends and no pegs.
+    A buckle is a bend behind the SRM (anywhere, for a base reel) that changes
+    by more than 30 deg.
+    """
+    spec = serpentine_peg_path(pegs, course["row_gap_cm"], course["peg_spacing_cm"],
+                               course["peg_diameter_cm"] / 2 + robot.diameter_cm / 2,
+                               course["lead_cm"])
+    if straight:
+        length = compile_path(spec).length / CM
+        scenario = Scenario(initial_path=PathSpec(sections=[PathSection(length_cm=length)]),
+                            hold_initial_shape=False)
+    else:
+        scenario = Scenario(initial_path=spec,
+                            obstacles=_pegs_for(spec, course["peg_diameter_cm"] / 2))
+    robot = dc.replace(robot, wrinkling_pressure_kpa=pressure_kpa, retraction_margin=pull_margin)
+    sim = VineSimulation(robot, scenario, chunk_s=0.01)
+    start_length = sim.length()
+    start_bends = sim.bend_angles().copy()
+    sim.set_pressure(pressure_kpa)
+    sim.set_reel("in")
+    buckled = False
+    elapsed = 0.0
+    joint_s = np.arange(robot.segment_count) * robot.segment_length
+    while elapsed < duration_s and sim.length() > 0.02 * start_length:
+        sim.advance(0.05)
+        elapsed += 0.05
+        # Joints the SRM carries move with it; a buckle is a change behind it.
+        rear = sim.srm_front - (robot.srm.distal_cm + robot.srm.proximal_cm) * CM
+        behind = joint_s < (rear if robot.reel == "srm" else np.inf)
+        behind[sim.tip + 1:] = False
+        change = np.abs(sim.bend_angles() - start_bends)[behind]
+        if change.size and change.max() > np.deg2rad(30.0):
+            buckled = True
+            break
+    log = sim.log.arrays()
+    return dict(start_m=start_length, end_m=sim.length(),
+                retracted_share=1.0 - sim.length() / start_length, buckled=buckled,
+                time_s=elapsed, time=log["time"], length=log["length"],
+                shape=sim.segment_positions())
+
+
+def prp_workspace(robot: VinePlantParams, samples, grow_kpa: float, settle_s: float,
+                  grow_s: float) -> list[dict]:
+    """Grow L1 with the SRM at the tip, bend the hinge, grow on; compare with eq. 3.10."""
+    distal = robot.srm.distal_cm
+    rows = []
+    for l1_cm, hinge_deg in samples:
+        length = l1_cm + distal
+        scenario = Scenario(initial_path=PathSpec(sections=[PathSection(length_cm=length)]),
+                            hold_initial_shape=False)
+        sim = VineSimulation(robot, scenario, chunk_s=0.01)
+        sim.set_pressure(grow_kpa)
+        sim.set_reel("lock")
+        sim.set_hinge(hinge_deg)
+        sim.advance(settle_s)
+        sim.set_reel("out")
+        sim.advance(grow_s)
+        x, y, phi = sim.tip_pose()
+        shape = sim.segment_positions()
+        hinge_s = sim.srm_front - distal * CM
+        l1 = hinge_s
+        l2 = sim.length() - hinge_s
+        px, py, pphi = chain_tip([l1, l2], [0.0, np.deg2rad(hinge_deg)])
+        rows.append(dict(l1_m=l1, l2_m=l2, hinge_deg=hinge_deg, sim=(x, y, phi), shape=shape,
+                         prp=(float(px), float(py), float(pphi)),
+                         error_m=float(np.hypot(x - px, y - py))))
+    return rows
+
+
+def three_peg_scenario(robot: VinePlantParams, course: dict) -> Scenario:
+    """A straight start among three pegs, for speed measurements and recordings."""
+    spacing = course["peg_spacing_cm"]
+    offset = course["peg_diameter_cm"] / 2 + robot.diameter_cm / 2 + 1.0
+    pegs = [Obstacle(kind="peg", x_cm=course["lead_cm"] + k * spacing,
+                     y_cm=offset * (-1) ** k, radius_cm=course["peg_diameter_cm"] / 2)
+            for k in range(3)]
+    return Scenario(initial_path=PathSpec(sections=[PathSection(length_cm=5.0)]),
+                    hold_initial_shape=False, obstacles=pegs)
+
+
+def real_time_factor(robot: VinePlantParams, segments: int, course: dict, pressure_kpa: float,
+                     duration_s: float) -> float:
+    """Simulated seconds per wall-clock second, growing among three pegs."""
+    import time
+
+    robot = dc.replace(robot, segment_count=segments)
+    sim = VineSimulation(robot, three_peg_scenario(robot, course), chunk_s=0.01)
+    sim.set_pressure(pressure_kpa)
+    sim.set_reel("out")
+    start = time.perf_counter()
+    sim.advance(duration_s)
+    return duration_s / (time.perf_counter() - start)

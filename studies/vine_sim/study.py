@@ -1,0 +1,269 @@
+"""Study ``vine-sim``: the Drake vine robot against the closed forms of Ch. 2-3.
+
+Growth onset while wrapped around a cylinder (Table 2.1 setup), transverse
+buckling on the Fig. 2.5 grid, the serpentine peg course with a base reel and
+with an SRM (Fig. 3.6), the SRM's advance threshold (eq. 3.9), retraction
+with an SRM and with a base reel, and tip poses against the PRP kinematics
+(eq. 3.10). It also saves a Meshcat replay of the peg course and the diagram.
+"""
+
+import dataclasses as dc
+import shutil
+import sys
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from plants.common.units import CM, KPA
+from plants.vine.buckling import theta_min
+from plants.vine.plant_params import VinePlantParams
+from plants.vine.simulation import VineSimulation
+from studies.plotting import new_figure, save
+from studies.report import Metric, StudyResult, attach_paper_values
+from studies.vine_environment.constants import tail_constants
+from studies.vine_sim import experiments as ex
+from studies.vine_sim.params import Params
+
+NAME = "vine-sim"
+TITLE = "Drake vine robot with SRM against the closed forms (Ch. 2-3)"
+
+
+def robots(params: Params) -> tuple[VinePlantParams, VinePlantParams]:
+    """The two robots, with the Ch. 2 tail constants when asked for."""
+    ldpe, srm = params.ldpe_robot, params.srm_robot
+    if params.tail_constants_from_chapter2:
+        mu, hold, yield_force = tail_constants()
+        ldpe = dc.replace(ldpe, capstan_mu=mu, hold_tension_n=hold,
+                          yield_pressure_kpa=yield_force / ldpe.area / KPA)
+        srm = dc.replace(srm, capstan_mu=mu, hold_tension_n=hold,
+                         yield_pressure_kpa=yield_force / srm.area / KPA)
+    return ldpe, srm
+
+
+class _Run:
+    def __init__(self, params: Params, quick: bool, out_dir: Path):
+        self.p = params
+        self.quick = quick
+        self.out_dir = Path(out_dir)
+        self.ldpe, self.srm = robots(params)
+        self.base = dc.replace(self.srm, reel="base")
+        self.metrics: dict[str, Metric] = {}
+        self.figures = []
+        self.sections: list[tuple[str, str]] = []
+
+    def metric(self, key, value, unit="", label="", note=""):
+        self.metrics[key] = Metric(value=value, unit=unit, label=label, note=note)
+
+    def wrap(self):
+        w = self.p.wrap
+        wraps = w.wraps_pi[::2] if self.quick else w.wraps_pi
+        rows = ex.wrap_onset(self.ldpe, w.cylinder_diameter_cm, wraps,
+                             max(4, w.iterations - 5) if self.quick else w.iterations, w.probe_s)
+        errors = [100 * abs(r["sim_kpa"] / r["closed_kpa"] - 1) for r in rows]
+        self.metric("growth_onset_error_pct_max", max(errors), "%",
+                    "largest growth-onset error, simulated vs eq. 2.2 with capstan",
+                    f"wraps {[round(r['wrap'] / np.pi, 2) for r in rows]} pi rad; bisection on "
+                    "0.2 s runs; a tip that grows 0.1 mm counts as growing")
+        self.metric("growth_onset_sim_kpa", [r["sim_kpa"] for r in rows], "kPa",
+                    "simulated onset per wrap", "the closed form: "
+                    + ", ".join(f"{r['closed_kpa']:.3f}" for r in rows))
+        fig, axes = new_figure()
+        ax = axes[0, 0]
+        theta = np.array([r["wrap"] for r in rows]) / np.pi
+        ax.plot(theta, [r["closed_kpa"] for r in rows], "b-", label="eq. 2.2 + capstan")
+        ax.plot(theta, [r["sim_kpa"] for r in rows], "ro", label="Drake simulation")
+        ax.set_xlabel("wrap angle (pi rad)")
+        ax.set_ylabel("growth-onset pressure (kPa)")
+        ax.set_title(f"Wrapped around a {w.cylinder_diameter_cm:g} cm cylinder")
+        ax.legend()
+        self.figures.append(save(fig, self.out_dir, "growth_onset.png",
+                                 "Growth onset while wrapped (Table 2.1 setup)"))
+
+    def transverse(self):
+        t = self.p.transverse
+        rows = ex.transverse_grid(self.ldpe, t.pressure_kpa, t.free_length_cm, t.incidence_deg,
+                                  t.duration_s)
+        agree = sum(r["sim_buckles"] == r["eq26_buckles"] for r in rows)
+        corrected = sum(r["sim_buckles"] == r["thrust_corrected_buckles"] for r in rows)
+        self.metric("transverse_agreement", agree, f"of {len(rows)}",
+                    "grid cases where simulation and eq. 2.6 agree",
+                    f"{t.pressure_kpa:g} kPa; a buckle is a tip sliding more than a diameter "
+                    f"along the wall; with eq. 2.5 re-balanced for the net eversion thrust "
+                    f"{corrected} agree")
+        fig, axes = new_figure()
+        ax = axes[0, 0]
+        lengths = np.linspace(min(t.free_length_cm) * 0.8, max(t.free_length_cm) * 1.1, 100)
+        ax.plot(lengths, np.rad2deg(theta_min(self.ldpe.radius, lengths * CM,
+                                              self.ldpe.wall_friction)), "b-", label="eq. 2.6")
+        for r in rows:
+            marker = "go" if r["sim_buckles"] else "rx"
+            ax.plot(r["length_cm"], r["angle_deg"], marker, ms=9)
+        ax.plot([], [], "go", label="simulated buckle")
+        ax.plot([], [], "rx", label="simulated stall")
+        ax.set_xlabel("unsupported length (cm)")
+        ax.set_ylabel("angle of incidence (deg)")
+        ax.set_title("Transverse buckling in Drake (Fig. 2.5 grid)")
+        ax.legend()
+        self.figures.append(save(fig, self.out_dir, "transverse_sim.png",
+                                 "Fig. 2.5 analogue: simulated buckles vs eq. 2.6"))
+
+    def peg_course(self):
+        pc = self.p.peg_course
+        rows = ex.peg_course(self.base, self.srm, pc.course(), pc.max_pegs, pc.srm_tip_gap_cm,
+                             max(3, pc.iterations - 3) if self.quick else pc.iterations,
+                             pc.probe_s)
+        angles = np.array([r["path_angle"] for r in rows])
+        base = np.array([r["base_sim_kpa"] for r in rows])
+        srm = np.array([r["srm_sim_kpa"] for r in rows])
+        excess = np.log(base - self.base.yield_pressure_kpa)
+        slope, intercept = np.polyfit(angles, excess, 1)
+        fitted = slope * angles + intercept
+        r2 = 1 - np.sum((excess - fitted) ** 2) / np.sum((excess - excess.mean()) ** 2)
+        self.metric("peg_base_exp_fit_r2", float(r2), "",
+                    "R^2 of ln(P - Y) vs path angle, base reel",
+                    f"fitted mu_c = {slope:.3f} against the model's {self.base.capstan_mu:.3f}")
+        self.metric("peg_srm_spread_pct", float(100 * np.ptp(srm) / np.mean(srm)), "%",
+                    "spread of the SRM's growth pressure over the path angles",
+                    f"tail only over the last {pc.srm_tip_gap_cm:g} cm")
+        self.metric("peg_pressure_ratio_base_630deg_sim", float(base[-1] / base[0]), "",
+                    f"base reel, {np.rad2deg(angles[-1]):.0f} deg / 0 deg (simulated)",
+                    f"closed form: {rows[-1]['base_closed_kpa'] / rows[0]['base_closed_kpa']:.3f}")
+        self.metric("peg_pressure_ratio_srm_630deg_sim", float(srm[-1] / srm[0]), "",
+                    f"SRM, {np.rad2deg(angles[-1]):.0f} deg / 0 deg (simulated)",
+                    f"closed form: {rows[-1]['srm_closed_kpa'] / rows[0]['srm_closed_kpa']:.3f}")
+        fig, axes = new_figure()
+        ax = axes[0, 0]
+        deg = np.rad2deg(angles)
+        ax.plot(deg, [r["base_closed_kpa"] for r in rows], "b-", label="base reel, closed form")
+        ax.plot(deg, base, "bo", label="base reel, Drake")
+        ax.plot(deg, [r["srm_closed_kpa"] for r in rows], "g-", label="SRM, closed form")
+        ax.plot(deg, srm, "gs", label="SRM, Drake")
+        ax.set_xlabel("path angle (deg)")
+        ax.set_ylabel("pressure to sustain growth (kPa)")
+        ax.set_title(f"Serpentine peg course, D = {self.srm.diameter_cm:g} cm")
+        ax.legend()
+        self.figures.append(save(fig, self.out_dir, "peg_course_sim.png",
+                                 "Fig. 3.6 analogue in Drake: base reel vs SRM"))
+
+    def srm_threshold(self):
+        s = self.p.srm_threshold
+        result = ex.srm_threshold(self.srm, s.body_length_cm, s.ramp_kpa_per_s, s.max_kpa)
+        self.metric("srm_threshold_sim_kpa", result["sim_kpa"], "kPa",
+                    "pressure at which the simulated SRM starts to move (reel locked)",
+                    f"eq. 3.9 gives {result['closed_kpa']:.3f} kPa; ramp "
+                    f"{s.ramp_kpa_per_s:g} kPa/s sampled every 10 ms")
+
+    def retraction(self):
+        r = self.p.retraction
+        course = self.p.peg_course.course()
+        srm = ex.retraction(self.srm, course, r.pressure_kpa, r.duration_s, r.pull_margin, r.pegs)
+        base = ex.retraction(self.base, course, r.pressure_kpa, r.duration_s, r.pull_margin,
+                             r.pegs)
+        straight = ex.retraction(self.base, course, r.pressure_kpa, r.duration_s, r.pull_margin,
+                                 r.pegs, straight=True)
+        self.metric("retraction_srm_full_length", bool(srm["retracted_share"] >= 0.95), "",
+                    "SRM at the tip retracts the whole body",
+                    f"{100 * srm['retracted_share']:.1f} % of {srm['start_m']:.2f} m in "
+                    f"{srm['time_s']:.1f} s, no buckle behind the SRM")
+        self.metric("retraction_base_reel_buckles", bool(base["buckled"]), "",
+                    "a base reel buckles the bent body while retracting",
+                    f"buckled after {base['time_s']:.2f} s having retracted "
+                    f"{100 * base['retracted_share']:.1f} %; on a straight body the base reel "
+                    f"retracts {100 * straight['retracted_share']:.0f} % "
+                    f"({'with' if straight['buckled'] else 'without'} a buckle)")
+        fig, axes = new_figure(ncols=2)
+        ax = axes[0, 0]
+        for name, run in (("SRM at the tip", srm), ("base reel", base),
+                          ("base reel, straight body", straight)):
+            ax.plot(run["time"], run["length"], label=name)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("everted length (m)")
+        ax.set_title(f"Retraction at {r.pressure_kpa:g} kPa")
+        ax.legend()
+        ax = axes[0, 1]
+        for name, run in (("SRM, end", srm), ("base reel, at buckle", base)):
+            ax.plot(run["shape"][:, 0], run["shape"][:, 1], ".-", label=name)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.legend()
+        self.figures.append(save(fig, self.out_dir, "retraction.png",
+                                 "Retraction with the SRM at the tip vs with a base reel"))
+
+    def workspace(self):
+        w = self.p.workspace
+        samples = w.samples[:2] if self.quick else w.samples
+        rows = ex.prp_workspace(self.srm, samples, w.grow_kpa, w.settle_s, w.grow_s)
+        errors = [1e3 * r["error_m"] for r in rows]
+        self.metric("prp_tip_error_mm_max", max(errors), "mm",
+                    "largest tip distance, Drake vs eq. 3.10",
+                    f"{len(rows)} (L1, hinge) commands with the simulated L1, L2")
+        self.metric("prp_tip_heading_error_deg_max",
+                    max(abs(np.rad2deg(r["sim"][2] - r["prp"][2])) for r in rows), "deg",
+                    "largest tip-heading difference", "")
+        fig, axes = new_figure()
+        ax = axes[0, 0]
+        for r in rows:
+            line = ax.plot(r["shape"][:, 0], r["shape"][:, 1], ".-", ms=3,
+                           label=f"L1 {100 * r['l1_m']:.0f} cm, {r['hinge_deg']:g} deg")
+            ax.plot(*r["prp"][:2], "o", mfc="none", ms=12, color=line[0].get_color())
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.set_title("Drake bodies; circles: eq. 3.10 tips")
+        ax.legend(fontsize=8)
+        self.figures.append(save(fig, self.out_dir, "workspace_sim.png",
+                                 "Simulated PRP poses vs eq. 3.10"))
+
+    def speed(self):
+        sp = self.p.speed
+        course = self.p.peg_course.course()
+        for count in sp.segments:
+            rtf = ex.real_time_factor(self.ldpe, count, course, sp.pressure_kpa,
+                                      sp.duration_s / (4 if self.quick else 1))
+            self.metric(f"rtf_{count}_segments", rtf, "x real time",
+                        f"real-time factor, {count} segments, three pegs",
+                        f"{self.ldpe.time_step_ms:g} ms SAP steps, 10 ms topology chunks")
+
+    def recording(self):
+        from pydrake.geometry import Meshcat
+
+        rec = self.p.recording
+        meshcat = Meshcat()
+        scenario = ex.peg_scenario(self.srm, rec.pegs, self.p.peg_course.course(),
+                                   self.p.peg_course.srm_tip_gap_cm)
+        sim = VineSimulation(self.srm, scenario, meshcat=meshcat, chunk_s=0.01)
+        sim.visualizer.StartRecording()
+        sim.set_pressure(rec.pressure_kpa)
+        sim.set_reel("out")
+        sim.advance(rec.duration_s / (4 if self.quick else 1))
+        sim.visualizer.StopRecording()
+        sim.visualizer.PublishRecording()
+        (self.out_dir / "peg_course_replay.html").write_text(meshcat.StaticHtml())
+        dot = sim.diagram.GetGraphvizString(max_depth=1)
+        (self.out_dir / "diagram.dot").write_text(dot)
+        svg = "not rendered: Graphviz's dot is not installed"
+        if shutil.which("dot"):
+            import pydot
+
+            (graph,) = pydot.graph_from_dot_data(dot)
+            graph.write_svg(str(self.out_dir / "diagram.svg"))
+            svg = "[diagram.svg](diagram.svg)"
+        self.sections.append(("Replay and diagram", (
+            f"- Meshcat replay of the SRM robot on {rec.pegs} pegs: "
+            "[peg_course_replay.html](peg_course_replay.html) (self-contained page).\n"
+            f"- Drake system diagram: {svg}; Graphviz source [diagram.dot](diagram.dot).")))
+
+
+def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
+    """Runs every experiment and writes figures, the replay and the diagram into ``out_dir``."""
+    state = _Run(params, quick, out_dir)
+    parts = [state.wrap, state.transverse, state.peg_course, state.srm_threshold,
+             state.retraction, state.workspace, state.speed, state.recording]
+    for part in tqdm(parts, desc=NAME, file=sys.stderr, leave=False, disable=None):
+        part()
+    attach_paper_values(NAME, state.metrics)
+    return StudyResult(study=NAME, title=TITLE, quick=quick, seed=seed,
+                       params=dc.asdict(params), metrics=state.metrics, figures=state.figures,
+                       sections=state.sections)
