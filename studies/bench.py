@@ -43,6 +43,8 @@ class Params:
     composite_sections: int = 20
     heatmap_points: int = 4000
     heatmap_orientations: int = 450
+    vine_segments: list[int] = dc.field(default_factory=lambda: [30, 100])
+    vine_sim_s: float = 1.0
 
 
 def validate(params: Params) -> None:
@@ -52,6 +54,10 @@ def validate(params: Params) -> None:
         value = getattr(params, key)
         if value < 1:
             raise ValueError(f"{key} must be an integer >= 1, got {value}")
+    if not params.vine_segments or min(params.vine_segments) < 1:
+        raise ValueError(f"vine_segments must be positive counts, got {params.vine_segments}")
+    if not params.vine_sim_s > 0:
+        raise ValueError(f"vine_sim_s must be > 0, got {params.vine_sim_s}")
 
 
 def bench_entry(name: str):
@@ -142,6 +148,27 @@ def _orientation_heatmap(params: Params, quick: bool) -> dict[str, Metric]:
         "heatmap_orientation_tests_per_s": Metric(count * phi.size / seconds, "1/s",
                                                   "point-orientation tests per second", note),
     }
+
+
+@bench_entry("vine_plant")
+def _vine_plant(params: Params, quick: bool) -> dict[str, Metric]:
+    from pydrake.common.yaml import yaml_load_typed
+
+    from studies import vine_sim
+    from studies.vine_sim.experiments import real_time_factor
+
+    sim_params = yaml_load_typed(schema=vine_sim.Params, filename=str(vine_sim.DEFAULT_PARAMS))
+    robot, _ = vine_sim.study.robots(sim_params)
+    course = sim_params.peg_course.course()
+    duration = params.vine_sim_s / (4 if quick else 1)
+    out = {}
+    for count in params.vine_segments:
+        rtf = real_time_factor(robot, count, course, sim_params.speed.pressure_kpa, duration)
+        out[f"vine_rtf_{count}_segments"] = Metric(
+            rtf, "x real time", f"Drake vine plant, {count} segments, three pegs",
+            f"{duration:g} s simulated, {robot.time_step_ms:g} ms SAP steps; the prototype in "
+            "the design notes reached about 5x (30) and 1.1x (100)")
+    return out
 
 
 def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:

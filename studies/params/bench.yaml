@@ -4,3 +4,5 @@ composite_batch: 100000    # tip positions per composite-model batch
 composite_sections: 20     # path sections of the benchmark path
 heatmap_points: 4000       # workspace points of the orientation heat-map entry
 heatmap_orientations: 450  # tip orientations tested per point
+vine_segments: [30, 100]   # pre-allocated segments of the Drake vine-plant entry
+vine_sim_s: 1.0            # simulated seconds per vine-plant timing

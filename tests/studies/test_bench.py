@@ -4,7 +4,7 @@ from studies import bench
 
 
 def test_registry_has_the_composite_entry():
-    assert "composite_path" in bench.entries()
+    assert {"composite_path", "orientation_heatmap", "vine_plant"} <= set(bench.entries())
 
 
 def test_quick_bench(tmp_path):
@@ -16,6 +16,7 @@ def test_quick_bench(tmp_path):
     # A batch must beat one call per position: the model is vectorized.
     assert metrics["composite_vectorized_over_loop"]["value"] > 1
     assert metrics["composite_peak_memory_mb"]["value"] > 0
+    assert metrics["vine_rtf_30_segments"]["value"] > metrics["vine_rtf_100_segments"]["value"]
 
 
 def test_best_time_and_memory():
