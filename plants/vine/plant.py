@@ -272,8 +272,6 @@ def AddVineRobot(builder, params: VinePlantParams, scenario: Scenario) -> VineRo
     mass = p.segment_mass_g * GRAM
     length = p.segment_length
     kp = p.bending_stiffness_n_m2 / length
-    inertia = mass * length**2
-    kd = 2.0 * p.bend_damping_ratio * np.sqrt(kp * inertia)
     growth_damping = p.area / p.extensibility
     bend_joints, grow_joints, bodies, geometries = [], [], [], []
     for i in range(p.segment_count):
@@ -286,6 +284,10 @@ def AddVineRobot(builder, params: VinePlantParams, scenario: Scenario) -> VineRo
                                              [1, 0, 0], pos_lower_limit=0.0,
                                              pos_upper_limit=length, damping=growth_damping))
         actuator = plant.AddJointActuator(f"bend_{i}", bend, effort_limit=p.wrinkling_moment)
+        # Damp each bend for the whole chain beyond it, straight and full: a
+        # joint near the base swings everything distal of it.
+        arms = np.arange(1, p.segment_count - i + 1) * length
+        kd = 2.0 * p.bend_damping_ratio * np.sqrt(kp * mass * np.sum(arms**2))
         actuator.set_controller_gains(PdControllerGains(p=kp, d=kd))
         geometries.append(plant.RegisterCollisionGeometry(
             body, RigidTransform(), Sphere(p.radius), f"segment_{i}", contact))

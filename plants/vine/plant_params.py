@@ -68,7 +68,8 @@ class VinePlantParams:
             kPa above the threshold.
         bending_stiffness_n_m2: EI of the inflated body, sets the bend
             joints' stiffness EI / segment length below the wrinkling cap.
-        bend_damping_ratio: damping of the bend joints relative to critical.
+        bend_damping_ratio: damping of each bend joint relative to critical
+            for the inertia of the full chain beyond it.
         wrinkling_pressure_kpa: pressure of the wrinkling-moment cap pi P r^3
             (eq. 2.4). Drake's actuator limits are fixed at build time, so the
             cap uses this pressure; build a plant per operating pressure.

@@ -95,3 +95,10 @@ recording:
   pegs: 3
   pressure_kpa: 0.45
   duration_s: 2.0
+
+anchored:                        # eq. 3.11 with one obstacle; chosen geometry
+  supported_cm: 40.0
+  support_deg: 45.0
+  free_cm: 20.0
+  hinge_deg: -60.0
+  peg_radius_cm: 2.5

@@ -277,3 +277,46 @@ def real_time_factor(robot: VinePlantParams, segments: int, course: dict, pressu
     start = time.perf_counter()
     sim.advance(duration_s)
     return duration_s / (time.perf_counter() - start)
+
+
+def anchored_workspace(robot: VinePlantParams, supported_cm: float, support_deg: float,
+                       free_cm: float, hinge_deg: float, peg_radius_cm: float, grow_kpa: float,
+                       settle_s: float, grow_s: float) -> dict:
+    """Eq. 3.11 with one obstacle: a peg outside a bend holds it while the SRM works beyond.
+
+    The body is laid straight for ``supported_cm`` and bent by
+    ``support_deg``; a peg touches the outer side of the body one segment
+    past the bend. The body then runs straight for ``free_cm`` plus the SRM's
+    distal part. The laid shape is the body's rest shape: in this planar
+    model nothing else (no floor friction) stops a straight-rest body from
+    swinging about its base, whose joints carry at most pi P r^3. The hinge
+    then turns and the body grows on; the bend at the peg must survive it.
+    """
+    distal = robot.srm.distal_cm
+    spec = PathSpec(sections=[PathSection(length_cm=supported_cm, turn_deg=support_deg),
+                              PathSection(length_cm=free_cm + distal)])
+    angle = np.deg2rad(support_deg)
+    along = np.array([np.cos(angle), np.sin(angle)])
+    outward = np.array([np.sin(angle), -np.cos(angle)]) * np.sign(support_deg)
+    centre = (np.array([supported_cm, 0.0]) + robot.segment_length_cm * along
+              + outward * (peg_radius_cm + robot.diameter_cm / 2))
+    peg = Obstacle(kind="peg", x_cm=float(centre[0]), y_cm=float(centre[1]),
+                   radius_cm=peg_radius_cm)
+    scenario = Scenario(initial_path=spec, hold_initial_shape=True, obstacles=[peg])
+    sim = VineSimulation(robot, scenario, chunk_s=0.01)
+    support_joint = int(np.argmax(np.abs(sim.bend_angles())))
+    sim.set_pressure(grow_kpa)
+    sim.set_reel("lock")
+    sim.set_hinge(hinge_deg)
+    sim.advance(settle_s)
+    sim.set_reel("out")
+    sim.advance(grow_s)
+    x, y, phi = sim.tip_pose()
+    held = float(np.rad2deg(sim.bend_angles()[support_joint]))
+    supported = supported_cm * CM
+    l1 = sim.srm_front - distal * CM
+    lengths = [supported, l1 - supported, sim.length() - l1]
+    px, py, pphi = chain_tip(lengths, [0.0, np.deg2rad(support_deg), np.deg2rad(hinge_deg)])
+    return dict(sim=(x, y, phi), eq311=(float(px), float(py), float(pphi)),
+                error_m=float(np.hypot(x - px, y - py)), support_held_deg=held,
+                support_deg=support_deg, shape=sim.segment_positions(), peg=centre * CM)

@@ -62,6 +62,15 @@ class Workspace:
 
 
 @dc.dataclass
+class Anchored:
+    supported_cm: float = 40.0
+    support_deg: float = 45.0
+    free_cm: float = 20.0
+    hinge_deg: float = -60.0
+    peg_radius_cm: float = 2.5
+
+
+@dc.dataclass
 class Speed:
     segments: list[int] = dc.field(default_factory=lambda: [30, 100])
     pressure_kpa: float = 4.0
@@ -86,6 +95,7 @@ class Params:
     srm_threshold: SrmThreshold = dc.field(default_factory=SrmThreshold)
     retraction: Retraction = dc.field(default_factory=Retraction)
     workspace: Workspace = dc.field(default_factory=Workspace)
+    anchored: Anchored = dc.field(default_factory=Anchored)
     speed: Speed = dc.field(default_factory=Speed)
     recording: Recording = dc.field(default_factory=Recording)
 
@@ -139,6 +149,11 @@ def validate(params: Params) -> None:
                          closed_high=True)
     for key in ("grow_kpa", "settle_s", "grow_s"):
         require_positive(f"workspace.{key}", getattr(ws, key))
+    a = params.anchored
+    for key in ("supported_cm", "free_cm", "peg_radius_cm"):
+        require_positive(f"anchored.{key}", getattr(a, key))
+    require_in_range("anchored.support_deg", a.support_deg, -120.0, 120.0, closed_high=True)
+    require_in_range("anchored.hinge_deg", a.hinge_deg, lower, upper, closed_high=True)
     sp = params.speed
     if not sp.segments or min(sp.segments) < 1:
         raise ValueError(f"speed.segments must be positive counts, got {sp.segments}")

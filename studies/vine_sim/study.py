@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from matplotlib.patches import Circle
 from tqdm import tqdm
 
 from plants.common.units import CM, KPA
@@ -199,6 +200,14 @@ class _Run:
         self.metric("prp_tip_error_mm_max", max(errors), "mm",
                     "largest tip distance, Drake vs eq. 3.10",
                     f"{len(rows)} (L1, hinge) commands with the simulated L1, L2")
+        a = self.p.anchored
+        anchored = ex.anchored_workspace(self.srm, a.supported_cm, a.support_deg, a.free_cm,
+                                         a.hinge_deg, a.peg_radius_cm, w.grow_kpa, w.settle_s,
+                                         w.grow_s)
+        self.metric("anchored_tip_error_mm", 1e3 * anchored["error_m"], "mm",
+                    "tip distance, Drake vs eq. 3.11 with one obstacle",
+                    f"bend of {a.support_deg:g} deg at a peg, hinge {a.hinge_deg:g} deg; the "
+                    f"bend held at {anchored['support_held_deg']:.1f} deg")
         self.metric("prp_tip_heading_error_deg_max",
                     max(abs(np.rad2deg(r["sim"][2] - r["prp"][2])) for r in rows), "deg",
                     "largest tip-heading difference", "")
@@ -208,10 +217,14 @@ class _Run:
             line = ax.plot(r["shape"][:, 0], r["shape"][:, 1], ".-", ms=3,
                            label=f"L1 {100 * r['l1_m']:.0f} cm, {r['hinge_deg']:g} deg")
             ax.plot(*r["prp"][:2], "o", mfc="none", ms=12, color=line[0].get_color())
+        line = ax.plot(anchored["shape"][:, 0], anchored["shape"][:, 1], ".-", ms=3,
+                       label="anchored on a peg")
+        ax.plot(*anchored["eq311"][:2], "s", mfc="none", ms=12, color=line[0].get_color())
+        ax.add_patch(Circle(anchored["peg"], a.peg_radius_cm * CM, color="gray"))
         ax.set_aspect("equal")
         ax.set_xlabel("x (m)")
         ax.set_ylabel("y (m)")
-        ax.set_title("Drake bodies; circles: eq. 3.10 tips")
+        ax.set_title("Drake bodies; circles: eq. 3.10 tips, square: eq. 3.11")
         ax.legend(fontsize=8)
         self.figures.append(save(fig, self.out_dir, "workspace_sim.png",
                                  "Simulated PRP poses vs eq. 3.10"))
