@@ -5,6 +5,9 @@
 # (vine-environment defaults), overriding the robots' values below.
 tail_constants_from_chapter2: true
 
+# The Fig. 3.2 operating sequence (a Scenario YAML), relative to studies/params/.
+sequence_scenario: vine_scenarios/fig3_2_sequence.yaml
+
 ldpe_robot:                      # the 2.4 cm LDPE robot of Ch. 2
   diameter_cm: 2.4
   segment_count: 60

@@ -87,6 +87,7 @@ class Recording:
 @dc.dataclass
 class Params:
     tail_constants_from_chapter2: bool = True
+    sequence_scenario: str = "vine_scenarios/fig3_2_sequence.yaml"
     ldpe_robot: VinePlantParams = dc.field(default_factory=VinePlantParams)
     srm_robot: VinePlantParams = dc.field(default_factory=lambda: VinePlantParams(reel="srm"))
     wrap: WrapTest = dc.field(default_factory=WrapTest)
@@ -159,6 +160,8 @@ def validate(params: Params) -> None:
         raise ValueError(f"speed.segments must be positive counts, got {sp.segments}")
     require_positive("speed.pressure_kpa", sp.pressure_kpa)
     require_positive("speed.duration_s", sp.duration_s)
+    if not params.sequence_scenario:
+        raise ValueError("sequence_scenario must name a scenario YAML file")
     rec = params.recording
     if rec.pegs < 1:
         raise ValueError(f"recording.pegs must be >= 1, got {rec.pegs}")

@@ -14,11 +14,12 @@ from pathlib import Path
 
 import numpy as np
 from matplotlib.patches import Circle
+from pydrake.common.yaml import yaml_load_typed
 from tqdm import tqdm
 
 from plants.common.units import CM, KPA
 from plants.vine.buckling import theta_min
-from plants.vine.plant_params import VinePlantParams
+from plants.vine.plant_params import Scenario, VinePlantParams
 from plants.vine.simulation import VineSimulation
 from studies.plotting import new_figure, save
 from studies.report import Metric, StudyResult, attach_paper_values
@@ -26,6 +27,7 @@ from studies.vine_environment.constants import tail_constants
 from studies.vine_sim import experiments as ex
 from studies.vine_sim.params import Params
 
+PARAMS_DIR = Path(__file__).parents[1] / "params"
 NAME = "vine-sim"
 TITLE = "Drake vine robot with SRM against the closed forms (Ch. 2-3)"
 
@@ -229,6 +231,51 @@ class _Run:
         self.figures.append(save(fig, self.out_dir, "workspace_sim.png",
                                  "Simulated PRP poses vs eq. 3.10"))
 
+    def sequence(self):
+        path = Path(self.p.sequence_scenario)
+        if not path.is_absolute():
+            path = PARAMS_DIR / path
+        scenario = yaml_load_typed(schema=Scenario, filename=str(path))
+        if self.quick:
+            scenario = dc.replace(scenario, commands=[
+                dc.replace(c, duration_s=c.duration_s / 4) for c in scenario.commands])
+        sim = VineSimulation(self.srm, scenario, chunk_s=0.01)
+        log = sim.run().arrays()
+        ends = np.cumsum([c.duration_s for c in scenario.commands])
+        index = [int(np.searchsorted(log["time"], t - 1e-9)) for t in ends]
+        self.metric("sequence_lengths_cm", [100 * log["length"][i] for i in index], "cm",
+                    "everted length at the end of each command (Fig. 3.2 sequence)",
+                    "grow, advance the SRM, bend, grow past the peg, retract")
+        self.metric("sequence_srm_travel_cm",
+                    100 * float(log["srm_front"][index[1]] - log["srm_front"][index[0]]), "cm",
+                    "SRM travel while the reel is locked at high pressure",
+                    "eq. 3.9: pulled toward the tip")
+        fig, axes = new_figure(ncols=2)
+        ax = axes[0, 0]
+        ax.plot(log["time"], 100 * log["length"], label="everted length")
+        ax.plot(log["time"], 100 * log["srm_front"], label="SRM front")
+        for t in ends[:-1]:
+            ax.axvline(t, color="gray", lw=0.5)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("arc length (cm)")
+        twin = ax.twinx()
+        twin.plot(log["time"], log["pressure"] / KPA, "k:", label="pressure")
+        twin.set_ylabel("pressure (kPa)")
+        ax.legend(loc="upper left")
+        ax.set_title("Operating sequence of Fig. 3.2")
+        ax = axes[0, 1]
+        tip = np.asarray(log["tip_xy"])
+        ax.plot(tip[:, 0], tip[:, 1], "-", label="tip path")
+        for obstacle in scenario.obstacles:
+            ax.add_patch(Circle((obstacle.x_cm * CM, obstacle.y_cm * CM),
+                                obstacle.radius_cm * CM, color="gray"))
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.legend()
+        self.figures.append(save(fig, self.out_dir, "sequence.png",
+                                 "Fig. 3.2 operating sequence run from its YAML"))
+
     def speed(self):
         sp = self.p.speed
         course = self.p.peg_course.course()
@@ -273,7 +320,7 @@ def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult
     """Runs every experiment and writes figures, the replay and the diagram into ``out_dir``."""
     state = _Run(params, quick, out_dir)
     parts = [state.wrap, state.transverse, state.peg_course, state.srm_threshold,
-             state.retraction, state.workspace, state.speed, state.recording]
+             state.retraction, state.workspace, state.sequence, state.speed, state.recording]
     for part in tqdm(parts, desc=NAME, file=sys.stderr, leave=False, disable=None):
         part()
     attach_paper_values(NAME, state.metrics)
