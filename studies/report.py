@@ -64,6 +64,26 @@ class StudyResult:
     sections: list[tuple[str, str]] = dc.field(default_factory=list)
 
 
+class ResultCollector:
+    """What the parts of one study run add to: metrics, figures, report sections."""
+
+    def __init__(self, out_dir: Path):
+        self.out_dir = Path(out_dir)
+        self.metrics: dict[str, Metric] = {}
+        self.figures: list[Figure] = []
+        self.sections: list[tuple[str, str]] = []
+
+    def metric(self, key, value, unit="", label="", note=""):
+        self.metrics[key] = Metric(value=value, unit=unit, label=label, note=note)
+
+    def result(self, study: str, title: str, quick: bool, seed: int, params) -> StudyResult:
+        """The StudyResult, with the dissertation's numbers attached."""
+        attach_paper_values(study, self.metrics)
+        return StudyResult(study=study, title=title, quick=quick, seed=seed,
+                           params=dc.asdict(params), metrics=self.metrics,
+                           figures=self.figures, sections=self.sections)
+
+
 def load_dissertation_numbers(study: str) -> dict[str, dict]:
     """The dissertation's numbers for ``study``: {key: {paper, source}}."""
     with open(DISSERTATION_FILE) as f:

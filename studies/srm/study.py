@@ -6,7 +6,6 @@ pressure on the serpentine peg course (eq. 3.1), and the PRP workspace and
 tip-orientation ranges (eqs. 3.10-3.11) against a constant-curvature robot.
 """
 
-import dataclasses as dc
 import sys
 from pathlib import Path
 
@@ -42,7 +41,7 @@ from plants.vine.srm import (
     steering_torque,
 )
 from studies.plotting import new_figure, save
-from studies.report import Metric, StudyResult, attach_paper_values
+from studies.report import ResultCollector, StudyResult, attach_paper_values
 from studies.srm.params import Params
 from studies.vine_environment.constants import tail_constants
 
@@ -55,20 +54,14 @@ def _slope(x, y) -> float:
     return float(np.polyfit(np.log(x), np.log(y), 1)[0])
 
 
-class _Run:
+class _Run(ResultCollector):
     """State shared by the parts of one study run."""
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
+        super().__init__(out_dir)
         self.p = params
         self.quick = quick
         self.rng = np.random.default_rng(seed)
-        self.out_dir = Path(out_dir)
-        self.metrics: dict[str, Metric] = {}
-        self.figures = []
-        self.sections: list[tuple[str, str]] = []
-
-    def metric(self, key, value, unit="", label="", note=""):
-        self.metrics[key] = Metric(value=value, unit=unit, label=label, note=note)
 
     # ---------------------------------------------------------------- spool
     def spool(self):
@@ -435,6 +428,4 @@ def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult
         part()
     attach_paper_values(NAME, state.metrics)
     state.sections.append(("Where we differ from the dissertation, and why", _differences(state)))
-    return StudyResult(study=NAME, title=TITLE, quick=quick, seed=seed,
-                       params=dc.asdict(params), metrics=state.metrics, figures=state.figures,
-                       sections=state.sections)
+    return state.result(NAME, TITLE, quick, seed, params)

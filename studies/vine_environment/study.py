@@ -40,7 +40,7 @@ from plants.vine.path import (
 )
 from studies.plotting import new_figure, save
 from studies.report import (
-    Metric,
+    ResultCollector,
     StudyResult,
     attach_paper_values,
     format_value,
@@ -62,21 +62,15 @@ class Calibration:
     wall_thickness: float
 
 
-class _Run:
+class _Run(ResultCollector):
     """State shared by the parts of one study run."""
 
     def __init__(self, params: Params, quick: bool, out_dir: Path):
+        super().__init__(out_dir)
         self.p = params
         self.quick = quick
-        self.out_dir = Path(out_dir)
-        self.metrics: dict[str, Metric] = {}
-        self.figures = []
-        self.sections: list[tuple[str, str]] = []
         self.cal: Calibration | None = None
         self.diag: dict = {}
-
-    def metric(self, key, value, unit="", label="", note=""):
-        self.metrics[key] = Metric(value=value, unit=unit, label=label, note=note)
 
     def step(self, path_step_cm: float) -> float:
         return (5.0 if self.quick else 1.0) * path_step_cm * CM
@@ -575,7 +569,5 @@ def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult
     attach_paper_values(NAME, state.metrics)
     state.sections.append(("Where we differ from the dissertation, and why",
                            state.differences()))
-    return StudyResult(study=NAME, title=TITLE, quick=quick, seed=seed,
-                       params=dc.asdict(params), metrics=state.metrics, figures=state.figures,
-                       sections=state.sections)
+    return state.result(NAME, TITLE, quick, seed, params)
 

@@ -226,6 +226,16 @@ def retraction(robot: VinePlantParams, course: dict, pressure_kpa: float, durati
                 shape=sim.segment_positions())
 
 
+def _bend_then_grow(sim: VineSimulation, hinge_deg, grow_kpa, settle_s, grow_s) -> None:
+    """Turns the hinge with the reel locked, then reels out at ``grow_kpa``."""
+    sim.set_pressure(grow_kpa)
+    sim.set_reel("lock")
+    sim.set_hinge(hinge_deg)
+    sim.advance(settle_s)
+    sim.set_reel("out")
+    sim.advance(grow_s)
+
+
 def prp_workspace(robot: VinePlantParams, samples, grow_kpa: float, settle_s: float,
                   grow_s: float) -> list[dict]:
     """Grow L1 with the SRM at the tip, bend the hinge, grow on; compare with eq. 3.10."""
@@ -236,12 +246,7 @@ def prp_workspace(robot: VinePlantParams, samples, grow_kpa: float, settle_s: fl
         scenario = Scenario(initial_path=PathSpec(sections=[PathSection(length_cm=length)]),
                             hold_initial_shape=False)
         sim = VineSimulation(robot, scenario, chunk_s=0.01)
-        sim.set_pressure(grow_kpa)
-        sim.set_reel("lock")
-        sim.set_hinge(hinge_deg)
-        sim.advance(settle_s)
-        sim.set_reel("out")
-        sim.advance(grow_s)
+        _bend_then_grow(sim, hinge_deg, grow_kpa, settle_s, grow_s)
         x, y, phi = sim.tip_pose()
         shape = sim.segment_positions()
         hinge_s = sim.srm_front - distal * CM
@@ -305,12 +310,7 @@ def anchored_workspace(robot: VinePlantParams, supported_cm: float, support_deg:
     scenario = Scenario(initial_path=spec, hold_initial_shape=True, obstacles=[peg])
     sim = VineSimulation(robot, scenario, chunk_s=0.01)
     support_joint = int(np.argmax(np.abs(sim.bend_angles())))
-    sim.set_pressure(grow_kpa)
-    sim.set_reel("lock")
-    sim.set_hinge(hinge_deg)
-    sim.advance(settle_s)
-    sim.set_reel("out")
-    sim.advance(grow_s)
+    _bend_then_grow(sim, hinge_deg, grow_kpa, settle_s, grow_s)
     x, y, phi = sim.tip_pose()
     held = float(np.rad2deg(sim.bend_angles()[support_joint]))
     supported = supported_cm * CM

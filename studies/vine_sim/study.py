@@ -22,7 +22,7 @@ from plants.vine.buckling import theta_min
 from plants.vine.plant_params import Scenario, VinePlantParams
 from plants.vine.simulation import VineSimulation
 from studies.plotting import new_figure, save
-from studies.report import Metric, StudyResult, attach_paper_values
+from studies.report import ResultCollector, StudyResult
 from studies.vine_environment.constants import tail_constants
 from studies.vine_sim import experiments as ex
 from studies.vine_sim.params import Params
@@ -44,19 +44,15 @@ def robots(params: Params) -> tuple[VinePlantParams, VinePlantParams]:
     return ldpe, srm
 
 
-class _Run:
+class _Run(ResultCollector):
+    """State shared by the experiments of one study run."""
+
     def __init__(self, params: Params, quick: bool, out_dir: Path):
+        super().__init__(out_dir)
         self.p = params
         self.quick = quick
-        self.out_dir = Path(out_dir)
         self.ldpe, self.srm = robots(params)
         self.base = dc.replace(self.srm, reel="base")
-        self.metrics: dict[str, Metric] = {}
-        self.figures = []
-        self.sections: list[tuple[str, str]] = []
-
-    def metric(self, key, value, unit="", label="", note=""):
-        self.metrics[key] = Metric(value=value, unit=unit, label=label, note=note)
 
     def wrap(self):
         w = self.p.wrap
@@ -323,7 +319,4 @@ def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult
              state.retraction, state.workspace, state.sequence, state.speed, state.recording]
     for part in tqdm(parts, desc=NAME, file=sys.stderr, leave=False, disable=None):
         part()
-    attach_paper_values(NAME, state.metrics)
-    return StudyResult(study=NAME, title=TITLE, quick=quick, seed=seed,
-                       params=dc.asdict(params), metrics=state.metrics, figures=state.figures,
-                       sections=state.sections)
+    return state.result(NAME, TITLE, quick, seed, params)
