@@ -14,6 +14,7 @@ STUDIES = {
     "vine-environment": "studies.vine_environment",
     "srm": "studies.srm",
     "vine-sim": "studies.vine_sim",
+    "arm-plant": "studies.arm_plant",
     "bench": "studies.bench",
 }
 

@@ -45,6 +45,7 @@ class Params:
     heatmap_orientations: int = 450
     vine_segments: list[int] = dc.field(default_factory=lambda: [30, 100])
     vine_sim_s: float = 1.0
+    arm_training_s: float = 30.0
 
 
 def validate(params: Params) -> None:
@@ -56,6 +57,8 @@ def validate(params: Params) -> None:
             raise ValueError(f"{key} must be an integer >= 1, got {value}")
     if not params.vine_segments or min(params.vine_segments) < 1:
         raise ValueError(f"vine_segments must be positive counts, got {params.vine_segments}")
+    if not params.arm_training_s > 0:
+        raise ValueError(f"arm_training_s must be > 0, got {params.arm_training_s}")
     if not params.vine_sim_s > 0:
         raise ValueError(f"vine_sim_s must be > 0, got {params.vine_sim_s}")
 
@@ -168,6 +171,31 @@ def _vine_plant(params: Params, quick: bool) -> dict[str, Metric]:
             rtf, "x real time", f"Drake vine plant, {count} segments, three pegs",
             f"{duration:g} s simulated, {robot.time_step_ms:g} ms SAP steps; the prototype in "
             "the design notes reached about 5x (30) and 1.1x (100)")
+    return out
+
+
+@bench_entry("arm_plant")
+def _arm_plant(params: Params, quick: bool) -> dict[str, Metric]:
+    from plants.arm.params import load_arm
+    from plants.arm.sensors import MarkerParams
+    from plants.arm.training import step_episode
+
+    out = {}
+    seconds = params.arm_training_s / (6 if quick else 1)
+    for name in ("robot1", "robot2"):
+        arm = load_arm(name)
+        hold = 2.0
+        steps = max(1, int(round(seconds / hold)))
+        start = time.perf_counter()
+        step_episode(arm, MarkerParams(count=4), 0, steps, hold, 60.0, 0.5)
+        wall = time.perf_counter() - start
+        simulated = steps * hold
+        out[f"arm_rtf_{name}"] = Metric(simulated / wall, "x real time",
+                                        f"{name} under step inputs, 1 kHz SAP plant",
+                                        f"{simulated:g} s simulated")
+        out[f"arm_5min_training_s_{name}"] = Metric(
+            wall * 300.0 / simulated, "s", f"{name}: wall time for 5 minutes of training data",
+            f"scaled from {simulated:g} s simulated")
     return out
 
 

@@ -38,3 +38,10 @@ vine-sim:
   srm_threshold_sim_kpa: {paper: 0.39, source: "Sec. 3.6.3, measured 0.39 +/- 0.04 (predicted 0.41)"}
   retraction_srm_full_length: {paper: true, source: "Sec. 3.3, 3.7"}
   retraction_base_reel_buckles: {paper: true, source: "Sec. 3.2 (ref. 68)"}
+
+arm-plant:
+  r1_max_curvature_deg: {paper: 110, source: "Sec. 4.3.5"}
+  r2_max_curvature_deg: {paper: 180, source: "Sec. 4.3.5"}
+  r1_time_to_max_deflection_s: {paper: 0.5, source: "Fig. 4.7 (under half a second)"}
+  r2_time_to_max_deflection_s: {paper: 0.5, source: "Fig. 4.7 (under half a second)"}
+  training_samples_5min: {paper: 18000, source: "Sec. 4.3.1"}

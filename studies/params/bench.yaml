@@ -6,3 +6,4 @@ heatmap_points: 4000       # workspace points of the orientation heat-map entry
 heatmap_orientations: 450  # tip orientations tested per point
 vine_segments: [30, 100]   # pre-allocated segments of the Drake vine-plant entry
 vine_sim_s: 1.0            # simulated seconds per vine-plant timing
+arm_training_s: 30.0       # simulated seconds of step training per arm entry

@@ -4,7 +4,8 @@ from studies import bench
 
 
 def test_registry_has_the_composite_entry():
-    assert {"composite_path", "orientation_heatmap", "vine_plant"} <= set(bench.entries())
+    assert {"composite_path", "orientation_heatmap", "vine_plant", "arm_plant"} <= set(
+        bench.entries())
 
 
 def test_quick_bench(tmp_path):
@@ -17,6 +18,7 @@ def test_quick_bench(tmp_path):
     assert metrics["composite_vectorized_over_loop"]["value"] > 1
     assert metrics["composite_peak_memory_mb"]["value"] > 0
     assert metrics["vine_rtf_30_segments"]["value"] > metrics["vine_rtf_100_segments"]["value"]
+    assert metrics["arm_5min_training_s_robot1"]["value"] > 0
 
 
 def test_best_time_and_memory():

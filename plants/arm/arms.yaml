@@ -1,0 +1,49 @@
+# The two soft arms of Haggerty 2023, Ch. 4 (Sec. 4.2.3, 4.3.5, App. A).
+# Values the text gives are marked with their section; the rest are chosen
+# (with the reason) or fitted. A third arm is another named entry here.
+
+robot2: &helical                 # the helical arm of Sec. 4.2.3, recycled as Robot 2
+  name: robot2
+  length_cm: 53.0                # Sec. 4.3.5
+  segment_count: 12
+  body_diameter_cm: 2.0          # Sec. 4.2.3
+  body_mass_g: 12.0              # Sec. 4.2.3: arm with three muscles
+  tip_mass_g: 40.0               # Sec. 4.2.3
+  body_pressure_kpa: 100.0       # Sec. 4.2.4 / 4.3.5
+  # Chosen: axial membrane stiffness of 30 denier sil-nylon along its threads,
+  # about 30 kN/m (tensile modulus ~0.5-1 GPa at ~40 um); EI = E t pi r^3.
+  membrane_stiffness_n_per_m: 30000.0
+  # Chosen: the body's weave runs axially, so it is "torsionally compliant"
+  # (Sec. 4.3.5): shear stiffness a tenth of the axial one.
+  twist_membrane_stiffness_n_per_m: 3000.0
+  twist: true
+  damping_ratio: 0.1             # chosen: fabric structural damping (the probe's arm: 0.13)
+  muscles:                       # three muscles with differing helical offsets (Sec. 4.2.3)
+    - {angle_deg: 0.0, helix_deg: 20.0, diameter_cm: 1.25}
+    - {angle_deg: 120.0, helix_deg: 30.0, diameter_cm: 1.25}
+    - {angle_deg: 240.0, helix_deg: 40.0, diameter_cm: 1.25}
+  antagonist_pairs: []           # the three helical muscles have no antagonists
+  muscle_max_contraction: 0.35   # Sec. 4.3.5
+  # Fitted (plants.arm.calibration.fit_force_factor): one muscle at the top of
+  # the duty range, the others at the floor, bends the body 180 deg (Sec. 4.3.5).
+  muscle_force_factor: 0.223
+  muscle_pressure_max_kpa: 200.0 # Sec. 4.2.4
+  valve_time_constant_ms: 10.0   # Sec. 4.3.5: valves respond in under 10 ms
+  duty_range: [0.3, 0.85]        # Sec. 4.2.4
+  time_step_ms: 1.0
+
+robot1:
+  <<: *helical
+  name: robot1
+  length_cm: 45.0                # Sec. 4.3.5
+  body_diameter_cm: 3.25         # chosen: 6.25 cm maximum diameter = body + two 1.5 cm muscles
+  body_mass_g: 60.0              # chosen: a larger body, four muscles and four tracker sets
+  tip_mass_g: 0.0
+  twist: false
+  muscles:                       # two antagonistic pairs along the body
+    - {angle_deg: 0.0, helix_deg: 0.0, diameter_cm: 1.5}
+    - {angle_deg: 180.0, helix_deg: 0.0, diameter_cm: 1.5}
+    - {angle_deg: 90.0, helix_deg: 0.0, diameter_cm: 1.5}
+    - {angle_deg: 270.0, helix_deg: 0.0, diameter_cm: 1.5}
+  antagonist_pairs: [[0, 1], [2, 3]]
+  muscle_force_factor: 0.383     # fitted likewise, to 110 deg (Sec. 4.3.5)

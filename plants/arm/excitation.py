@@ -1,0 +1,83 @@
+"""Training inputs for the soft arms (Sec. 4.2.5, 4.3.5): held random steps, Gaussian sums.
+
+Steps: each muscle's duty cycle jumps to a random level that is held long
+enough for the transients to die out (the dissertation: about 50 steps in
+5 minutes). The last ``settle_s`` of every hold is marked settled; those
+samples train the static Koopman operator.
+
+Co-contraction: with independent random inputs a settled pose does not fix
+how hard the antagonists co-contract, which biases a static map when the
+force law has thresholds. ``complementary`` sets each antagonist to the
+mirror of its partner within the duty range; ``floor`` keeps one muscle of
+each pair at the floor.
+
+Gaussian sum: 150 Gaussians of random centre, width and sign superimposed
+per muscle and scaled into the duty range, a smooth signal that explores the
+configuration space without overshoot (Sec. 4.2.5).
+"""
+
+import numpy as np
+
+from plants.common.validation import require_positive
+
+CO_CONTRACTION = ("independent", "complementary", "floor")
+
+
+def _pairs_ok(pairs, muscles: int):
+    for pair in pairs:
+        if len(pair) != 2 or not all(0 <= m < muscles for m in pair) or pair[0] == pair[1]:
+            raise ValueError(f"antagonist pair {pair!r} must name two different muscles "
+                             f"among {muscles}")
+
+
+def step_inputs(rng: np.random.Generator, muscles: int, steps: int, hold_s: float,
+                rate_hz: float, duty_range, settle_s: float = 1.0,
+                co_contraction: str = "independent", pairs=()):
+    """Held random steps at ``rate_hz``.
+
+    Returns:
+        (inputs (T, muscles), settled (T,) bool, step index (T,) int).
+    """
+    if steps < 1:
+        raise ValueError(f"steps must be >= 1, got {steps}")
+    require_positive("hold_s", hold_s)
+    require_positive("rate_hz", rate_hz)
+    if not 0 <= settle_s < hold_s:
+        raise ValueError(f"settle_s must lie in [0, hold_s), got {settle_s}")
+    if co_contraction not in CO_CONTRACTION:
+        raise ValueError(f"co_contraction must be one of {CO_CONTRACTION}, got {co_contraction!r}")
+    _pairs_ok(pairs, muscles)
+    low, high = duty_range
+    levels = rng.uniform(low, high, size=(steps, muscles))
+    for a, b in pairs:
+        if co_contraction == "complementary":
+            levels[:, b] = low + high - levels[:, a]
+        elif co_contraction == "floor":
+            floor_a = rng.random(steps) < 0.5
+            levels[floor_a, a] = low
+            levels[~floor_a, b] = low
+    per_step = int(round(hold_s * rate_hz))
+    settled_from = per_step - int(round(settle_s * rate_hz))
+    inputs = np.repeat(levels, per_step, axis=0)
+    within = np.tile(np.arange(per_step), steps)
+    return inputs, within >= settled_from, np.repeat(np.arange(steps), per_step)
+
+
+def gaussian_inputs(rng: np.random.Generator, muscles: int, duration_s: float, rate_hz: float,
+                    duty_range, gaussians: int = 150):
+    """A smooth random signal per muscle: ``gaussians`` superimposed, scaled into the range."""
+    require_positive("duration_s", duration_s)
+    if gaussians < 1:
+        raise ValueError(f"gaussians must be >= 1, got {gaussians}")
+    t = np.arange(int(round(duration_s * rate_hz))) / rate_hz
+    low, high = duty_range
+    out = np.empty((t.size, muscles))
+    for m in range(muscles):
+        centres = rng.uniform(0.0, duration_s, gaussians)
+        widths = rng.uniform(0.01, 0.05, gaussians) * duration_s
+        signs = rng.normal(size=gaussians)
+        signal = (signs[None] * np.exp(-0.5 * ((t[:, None] - centres[None]) / widths[None]) ** 2)
+                  ).sum(axis=1)
+        span = np.ptp(signal) or 1.0
+        out[:, m] = low + (high - low) * (signal - signal.min()) / span
+    return out

@@ -1,0 +1,208 @@
+"""Fabric pneumatic muscles: force law, valve lag, and their forces on the arm.
+
+Force law. A fabric pneumatic artificial muscle (fPAM, Naclerio and Hawkes,
+RA-L 2020) shortens like a McKibben muscle when inflated. We use the
+McKibben law of Chou and Hannaford (IEEE TRA 1996) for a braid angle theta_0
+at rest:
+
+    F = eta P (pi D^2 / 4) [3 (1 - eps)^2 cot^2(theta_0) - csc^2(theta_0)],
+
+tension only (F >= 0). theta_0 is set by the muscle's free contraction
+eps_max (zero force): cos(theta_0) = 1 / (sqrt(3) (1 - eps_max)); the
+dissertation gives eps_max = 35 % (Sec. 4.3.5). eta, the share of the ideal
+force that a fabric muscle delivers, is not given and is fitted per arm.
+
+Valves. Each muscle's pressure follows its valve's set point with a
+first-order lag; the set point is the duty cycle mapped linearly from the
+valves' active region [u_low, u_high] onto [0, p_max] (exhaust at 1 - u).
+
+Forces. A muscle runs along the body at a radius, through attachment points
+at the top of every segment and at the tip; between two successive points it
+pulls both with its tension, equal and opposite. A helical muscle's
+attachment angle turns along the body, so its pull also twists the arm.
+"""
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.math import RigidTransform
+from pydrake.multibody.math import SpatialForce
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+from plants.common.validation import require_in_range, require_positive
+
+
+def braid_angle(max_contraction):
+    """theta_0 (rad) at which the Chou-Hannaford force vanishes at ``max_contraction``."""
+    eps = require_in_range("max_contraction", max_contraction, 0.01, 1.0 - 1 / np.sqrt(3))
+    return np.arccos(1.0 / (np.sqrt(3.0) * (1.0 - eps)))
+
+
+def muscle_tension(pressure, contraction, diameter, max_contraction, force_factor=1.0):
+    """Tension (N) of a muscle at gauge ``pressure`` (Pa) and ``contraction`` (-).
+
+    Args:
+        pressure: muscle gauge pressure (Pa), >= 0.
+        contraction: eps = 1 - length / rest length; negative when stretched.
+        diameter: muscle diameter D (m).
+        max_contraction: free contraction eps_max.
+        force_factor: eta, share of the ideal McKibben force.
+    """
+    pressure = np.asarray(pressure, dtype=float)
+    if np.any(pressure < 0) or not np.all(np.isfinite(pressure)):
+        raise ValueError(f"pressure must be finite and >= 0, got {pressure!r}")
+    diameter = require_positive("diameter", diameter)
+    force_factor = require_positive("force_factor", force_factor)
+    theta = braid_angle(max_contraction)
+    stretch = (1.0 - np.asarray(contraction)) ** 2
+    shape = 3.0 * stretch / np.tan(theta) ** 2 - 1.0 / np.sin(theta) ** 2
+    return force_factor * pressure * np.pi * diameter**2 / 4.0 * np.maximum(shape, 0.0)
+
+
+def _cross(a, b):
+    """Row-wise cross product over the last axis (faster than np.cross for small arrays)."""
+    ax, ay, az = a[..., 0], a[..., 1], a[..., 2]
+    bx, by, bz = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx], axis=-1)
+
+
+def pressure_setpoint(duty, duty_range, max_pressure):
+    """Valve set point (Pa) for duty cycles ``duty``: linear over the active region."""
+    low, high = duty_range
+    return max_pressure * np.clip((np.asarray(duty, dtype=float) - low) / (high - low), 0.0, 1.0)
+
+
+class MuscleActuation(LeafSystem):
+    """Valve lag and muscle forces on the arm's segments.
+
+    Input ports:
+        duty: valve duty cycles, one per muscle (clipped to the duty range;
+            the number of clipped samples is counted).
+        body_poses: the plant's body poses.
+        tip_force: an external force (N, world frame) on the tip body.
+    Output ports:
+        spatial_forces: muscle pulls and the tip force, for the plant.
+        pressures: muscle pressures (Pa), the discrete state.
+        contractions: muscle contractions.
+
+    Args:
+        arm: the ArmParams.
+        segment_body_indices: body indices of the segments, mount to tip.
+    """
+
+    def __init__(self, arm, segment_body_indices):
+        super().__init__()
+        self._arm = arm
+        self._bodies = list(segment_body_indices)
+        self._body_ints = [int(b) for b in self._bodies]
+        self._n = len(arm.muscles)
+        count = arm.segment_count
+        self._length = arm.segment_length
+        # Attachment points on each segment's frame: at its top (z = 0), and
+        # for the last segment also at its bottom (the tip).
+        s_top = np.arange(count) * self._length
+        radius = arm.body_radius + np.array([m.diameter_cm for m in arm.muscles]) * 1e-2 / 2
+        self._radius = radius
+        angles = np.array([[np.deg2rad(m.angle_deg + m.helix_deg * s / arm.length)
+                            for s in np.append(s_top, arm.length)] for m in arm.muscles])
+        self._points = radius[:, None, None] * np.stack([np.cos(angles), np.sin(angles),
+                                                         np.zeros_like(angles)], axis=-1)
+        self._points[:, -1, 2] = -self._length  # the tip point hangs at the last segment's end
+        # Rest length: the path through the points with the arm hanging straight.
+        straight = self._points.copy()
+        straight[:, :, 2] = -np.append(s_top, arm.length)
+        self._rest_length = np.linalg.norm(np.diff(straight, axis=1), axis=-1).sum(axis=1)
+        self._diameters = np.array([m.diameter_cm for m in arm.muscles]) * 1e-2
+        self._decay = np.exp(-arm.time_step_ms / arm.valve_time_constant_ms)
+        self.DeclareVectorInputPort("duty", self._n)
+        self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
+        self.DeclareVectorInputPort("tip_force", 3)
+        self._pressure = self.DeclareDiscreteState(self._n)
+        self._clipped = self.DeclareDiscreteState(1)
+        self.DeclarePeriodicDiscreteUpdateEvent(arm.time_step_ms * 1e-3, 0.0, self._update)
+        self.DeclareAbstractOutputPort(
+            "spatial_forces", lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
+            self._calc_spatial_forces)
+        self.DeclareStateOutputPort("pressures", self._pressure)
+        self.DeclareVectorOutputPort("contractions", BasicVector(self._n),
+                                     self._calc_contractions)
+
+    @property
+    def rest_lengths(self) -> np.ndarray:
+        return self._rest_length.copy()
+
+    def clipped_count(self, context) -> int:
+        return int(context.get_discrete_state(self._clipped).get_value()[0])
+
+    def _update(self, context, state):
+        duty = self.get_input_port(0).Eval(context)
+        if not np.all(np.isfinite(duty)):
+            raise ValueError(f"duty must be finite, got {duty!r}")
+        low, high = self._arm.duty_range
+        clipped = np.count_nonzero((duty < low) | (duty > high))
+        target = pressure_setpoint(np.clip(duty, low, high), self._arm.duty_range,
+                                   self._arm.muscle_pressure_max)
+        p = context.get_discrete_state(self._pressure).get_value()
+        state.set_value(self._pressure, target + (p - target) * self._decay)
+        count = context.get_discrete_state(self._clipped).get_value()
+        state.set_value(self._clipped, count + clipped)
+
+    def _frames(self, context):
+        """Rotations (S, 3, 3) and origins (S, 3) of the segments in the world."""
+        poses = self.get_input_port(1).Eval(context)
+        matrices = np.array([poses[b].GetAsMatrix34() for b in self._body_ints])
+        return matrices[:, :, :3], matrices[:, :, 3]
+
+    def _geometry(self, context):
+        rotations, origins = self._frames(context)
+        owner = np.minimum(np.arange(self._points.shape[1]), len(self._bodies) - 1)
+        # r_k = R_owner(k) p_k, the attachment point's offset from its segment's origin.
+        offsets = np.einsum("kij,mkj->mki", rotations[owner], self._points)
+        world = offsets + origins[owner][None]
+        pieces = np.diff(world, axis=1)
+        lengths = np.linalg.norm(pieces, axis=-1)
+        contraction = 1.0 - lengths.sum(axis=1) / self._rest_length
+        return offsets, owner, pieces, lengths, contraction
+
+    def _calc_contractions(self, context, output):
+        output.SetFromVector(self._geometry(context)[4])
+
+    def segment_wrenches(self, context):
+        """(S, 6) wrenches [torque, force] (world frame, about each segment's origin).
+
+        Each muscle piece pulls its two end points toward each other; the
+        external tip force acts at the tip.
+        """
+        offsets, owner, pieces, lengths, contraction = self._geometry(context)
+        pressure = context.get_discrete_state(self._pressure).get_value()
+        a = self._arm
+        tension = muscle_tension(np.maximum(pressure, 0.0), contraction, self._diameters,
+                                 a.muscle_max_contraction, a.muscle_force_factor)
+        pulls = tension[:, None, None] * pieces / lengths[..., None]
+        net = np.zeros_like(offsets)
+        net[:, :-1] += pulls
+        net[:, 1:] -= pulls
+        torques = _cross(offsets, net).sum(axis=0)
+        forces = net.sum(axis=0)
+        # Points 0..S-1 belong to segments 0..S-1; the last point (the tip) to S-1.
+        wrench = np.concatenate([torques[:-1], forces[:-1]], axis=1)
+        wrench[-1] += np.concatenate([torques[-1], forces[-1]])
+        tip_force = np.asarray(self.get_input_port(2).Eval(context), dtype=float)
+        tip_offset = self._tip_rotation(context) @ np.array([0.0, 0.0, -self._length])
+        wrench[-1, :3] += _cross(tip_offset, tip_force)
+        wrench[-1, 3:] += tip_force
+        return wrench
+
+    def _tip_rotation(self, context):
+        poses = self.get_input_port(1).Eval(context)
+        return poses[int(self._bodies[-1])].rotation().matrix()
+
+    def _calc_spatial_forces(self, context, output):
+        forces = []
+        for body, w in zip(self._bodies, self.segment_wrenches(context)):
+            force = ExternallyAppliedSpatialForce()
+            force.body_index = body
+            force.p_BoBq_B = np.zeros(3)
+            force.F_Bq_W = SpatialForce(w[:3], w[3:])
+            forces.append(force)
+        output.set_value(forces)

@@ -1,0 +1,183 @@
+"""A pneumatic soft arm hanging from a mount, as a discrete MultibodyPlant.
+
+The body is N rigid segments joined by bending joints (two revolutes, about
+x and y) and, for a helical arm, a twist revolute about the body axis. The
+pressurised fabric body gives each joint a stiffness EI / segment length in
+bending (EI = E t pi r^3 for a membrane tube) and GJ / segment length in
+twist, as implicit PD actuators toward straight, which SAP integrates stably
+at 1 ms even for light segments. An inflated tube cannot carry more than its
+collapse moment pi P r^3 (Comer and Levy 1963; eq. 2.4 of the vine chapter):
+the bending actuators' effort is capped there, so a body bent past it folds
+at nearly constant moment, which makes the static map sigmoidal. The
+structural damping is joint damping (implicit), set so the first bending
+mode has the arm's damping ratio.
+Muscles and valves are ``MuscleActuation``; markers are ``MarkerSensor``.
+"""
+
+import dataclasses as dc
+
+import numpy as np
+from pydrake.geometry import Cylinder, Sphere
+from pydrake.math import RigidTransform
+from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
+from pydrake.multibody.tree import (
+    FixedOffsetFrame,
+    PdControllerGains,
+    RevoluteJoint,
+    SpatialInertia,
+    UnitInertia,
+)
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource
+
+from plants.arm.muscles import MuscleActuation
+from plants.arm.params import ArmParams, validate_arm
+
+_AXES = {"x": [1.0, 0.0, 0.0], "y": [0.0, 1.0, 0.0], "z": [0.0, 0.0, 1.0]}
+
+
+@dc.dataclass
+class PneumaticArm:
+    """Handles to what ``AddPneumaticArm`` built."""
+
+    plant: object
+    scene_graph: object
+    model: object
+    segments: list
+    joints: list
+    muscles: MuscleActuation
+    params: ArmParams
+
+
+def _segment_inertia(mass: float, length: float, radius: float, tip_mass: float = 0.0):
+    """A solid cylinder hanging from its top (the frame origin), plus a tip point mass."""
+    inertia = SpatialInertia.SolidCylinderWithMassAboutEnd(mass, radius, length, [0, 0, -1])
+    if tip_mass > 0:
+        point = [0.0, 0.0, -length]
+        inertia += SpatialInertia(tip_mass, point, UnitInertia.PointMass(point))
+    return inertia
+
+
+def _joint_axes(arm: ArmParams) -> list[str]:
+    return ["x", "y", "z"] if arm.twist else ["x", "y"]
+
+
+def collapse_moment(arm: ArmParams) -> float:
+    """pi P r^3 (N m): the largest moment the pressurised body carries."""
+    return np.pi * arm.body_pressure_kpa * 1e3 * arm.body_radius**3
+
+
+def _build_structure(plant, arm: ArmParams, damping: float):
+    model = plant.AddModelInstance(arm.name)
+    length, radius = arm.segment_length, arm.body_radius
+    hinge = SpatialInertia.SolidSphereWithMass(1e-4 * arm.segment_mass, radius / 4)
+    parent = plant.world_frame()
+    segments, joints = [], []
+    for i in range(arm.segment_count):
+        tip = arm.tip_mass_g * 1e-3 if i == arm.segment_count - 1 else 0.0
+        axes = _joint_axes(arm)
+        frame = parent
+        for axis in axes[:-1]:
+            link = plant.AddRigidBody(f"link_{i}_{axis}", model, hinge)
+            joints.append(plant.AddJoint(RevoluteJoint(
+                f"joint_{i}_{axis}", frame, link.body_frame(), _AXES[axis], damping)))
+            frame = link.body_frame()
+        body = plant.AddRigidBody(f"segment_{i}", model,
+                                  _segment_inertia(arm.segment_mass, length, radius, tip))
+        joints.append(plant.AddJoint(RevoluteJoint(
+            f"joint_{i}_{axes[-1]}", frame, body.body_frame(), _AXES[axes[-1]], damping)))
+        shape = RigidTransform([0, 0, -length / 2])
+        plant.RegisterVisualGeometry(body, shape, Cylinder(radius, length), f"segment_{i}",
+                                     np.array([0.85, 0.35, 0.25, 0.9]))
+        if tip > 0:
+            plant.RegisterVisualGeometry(body, RigidTransform([0, 0, -length]),
+                                         Sphere(1.2 * radius), "tip_mass",
+                                         np.array([0.2, 0.2, 0.2, 1.0]))
+        segments.append(body)
+        parent = plant.AddFrame(FixedOffsetFrame(f"bottom_{i}", body.body_frame(),
+                                                 RigidTransform([0, 0, -length])))
+    for joint in joints:
+        twist = joint.name().endswith("_z")
+        stiffness = (arm.torsional_stiffness if twist else arm.bending_stiffness) / length
+        limit = np.inf if twist else collapse_moment(arm)
+        actuator = plant.AddJointActuator(f"{joint.name()}_body", joint, effort_limit=limit)
+        actuator.set_controller_gains(PdControllerGains(p=stiffness, d=0.0))
+    return model, segments, joints
+
+
+def _modes(plant, context) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(omegas, mode shapes as columns, mass matrix) about the hanging rest state, sorted."""
+    mass = plant.CalcMassMatrix(context)
+    n = plant.num_velocities()
+    stiffness = np.zeros((n, n))
+    h = 1e-6
+    q0 = plant.GetPositions(context).copy()
+    for j in range(n):
+        for sign in (1.0, -1.0):
+            q = q0.copy()
+            q[j] += sign * h
+            plant.SetPositions(context, q)
+            tau = plant.CalcGravityGeneralizedForces(context)
+            stiffness[:, j] -= sign * tau / (2 * h)
+    plant.SetPositions(context, q0)
+    for index in plant.GetJointActuatorIndices():
+        actuator = plant.get_joint_actuator(index)
+        v = actuator.joint().velocity_start()
+        stiffness[v, v] += actuator.get_controller_gains().p
+    values, vectors = np.linalg.eig(np.linalg.solve(mass, stiffness))
+    order = np.argsort(values.real)
+    return np.sqrt(values.real[order]), vectors[:, order].real, mass
+
+
+def _structure_only(arm: ArmParams, damping: float):
+    builder = DiagramBuilder()
+    plant, _ = AddMultibodyPlant(MultibodyPlantConfig(time_step=arm.time_step_ms * 1e-3), builder)
+    _build_structure(plant, arm, damping)
+    plant.Finalize()
+    return plant, plant.CreateDefaultContext()
+
+
+def joint_damping_for(arm: ArmParams) -> float:
+    """Joint damping (N m s/rad) giving the first bending mode the arm's damping ratio."""
+    omegas, shapes, mass = _modes(*_structure_only(arm, damping=0.0))
+    shape = shapes[:, 0]
+    return 2.0 * arm.damping_ratio * omegas[0] * float(shape @ mass @ shape) / float(shape @ shape)
+
+
+def first_mode(arm: ArmParams) -> tuple[float, float, float]:
+    """(omega_1 in rad/s, its damping ratio, omega of the next distinct mode) at rest.
+
+    The first two modes of an axisymmetric arm are the same bend in two
+    planes; the "next" mode is the first one at a clearly higher frequency.
+    """
+    damping = joint_damping_for(arm)
+    omegas, shapes, mass = _modes(*_structure_only(arm, damping=0.0))
+    shape = shapes[:, 0]
+    zeta = damping * float(shape @ shape) / (2 * omegas[0] * float(shape @ mass @ shape))
+    higher = omegas[omegas > 1.2 * omegas[0]]
+    return float(omegas[0]), zeta, float(higher[0]) if higher.size else float("nan")
+
+
+def AddPneumaticArm(builder, arm: ArmParams) -> PneumaticArm:
+    """Adds the arm, its muscles and its rest-state PD targets to ``builder``.
+
+    The muscles' ``duty`` and ``tip_force`` inputs are left for the caller.
+    """
+    validate_arm(arm)
+    damping = joint_damping_for(arm)
+    plant, scene_graph = AddMultibodyPlant(
+        MultibodyPlantConfig(time_step=arm.time_step_ms * 1e-3,
+                             discrete_contact_approximation="lagged"), builder)
+    model, segments, joints = _build_structure(plant, arm, damping)
+    plant.Finalize()
+    na = plant.num_actuated_dofs(model)
+    rest = builder.AddSystem(ConstantVectorSource(np.zeros(2 * na)))
+    rest.set_name("straight_rest")
+    builder.Connect(rest.get_output_port(), plant.get_desired_state_input_port(model))
+    zero = builder.AddSystem(ConstantVectorSource(np.zeros(na)))
+    builder.Connect(zero.get_output_port(), plant.get_actuation_input_port(model))
+    muscles = builder.AddSystem(MuscleActuation(arm, [b.index() for b in segments]))
+    muscles.set_name("muscles")
+    builder.Connect(plant.get_body_poses_output_port(), muscles.get_input_port(1))
+    builder.Connect(muscles.get_output_port(0), plant.get_applied_spatial_force_input_port())
+    return PneumaticArm(plant, scene_graph, model, segments, joints, muscles, arm)

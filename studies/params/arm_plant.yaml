@@ -1,0 +1,17 @@
+# Parameters of the `arm-plant` study (Haggerty 2023, Ch. 4). The arms
+# themselves are in plants/arm/arms.yaml (robot1, robot2).
+arms_file: null                  # null: plants/arm/arms.yaml
+robot1_markers: {layout: backbone, count: 4, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
+robot2_markers: {layout: muscles, count: 5, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
+settle_s: 4.0                    # hold for steady poses
+static_map_points: 11            # differential inputs from -1 to 1 (Robot 1, pair 0-1)
+step_duration_s: 2.0
+step_rate_hz: 500.0              # recording rate of the step responses
+training:                        # Sec. 4.3.5: ~50 steps in 5 minutes at 60 Hz
+  steps: 50
+  hold_s: 6.0
+  settle_s: 1.0
+  rate_hz: 60.0
+  co_contraction: complementary
+gaussian_s: 20.0                 # length of the Gaussian-sum example (Sec. 4.2.5)
+recording_s: 3.0                 # Meshcat replay of the start of a training run

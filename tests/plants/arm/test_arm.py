@@ -1,0 +1,197 @@
+import dataclasses as dc
+
+import numpy as np
+import pytest
+from pydrake.systems.framework import DiagramBuilder
+
+from plants.arm.excitation import gaussian_inputs, step_inputs
+from plants.arm.muscles import braid_angle, muscle_tension, pressure_setpoint
+from plants.arm.params import ArmParams, MuscleParams, load_arm, validate_arm
+from plants.arm.plant import AddPneumaticArm, collapse_moment, first_mode
+from plants.arm.sensors import MarkerParams, MarkerSensor
+from plants.arm.simulation import ArmSimulation, ArmSimulationError
+from plants.arm.training import step_episode
+
+ROBOT1 = dc.replace(load_arm("robot1"), segment_count=6)
+MARKERS = MarkerParams(count=3, noise_mm=0.0)
+
+
+def test_braid_angle_and_tension_hand_values():
+    # cos(theta_0) = 1 / (sqrt 3 * 0.65) for a 35 % free contraction.
+    theta = braid_angle(0.35)
+    assert np.cos(theta) == pytest.approx(1 / (np.sqrt(3) * 0.65))
+    area = np.pi * 0.0125**2 / 4
+    shape = 3 / np.tan(theta) ** 2 - 1 / np.sin(theta) ** 2
+    assert muscle_tension(1e5, 0.0, 0.0125, 0.35) == pytest.approx(1e5 * area * shape)
+    assert muscle_tension(1e5, 0.0, 0.0125, 0.35, 0.5) == pytest.approx(0.5e5 * area * shape)
+    assert muscle_tension(1e5, 0.35, 0.0125, 0.35) == pytest.approx(0.0, abs=1e-9)
+    assert muscle_tension(1e5, 0.5, 0.0125, 0.35) == 0.0
+    assert muscle_tension(0.0, 0.1, 0.0125, 0.35) == 0.0
+    forces = muscle_tension(1e5, np.linspace(0, 0.35, 8), 0.0125, 0.35)
+    assert np.all(np.diff(forces) < 0)
+
+
+def test_bad_pressure_for_tension():
+    with pytest.raises(ValueError, match="pressure"):
+        muscle_tension(-1.0, 0.0, 0.0125, 0.35)
+
+
+def test_pressure_setpoint_maps_the_active_region():
+    p = pressure_setpoint([0.2, 0.3, 0.575, 0.85, 0.95], [0.3, 0.85], 2e5)
+    np.testing.assert_allclose(p, [0.0, 0.0, 1e5, 2e5, 2e5])
+
+
+class ArmFixture:
+    def __init__(self, arm):
+        builder = DiagramBuilder()
+        self.arm = AddPneumaticArm(builder, arm)
+        builder.ExportInput(self.arm.muscles.get_input_port(0), "duty")
+        builder.ExportInput(self.arm.muscles.get_input_port(2), "tip_force")
+        self.diagram = builder.Build()
+        self.context = self.diagram.CreateDefaultContext()
+        self.muscle_context = self.arm.muscles.GetMyMutableContextFromRoot(self.context)
+        self.diagram.get_input_port(0).FixValue(self.context, np.full(len(arm.muscles), 0.3))
+        self.diagram.get_input_port(1).FixValue(self.context, np.zeros(3))
+
+    def set_pressures(self, pressures):
+        self.muscle_context.SetDiscreteState(0, np.asarray(pressures, dtype=float))
+
+    def wrenches(self):
+        return self.arm.muscles.segment_wrenches(self.muscle_context)
+
+
+def test_muscle_forces_are_internal_and_vanish_without_pressure():
+    f = ArmFixture(ROBOT1)
+    f.set_pressures([0, 0, 0, 0])
+    assert np.allclose(f.wrenches(), 0.0)
+    f.set_pressures([1.5e5, 0, 0, 0])
+    w = f.wrenches()
+    assert np.abs(w).max() > 1.0
+    # Every piece pulls its two ends equally and oppositely: the forces sum to zero.
+    np.testing.assert_allclose(w[:, 3:].sum(axis=0), 0.0, atol=1e-9)
+    forces = f.arm.muscles.get_output_port(0).Eval(f.muscle_context)
+    assert len(forces) == ROBOT1.segment_count
+
+
+def test_tip_force_reaches_the_tip_body():
+    f = ArmFixture(ROBOT1)
+    f.set_pressures([0, 0, 0, 0])
+    f.diagram.get_input_port(1).FixValue(f.context, [1.0, 0.0, 0.0])
+    w = f.wrenches()
+    np.testing.assert_allclose(w[-1, 3:], [1.0, 0.0, 0.0])
+    assert np.allclose(w[:-1], 0.0)
+
+
+def test_valve_lag_is_first_order():
+    sim = ArmSimulation(ROBOT1, MARKERS)
+    sim.diagram.get_input_port(0).FixValue(sim.context, [0.85, 0.3, 0.3, 0.3])
+    decay = np.exp(-ROBOT1.time_step_ms / ROBOT1.valve_time_constant_ms)
+    for steps in (1, 5, 20):
+        # Updates at t = 0, 1, ... ms: ``steps`` of them by the middle of the last step.
+        sim.simulator.AdvanceTo((steps - 0.5) * ROBOT1.time_step_ms * 1e-3)
+        assert sim.outputs()["pressures"][0] == pytest.approx(2e5 * (1 - decay**steps))
+        assert sim.outputs()["pressures"][1] == 0.0
+
+
+def test_symmetric_inputs_keep_the_arm_straight_and_antagonists_bend_it_apart():
+    straight = ArmSimulation(ROBOT1, MARKERS).run(np.full((30, 4), 0.6), 60.0)
+    np.testing.assert_allclose(straight["tip"][-1][:2], 0.0, atol=1e-6)
+    left = ArmSimulation(ROBOT1, MARKERS).run(np.tile([0.85, 0.3, 0.3, 0.3], (30, 1)), 60.0)
+    right = ArmSimulation(ROBOT1, MARKERS).run(np.tile([0.3, 0.85, 0.3, 0.3], (30, 1)), 60.0)
+    assert left["tip"][-1][0] > 0.05
+    assert right["tip"][-1][0] == pytest.approx(-left["tip"][-1][0], rel=1e-6)
+
+
+def test_sensor_samples_at_exactly_60_hz_with_latency():
+    builder = DiagramBuilder()
+    arm = AddPneumaticArm(builder, ROBOT1)
+    sensor = MarkerSensor(ROBOT1, MarkerParams(count=2, latency_samples=2, noise_mm=0.0),
+                          [b.index() for b in arm.segments])
+    attribute = sensor.GetUniquePeriodicDiscreteUpdateAttribute()
+    assert attribute.period_sec() == pytest.approx(1 / 60)
+    assert sensor.marker_count == 2
+
+
+def test_same_seed_same_data():
+    a = step_episode(ROBOT1, MarkerParams(count=2), seed=4, steps=2, hold_s=0.5, rate_hz=60.0,
+                     settle_s=0.2)
+    b = step_episode(ROBOT1, MarkerParams(count=2), seed=4, steps=2, hold_s=0.5, rate_hz=60.0,
+                     settle_s=0.2)
+    c = step_episode(ROBOT1, MarkerParams(count=2), seed=5, steps=2, hold_s=0.5, rate_hz=60.0,
+                     settle_s=0.2)
+    for key in ("inputs", "markers", "tip"):
+        np.testing.assert_array_equal(a[key], b[key])
+    assert not np.array_equal(a["inputs"], c["inputs"])
+    assert a["settled"].sum() == 2 * 12 and len(a["time"]) == 60
+
+
+def test_out_of_range_inputs_are_clipped_and_counted():
+    sim = ArmSimulation(ROBOT1, MARKERS)
+    sim.run(np.tile([0.95, 0.1, 0.5, 0.5], (3, 1)), 60.0)
+    assert sim.clipped_inputs() > 0
+    with pytest.raises(ValueError, match="finite"):
+        sim.run(np.full((2, 4), np.nan), 60.0)
+
+
+def test_divergence_is_reported_with_time():
+    sim = ArmSimulation(ROBOT1, MARKERS)
+    q = sim.plant.GetPositions(sim.plant_context)
+    q[0] = 3.5
+    sim.plant.SetPositions(sim.plant_context, q)
+    with pytest.raises(ArmSimulationError, match=r"t = 0\.017 s: a joint passed 180 deg"):
+        sim.run(np.full((1, 4), 0.3), 60.0)
+
+
+def test_first_mode_in_the_dissertations_band():
+    for name in ("robot1", "robot2"):
+        omega, zeta, second = first_mode(load_arm(name))
+        assert 1.0 < omega / (2 * np.pi) < 5.0
+        assert zeta == pytest.approx(load_arm(name).damping_ratio, rel=1e-6)
+        assert second > omega
+
+
+def test_collapse_moment():
+    assert collapse_moment(ROBOT1) == pytest.approx(np.pi * 1e5 * 0.01625**3)
+
+
+def test_step_and_gaussian_inputs():
+    rng = np.random.default_rng(0)
+    u, settled, step = step_inputs(rng, 4, 3, 1.0, 60.0, [0.3, 0.85], 0.25, "complementary",
+                                   [[0, 1], [2, 3]])
+    assert u.shape == (180, 4) and settled.sum() == 3 * 15
+    np.testing.assert_allclose(u[:, 0] + u[:, 1], 1.15)
+    assert np.all((u >= 0.3) & (u <= 0.85))
+    u, _, _ = step_inputs(rng, 4, 10, 1.0, 60.0, [0.3, 0.85], 0.25, "floor", [[0, 1], [2, 3]])
+    assert np.all(np.minimum(u[:, 0], u[:, 1]) == 0.3)
+    g = gaussian_inputs(rng, 3, 10.0, 60.0, [0.3, 0.85])
+    assert g.shape == (600, 3) and g.min() == pytest.approx(0.3) and g.max() == pytest.approx(0.85)
+    with pytest.raises(ValueError, match="co_contraction"):
+        step_inputs(rng, 4, 3, 1.0, 60.0, [0.3, 0.85], 0.25, co_contraction="mixed")
+
+
+@pytest.mark.parametrize(
+    "change, field",
+    [
+        (dict(muscles=[]), "muscles"),
+        (dict(length_cm=0.0), "length_cm"),
+        (dict(body_mass_g=-1.0), "body_mass_g"),
+        (dict(membrane_stiffness_n_per_m=0.0), "membrane_stiffness_n_per_m"),
+        (dict(segment_count=1), "segment_count"),
+        (dict(muscles=[MuscleParams(diameter_cm=0.0)]), r"muscles\[0\].diameter_cm"),
+        (dict(antagonist_pairs=[[0, 7]]), "antagonist_pairs"),
+    ],
+)
+def test_bad_arm_params(change, field):
+    with pytest.raises(ValueError, match=field):
+        validate_arm(dc.replace(ROBOT1, **change))
+
+
+def test_a_third_arm_is_just_yaml(tmp_path):
+    arms = tmp_path / "arms.yaml"
+    arms.write_text(
+        "robot3:\n  name: robot3\n  length_cm: 30\n  segment_count: 5\n"
+        "  muscles: [{angle_deg: 0}, {angle_deg: 180}]\n")
+    arm = load_arm("robot3", arms)
+    assert isinstance(arm, ArmParams) and len(arm.muscles) == 2
+    tip = ArmSimulation(arm, MarkerParams(count=1)).run(np.tile([0.85, 0.3], (20, 1)), 60.0)
+    assert tip["tip"][-1][0] > 0

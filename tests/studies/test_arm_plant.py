@@ -1,0 +1,50 @@
+import json
+
+import numpy as np
+import pytest
+
+from studies import arm_plant
+from studies.arm_plant.data import load_episode
+
+REQUIRED = [
+    "r1_max_curvature_deg", "r2_max_curvature_deg", "r1_first_mode_hz", "r2_first_mode_hz",
+    "r1_time_to_max_deflection_s", "r1_static_map_linear_r2", "r1_peak_tip_accel_mps2",
+    "training_samples_5min", "rtf_robot1", "rtf_robot2",
+]
+
+
+@pytest.fixture(scope="module")
+def quick_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("arm") / "out"
+    assert arm_plant.main(["--quick", "--out", str(out), "--seed", "2"]) == 0
+    return out, json.loads((out / "summary.json").read_text())
+
+
+def test_summary(quick_run):
+    _, summary = quick_run
+    m = {k: v["value"] for k, v in summary["metrics"].items()}
+    for key in REQUIRED:
+        assert m[key] is not None, key
+    assert abs(m["r1_max_curvature_deg"] - 110) < 15
+    assert abs(m["r2_max_curvature_deg"] - 180) < 20
+    assert 1 < m["r1_first_mode_hz"] < 5 and 1 < m["r2_first_mode_hz"] < 5
+    assert m["r1_time_to_max_deflection_s"] < 0.5
+    assert m["r1_peak_tip_accel_mps2"] > 9.81
+    assert m["training_samples_5min"] == 18000
+
+
+def test_training_file_and_replay(quick_run):
+    out, _ = quick_run
+    episode, meta = load_episode(out / "training_robot1.npz")
+    assert meta["seed"] == 2 and meta["arm"] == "robot1"
+    assert episode["markers"].shape == (len(episode["time"]), 12)
+    assert np.all(np.diff(episode["time"]) == pytest.approx(1 / 60))
+    assert "<html" in (out / "training_replay.html").read_text().lower()
+    assert len(list(out.glob("*.png"))) == 4
+
+
+def test_bad_co_contraction(tmp_path, capsys):
+    params = tmp_path / "p.yaml"
+    params.write_text("training:\n  co_contraction: sometimes\n")
+    assert arm_plant.main(["--quick", "--out", str(tmp_path / "o"), "--params", str(params)]) == 2
+    assert "training.co_contraction" in capsys.readouterr().err
