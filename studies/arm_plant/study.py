@@ -219,6 +219,32 @@ class _Run(ResultCollector):
             "pressures, settled, step; load with `studies.arm_plant.data.load_episode`).")))
 
 
+def _differences(state: _Run) -> str:
+    v = {k: m.value for k, m in state.metrics.items()}
+    return "\n".join([
+        f"- **Curvature.** The text does not give the muscles' force, so one parameter per arm, "
+        f"the share of the ideal McKibben force, is fitted to its stated curvature "
+        f"({v['r1_max_curvature_deg']:.0f} and {v['r2_max_curvature_deg']:.0f} deg here); "
+        "every other number below follows from the physical parameters in arms.yaml.",
+        f"- **Static map.** A straight line fits Robot 1's steady deflection with R^2 = "
+        f"{v['r1_static_map_linear_r2']:.3f}: the map bends over at full input (contraction "
+        "lowers the muscle force, the tip curls past the horizontal) but has no flat start, so "
+        "it is not the sigmoid of Fig. 4.8C. Our muscle law is linear in pressure with no "
+        "threshold; a fabric muscle that must first unfurl, or a valve dead band, would add the "
+        "flat start. We have not added either without a measurement to fit it to.",
+        f"- **Modes.** Robot 1's first mode is {v['r1_first_mode_hz']:.1f} Hz, Robot 2's "
+        f"{v['r2_first_mode_hz']:.2f} Hz, both within the 1-5 Hz the text reports. They come "
+        "from the membrane bending stiffness, the masses and gravity with a chosen fabric "
+        "stiffness and a 0.1 damping ratio.",
+        f"- **Speed.** A full open-loop step reaches its largest deflection in "
+        f"{v['r1_time_to_max_deflection_s']:.2f} s (Robot 1) and "
+        f"{v['r2_time_to_max_deflection_s']:.2f} s (Robot 2), under the text's half second. "
+        f"The step's peak tip acceleration as 60 Hz markers see it is "
+        f"{v['r1_peak_tip_accel_mps2']:.0f} m/s^2 for Robot 1: an uncontrolled full step on "
+        "a light arm. The text's 11.6 m/s^2 is a closed-loop figure, not comparable.",
+    ])
+
+
 def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
     """Computes every metric, figure and file of the study into ``out_dir``."""
     state = _Run(params, quick, seed, out_dir)
@@ -226,4 +252,6 @@ def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult
              state.recording]
     for part in tqdm(parts, desc=NAME, file=sys.stderr, leave=False, disable=None):
         part()
+    state.sections.append(("Where we differ from the dissertation, and why",
+                           _differences(state)))
     return state.result(NAME, TITLE, quick, seed, params)
