@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import matplotlib
@@ -24,3 +25,19 @@ def save(fig, out_dir: Path, filename: str, caption: str) -> Figure:
     fig.savefig(Path(out_dir) / filename, dpi=120)
     plt.close(fig)
     return Figure(filename=filename, caption=caption)
+
+
+def write_diagram(diagram, out_dir: Path, name: str = "diagram") -> str:
+    """Writes the diagram's Graphviz source and, if ``dot`` is installed, its SVG.
+
+    Returns the report's Markdown link to the SVG, or why it is missing.
+    """
+    dot = diagram.GetGraphvizString(max_depth=1)
+    (Path(out_dir) / f"{name}.dot").write_text(dot)
+    if not shutil.which("dot"):
+        return "not rendered: Graphviz's dot is not installed"
+    import pydot
+
+    (graph,) = pydot.graph_from_dot_data(dot)
+    graph.write_svg(str(Path(out_dir) / f"{name}.svg"))
+    return f"[{name}.svg]({name}.svg)"

@@ -6,7 +6,6 @@ bending modes from the physical parameters, five minutes of step training
 data (saved), a Gaussian-sum excitation, a Meshcat replay and the diagram.
 """
 
-import shutil
 import sys
 import time
 from pathlib import Path
@@ -21,7 +20,7 @@ from plants.arm.simulation import ArmSimulation
 from plants.arm.training import gaussian_episode, step_episode
 from studies.arm_plant.data import save_episode
 from studies.arm_plant.params import Params
-from studies.plotting import new_figure, save
+from studies.plotting import new_figure, save, write_diagram
 from studies.report import ResultCollector, StudyResult
 
 NAME = "arm-plant"
@@ -202,15 +201,7 @@ class _Run(ResultCollector):
         visualizer.StopRecording()
         visualizer.PublishRecording()
         (self.out_dir / "training_replay.html").write_text(meshcat.StaticHtml())
-        dot = sim.diagram.GetGraphvizString(max_depth=1)
-        (self.out_dir / "diagram.dot").write_text(dot)
-        svg = "not rendered: Graphviz's dot is not installed"
-        if shutil.which("dot"):
-            import pydot
-
-            (graph,) = pydot.graph_from_dot_data(dot)
-            graph.write_svg(str(self.out_dir / "diagram.svg"))
-            svg = "[diagram.svg](diagram.svg)"
+        svg = write_diagram(sim.diagram, self.out_dir)
         self.sections.append(("Replay, diagram and data", (
             "- Meshcat replay of Robot 1 under three held steps: "
             "[training_replay.html](training_replay.html).\n"

@@ -8,7 +8,6 @@ with an SRM and with a base reel, and tip poses against the PRP kinematics
 """
 
 import dataclasses as dc
-import shutil
 import sys
 from pathlib import Path
 
@@ -21,7 +20,7 @@ from plants.common.units import CM, KPA
 from plants.vine.buckling import theta_min
 from plants.vine.plant_params import Scenario, VinePlantParams
 from plants.vine.simulation import VineSimulation
-from studies.plotting import new_figure, save
+from studies.plotting import new_figure, save, write_diagram
 from studies.report import ResultCollector, StudyResult
 from studies.vine_environment.constants import tail_constants
 from studies.vine_sim import experiments as ex
@@ -297,15 +296,7 @@ class _Run(ResultCollector):
         sim.visualizer.StopRecording()
         sim.visualizer.PublishRecording()
         (self.out_dir / "peg_course_replay.html").write_text(meshcat.StaticHtml())
-        dot = sim.diagram.GetGraphvizString(max_depth=1)
-        (self.out_dir / "diagram.dot").write_text(dot)
-        svg = "not rendered: Graphviz's dot is not installed"
-        if shutil.which("dot"):
-            import pydot
-
-            (graph,) = pydot.graph_from_dot_data(dot)
-            graph.write_svg(str(self.out_dir / "diagram.svg"))
-            svg = "[diagram.svg](diagram.svg)"
+        svg = write_diagram(sim.diagram, self.out_dir)
         self.sections.append(("Replay and diagram", (
             f"- Meshcat replay of the SRM robot on {rec.pegs} pegs: "
             "[peg_course_replay.html](peg_course_replay.html) (self-contained page).\n"
