@@ -144,6 +144,31 @@ def joint_damping_for(arm: ArmParams) -> float:
     return 2.0 * arm.damping_ratio * omegas[0] * float(shape @ mass @ shape) / float(shape @ shape)
 
 
+def mode_shapes(arm: ArmParams, count: int = 3) -> tuple[np.ndarray, np.ndarray]:
+    """The first ``count`` modes at rest: (omegas in rad/s, backbone shapes (count, N + 1, 3)).
+
+    Each shape is the backbone (segment ends, world frame) displaced along the
+    mode, scaled so its largest displacement is 10 % of the arm's length.
+    """
+    plant, context = _structure_only(arm, damping=0.0)
+    omegas, shapes, _ = _modes(plant, context)
+    bodies = [plant.GetBodyByName(f"segment_{i}") for i in range(arm.segment_count)]
+
+    def backbone(q):
+        plant.SetPositions(context, q)
+        ends = [plant.EvalBodyPoseInWorld(context, b).multiply([0, 0, -arm.segment_length])
+                for b in bodies]
+        return np.vstack([[0.0, 0.0, 0.0], ends])
+
+    rest = backbone(np.zeros(plant.num_positions()))
+    out = []
+    for k in range(count):
+        moved = backbone(1e-3 * shapes[:, k]) - rest
+        scale = 0.1 * arm.length / max(np.abs(moved).max(), 1e-12)
+        out.append(rest + scale * moved)
+    return omegas[:count], np.array(out)
+
+
 def first_mode(arm: ArmParams) -> tuple[float, float, float]:
     """(omega_1 in rad/s, its damping ratio, omega of the next distinct mode) at rest.
 

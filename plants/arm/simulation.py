@@ -2,11 +2,11 @@
 
 ``MakeArmDiagram`` wires the plant, its muscles, the marker sensor and a tip
 state system into a diagram with inputs ``duty`` and ``tip_force`` and
-outputs ``markers``, ``pressures`` and ``tip_state`` (position and velocity
-of the tip point, world frame). ``ArmSimulation`` holds inputs constant over
-each sample period (zero-order hold, as the valve controller does), records
-the outputs, and stops with ``ArmSimulationError`` naming the time and cause
-if the state diverges.
+outputs ``markers``, ``pressures``, ``tip_state`` (position and velocity of
+the tip point, world frame) and ``tip_pose`` (position and quaternion).
+``ArmSimulation`` holds inputs constant over each sample period (zero-order
+hold, as the valve controller does), records the outputs, and stops with
+``ArmSimulationError`` naming the time and cause if the state diverges.
 """
 
 import dataclasses as dc
@@ -29,7 +29,11 @@ class ArmSimulationError(RuntimeError):
 
 
 class TipState(LeafSystem):
-    """Position and velocity (world) of a point at the end of the last segment."""
+    """Pose and velocity (world) of the tip point at the end of the last segment.
+
+    Output ports: ``tip_state`` [position (3), velocity (3)] and ``tip_pose``
+    [position (3), orientation quaternion w, x, y, z (4)].
+    """
 
     def __init__(self, body_index, tip_offset):
         super().__init__()
@@ -39,6 +43,12 @@ class TipState(LeafSystem):
         self.DeclareAbstractInputPort("body_spatial_velocities",
                                       AbstractValue.Make([SpatialVelocity()]))
         self.DeclareVectorOutputPort("tip_state", 6, self._calc)
+        self.DeclareVectorOutputPort("tip_pose", 7, self._calc_pose)
+
+    def _calc_pose(self, context, output):
+        X = self.get_input_port(0).Eval(context)[self._body]
+        position = X.translation() + X.rotation().multiply(self._offset)
+        output.SetFromVector(np.concatenate([position, X.rotation().ToQuaternion().wxyz()]))
 
     def _calc(self, context, output):
         X = self.get_input_port(0).Eval(context)[self._body]
@@ -75,7 +85,8 @@ def MakeArmDiagram(arm: ArmParams, markers: MarkerParams, seed: int = 0,
     builder.ExportInput(handles.muscles.get_input_port(2), "tip_force")
     builder.ExportOutput(sensor.get_output_port(), "markers")
     builder.ExportOutput(handles.muscles.get_output_port(1), "pressures")
-    builder.ExportOutput(tip.get_output_port(), "tip_state")
+    builder.ExportOutput(tip.get_output_port(0), "tip_state")
+    builder.ExportOutput(tip.get_output_port(1), "tip_pose")
     visualizer = (MeshcatVisualizer.AddToBuilder(builder, handles.scene_graph, meshcat)
                   if meshcat is not None else None)
     diagram = builder.Build()
@@ -112,6 +123,7 @@ class ArmSimulation:
             "markers": self.diagram.get_output_port(0).Eval(self.context).copy(),
             "pressures": self.diagram.get_output_port(1).Eval(self.context).copy(),
             "tip_state": self.diagram.get_output_port(2).Eval(self.context).copy(),
+            "tip_pose": self.diagram.get_output_port(3).Eval(self.context).copy(),
         }
 
     def clipped_inputs(self) -> int:

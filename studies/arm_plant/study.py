@@ -15,7 +15,7 @@ from tqdm import tqdm
 
 from plants.arm.calibration import full_actuation, steady_pose
 from plants.arm.params import ARM_PARAMS_FILE, load_arm
-from plants.arm.plant import first_mode
+from plants.arm.plant import first_mode, mode_shapes
 from plants.arm.simulation import ArmSimulation
 from plants.arm.training import gaussian_episode, step_episode
 from studies.arm_plant.data import save_episode
@@ -133,6 +133,19 @@ class _Run(ResultCollector):
         self.figures.append(save(fig, self.out_dir, "steps.png", "Step responses"))
 
     def modes(self):
+        fig, axes = new_figure(ncols=2, width=4.5, height=5.0)
+        for ax, (name, arm) in zip(axes[0], self.arms.items()):
+            omegas, shapes = mode_shapes(arm, 4)
+            for omega, shape in zip(omegas, shapes):
+                lateral = np.hypot(shape[:, 0], shape[:, 1]) * np.sign(
+                    shape[:, 0] + shape[:, 1] + 1e-12)
+                ax.plot(lateral, shape[:, 2], ".-", label=f"{omega / (2 * np.pi):.2f} Hz")
+            ax.set_xlabel("lateral displacement (m, scaled)")
+            ax.set_ylabel("z (m)")
+            ax.set_title(f"{name}: first modes at rest")
+            ax.legend(fontsize=8)
+        self.figures.append(save(fig, self.out_dir, "modes.png",
+                                 "Bending (and twist) modes about the hanging rest pose"))
         for name, arm in self.arms.items():
             omega, zeta, second = first_mode(arm)
             key = "r1" if name == "robot1" else "r2"

@@ -40,7 +40,7 @@ def test_training_file_and_replay(quick_run):
     assert episode["markers"].shape == (len(episode["time"]), 12)
     assert np.all(np.diff(episode["time"]) == pytest.approx(1 / 60))
     assert "<html" in (out / "training_replay.html").read_text().lower()
-    assert len(list(out.glob("*.png"))) == 4
+    assert len(list(out.glob("*.png"))) == 5
 
 
 def test_bad_co_contraction(tmp_path, capsys):

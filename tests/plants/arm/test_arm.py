@@ -93,6 +93,12 @@ def test_valve_lag_is_first_order():
         assert sim.outputs()["pressures"][1] == 0.0
 
 
+def test_tip_pose_at_rest():
+    out = ArmSimulation(ROBOT1, MARKERS).outputs()
+    np.testing.assert_allclose(out["tip_pose"], [0, 0, -ROBOT1.length, 1, 0, 0, 0], atol=1e-9)
+    np.testing.assert_allclose(out["tip_state"], [0, 0, -ROBOT1.length, 0, 0, 0], atol=1e-9)
+
+
 def test_symmetric_inputs_keep_the_arm_straight_and_antagonists_bend_it_apart():
     straight = ArmSimulation(ROBOT1, MARKERS).run(np.full((30, 4), 0.6), 60.0)
     np.testing.assert_allclose(straight["tip"][-1][:2], 0.0, atol=1e-6)
