@@ -54,16 +54,23 @@ def muscle_tension(pressure, contraction, diameter, max_contraction, force_facto
     diameter = require_positive("diameter", diameter)
     force_factor = require_positive("force_factor", force_factor)
     theta = braid_angle(max_contraction)
-    stretch = (1.0 - np.asarray(contraction)) ** 2
-    shape = 3.0 * stretch / np.tan(theta) ** 2 - 1.0 / np.sin(theta) ** 2
-    return force_factor * pressure * np.pi * diameter**2 / 4.0 * np.maximum(shape, 0.0)
+    return _tension(pressure, contraction, force_factor * np.pi * diameter**2 / 4.0,
+                    3.0 / np.tan(theta) ** 2, 1.0 / np.sin(theta) ** 2)
+
+
+def _tension(pressure, contraction, area, cot2, csc2):
+    """The law above without argument checks: area = eta pi D^2 / 4, 3 cot^2, csc^2."""
+    shape = cot2 * (1.0 - contraction) ** 2 - csc2
+    return pressure * area * np.maximum(shape, 0.0)
 
 
 def _cross(a, b):
     """Row-wise cross product over the last axis (faster than np.cross for small arrays)."""
-    ax, ay, az = a[..., 0], a[..., 1], a[..., 2]
-    bx, by, bz = b[..., 0], b[..., 1], b[..., 2]
-    return np.stack([ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx], axis=-1)
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
 
 
 def pressure_setpoint(duty, duty_range, max_pressure):
@@ -113,6 +120,10 @@ class MuscleActuation(LeafSystem):
         straight[:, :, 2] = -np.append(s_top, arm.length)
         self._rest_length = np.linalg.norm(np.diff(straight, axis=1), axis=-1).sum(axis=1)
         self._diameters = np.array([m.diameter_cm for m in arm.muscles]) * 1e-2
+        theta = braid_angle(arm.muscle_max_contraction)
+        self._law = (arm.muscle_force_factor * np.pi * self._diameters**2 / 4.0,
+                     3.0 / np.tan(theta) ** 2, 1.0 / np.sin(theta) ** 2)
+        self._owner = np.minimum(np.arange(count + 1), count - 1)
         self._decay = np.exp(-arm.time_step_ms / arm.valve_time_constant_ms)
         self.DeclareVectorInputPort("duty", self._n)
         self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
@@ -155,14 +166,14 @@ class MuscleActuation(LeafSystem):
 
     def _geometry(self, context):
         rotations, origins = self._frames(context)
-        owner = np.minimum(np.arange(self._points.shape[1]), len(self._bodies) - 1)
+        owner = self._owner
         # r_k = R_owner(k) p_k, the attachment point's offset from its segment's origin.
         offsets = np.einsum("kij,mkj->mki", rotations[owner], self._points)
         world = offsets + origins[owner][None]
         pieces = np.diff(world, axis=1)
-        lengths = np.linalg.norm(pieces, axis=-1)
+        lengths = np.sqrt(np.einsum("mki,mki->mk", pieces, pieces))
         contraction = 1.0 - lengths.sum(axis=1) / self._rest_length
-        return offsets, owner, pieces, lengths, contraction
+        return offsets, rotations, pieces, lengths, contraction
 
     def _calc_contractions(self, context, output):
         output.SetFromVector(self._geometry(context)[4])
@@ -173,11 +184,9 @@ class MuscleActuation(LeafSystem):
         Each muscle piece pulls its two end points toward each other; the
         external tip force acts at the tip.
         """
-        offsets, owner, pieces, lengths, contraction = self._geometry(context)
+        offsets, rotations, pieces, lengths, contraction = self._geometry(context)
         pressure = context.get_discrete_state(self._pressure).get_value()
-        a = self._arm
-        tension = muscle_tension(np.maximum(pressure, 0.0), contraction, self._diameters,
-                                 a.muscle_max_contraction, a.muscle_force_factor)
+        tension = _tension(np.maximum(pressure, 0.0), contraction, *self._law)
         pulls = tension[:, None, None] * pieces / lengths[..., None]
         net = np.zeros_like(offsets)
         net[:, :-1] += pulls
@@ -187,15 +196,12 @@ class MuscleActuation(LeafSystem):
         # Points 0..S-1 belong to segments 0..S-1; the last point (the tip) to S-1.
         wrench = np.concatenate([torques[:-1], forces[:-1]], axis=1)
         wrench[-1] += np.concatenate([torques[-1], forces[-1]])
-        tip_force = np.asarray(self.get_input_port(2).Eval(context), dtype=float)
-        tip_offset = self._tip_rotation(context) @ np.array([0.0, 0.0, -self._length])
-        wrench[-1, :3] += _cross(tip_offset, tip_force)
-        wrench[-1, 3:] += tip_force
+        tip_force = self.get_input_port(2).Eval(context)
+        if np.any(tip_force):
+            tip_offset = rotations[-1] @ np.array([0.0, 0.0, -self._length])
+            wrench[-1, :3] += _cross(tip_offset, np.asarray(tip_force, dtype=float))
+            wrench[-1, 3:] += tip_force
         return wrench
-
-    def _tip_rotation(self, context):
-        poses = self.get_input_port(1).Eval(context)
-        return poses[int(self._bodies[-1])].rotation().matrix()
 
     def _calc_spatial_forces(self, context, output):
         forces = []
