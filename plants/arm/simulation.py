@@ -10,6 +10,7 @@ hold, as the valve controller does), records the outputs, and stops with
 """
 
 import dataclasses as dc
+import sys
 
 import numpy as np
 from pydrake.common.value import AbstractValue
@@ -18,6 +19,7 @@ from pydrake.math import RigidTransform
 from pydrake.multibody.math import SpatialVelocity
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
+from tqdm import tqdm
 
 from plants.arm.params import ArmParams
 from plants.arm.plant import AddPneumaticArm
@@ -151,7 +153,10 @@ class ArmSimulation:
         period = 1.0 / rate_hz
         start = self.context.get_time()
         records = {k: [] for k in ("time", "markers", "pressures", "tip", "tip_velocity")}
-        for k, row in enumerate(inputs):
+        # Long runs (minutes of training data) show progress on a terminal's stderr.
+        rows = tqdm(inputs, desc=f"{self.arm.name} simulation", unit="sample", leave=False,
+                    file=sys.stderr, disable=None if len(inputs) > 600 else True)
+        for k, row in enumerate(rows):
             self.diagram.get_input_port(0).FixValue(self.context, row)
             if tip_force is not None:
                 self.diagram.get_input_port(1).FixValue(self.context, tip_force[k])
