@@ -27,7 +27,12 @@ robot2: &helical                 # the helical arm of Sec. 4.2.3, recycled as Ro
   # Fitted (plants.arm.calibration.fit_force_factor): one muscle at the top of
   # the duty range, the others at the floor, bends the body 180 deg (Sec. 4.3.5).
   muscle_force_factor: 0.223
-  muscle_pressure_max_kpa: 200.0 # Sec. 4.2.4
+  muscle_pressure_max_kpa: 200.0 # Sec. 4.2.4: supply pressure
+  # Sec. 4.2.4: an input and an exhaust proportional flow valve per muscle,
+  # exhaust command 1 - u, exhausting to vacuum (see plants/arm/muscles.py).
+  valve: flow_pair
+  # Chosen: a lab vacuum pump's ~20 kPa absolute; the text gives no level.
+  exhaust_pressure_kpa: -80.0
   valve_time_constant_ms: 10.0   # Sec. 4.3.5: valves respond in under 10 ms
   duty_range: [0.3, 0.85]        # Sec. 4.2.4
   time_step_ms: 1.0

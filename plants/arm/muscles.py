@@ -12,9 +12,26 @@ eps_max (zero force): cos(theta_0) = 1 / (sqrt(3) (1 - eps_max)); the
 dissertation gives eps_max = 35 % (Sec. 4.3.5). eta, the share of the ideal
 force that a fabric muscle delivers, is not given and is fitted per arm.
 
-Valves. Each muscle's pressure follows its valve's set point with a
-first-order lag; the set point is the duty cycle mapped linearly from the
-valves' active region [u_low, u_high] onto [0, p_max] (exhaust at 1 - u).
+Valves. Each muscle's pressure follows its valves' steady pressure with a
+first-order lag. Two valve models (``ArmParams.valve``):
+
+- ``flow_pair`` (default): an inlet and an exhaust proportional flow valve
+  per muscle, as in Sec. 4.2.4 (Clippard DV-2M-12, one input-exhaust pair
+  per muscle, exhaust command v = 1 - u, exhaust to vacuum). Each valve's
+  orifice opens linearly over the active region [u_low, u_high] of its own
+  command. With turbulent orifice flow q = a sqrt(2 dp / rho) through both,
+  the muscle settles where inflow equals outflow:
+
+      s_in^2 (P_s - P) = s_out^2 (P - P_v)
+      P = (s_in^2 P_s + s_out^2 P_v) / (s_in^2 + s_out^2),
+
+  with s_in = s(u), s_out = s(1 - u), P_s the supply and P_v the exhaust
+  (vacuum) gauge pressure. P is sigmoidal in u: it stays at P_v until the
+  inlet opens, rises once the inflow beats the vacuum, and reaches P_s when
+  the exhaust closes (u >= 1 - u_low). Below atmospheric the fabric muscle
+  is flat and pulls nothing.
+- ``pressure``: a proportional pressure regulator (App. A: Festo VEAB),
+  whose set point is u mapped linearly from [u_low, u_high] onto [0, P_s].
 
 Forces. A muscle runs along the body at a radius, through attachment points
 at the top of every segment and at the tip; between two successive points it
@@ -74,9 +91,33 @@ def _cross(a, b):
 
 
 def pressure_setpoint(duty, duty_range, max_pressure):
-    """Valve set point (Pa) for duty cycles ``duty``: linear over the active region."""
+    """Regulator set point (Pa) for duty cycles ``duty``: linear over the active region."""
+    return max_pressure * valve_opening(duty, duty_range)
+
+
+def valve_opening(command, duty_range):
+    """Share (0-1) of a proportional valve's orifice open at ``command``."""
     low, high = duty_range
-    return max_pressure * np.clip((np.asarray(duty, dtype=float) - low) / (high - low), 0.0, 1.0)
+    return np.clip((np.asarray(command, dtype=float) - low) / (high - low), 0.0, 1.0)
+
+
+def flow_pair_pressure(duty, duty_range, supply_pressure, exhaust_pressure):
+    """Steady gauge pressure (Pa) behind an inlet valve at ``duty`` and an exhaust at 1 - duty.
+
+    Orifice flow balance (module docstring). Needs duty_range[0] < 0.5, so
+    that at least one valve is open for every command.
+    """
+    inlet = valve_opening(duty, duty_range) ** 2
+    outlet = valve_opening(1.0 - np.asarray(duty, dtype=float), duty_range) ** 2
+    return (inlet * supply_pressure + outlet * exhaust_pressure) / (inlet + outlet)
+
+
+def valve_pressure(duty, arm):
+    """Steady muscle pressure (Pa) the arm's valves settle to at ``duty``."""
+    if arm.valve == "flow_pair":
+        return flow_pair_pressure(duty, arm.duty_range, arm.muscle_pressure_max,
+                                  arm.exhaust_pressure)
+    return pressure_setpoint(duty, arm.duty_range, arm.muscle_pressure_max)
 
 
 class MuscleActuation(LeafSystem):
@@ -151,8 +192,7 @@ class MuscleActuation(LeafSystem):
             raise ValueError(f"duty must be finite, got {duty!r}")
         low, high = self._arm.duty_range
         clipped = np.count_nonzero((duty < low) | (duty > high))
-        target = pressure_setpoint(np.clip(duty, low, high), self._arm.duty_range,
-                                   self._arm.muscle_pressure_max)
+        target = valve_pressure(np.clip(duty, low, high), self._arm)
         p = context.get_discrete_state(self._pressure).get_value()
         state.set_value(self._pressure, target + (p - target) * self._decay)
         count = context.get_discrete_state(self._clipped).get_value()

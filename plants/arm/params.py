@@ -10,6 +10,7 @@ from plants.common.units import CM, GRAM, KPA
 from plants.common.validation import require_in_range, require_nonnegative, require_positive
 
 ARM_PARAMS_FILE = Path(__file__).parent / "arms.yaml"
+VALVES = ("flow_pair", "pressure")
 
 
 @dc.dataclass
@@ -53,7 +54,13 @@ class ArmParams:
         muscle_max_contraction: free contraction of a muscle (zero force).
         muscle_force_factor: fitted share of the ideal McKibben force that
             the fabric muscle delivers (see ``muscles.muscle_tension``).
-        muscle_pressure_max_kpa: muscle pressure at the top of the duty range.
+        muscle_pressure_max_kpa: supply pressure, the muscle pressure at the
+            top of the duty range.
+        valve: ``flow_pair`` (inlet and exhaust flow valves, exhaust command
+            1 - u; sigmoidal pressure) or ``pressure`` (a regulator, linear);
+            see ``muscles`` for both.
+        exhaust_pressure_kpa: gauge pressure behind the exhaust valves
+            (``flow_pair``; negative for vacuum).
         valve_time_constant_ms: first-order lag of each muscle's pressure.
         duty_range: [low, high] duty cycles of the valves' active region.
         time_step_ms: discrete step of the MultibodyPlant (SAP).
@@ -75,6 +82,8 @@ class ArmParams:
     muscle_max_contraction: float = 0.35
     muscle_force_factor: float = 1.0
     muscle_pressure_max_kpa: float = 200.0
+    valve: str = "flow_pair"
+    exhaust_pressure_kpa: float = -80.0
     valve_time_constant_ms: float = 10.0
     duty_range: list[float] = dc.field(default_factory=lambda: [0.3, 0.85])
     time_step_ms: float = 1.0
@@ -110,6 +119,10 @@ class ArmParams:
     def muscle_pressure_max(self) -> float:
         return self.muscle_pressure_max_kpa * KPA
 
+    @property
+    def exhaust_pressure(self) -> float:
+        return self.exhaust_pressure_kpa * KPA
+
 
 def validate_arm(p: ArmParams) -> None:
     """Raises ValueError naming the field for any bad arm parameter."""
@@ -136,6 +149,14 @@ def validate_arm(p: ArmParams) -> None:
                              f"among the {len(p.muscles)}")
     if len(p.duty_range) != 2 or not 0.0 <= p.duty_range[0] < p.duty_range[1] <= 1.0:
         raise ValueError(f"duty_range must be [low, high] within [0, 1], got {p.duty_range!r}")
+    if p.valve not in VALVES:
+        raise ValueError(f"valve must be one of {VALVES}, got {p.valve!r}")
+    if p.valve == "flow_pair":
+        require_in_range("exhaust_pressure_kpa", p.exhaust_pressure_kpa, -101.325, 0.0,
+                         closed_high=True)
+        if p.duty_range[0] >= 0.5:
+            raise ValueError(f"duty_range low must be < 0.5 with valve 'flow_pair' (else inlet "
+                             f"and exhaust are both shut at some command), got {p.duty_range!r}")
 
 
 def load_arm(name: str, filename: str | Path | None = None) -> ArmParams:

@@ -14,10 +14,12 @@ import numpy as np
 from tqdm import tqdm
 
 from plants.arm.calibration import full_actuation, steady_pose
+from plants.arm.muscles import valve_pressure
 from plants.arm.params import ARM_PARAMS_FILE, load_arm
 from plants.arm.plant import first_mode, mode_shapes
 from plants.arm.simulation import ArmSimulation
 from plants.arm.training import gaussian_episode, step_episode
+from plants.common.units import KPA
 from studies.arm_plant.data import save_episode
 from studies.arm_plant.params import Params
 from studies.plotting import new_figure, save, write_diagram
@@ -87,8 +89,14 @@ class _Run(ResultCollector):
         self.metric("r1_static_map_linear_r2", float(r2), "",
                     "R^2 of a straight line through tip deflection vs differential input",
                     f"Robot 1, muscles 1 and 2 complementary about {mid:g}; {points} inputs")
-        fig, axes = new_figure()
-        ax = axes[0, 0]
+        fig, axes = new_figure(ncols=2)
+        duty = np.linspace(low, high, 200)
+        axes[0, 0].plot(duty, valve_pressure(duty, arm) / KPA)
+        axes[0, 0].axhline(0.0, color="0.6", lw=0.8)
+        axes[0, 0].set_xlabel("duty cycle u (exhaust 1 - u)")
+        axes[0, 0].set_ylabel("steady muscle pressure (kPa, gauge)")
+        axes[0, 0].set_title(f"valves: {arm.valve}")
+        ax = axes[0, 1]
         ax.plot(differential, 100 * deflection, "o-", label="Drake, steady")
         ax.plot(differential, 100 * np.polyval(fit, differential), "--", label="linear fit")
         ax.set_xlabel("differential input (u1 - u2) / (u_high - u_low)")
@@ -96,7 +104,8 @@ class _Run(ResultCollector):
         ax.set_title(f"Robot 1 static map (linear R^2 = {r2:.3f})")
         ax.legend()
         self.figures.append(save(fig, self.out_dir, "static_map.png",
-                                 "Fig. 4.8C analogue: static input-to-deflection map"))
+                                 "Fig. 4.8C analogue: valve pressure vs duty, and the static "
+                                 "input-to-deflection map"))
 
     def steps(self):
         fig, axes = new_figure(ncols=2)
@@ -231,11 +240,17 @@ def _differences(state: _Run) -> str:
         f"({v['r1_max_curvature_deg']:.0f} and {v['r2_max_curvature_deg']:.0f} deg here); "
         "every other number below follows from the physical parameters in arms.yaml.",
         f"- **Static map.** A straight line fits Robot 1's steady deflection with R^2 = "
-        f"{v['r1_static_map_linear_r2']:.3f}: the map bends over at full input (contraction "
-        "lowers the muscle force, the tip curls past the horizontal) but has no flat start, so "
-        "it is not the sigmoid of Fig. 4.8C. Our muscle law is linear in pressure with no "
-        "threshold; a fabric muscle that must first unfurl, or a valve dead band, would add the "
-        "flat start. We have not added either without a measurement to fit it to.",
+        f"{v['r1_static_map_linear_r2']:.3f}: the map is flat at both ends and steep in the "
+        "middle, the sigmoid of Fig. 4.8C. It comes from the valves: each muscle has an inlet "
+        "and an exhaust flow valve (exhaust command 1 - u, exhaust to vacuum, Sec. 4.2.4), and "
+        "the orifice flow balance holds the muscle at vacuum (flat, no pull) until the inlet "
+        "out-flows the exhaust and at the supply pressure once the exhaust shuts. The vacuum "
+        f"level ({state.arms['robot1'].exhaust_pressure_kpa:g} kPa gauge) and the valves' "
+        "linear opening over the active region are "
+        "chosen; the text gives neither. App. A's Robot 1 used pressure regulators (Festo "
+        "VEAB), which would give a linear pressure; we keep the valve pair of the command "
+        "convention (exhaust at 1 - u) for both arms, and `valve: pressure` is the other "
+        "option.",
         f"- **Modes.** Robot 1's first mode is {v['r1_first_mode_hz']:.1f} Hz, Robot 2's "
         f"{v['r2_first_mode_hz']:.2f} Hz, both within the 1-5 Hz the text reports. They come "
         "from the membrane bending stiffness, the masses and gravity with a chosen fabric "

@@ -29,6 +29,7 @@ def test_summary(quick_run):
     assert abs(m["r2_max_curvature_deg"] - 180) < 20
     assert 1 < m["r1_first_mode_hz"] < 5 and 1 < m["r2_first_mode_hz"] < 5
     assert m["r1_time_to_max_deflection_s"] < 0.5
+    assert m["r1_static_map_linear_r2"] < 0.95  # sigmoidal: a straight line fits poorly
     assert m["r1_peak_tip_accel_mps2"] > 9.81
     assert m["training_samples_5min"] == 18000
 

@@ -5,7 +5,8 @@ import pytest
 from pydrake.systems.framework import DiagramBuilder
 
 from plants.arm.excitation import gaussian_inputs, step_inputs
-from plants.arm.muscles import braid_angle, muscle_tension, pressure_setpoint
+from plants.arm.muscles import (braid_angle, flow_pair_pressure, muscle_tension,
+                               pressure_setpoint, valve_pressure)
 from plants.arm.params import ArmParams, MuscleParams, load_arm, validate_arm
 from plants.arm.plant import AddPneumaticArm, collapse_moment, first_mode
 from plants.arm.sensors import MarkerParams, MarkerSensor
@@ -39,6 +40,30 @@ def test_bad_pressure_for_tension():
 def test_pressure_setpoint_maps_the_active_region():
     p = pressure_setpoint([0.2, 0.3, 0.575, 0.85, 0.95], [0.3, 0.85], 2e5)
     np.testing.assert_allclose(p, [0.0, 0.0, 1e5, 2e5, 2e5])
+
+
+def test_flow_pair_pressure_hand_values():
+    # Active region [0.3, 0.85], supply 200 kPa, vacuum -80 kPa.
+    args = ([0.3, 0.5, 0.575, 0.7, 0.85], [0.3, 0.85], 2e5, -8e4)
+    # u = 0.3: inlet shut, exhaust (0.7) open 0.4/0.55; u = 0.5: both open 0.2/0.55;
+    # u = 0.575: openings 0.275 and 0.125 (of 0.55), squared 0.0756 and 0.0156;
+    # u >= 0.7: exhaust shut.
+    expected = [-8e4, 6e4, (0.075625 * 2e5 - 0.015625 * 8e4) / 0.09125, 2e5, 2e5]
+    np.testing.assert_allclose(flow_pair_pressure(*args), expected)
+    u = np.linspace(0.3, 0.85, 56)
+    p = flow_pair_pressure(u, *args[1:])
+    assert np.all(np.diff(p) >= -1e-9 * 2e5)  # monotone up to round-off
+    # Sigmoidal: flat at both ends, steepest inside the active region.
+    slope = np.gradient(p, u)
+    assert slope[0] < 0.1 * slope.max() and slope[-1] == 0.0
+    assert 0.4 < u[np.argmax(slope)] < 0.7
+
+
+def test_valve_models_agree_at_the_ends_of_the_range():
+    regulator = dc.replace(ROBOT1, valve="pressure")
+    assert valve_pressure(0.85, ROBOT1) == valve_pressure(0.85, regulator) == 2e5
+    assert valve_pressure(0.3, regulator) == 0.0
+    assert valve_pressure(0.3, ROBOT1) == pytest.approx(ROBOT1.exhaust_pressure)
 
 
 class ArmFixture:
@@ -90,7 +115,8 @@ def test_valve_lag_is_first_order():
         # Updates at t = 0, 1, ... ms: ``steps`` of them by the middle of the last step.
         sim.simulator.AdvanceTo((steps - 0.5) * ROBOT1.time_step_ms * 1e-3)
         assert sim.outputs()["pressures"][0] == pytest.approx(2e5 * (1 - decay**steps))
-        assert sim.outputs()["pressures"][1] == 0.0
+        vacuum = ROBOT1.exhaust_pressure * (1 - decay**steps)
+        assert sim.outputs()["pressures"][1] == pytest.approx(vacuum)
 
 
 def test_tip_pose_at_rest():
@@ -185,6 +211,9 @@ def test_step_and_gaussian_inputs():
         (dict(segment_count=1), "segment_count"),
         (dict(muscles=[MuscleParams(diameter_cm=0.0)]), r"muscles\[0\].diameter_cm"),
         (dict(antagonist_pairs=[[0, 7]]), "antagonist_pairs"),
+        (dict(valve="solenoid"), "valve"),
+        (dict(exhaust_pressure_kpa=-120.0), "exhaust_pressure_kpa"),
+        (dict(duty_range=[0.5, 0.9]), "duty_range"),
     ],
 )
 def test_bad_arm_params(change, field):

@@ -1,0 +1,24 @@
+"""Koopman models with control (Ch. 4): HDMDc, observables, spectra, reduced and static models.
+
+Pure numpy / scipy. Start with ``Episode`` (data), ``Observables`` (the
+lifting) and ``fit_hdmdc``; ``spectrum`` and ``reduce_model`` give modes and
+reduced models, ``fit_static_operator`` the static pregain map.
+"""
+
+from controllers.koopman.episodes import Episode, check_episodes, from_arm_record, split_samples
+from controllers.koopman.errors import length_normalized_rms_pct, step_normalized_rms
+from controllers.koopman.hdmdc import (FitInfo, KoopmanModel, RankDeficientWarning, fit_hdmdc,
+                                       snapshot_matrices, solve_least_squares)
+from controllers.koopman.observables import Observables
+from controllers.koopman.spectrum import (KoopmanSpectrum, ReducedModel, reduce_model,
+                                          select_modes, spectrum)
+from controllers.koopman.static import StaticOperator, fit_static_operator, static_data
+
+__all__ = [
+    "Episode", "check_episodes", "from_arm_record", "split_samples",
+    "length_normalized_rms_pct", "step_normalized_rms",
+    "FitInfo", "KoopmanModel", "RankDeficientWarning", "fit_hdmdc", "snapshot_matrices",
+    "solve_least_squares", "Observables",
+    "KoopmanSpectrum", "ReducedModel", "reduce_model", "select_modes", "spectrum",
+    "StaticOperator", "fit_static_operator", "static_data",
+]

@@ -1,0 +1,229 @@
+"""Hankel DMD with control: z+ = A z + B u fitted by least squares (eqs. 4.3-4.9, 4.17-4.24).
+
+    [A B] = X_lift^+ [X_lift; U]^+                                  (4.24)
+
+solved through the SVD of the snapshot matrix [X_lift; U]. Nothing is
+truncated: singular values are dropped only below the numerical rank
+tolerance (numpy's pinv default, max(K, m + p) eps s_max), and when that
+happens the fit warns and reports the effective rank. An optional Tikhonov
+term lam ||[A B]||_F^2 turns 1 / s into s / (s^2 + lam).
+"""
+
+import dataclasses as dc
+import json
+import time
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from controllers.koopman.episodes import Episode, check_episodes
+from controllers.koopman.observables import Observables
+
+
+class RankDeficientWarning(UserWarning):
+    """The snapshot matrix has numerically zero singular values."""
+
+
+@dc.dataclass
+class FitInfo:
+    """What a fit saw and how well posed it was.
+
+    Attributes:
+        samples: snapshot pairs K.
+        episodes: episodes they came from.
+        unknowns: m + p, the columns of the snapshot matrix.
+        rank: its numerical rank.
+        condition: s_max / s_min of the snapshot matrix (inf if rank deficient).
+        singular_values: all of them, largest first.
+        tikhonov: the Tikhonov weight used.
+        seconds: wall time of lifting and solving.
+    """
+
+    samples: int
+    episodes: int
+    unknowns: int
+    rank: int
+    condition: float
+    singular_values: np.ndarray
+    tikhonov: float
+    seconds: float
+
+    def to_dict(self) -> dict:
+        d = dc.asdict(self)
+        d["singular_values"] = np.asarray(self.singular_values).tolist()
+        return d
+
+
+def snapshot_matrices(episodes, observables: Observables):
+    """Lifted snapshot pairs, never across an episode boundary.
+
+    Returns:
+        (Z (K, m), Z_next (K, m), U (K, p), episode index (K,)) with
+        Z_next[i] the lift of the sample after Z[i], under input U[i].
+    """
+    check_episodes(episodes)
+    d = observables.delays
+    Z, Zn, U, ids = [], [], [], []
+    for i, e in enumerate(episodes):
+        if e.length < d + 2:
+            raise ValueError(f"{e.name} has {e.length} samples; {d} delays need at least "
+                             f"{d + 2} for one snapshot pair (short by {d + 2 - e.length})")
+        lifted = observables.lift(e.states)
+        Z.append(lifted[:-1])
+        Zn.append(lifted[1:])
+        U.append(e.inputs[d:-1])
+        ids.append(np.full(len(lifted) - 1, i))
+    return np.concatenate(Z), np.concatenate(Zn), np.concatenate(U), np.concatenate(ids)
+
+
+def solve_least_squares(omega: np.ndarray, target: np.ndarray, tikhonov: float = 0.0):
+    """Rows: X with omega @ X ~ target, by SVD. Returns (X, rank, condition, singular values)."""
+    if tikhonov < 0 or not np.isfinite(tikhonov):
+        raise ValueError(f"tikhonov must be finite and >= 0, got {tikhonov!r}")
+    left, s, right_t = np.linalg.svd(omega, full_matrices=False)
+    tol = max(omega.shape) * np.finfo(float).eps * (s[0] if s.size else 0.0)
+    rank = int(np.count_nonzero(s > tol))
+    condition = float(s[0] / s[-1]) if rank == len(s) else float("inf")
+    if tikhonov > 0:
+        inverse = s / (s**2 + tikhonov)
+    else:
+        inverse = np.zeros_like(s)
+        inverse[:rank] = 1.0 / s[:rank]
+    X = right_t.T @ (inverse[:, None] * (left.T @ target))
+    return X, rank, condition, s
+
+
+@dc.dataclass
+class KoopmanModel:
+    """z+ = A z + B u, x = C z, on the lifted state of ``observables``.
+
+    Attributes:
+        A: (m, m). B: (m, p). C: (n, m).
+        observables: the dictionary that defines z.
+        dt: sample period (s).
+        info: the fit's FitInfo (None for a hand-made model).
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    observables: Observables
+    dt: float
+    info: FitInfo | None = None
+
+    @property
+    def state_dim(self) -> int:
+        return self.C.shape[0]
+
+    @property
+    def lifted_dim(self) -> int:
+        return self.A.shape[0]
+
+    @property
+    def input_dim(self) -> int:
+        return self.B.shape[1]
+
+    def lift(self, states: np.ndarray) -> np.ndarray:
+        return self.observables.lift(states)
+
+    def step(self, z: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """z+ for z (..., m) and u (..., p)."""
+        return z @ self.A.T + u @ self.B.T
+
+    def one_step(self, episodes):
+        """One-step predictions over every snapshot pair of ``episodes``.
+
+        Returns:
+            (predicted x+ (K, n), measured x+ (K, n), measured x (K, n)).
+        """
+        self._check_dims(episodes)
+        Z, Zn, U, _ = snapshot_matrices(episodes, self.observables)
+        return self.step(Z, U) @ self.C.T, Zn @ self.C.T, Z @ self.C.T
+
+    def simulate(self, z0: np.ndarray, inputs: np.ndarray) -> np.ndarray:
+        """Rolls z+ = A z + B u out from z0 under ``inputs`` (N, p); returns z (N + 1, m)."""
+        inputs = np.atleast_2d(np.asarray(inputs, dtype=float))
+        if inputs.shape[1] != self.input_dim:
+            raise ValueError(f"inputs must have {self.input_dim} columns, got {inputs.shape[1]}")
+        z = np.empty((len(inputs) + 1, self.lifted_dim))
+        z[0] = z0
+        for k, u in enumerate(inputs):
+            z[k + 1] = self.A @ z[k] + self.B @ u
+        return z
+
+    def simulate_episode(self, episode: Episode):
+        """Multi-step prediction of a whole episode from its first d + 1 states.
+
+        Only the initial lift uses measurements; after it the model runs on
+        the episode's inputs alone.
+
+        Returns:
+            (predicted x (T - d, n), measured x (T - d, n)), from sample d on.
+        """
+        self._check_dims([episode])
+        d = self.observables.delays
+        z0 = self.observables.lift_history(episode.states[:d + 1])
+        z = self.simulate(z0, episode.inputs[d:-1])
+        return z @ self.C.T, episode.states[d:]
+
+    def _check_dims(self, episodes):
+        n, p = check_episodes(episodes)
+        if (n, p) != (self.state_dim, self.input_dim):
+            raise ValueError(f"episodes have state/input dims ({n}, {p}); the model has "
+                             f"({self.state_dim}, {self.input_dim})")
+
+    # Files ------------------------------------------------------------
+    def save(self, path) -> Path:
+        """Writes the model as .npz (matrices) with its observables and fit info."""
+        path = Path(path)
+        meta = dict(delays=self.observables.delays, order=self.observables.order, dt=self.dt,
+                    info=None if self.info is None else self.info.to_dict())
+        np.savez(path, A=self.A, B=self.B, C=self.C, meta=json.dumps(meta))
+        return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
+
+    @classmethod
+    def load(cls, path) -> "KoopmanModel":
+        with np.load(Path(path)) as data:
+            meta = json.loads(str(data["meta"]))
+            info = meta["info"]
+            if info is not None:
+                info["singular_values"] = np.asarray(info["singular_values"])
+                info = FitInfo(**info)
+            return cls(data["A"], data["B"], data["C"],
+                       Observables(meta["delays"], meta["order"]), meta["dt"], info)
+
+
+def fit_hdmdc(episodes, observables: Observables, dt: float, tikhonov: float = 0.0,
+              warn_rank: bool = True) -> KoopmanModel:
+    """Fits A and B (eq. 4.24) to the episodes' snapshot pairs.
+
+    Args:
+        episodes: list of Episode.
+        observables: the lifting.
+        dt: sample period (s), kept for frequencies.
+        tikhonov: optional ridge weight (0: the plain pseudo-inverse).
+        warn_rank: warn when the snapshot matrix is rank deficient.
+
+    Raises:
+        ValueError: on bad data, or fewer snapshot pairs than unknowns per row.
+    """
+    if not dt > 0:
+        raise ValueError(f"dt must be > 0, got {dt!r}")
+    episodes = list(episodes)
+    start = time.perf_counter()
+    Z, Zn, U, _ = snapshot_matrices(episodes, observables)
+    K, m = Z.shape
+    unknowns = m + U.shape[1]
+    if K < unknowns:
+        raise ValueError(f"{K} snapshot pairs are fewer than the {unknowns} unknowns per row "
+                         f"(m + p = {m} + {U.shape[1]}); short by {unknowns - K}")
+    X, rank, condition, s = solve_least_squares(np.hstack([Z, U]), Zn, tikhonov)
+    seconds = time.perf_counter() - start
+    if rank < unknowns and warn_rank and tikhonov == 0:
+        warnings.warn(f"snapshot matrix has rank {rank} of {unknowns}: {unknowns - rank} "
+                      "directions are unidentified (minimum-norm solution)",
+                      RankDeficientWarning, stacklevel=2)
+    info = FitInfo(K, len(episodes), unknowns, rank, condition, s, float(tikhonov), seconds)
+    return KoopmanModel(X[:m].T.copy(), X[m:].T.copy(), observables.output_matrix(
+        episodes[0].state_dim), observables, float(dt), info)
