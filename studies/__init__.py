@@ -15,6 +15,7 @@ STUDIES = {
     "srm": "studies.srm",
     "vine-sim": "studies.vine_sim",
     "arm-plant": "studies.arm_plant",
+    "arm-koopman": "studies.arm_koopman",
     "bench": "studies.bench",
 }
 

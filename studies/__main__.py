@@ -4,4 +4,6 @@ import sys
 
 from studies.cli import main
 
-sys.exit(main())
+# Guarded: worker processes (spawned for parallel simulations) import this module.
+if __name__ == "__main__":
+    sys.exit(main())

@@ -46,6 +46,8 @@ class Params:
     vine_segments: list[int] = dc.field(default_factory=lambda: [30, 100])
     vine_sim_s: float = 1.0
     arm_training_s: float = 30.0
+    koopman_samples: int = 18000
+    koopman_states: int = 45
 
 
 def validate(params: Params) -> None:
@@ -57,6 +59,9 @@ def validate(params: Params) -> None:
             raise ValueError(f"{key} must be an integer >= 1, got {value}")
     if not params.vine_segments or min(params.vine_segments) < 1:
         raise ValueError(f"vine_segments must be positive counts, got {params.vine_segments}")
+    for key in ("koopman_samples", "koopman_states"):
+        if getattr(params, key) < 1:
+            raise ValueError(f"{key} must be an integer >= 1, got {getattr(params, key)}")
     if not params.arm_training_s > 0:
         raise ValueError(f"arm_training_s must be > 0, got {params.arm_training_s}")
     if not params.vine_sim_s > 0:
@@ -214,3 +219,56 @@ def main(argv=None) -> int:
 
 if __name__ == "__main__":
     sys.exit(main())
+
+
+def _chain_data(samples: int, states: int, inputs: int, seed: int = 0):
+    """Held random steps through a damped chain with cubic springs, plus noise (benchmark data)."""
+    rng = np.random.default_rng(seed)
+    gain = rng.normal(size=(states, inputs)) / np.sqrt(inputs)
+    u = np.repeat(rng.uniform(0, 1, size=(samples // 60 + 1, inputs)), 60, axis=0)[:samples]
+    x = np.zeros((samples, states))
+    v = np.zeros(states)
+    for k in range(samples - 1):
+        force = -4 * x[k] - 2 * x[k] ** 3 - 0.4 * v + gain @ np.tanh(3 * (u[k] - 0.5))
+        force[1:] += 2 * (x[k, :-1] - x[k, 1:])
+        v = v + force / 60
+        x[k + 1] = x[k] + v / 60
+    step = np.arange(samples) // 60
+    settled = np.arange(samples) % 60 >= 40
+    return x + 2e-4 * rng.normal(size=x.shape), u, settled, step
+
+
+@bench_entry("koopman_fit")
+def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
+    from controllers.koopman import Episode, Observables, fit_hdmdc, peers
+    from studies.arm_koopman.study import model_pipeline
+
+    samples = params.koopman_samples // (6 if quick else 1)
+    episodes = [Episode(*_chain_data(samples, params.koopman_states, 3))]
+    obs = Observables(delays=2)
+    repeats = 1 if quick else params.repeats
+    ours = best_time(lambda: fit_hdmdc(episodes, obs, 1 / 60), repeats)
+    note = (f"{samples} samples, {params.koopman_states} states, 3 inputs, 2 delays "
+            f"({obs.dimension(params.koopman_states)} lifted states), synthetic chain data")
+    out = {
+        "koopman_fit_s": Metric(ours, "s", "our HDMDc fit (lift + SVD solve)", note),
+        "koopman_pipeline_s": Metric(
+            best_time(lambda: model_pipeline(episodes, obs, 1 / 60), repeats), "s",
+            "lift, fit, spectrum, static operator, LQR gain", note),
+        "koopman_fit_peak_memory_mb": Metric(
+            peak_memory(lambda: fit_hdmdc(episodes, obs, 1 / 60)) / 1e6, "MB",
+            "peak heap of one fit", note),
+    }
+    for name, peer in (("pydmd", peers.pydmd_ab), ("pykoop", peers.pykoop_ab)):
+        try:
+            seconds = best_time(lambda peer=peer: peer(episodes, obs), min(repeats, 2))
+        except ImportError:
+            out[f"koopman_fit_over_{name}"] = Metric(None, "", f"fit time ours / {name}",
+                                                     f"{name} is not installed")
+            continue
+        out[f"koopman_fit_over_{name}"] = Metric(
+            ours / seconds, "", f"fit time ours / {name} on the same data",
+            f"{name}: {seconds:.3f} s; " + ("given our lifted data (it has no delays with "
+                                             "control)" if name == "pydmd" else
+                                             "its own delay lifting"))
+    return out

@@ -5,17 +5,35 @@ lifting) and ``fit_hdmdc``; ``spectrum`` and ``reduce_model`` give modes and
 reduced models, ``fit_static_operator`` the static pregain map.
 """
 
-from controllers.koopman.episodes import Episode, check_episodes, from_arm_record, split_samples
+from controllers.koopman import peers
+from controllers.koopman.episodes import (
+    Episode,
+    check_episodes,
+    from_arm_record,
+    skip_samples,
+    split_samples,
+)
 from controllers.koopman.errors import length_normalized_rms_pct, step_normalized_rms
-from controllers.koopman.hdmdc import (FitInfo, KoopmanModel, RankDeficientWarning, fit_hdmdc,
-                                       snapshot_matrices, solve_least_squares)
+from controllers.koopman.hdmdc import (
+    FitInfo,
+    KoopmanModel,
+    RankDeficientWarning,
+    fit_hdmdc,
+    snapshot_matrices,
+    solve_least_squares,
+)
 from controllers.koopman.observables import Observables
-from controllers.koopman.spectrum import (KoopmanSpectrum, ReducedModel, reduce_model,
-                                          select_modes, spectrum)
+from controllers.koopman.spectrum import (
+    KoopmanSpectrum,
+    ReducedModel,
+    reduce_model,
+    select_modes,
+    spectrum,
+)
 from controllers.koopman.static import StaticOperator, fit_static_operator, static_data
 
 __all__ = [
-    "Episode", "check_episodes", "from_arm_record", "split_samples",
+    "peers", "Episode", "check_episodes", "from_arm_record", "skip_samples", "split_samples",
     "length_normalized_rms_pct", "step_normalized_rms",
     "FitInfo", "KoopmanModel", "RankDeficientWarning", "fit_hdmdc", "snapshot_matrices",
     "solve_least_squares", "Observables",

@@ -96,14 +96,32 @@ def check_episodes(episodes) -> tuple[int, int]:
     return n, p
 
 
-def split_samples(episodes, samples: int) -> list[Episode]:
-    """The first ``samples`` samples over the episodes in order (a training budget)."""
+def split_samples(episodes, samples: int, min_length: int = 2) -> list[Episode]:
+    """The first ``samples`` samples over the episodes in order (a training budget).
+
+    A last piece shorter than ``min_length`` is dropped (too short for a snapshot pair).
+    """
     out, left = [], int(samples)
     for e in episodes:
         if left <= 0:
             break
-        out.append(e.head(min(left, e.length)))
+        if min(left, e.length) >= min_length:
+            out.append(e.head(min(left, e.length)))
         left -= e.length
+    return out
+
+
+def skip_samples(episodes, samples: int) -> list[Episode]:
+    """What ``split_samples`` leaves: the episodes after their first ``samples`` samples."""
+    out, left = [], int(samples)
+    for e in episodes:
+        if left >= e.length:
+            left -= e.length
+            continue
+        start, left = left, 0
+        out.append(Episode(e.states[start:], e.inputs[start:],
+                           None if e.settled is None else e.settled[start:],
+                           None if e.step is None else e.step[start:], e.name))
     return out
 
 

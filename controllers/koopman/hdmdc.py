@@ -35,6 +35,7 @@ class FitInfo:
         unknowns: m + p, the columns of the snapshot matrix.
         rank: its numerical rank.
         condition: s_max / s_min of the snapshot matrix (inf if rank deficient).
+        effective_condition: s_max over the smallest singular value kept.
         singular_values: all of them, largest first.
         tikhonov: the Tikhonov weight used.
         seconds: wall time of lifting and solving.
@@ -45,6 +46,7 @@ class FitInfo:
     unknowns: int
     rank: int
     condition: float
+    effective_condition: float
     singular_values: np.ndarray
     tikhonov: float
     seconds: float
@@ -224,6 +226,8 @@ def fit_hdmdc(episodes, observables: Observables, dt: float, tikhonov: float = 0
         warnings.warn(f"snapshot matrix has rank {rank} of {unknowns}: {unknowns - rank} "
                       "directions are unidentified (minimum-norm solution)",
                       RankDeficientWarning, stacklevel=2)
-    info = FitInfo(K, len(episodes), unknowns, rank, condition, s, float(tikhonov), seconds)
+    effective = float(s[0] / s[rank - 1]) if rank else float("inf")
+    info = FitInfo(K, len(episodes), unknowns, rank, condition, effective, s, float(tikhonov),
+                   seconds)
     return KoopmanModel(X[:m].T.copy(), X[m:].T.copy(), observables.output_matrix(
         episodes[0].state_dim), observables, float(dt), info)

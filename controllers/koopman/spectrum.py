@@ -14,6 +14,13 @@ written in real form: with lambda = s + i w, a = 2 Re phi and b = -2 Im phi,
     z ~ Re(v) a + Im(v) b,
 
 so the reduced (A~, B~, C~) are real.
+
+Lifting into the reduced coordinates: the dissertation's V^-1 restricted to
+the kept modes (``biorthogonal``, the exact modal coordinates) or the least
+squares fit of the kept modes to z (``least_squares``, psi = T^+ z). They
+agree when every mode is kept. When A is far from normal (an ill-conditioned
+V), many dropped modes of small power can still cancel to a large part of
+z, and then the biorthogonal lift reconstructs z poorly.
 """
 
 import dataclasses as dc
@@ -154,8 +161,18 @@ class ReducedModel:
         return np.array(out), episode.states[d:]
 
 
-def reduce_model(model: KoopmanModel, spec: KoopmanSpectrum, modes) -> ReducedModel:
-    """The real reduced model on ``modes`` (indices, closed under conjugate pairs)."""
+PROJECTIONS = ("biorthogonal", "least_squares")
+
+
+def reduce_model(model: KoopmanModel, spec: KoopmanSpectrum, modes,
+                 projection: str = "biorthogonal") -> ReducedModel:
+    """The real reduced model on ``modes`` (indices, closed under conjugate pairs).
+
+    ``projection`` picks the lift z -> psi (module docstring); A~ and B~
+    are the modal ones either way.
+    """
+    if projection not in PROJECTIONS:
+        raise ValueError(f"projection must be one of {PROJECTIONS}, got {projection!r}")
     modes = [int(i) for i in modes]
     lam, V, W = spec.eigenvalues, spec.modes, spec.left
     A_blocks, P_rows, T_cols = [], [], []
@@ -188,5 +205,8 @@ def reduce_model(model: KoopmanModel, spec: KoopmanSpectrum, modes) -> ReducedMo
         at += len(b)
     P = np.concatenate(P_rows)
     T = np.concatenate(T_cols, axis=1)
-    return ReducedModel(A, P @ model.B, model.C @ T, P, T, np.array(sorted(done)),
-                        model.observables, model.dt)
+    B = P @ model.B
+    if projection == "least_squares":
+        P = np.linalg.pinv(T)
+    return ReducedModel(A, B, model.C @ T, P, T, np.array(sorted(done)), model.observables,
+                        model.dt)

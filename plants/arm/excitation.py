@@ -81,3 +81,51 @@ def gaussian_inputs(rng: np.random.Generator, muscles: int, duration_s: float, r
         span = np.ptp(signal) or 1.0
         out[:, m] = low + (high - low) * (signal - signal.min()) / span
     return out
+
+
+def circle_inputs(muscles: int, frequencies_hz, cycles: float, amplitude: float, rate_hz: float,
+                  duty_range, pairs=(), lead_s: float = 3.0):
+    """Sinusoidal inputs that swing the tip around a circle (App. A, Fig. A.2).
+
+    A held step at the circle's starting point (``lead_s``), then ``cycles``
+    revolutions at each frequency in turn. With antagonist pairs, the first
+    pair is driven by cos and the second by sin, each antagonist the mirror
+    of its partner; without pairs, the muscles are driven in equally spaced
+    phases.
+
+    Args:
+        amplitude: half the swing of each duty cycle, as a share (0-1] of
+            half the duty range, about its middle.
+
+    Returns:
+        (inputs (T, muscles), segment (T,) int: -1 for the lead step, else
+        the index of the frequency).
+    """
+    require_positive("rate_hz", rate_hz)
+    require_positive("cycles", cycles)
+    if not 0.0 < amplitude <= 1.0:
+        raise ValueError(f"amplitude must lie in (0, 1], got {amplitude!r}")
+    freqs = [require_positive("frequencies_hz", f) for f in frequencies_hz]
+    if not freqs:
+        raise ValueError("frequencies_hz must list at least one frequency")
+    _pairs_ok(pairs, muscles)
+    low, high = duty_range
+    mid, half = (low + high) / 2, amplitude * (high - low) / 2
+
+    def duty(phase):
+        u = np.full((len(phase), muscles), mid)
+        if len(pairs) >= 2:
+            for (a, b), wave in zip(pairs[:2], (np.cos(phase), np.sin(phase))):
+                u[:, a], u[:, b] = mid + half * wave, mid - half * wave
+        else:
+            for m in range(muscles):
+                u[:, m] = mid + half * np.cos(phase - 2 * np.pi * m / muscles)
+        return u
+
+    lead = int(round(lead_s * rate_hz))
+    parts, labels = [duty(np.zeros(lead))], [np.full(lead, -1)]
+    for i, f in enumerate(freqs):
+        count = int(round(cycles / f * rate_hz))
+        parts.append(duty(2 * np.pi * f * np.arange(count) / rate_hz))
+        labels.append(np.full(count, i))
+    return np.concatenate(parts), np.concatenate(labels)

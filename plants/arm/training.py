@@ -9,7 +9,7 @@ the excitation and the marker noise.
 
 import numpy as np
 
-from plants.arm.excitation import gaussian_inputs, step_inputs
+from plants.arm.excitation import circle_inputs, gaussian_inputs, step_inputs
 from plants.arm.params import ArmParams
 from plants.arm.sensors import MarkerParams
 from plants.arm.simulation import ArmSimulation
@@ -38,5 +38,17 @@ def gaussian_episode(arm: ArmParams, markers: MarkerParams, seed: int, duration_
     sim = ArmSimulation(arm, markers, seed=int(seeds[1].generate_state(1)[0]))
     episode = sim.run(inputs, rate_hz)
     episode.update(settled=np.zeros(len(inputs), bool), step=np.zeros(len(inputs), int),
+                   clipped=np.array(sim.clipped_inputs()))
+    return episode
+
+
+def circle_episode(arm: ArmParams, markers: MarkerParams, seed: int, frequencies_hz,
+                   cycles: float, amplitude: float, rate_hz: float, lead_s: float = 3.0) -> dict:
+    """Runs the sinusoidal circle inputs of App. A (Fig. A.2); ``segment`` labels frequencies."""
+    inputs, segment = circle_inputs(len(arm.muscles), frequencies_hz, cycles, amplitude,
+                                    rate_hz, arm.duty_range, arm.antagonist_pairs, lead_s)
+    sim = ArmSimulation(arm, markers, seed=seed)
+    episode = sim.run(inputs, rate_hz)
+    episode.update(settled=np.zeros(len(inputs), bool), step=segment,
                    clipped=np.array(sim.clipped_inputs()))
     return episode

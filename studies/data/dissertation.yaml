@@ -45,3 +45,16 @@ arm-plant:
   r1_time_to_max_deflection_s: {paper: 0.5, source: "Fig. 4.7 (under half a second)"}
   r2_time_to_max_deflection_s: {paper: 0.5, source: "Fig. 4.7 (under half a second)"}
   training_samples_5min: {paper: 18000, source: "Sec. 4.3.1"}
+
+arm-koopman:
+  r2_delays_help: {paper: true, source: "Sec. 4.2.6, Fig. 4.5"}
+  r2_monomials_help: {paper: false, source: "Sec. 4.2.6, Fig. 4.4"}
+  r1_modes_1_5hz_state_only: {paper: 0, source: "Fig. 4.8A (no transient dynamics captured)"}
+  delay_error_monotone_to_5: {paper: true, source: "Fig. 4.13A"}
+  monomial_best_gain_pct: {paper: 0, source: "Fig. 4.13A (no improvement to order 4)"}
+  minutes_to_converge: {paper: 1, source: "Fig. 4.13A"}
+  circle_deflection_low_deg: {paper: 15, source: "App. A, Fig. A.2"}
+  circle_deflection_medium_deg: {paper: 25, source: "App. A, Fig. A.2"}
+  circle_deflection_high_deg: {paper: 110, source: "App. A, Fig. A.2"}
+  fit_time_s: {paper: 0.5, source: "Abstract of Sec. 4.3 (as little as 0.5 s; under 1 s)"}
+  pipeline_time_s: {paper: 3, source: "Movie S4 (model and controller, about 3 s)"}

@@ -6,10 +6,21 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from controllers.koopman import (Episode, KoopmanModel, Observables, RankDeficientWarning,
-                                 fit_hdmdc, fit_static_operator, length_normalized_rms_pct,
-                                 reduce_model, select_modes, snapshot_matrices, spectrum,
-                                 split_samples, step_normalized_rms)
+from controllers.koopman import (
+    Episode,
+    KoopmanModel,
+    Observables,
+    RankDeficientWarning,
+    fit_hdmdc,
+    fit_static_operator,
+    length_normalized_rms_pct,
+    reduce_model,
+    select_modes,
+    snapshot_matrices,
+    spectrum,
+    split_samples,
+    step_normalized_rms,
+)
 
 
 def linear_system(seed=0, n=3, p=3):
@@ -162,13 +173,16 @@ def test_reduced_model_of_all_modes_equals_the_full_model():
     episodes = episodes_of(linear_system(6))
     model = fit_hdmdc(episodes, Observables(delays=2), dt=0.1)
     spec = spectrum(model)
-    full = reduce_model(model, spec, range(model.lifted_dim))
-    for M in (full.A, full.B, full.C):
-        assert np.isrealobj(M)
     test = episodes_of(linear_system(6), count=1, T=60, seed=11)
-    np.testing.assert_allclose(full.one_step(test)[0], model.one_step(test)[0], atol=1e-9)
-    np.testing.assert_allclose(full.simulate_episode(test[0])[0],
-                               model.simulate_episode(test[0])[0], atol=1e-8)
+    for projection in ("biorthogonal", "least_squares"):
+        full = reduce_model(model, spec, range(model.lifted_dim), projection)
+        for M in (full.A, full.B, full.C):
+            assert np.isrealobj(M)
+        np.testing.assert_allclose(full.one_step(test)[0], model.one_step(test)[0], atol=1e-9)
+        np.testing.assert_allclose(full.simulate_episode(test[0])[0],
+                                   model.simulate_episode(test[0])[0], atol=1e-8)
+    with pytest.raises(ValueError, match="projection"):
+        reduce_model(model, spec, [0], "oblique")
 
 
 def test_mode_selection_keeps_conjugate_pairs():

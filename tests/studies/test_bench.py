@@ -4,7 +4,8 @@ from studies import bench
 
 
 def test_registry_has_the_composite_entry():
-    assert {"composite_path", "orientation_heatmap", "vine_plant", "arm_plant"} <= set(
+    assert {"composite_path", "orientation_heatmap", "vine_plant", "arm_plant",
+            "koopman_fit"} <= set(
         bench.entries())
 
 
@@ -19,6 +20,9 @@ def test_quick_bench(tmp_path):
     assert metrics["composite_peak_memory_mb"]["value"] > 0
     assert metrics["vine_rtf_30_segments"]["value"] > metrics["vine_rtf_100_segments"]["value"]
     assert metrics["arm_5min_training_s_robot1"]["value"] > 0
+    assert 0 < metrics["koopman_fit_s"]["value"] <= metrics["koopman_pipeline_s"]["value"]
+    assert metrics["koopman_fit_peak_memory_mb"]["value"] > 0
+    assert metrics["koopman_fit_over_pydmd"]["value"] > 0
 
 
 def test_best_time_and_memory():

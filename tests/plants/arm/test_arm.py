@@ -5,8 +5,13 @@ import pytest
 from pydrake.systems.framework import DiagramBuilder
 
 from plants.arm.excitation import gaussian_inputs, step_inputs
-from plants.arm.muscles import (braid_angle, flow_pair_pressure, muscle_tension,
-                               pressure_setpoint, valve_pressure)
+from plants.arm.muscles import (
+    braid_angle,
+    flow_pair_pressure,
+    muscle_tension,
+    pressure_setpoint,
+    valve_pressure,
+)
 from plants.arm.params import ArmParams, MuscleParams, load_arm, validate_arm
 from plants.arm.plant import AddPneumaticArm, collapse_moment, first_mode
 from plants.arm.sensors import MarkerParams, MarkerSensor

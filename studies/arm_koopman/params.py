@@ -1,0 +1,105 @@
+"""Parameters of the ``arm-koopman`` study, as loaded from YAML (units in the names)."""
+
+import dataclasses as dc
+from typing import Optional
+
+from plants.arm.excitation import CO_CONTRACTION
+from plants.arm.sensors import MarkerParams
+from plants.common.validation import require_in_range, require_positive
+
+
+@dc.dataclass
+class Training:
+    steps: int = 50
+    hold_s: float = 6.0
+    settle_s: float = 1.0
+    co_contraction: str = "complementary"
+
+
+@dc.dataclass
+class Params:
+    arms_file: Optional[str] = None
+    rate_hz: float = 60.0
+    robot1_markers: MarkerParams = dc.field(default_factory=MarkerParams)
+    robot2_markers: MarkerParams = dc.field(
+        default_factory=lambda: MarkerParams(layout="muscles", count=5))
+    training: Training = dc.field(default_factory=Training)
+    robot1_training_episodes: int = 2
+    robot2_training_episodes: int = 1
+    robot2_validation_s: float = 150.0
+    step_floor_mm: float = 2.0
+    sample_counts: list[int] = dc.field(default_factory=lambda: [1000, 4000, 18000])
+    monomial_orders: list[int] = dc.field(default_factory=lambda: [1, 2, 3, 4])
+    delays: list[int] = dc.field(default_factory=lambda: [0, 1, 2, 5, 10])
+    early_delays: int = 10
+    reduced_modes: int = 35
+    minutes: list[float] = dc.field(default_factory=lambda: [1, 2, 5, 10])
+    sweep_delays: list[int] = dc.field(default_factory=lambda: [0, 1, 2, 5, 10])
+    control_delays: int = 2
+    control_minutes: float = 5.0
+    converged_within: float = 0.05
+    circle_frequencies_hz: list[float] = dc.field(
+        default_factory=lambda: [0.1, 0.2, 0.4, 0.8, 1.0, 1.1])
+    circle_cycles: float = 2.0
+    circle_lead_s: float = 3.0
+    circle_amplitudes: dict[str, float] = dc.field(
+        default_factory=lambda: {"low": 0.08, "medium": 0.13, "high": 0.5})
+
+
+def _integers(key, values, low):
+    if not values:
+        raise ValueError(f"{key} must list at least one value")
+    for v in values:
+        if int(v) != v or v < low:
+            raise ValueError(f"{key} entries must be integers >= {low}, got {v!r}")
+
+
+def validate(params: Params) -> None:
+    """Checks every parameter up front; errors name the YAML key, value and domain."""
+    for key in ("rate_hz", "robot2_validation_s", "step_floor_mm", "control_minutes",
+                "converged_within", "circle_cycles"):
+        require_positive(key, getattr(params, key))
+    require_in_range("circle_lead_s", params.circle_lead_s, 0.0, 60.0)
+    t = params.training
+    if t.steps < 1:
+        raise ValueError(f"training.steps must be >= 1, got {t.steps}")
+    require_positive("training.hold_s", t.hold_s)
+    if not 0 <= t.settle_s < t.hold_s:
+        raise ValueError(f"training.settle_s must lie in [0, hold_s), got {t.settle_s}")
+    if t.co_contraction not in CO_CONTRACTION:
+        raise ValueError(f"training.co_contraction must be one of {CO_CONTRACTION}, "
+                         f"got {t.co_contraction!r}")
+    _integers("robot1_training_episodes", [params.robot1_training_episodes], 1)
+    _integers("robot2_training_episodes", [params.robot2_training_episodes], 1)
+    _integers("sample_counts", params.sample_counts, 1)
+    _integers("monomial_orders", params.monomial_orders, 1)
+    _integers("delays", params.delays, 0)
+    _integers("sweep_delays", params.sweep_delays, 0)
+    _integers("early_delays", [params.early_delays], 0)
+    _integers("control_delays", [params.control_delays], 0)
+    _integers("reduced_modes", [params.reduced_modes], 1)
+    if 1 not in params.monomial_orders:
+        raise ValueError(f"monomial_orders must include 1 (the state-only model), "
+                         f"got {params.monomial_orders}")
+    if 0 not in params.delays or 0 not in params.sweep_delays:
+        raise ValueError("delays and sweep_delays must include 0 (the state-only model)")
+    budget = params.robot1_training_episodes * t.steps * t.hold_s / 60
+    for key, values in (("minutes", params.minutes), ("control_minutes",
+                                                      [params.control_minutes])):
+        for v in values:
+            if not 0 < v <= budget + 1e-9:
+                raise ValueError(f"{key} entries must lie in (0, {budget:g}] (the Robot 1 "
+                                 f"training minutes), got {v!r}")
+    for f in params.circle_frequencies_hz:
+        require_positive("circle_frequencies_hz", f)
+    if not params.circle_amplitudes:
+        raise ValueError("circle_amplitudes must name at least one deflection level")
+    for level, a in params.circle_amplitudes.items():
+        require_in_range(f"circle_amplitudes.{level}", a, 1e-6, 1.0, closed_high=True)
+    for name in ("robot1_markers", "robot2_markers"):
+        m = getattr(params, name)
+        if m.rate_hz != params.rate_hz:
+            raise ValueError(f"{name}.rate_hz must equal rate_hz ({params.rate_hz:g}), "
+                             f"got {m.rate_hz:g}")
+        if m.layout not in ("backbone", "muscles"):
+            raise ValueError(f"{name}.layout must be 'backbone' or 'muscles', got {m.layout!r}")

@@ -1,0 +1,34 @@
+# Parameters of the `arm-koopman` study (Haggerty 2023, Sec. 4.2.6, 4.3, App. A).
+# Arms come from plants/arm/arms.yaml; data are simulated by the arm plants
+# and cached (studies/episode_cache.py).
+arms_file: null
+rate_hz: 60.0
+robot1_markers: {layout: backbone, count: 4, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
+robot2_markers: {layout: muscles, count: 5, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
+training:                        # held random steps (Sec. 4.3.5), one episode = 5 minutes
+  steps: 50
+  hold_s: 6.0
+  settle_s: 1.0
+  co_contraction: complementary
+robot1_training_episodes: 2      # 10 minutes, for error vs training minutes (Fig. 4.13A)
+robot2_training_episodes: 1      # 5 minutes (Sec. 4.2: half of 30 minutes trained)
+robot2_validation_s: 150.0       # Gaussian-sum validation (Sec. 4.2.5's smooth regime)
+step_floor_mm: 2.0               # Sec. 4.2.6 error: leave out samples that moved less
+# Figs. 4.4-4.5 (Robot 2): training sample counts, monomial orders, delays
+sample_counts: [1000, 2000, 4000, 8000, 12000, 18000]
+monomial_orders: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
+delays: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+early_delays: 10                 # Sec. 4.2.6: 10 delays, 495 lifted states
+reduced_modes: 35                # Sec. 4.2.6
+# Fig. 4.13A (Robot 1): delays 0-10 and training minutes 1-10, on the circles
+minutes: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+sweep_delays: [0, 1, 2, 3, 4, 5, 6, 8, 10]
+control_delays: 2                # Sec. 4.3.5
+control_minutes: 5.0
+converged_within: 0.05           # minutes to converge: error within 5 % of its best
+# Fig. A.2 (Robot 1): circles at six frequencies, two revolutions each, three deflections
+circle_frequencies_hz: [0.1, 0.2, 0.4, 0.8, 1.0, 1.1]
+circle_cycles: 2.0
+circle_lead_s: 3.0
+# Share of half the duty range; chosen for about 15, 25 and 110 deg of tip angle (App. A).
+circle_amplitudes: {low: 0.08, medium: 0.13, high: 0.5}

@@ -1,0 +1,46 @@
+import json
+
+import numpy as np
+import pytest
+
+from controllers.koopman import KoopmanModel
+from studies import arm_koopman
+
+REQUIRED = [
+    "erms_state_only_pct", "erms_delay2_pct", "erms_delay5_pct", "erms_delay10_pct",
+    "delay_error_monotone_to_5", "monomial_best_gain_pct", "minutes_to_converge",
+    "rom35_error_ratio", "fit_time_s", "pipeline_time_s", "pydmd_rel_diff", "pykoop_rel_diff",
+]
+
+
+@pytest.fixture(scope="module")
+def quick_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("koopman") / "out"
+    assert arm_koopman.main(["--quick", "--out", str(out), "--seed", "1"]) == 0
+    return out, json.loads((out / "summary.json").read_text())
+
+
+def test_summary(quick_run):
+    out, summary = quick_run
+    m = {k: v["value"] for k, v in summary["metrics"].items()}
+    for key in REQUIRED:
+        assert m[key] is not None, key
+    assert m["pydmd_rel_diff"] < 1e-10 and m["pykoop_rel_diff"] < 1e-10
+    # Even on the quick run's half minute of data, delays beat the state only on Robot 2.
+    assert m["r2_delays_help"] is True
+    assert 0 < m["fit_time_s"] <= m["pipeline_time_s"]
+    assert summary["metrics"]["minutes_to_converge"]["paper"] == 1
+    model = KoopmanModel.load(out / "robot1_koopman.npz")
+    assert model.observables.delays == 2 and model.A.shape == (36, 36)
+    assert np.isfinite(model.A).all()
+    assert len(list(out.glob("*.png"))) == 5
+    report = (out / "report.md").read_text()
+    assert "Where we differ" in report and "Fig. A.2" in report
+
+
+def test_bad_params(tmp_path, capsys):
+    params = tmp_path / "p.yaml"
+    params.write_text("minutes: [1, 50]\n")
+    assert arm_koopman.main(["--quick", "--out", str(tmp_path / "o"), "--params",
+                             str(params)]) == 2
+    assert "minutes" in capsys.readouterr().err
