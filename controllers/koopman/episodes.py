@@ -128,16 +128,13 @@ def skip_samples(episodes, samples: int) -> list[Episode]:
 def from_arm_record(record: dict, states: str = "markers", name: str = "arm") -> Episode:
     """An Episode from a soft-arm training record (``plants.arm.training``).
 
-    In such a record, ``inputs[j]`` is held over the j-th sample period and
-    ``markers[j]`` is measured at its end, so the input that acts on
-    ``markers[k]`` is ``inputs[k + 1]``. A sample is settled when it is the
-    record's settled sample and the next input is still the same step.
+    In such a record, ``markers[k]`` is the sample the sensor took at the
+    start of the k-th period and ``inputs[k]`` is held over that period, so
+    ``inputs[k]`` carries ``markers[k]`` to ``markers[k + 1]``: the rows line
+    up as they are. A sample is settled when the record marks its input
+    settled.
     """
-    x = np.asarray(record[states], dtype=float)
-    u = np.asarray(record["inputs"], dtype=float)
-    settled = step = None
-    if "settled" in record and "step" in record:
-        s, st = np.asarray(record["settled"], bool), np.asarray(record["step"], int)
-        settled = s[:-1] & s[1:] & (st[:-1] == st[1:])
-        step = st[:-1]
-    return Episode(x[:-1], u[1:], settled, step, name)
+    settled = record.get("settled")
+    step = record.get("step")
+    return Episode(np.asarray(record[states], dtype=float),
+                   np.asarray(record["inputs"], dtype=float), settled, step, name)

@@ -13,6 +13,7 @@ from controllers.koopman import (
     RankDeficientWarning,
     fit_hdmdc,
     fit_static_operator,
+    from_arm_record,
     length_normalized_rms_pct,
     reduce_model,
     select_modes,
@@ -287,3 +288,19 @@ def test_no_warning_on_a_well_posed_fit():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         fit_hdmdc(episodes_of(linear_system()), Observables(delays=2), dt=0.1)
+
+
+def test_arm_records_line_up_inputs_with_the_motion_they_cause():
+    from plants.arm.params import load_arm
+    from plants.arm.sensors import MarkerParams
+    from plants.arm.simulation import ArmSimulation
+
+    arm = load_arm("robot1")
+    inputs = np.tile([0.3, 0.3, 0.3, 0.3], (12, 1))
+    inputs[5:, 0] = 0.85
+    record = ArmSimulation(arm, MarkerParams(count=4, noise_mm=0.0)).run(inputs, 60.0)
+    episode = from_arm_record(record)
+    moved = np.linalg.norm(np.diff(episode.states, axis=0), axis=1)
+    # inputs[k] acts between states[k] and states[k + 1]: nothing moves before the step.
+    assert np.all(moved[:5] < 1e-9) and moved[5] > 1e-5
+    assert episode.inputs[5, 0] == 0.85 and episode.inputs[4, 0] == 0.3
