@@ -16,6 +16,7 @@ STUDIES = {
     "vine-sim": "studies.vine_sim",
     "arm-plant": "studies.arm_plant",
     "arm-koopman": "studies.arm_koopman",
+    "arm-control": "studies.arm_control",
     "bench": "studies.bench",
 }
 

@@ -272,3 +272,44 @@ def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
                                              "control)" if name == "pydmd" else
                                              "its own delay lifting"))
     return out
+
+
+@bench_entry("koopman_lqr")
+def _koopman_lqr(params: Params, quick: bool) -> dict[str, Metric]:
+    from controllers.arm_loop import ClosedLoopSimulation
+    from controllers.koopman import from_arm_record
+    from controllers.koopman_lqr import KoopmanLqrController, KoopmanLqrParams, design_koopman_lqr
+    from plants.arm.params import load_arm
+    from plants.arm.sensors import MarkerParams
+    from plants.arm.training import step_episode
+
+    arm, markers = load_arm("robot1"), MarkerParams(count=4)
+    steps = 12 if quick else 16
+    record = step_episode(arm, markers, 0, steps, 2.5, 60.0, 0.5, "complementary", "pressure")
+    design = design_koopman_lqr([from_arm_record(record)], KoopmanLqrParams(), 1 / 60)
+    controller = KoopmanLqrController(design)
+    context = controller.CreateDefaultContext()
+    controller.get_input_port(0).FixValue(context, record["markers"][-1])
+    controller.get_input_port(1).FixValue(context, [0.1, 0.0, -0.43])
+    updates = 200 if quick else 2000
+
+    def run_updates():
+        for _ in range(updates):
+            context.SetDiscreteState(controller.EvalUniquePeriodicDiscreteUpdate(context))
+
+    seconds = best_time(run_updates, 1 if quick else params.repeats)
+    hold_s = 1.0 if quick else 5.0
+    sim = ClosedLoopSimulation(arm, markers, design)
+    start = time.perf_counter()
+    sim.run(np.tile([0.1, 0.0, -0.43], (int(hold_s * 60), 1)))
+    wall = time.perf_counter() - start
+    note = (f"Robot 1, {design.model.lifted_dim} lifted states, {design.model.input_dim} "
+            f"inputs, design from {steps} training steps")
+    return {
+        "koopman_lqr_update_us": Metric(1e6 * seconds / updates, "us",
+                                        "one controller update (lift, two products, clip)",
+                                        note + "; the Drake discrete update, Python"),
+        "koopman_lqr_closed_loop_rtf": Metric(hold_s / wall, "x real time",
+                                              "closed loop (plant at 1 kHz, controller 60 Hz)",
+                                              f"{hold_s:g} s static hold"),
+    }

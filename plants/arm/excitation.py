@@ -32,8 +32,16 @@ def _pairs_ok(pairs, muscles: int):
 
 def step_inputs(rng: np.random.Generator, muscles: int, steps: int, hold_s: float,
                 rate_hz: float, duty_range, settle_s: float = 1.0,
-                co_contraction: str = "independent", pairs=()):
+                co_contraction: str = "independent", pairs=(), level_map=None):
     """Held random steps at ``rate_hz``.
+
+    Args:
+        level_map: optional function from a uniform share s in [0, 1] to a
+            duty cycle; None draws duty cycles uniformly over the range (the
+            dissertation). With valves whose pressure is sigmoidal in the
+            duty cycle, uniform duty cycles mostly land on the flat ends;
+            mapping uniform pressures back to duty cycles spreads the steps
+            over the workspace instead.
 
     Returns:
         (inputs (T, muscles), settled (T,) bool, step index (T,) int).
@@ -49,6 +57,8 @@ def step_inputs(rng: np.random.Generator, muscles: int, steps: int, hold_s: floa
     _pairs_ok(pairs, muscles)
     low, high = duty_range
     levels = rng.uniform(low, high, size=(steps, muscles))
+    if level_map is not None:
+        levels = np.asarray(level_map((levels - low) / (high - low)), dtype=float)
     for a, b in pairs:
         if co_contraction == "complementary":
             levels[:, b] = low + high - levels[:, a]

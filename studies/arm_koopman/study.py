@@ -496,8 +496,11 @@ def _differences(state: _Run) -> str:
         f"- **Delays vs monomials.** Delays help and monomials do not, as in Figs. 4.4-4.5 and "
         f"4.13A. On Robot 1 the error is {v['erms_state_only_pct']:.3g} % of the arm length "
         f"with the state only, {v['erms_delay2_pct']:.3g} % with 2 delays and "
-        f"{v['erms_delay5_pct']:.3g} % with 5. Monomials to order 4 change it by "
-        f"{-v['monomial_best_gain_pct']:.1f} % at best (a loss). Here 2 delays already reach "
+        f"{v['erms_delay5_pct']:.3g} % with 5. The best monomial order (2-4) "
+        + (f"raises it by {-v['monomial_best_gain_pct']:.1f} %. "
+           if v['monomial_best_gain_pct'] <= 0 else
+           f"lowers it by {v['monomial_best_gain_pct']:.1f} %. ")
+        + "Here 2 delays already reach "
         "the floor, which the one-step noise sets; the dissertation found improvement up to "
         "5. Our plant's first mode (4.5 Hz) is well inside the 30 Hz that 60 Hz sampling "
         "resolves, so a short history already carries the momentum.",

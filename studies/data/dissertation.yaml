@@ -58,3 +58,15 @@ arm-koopman:
   circle_deflection_high_deg: {paper: 110, source: "App. A, Fig. A.2"}
   fit_time_s: {paper: 0.5, source: "Abstract of Sec. 4.3 (as little as 0.5 s; under 1 s)"}
   pipeline_time_s: {paper: 3, source: "Movie S4 (model and controller, about 3 s)"}
+
+arm-control:
+  peak_tip_speed_mps: {paper: 1.52, source: "Sec. 4.3.3, Table 4.1"}
+  peak_tip_accel_mps2: {paper: 11.6, source: "Sec. 4.3.3, Table 4.1"}
+  speed_to_length_per_s: {paper: 3.23, source: "Sec. 4.3.3"}
+  max_curvature_closed_loop_deg: {paper: 110, source: "Sec. 4.3.1-4.3.3 (Robot 1, over 110 deg)"}
+  lqr_share_rises_with_frequency: {paper: true, source: "Fig. 4.9 (right)"}
+  zero_delays_stable: {paper: false, source: "Fig. 4.13B"}
+  delays_needed: {paper: 2, source: "Fig. 4.13B"}
+  training_minutes_needed: {paper: 5, source: "Fig. 4.13B"}
+  model_and_controller_build_s: {paper: 3, source: "Movie S4 (about 3 s)"}
+  linearization_lqr_stable: {paper: false, source: "Figs. 4.8, 4.13B (the state-only, \"simple linearized\" model did not stabilize)"}

@@ -5,7 +5,7 @@ from studies import bench
 
 def test_registry_has_the_composite_entry():
     assert {"composite_path", "orientation_heatmap", "vine_plant", "arm_plant",
-            "koopman_fit"} <= set(
+            "koopman_fit", "koopman_lqr"} <= set(
         bench.entries())
 
 
@@ -23,6 +23,8 @@ def test_quick_bench(tmp_path):
     assert 0 < metrics["koopman_fit_s"]["value"] <= metrics["koopman_pipeline_s"]["value"]
     assert metrics["koopman_fit_peak_memory_mb"]["value"] > 0
     assert metrics["koopman_fit_over_pydmd"]["value"] > 0
+    assert metrics["koopman_lqr_update_us"]["value"] > 0
+    assert metrics["koopman_lqr_closed_loop_rtf"]["value"] > 0
 
 
 def test_best_time_and_memory():

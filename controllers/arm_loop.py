@@ -1,0 +1,116 @@
+"""The soft arm in closed loop with a Koopman-LQR controller, and a runner for it.
+
+``MakeClosedLoopArm`` wires ``MakeArmDiagram`` (plant, muscles, markers)
+and a ``KoopmanLqrController``: markers into the controller, its duty
+cycles into the valves. The diagram's inputs are the tip ``reference``
+(m, world) and an external ``tip_force`` (N); its outputs are ``tip_state``,
+``markers``, ``duty``, ``u_static`` and ``u_dynamic``.
+"""
+
+import dataclasses as dc
+
+import numpy as np
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+
+from controllers.koopman_lqr import KoopmanLqrController, KoopmanLqrDesign
+from plants.arm.simulation import ArmSimulationError, MakeArmDiagram
+
+OUTPUTS = ("tip_state", "markers", "duty", "u_static", "u_dynamic")
+
+
+@dc.dataclass
+class ClosedLoopArm:
+    diagram: object
+    arm: object
+    controller: KoopmanLqrController
+    visualizer: object = None
+
+
+def MakeClosedLoopArm(arm, markers, design: KoopmanLqrDesign, seed: int = 0,
+                      meshcat=None) -> ClosedLoopArm:
+    """The closed-loop diagram (ports in the module docstring)."""
+    if design.state_dim != 3 * _marker_count(arm, markers):
+        raise ValueError(f"the controller's model has {design.state_dim} states but the arm's "
+                         f"markers give {3 * _marker_count(arm, markers)} coordinates")
+    if design.model.input_dim != len(arm.muscles):
+        raise ValueError(f"the controller's model has {design.model.input_dim} inputs but the "
+                         f"arm has {len(arm.muscles)} muscles")
+    builder = DiagramBuilder()
+    parts = MakeArmDiagram(arm, markers, seed, meshcat)
+    plant = builder.AddSystem(parts.diagram)
+    controller = builder.AddSystem(KoopmanLqrController(design, offset_s=arm.time_step_ms * 1e-3))
+    controller.set_name("koopman_lqr")
+    builder.Connect(plant.GetOutputPort("markers"), controller.get_input_port(0))
+    builder.Connect(controller.GetOutputPort("duty"), plant.GetInputPort("duty"))
+    builder.ExportInput(controller.get_input_port(1), "reference")
+    builder.ExportInput(plant.GetInputPort("tip_force"), "tip_force")
+    builder.ExportOutput(plant.GetOutputPort("tip_state"), "tip_state")
+    builder.ExportOutput(plant.GetOutputPort("markers"), "markers")
+    for name in ("duty", "u_static", "u_dynamic"):
+        builder.ExportOutput(controller.GetOutputPort(name), name)
+    diagram = builder.Build()
+    diagram.set_name(f"{arm.name}_closed_loop")
+    return ClosedLoopArm(diagram, plant, controller, parts.visualizer)
+
+
+def _marker_count(arm, markers) -> int:
+    from plants.arm.sensors import marker_points
+
+    return len(marker_points(arm, markers))
+
+
+class ClosedLoopSimulation:
+    """Runs the closed loop under a sampled reference (and tip force), recording at its rate."""
+
+    def __init__(self, arm, markers, design: KoopmanLqrDesign, seed: int = 0, meshcat=None):
+        self.arm = arm
+        self.parts = MakeClosedLoopArm(arm, markers, design, seed, meshcat)
+        self.diagram = self.parts.diagram
+        self.simulator = Simulator(self.diagram)
+        self.simulator.set_target_realtime_rate(0.0)
+        self.context = self.simulator.get_mutable_context()
+        self.dt = design.model.dt
+        self.diagram.GetInputPort("reference").FixValue(self.context, np.zeros(3))
+        self.diagram.GetInputPort("tip_force").FixValue(self.context, np.zeros(3))
+        self.simulator.Initialize()
+
+    def clipped_count(self) -> int:
+        c = self.parts.controller
+        return c.clipped_count(c.GetMyContextFromRoot(self.context))
+
+    def run(self, reference, tip_force=None) -> dict:
+        """Holds each row of ``reference`` (T, 3) for one period; returns the records.
+
+        Returns:
+            dict: time (T,), reference, tip, tip_velocity (T, 3), markers, duty,
+            u_static, u_dynamic.
+        """
+        reference = np.asarray(reference, dtype=float)
+        if reference.ndim != 2 or reference.shape[1] != 3 or not np.all(np.isfinite(reference)):
+            raise ValueError(f"reference must be a finite (T, 3) array, got {reference.shape}")
+        start = self.context.get_time()
+        out = {k: [] for k in ("time", "tip", "tip_velocity", "markers", "duty", "u_static",
+                               "u_dynamic")}
+        for k, row in enumerate(reference):
+            self.diagram.GetInputPort("reference").FixValue(self.context, row)
+            if tip_force is not None:
+                self.diagram.GetInputPort("tip_force").FixValue(self.context, tip_force[k])
+            t = start + (k + 1) * self.dt
+            try:
+                self.simulator.AdvanceTo(t)
+            except (RuntimeError, ValueError) as err:
+                raise ArmSimulationError(f"t = {self.context.get_time():.3f} s: the closed "
+                                         f"loop failed: {err}") from err
+            tip = self.diagram.GetOutputPort("tip_state").Eval(self.context)
+            if not np.all(np.isfinite(tip)) or np.linalg.norm(tip[3:]) > 100.0:
+                raise ArmSimulationError(f"t = {t:.3f} s: the closed loop diverged (tip speed "
+                                         f"{np.linalg.norm(tip[3:]):.3g} m/s)")
+            out["time"].append(t)
+            out["tip"].append(tip[:3].copy())
+            out["tip_velocity"].append(tip[3:].copy())
+            for name in ("markers", "duty", "u_static", "u_dynamic"):
+                out[name].append(self.diagram.GetOutputPort(name).Eval(self.context).copy())
+        result = {k: np.asarray(v) for k, v in out.items()}
+        result["reference"] = reference
+        return result

@@ -1,0 +1,589 @@
+"""Study ``arm-control``: Koopman-LQR with the static pregain on the simulated arms (Sec. 4.3)."""
+
+import dataclasses as dc
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from controllers.arm_loop import ClosedLoopSimulation
+from controllers.koopman import Observables, from_arm_record, split_samples, static_data
+from controllers.koopman_lqr import design_koopman_lqr
+from controllers.linearized_lqr import LinearizedLqr, linearize_arm
+from plants.arm.params import ARM_PARAMS_FILE, load_arm
+from studies import episode_cache
+from studies.arm_control.params import Params
+from studies.closed_loop_runs import LoopRun, run_all
+from studies.episode_cache import EpisodeJob
+from studies.plotting import new_figure, save, write_diagram
+from studies.report import ResultCollector, StudyResult
+
+NAME = "arm-control"
+TITLE = "Koopman-LQR with the static Koopman pregain on the soft arms (Ch. 4)"
+
+
+def shrink(params: Params, quick: bool) -> Params:
+    """The parameters a run uses: ``--quick`` keeps every path on a minute of data."""
+    if not quick:
+        return params
+    t = dc.replace(params.training, steps=16, hold_s=3.0, settle_s=0.5)
+    return dc.replace(
+        params, training=t, robot1_training_episodes=2,
+        dissertation=dc.replace(params.dissertation, training_minutes=0.8),
+        improved=dc.replace(params.improved, training_minutes=0.8),
+        circle_radii_mm=[180], circle_frequencies_hz=[0.5, 1.1], circle_min_s=2.0,
+        circle_hold_s=1.0, baseline_frequencies_hz=[1.1], pointing_targets=2,
+        pointing_hold_s=2.0, sweep_delays=[0, 2], sweep_minutes=[0.4, 0.8],
+        disturbance_gap_s=1.5, moving_duration_s=3.0)
+
+
+def _tip_angle_deg(markers):
+    p = markers.reshape(len(markers), -1, 3)
+    tangent = p[:, -1] - p[:, -2]
+    return np.degrees(np.arccos(np.clip(-tangent[:, 2] / np.linalg.norm(tangent, axis=1), -1, 1)))
+
+
+class _Run(ResultCollector):
+    def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
+        super().__init__(out_dir)
+        self.p = p = shrink(params, quick)
+        self.quick = quick
+        self.seed = seed
+        arms_file = params.arms_file or ARM_PARAMS_FILE
+        self.arms = {"robot1": load_arm("robot1", arms_file), "robot2": load_arm("robot2",
+                                                                                 arms_file)}
+        self.markers = {"robot1": p.robot1_markers, "robot2": p.robot2_markers}
+        self.dt = 1.0 / p.rate_hz
+        t = p.training
+        options = dict(steps=t.steps, hold_s=t.hold_s, rate_hz=p.rate_hz, settle_s=t.settle_s,
+                       co_contraction=t.co_contraction, levels=t.levels)
+        seeds = np.random.SeedSequence([seed, 7]).generate_state(8)
+        jobs = [EpisodeJob(self.arms["robot1"], p.robot1_markers, "steps", int(seeds[i]),
+                           options) for i in range(p.robot1_training_episodes)]
+        if p.robot2:
+            jobs.append(EpisodeJob(self.arms["robot2"], p.robot2_markers, "steps",
+                                   int(seeds[7]), options))
+        records = episode_cache.episodes(jobs, desc=f"{NAME} training data")
+        self.train = {"robot1": [from_arm_record(r, name=f"robot1[{i}]")
+                                 for i, r in enumerate(records[:p.robot1_training_episodes])]}
+        if p.robot2:
+            self.train["robot2"] = [from_arm_record(records[-1], name="robot2")]
+        self.bowls = {name: self._bowl(name) for name in self.train}
+        self.rng = np.random.default_rng(seed)
+
+    # Helpers ----------------------------------------------------------
+    def _episodes(self, arm_name, minutes):
+        return split_samples(self.train[arm_name], int(round(minutes * 60 * self.p.rate_hz)),
+                             self.p.improved.delays + 12)
+
+    def _bowl(self, name):
+        """Tip height over the tip's distance from the axis, fitted to the settled poses:
+        z = -L + a r^2 + b r^4 (through the straight pose, even in r)."""
+        tips = static_data(self.train[name], Observables(0, 1))[0][:, -3:]
+        r = np.hypot(tips[:, 0], tips[:, 1])
+        length = self.arms[name].length
+        coef = np.linalg.lstsq(np.stack([r**2, r**4], 1), tips[:, 2] + length, rcond=None)[0]
+        return lambda R: -length + coef[0] * np.square(R) + coef[1] * np.square(R) ** 2
+
+    def design(self, arm_name, lqr_params):
+        return design_koopman_lqr(self._episodes(arm_name, lqr_params.training_minutes),
+                                  lqr_params, self.dt)
+
+    def circle(self, arm_name, radius, frequency):
+        hold, length = self.p.circle_hold_s, max(1.0 / frequency, self.p.circle_min_s)
+        t = np.arange(int(round((hold + length) * self.p.rate_hz))) * self.dt
+        phase = 2 * np.pi * frequency * np.clip(t - hold, 0.0, None)
+        ref = np.stack([radius * np.cos(phase), radius * np.sin(phase),
+                        np.full_like(t, self.bowls[arm_name](radius))], axis=1)
+        return ref, t >= hold
+
+    def job(self, arm_name, design, reference, force=None, label=""):
+        return LoopRun(self.arms[arm_name], self.markers[arm_name], design, reference, force,
+                       int(self.rng.integers(2**31)), label)
+
+    @staticmethod
+    def rms(record, reference, mask):
+        if record["diverged"]:
+            return float("nan")
+        e = np.linalg.norm(record["tip"][mask] - reference[mask], axis=1)
+        return float(np.sqrt(np.mean(e**2)))
+
+    # Parts --------------------------------------------------------------
+    def designs(self):
+        p = self.p
+        start = time.perf_counter()
+        self.d_diss = self.design("robot1", p.dissertation)
+        self.build_s = time.perf_counter() - start
+        self.d_best = self.design("robot1", p.improved)
+        self.d_pregain = self.design("robot1", dc.replace(p.improved, lqr=False))
+        self.d_lqr = self.design("robot1", dc.replace(p.improved, pregain=False))
+        self.d_lqi = self.design("robot1", dc.replace(p.improved, pregain=False,
+                                                      integral_weight=p.lqi_weight))
+        self.metric("model_and_controller_build_s", self.build_s, "s",
+                    "model, static operator, reference map and LQR gain from the data",
+                    f"{p.dissertation.training_minutes:g} minutes of steps, "
+                    f"{p.dissertation.delays} delays; one call of design_koopman_lqr")
+        self.metric("closed_loop_spectral_radius", self.d_diss.closed_loop_radius, "",
+                    "largest |eigenvalue| of A - B K (dissertation design)", "")
+
+    def circles(self):
+        """Fig. 4.9 / A.3: the circle grid with one controller, the dissertation's and ours."""
+        p = self.p
+        cells = [(R, f) for R in p.circle_radii_mm for f in p.circle_frequencies_hz]
+        refs = [self.circle("robot1", R / 1000, f) for R, f in cells]
+        jobs = [self.job("robot1", d, ref) for d in (self.d_diss, self.d_best)
+                for ref, _ in refs]
+        records = run_all(jobs, desc="circle grid")
+        n = len(cells)
+        self.grid = {}
+        for name, recs in (("dissertation", records[:n]), ("improved", records[n:])):
+            table = {}
+            for (R, f), (ref, mask), rec in zip(cells, refs, recs):
+                table[(R, f)] = dict(rms=self.rms(rec, ref, mask), record=rec, ref=ref,
+                                     mask=mask)
+            self.grid[name] = table
+        self._circle_metrics()
+        self._circle_figures(cells)
+
+    def _circle_metrics(self):
+        p = self.p
+        table = self.grid["dissertation"]
+        pct = {k: 100 * v["rms"] / (k[0] / 1000) for k, v in table.items()}
+        self.metric("circle_rms_pct_radius_max", float(np.nanmax(list(pct.values()))), "%",
+                    "worst RMS tip error over the circle grid, % of the radius",
+                    "the dissertation's controller: tiled z_ref, Q on every lifted entry")
+        self.metric("circle_rms_mm", {f"{R:g}mm_{f:g}Hz": round(1000 * v["rms"], 2)
+                                      for (R, f), v in table.items()}, "mm",
+                    "RMS 3-D tip error per radius and frequency", "dissertation's controller")
+        best = {k: 100 * v["rms"] / (k[0] / 1000) for k, v in self.grid["improved"].items()}
+        self.metric("improved_circle_rms_pct_radius_max", float(np.nanmax(list(best.values()))),
+                    "%", "worst RMS error, % of the radius, with the reference history and Q on "
+                    "the tip", "beyond the dissertation (koopman-notes probe's best form)")
+        fastest = table[(max(p.circle_radii_mm), max(p.circle_frequencies_hz))]
+        rec, mask = fastest["record"], fastest["mask"]
+        if not rec["diverged"]:
+            speed = np.linalg.norm(rec["tip_velocity"][mask], axis=1)
+            accel = np.linalg.norm(np.diff(rec["tip_velocity"][mask], axis=0), axis=1) / self.dt
+            arm = self.arms["robot1"]
+            self.metric("peak_tip_speed_mps", float(speed.max()), "m/s",
+                        "peak tip speed, fastest and largest circle", "true tip velocity")
+            self.metric("peak_tip_accel_mps2", float(accel.max()), "m/s^2",
+                        "peak tip acceleration, same circle",
+                        "difference of the tip velocity at 60 Hz")
+            self.metric("speed_to_length_per_s", float(speed.max() / arm.length), "1/s",
+                        "peak tip speed over the arm length", f"L = {arm.length:g} m")
+        angles = [(_tip_angle_deg(v["record"]["markers"][v["mask"]]).max()
+                   if not v["record"]["diverged"] else np.nan) for v in table.values()]
+        self.metric("max_curvature_closed_loop_deg", float(np.nanmax(angles)), "deg",
+                    "largest tip angle over the grid", "from the last two markers")
+        shares = []
+        for f in p.circle_frequencies_hz:
+            dyn = [np.sqrt(np.mean(table[(R, f)]["record"]["u_dynamic"][table[(R, f)]["mask"]]
+                                   ** 2)) for R in p.circle_radii_mm
+                   if not table[(R, f)]["record"]["diverged"]]
+            shares.append(float(np.mean(dyn)) if dyn else np.nan)
+        self.shares = shares
+        rises = bool(len(shares) > 1 and shares[-1] > shares[0]
+                     and np.corrcoef(p.circle_frequencies_hz, shares)[0, 1] > 0)
+        self.metric("lqr_share_rises_with_frequency", rises, "",
+                    "the dynamic (LQR) input grows with the circle frequency",
+                    "RMS of -K (z - z_ref) per frequency: " + ", ".join(
+                        f"{f:g} Hz {s:.4f}" for f, s in zip(p.circle_frequencies_hz, shares)))
+
+    def _circle_figures(self, cells):
+        p = self.p
+        fig, axes = new_figure(ncols=2, nrows=len(p.circle_radii_mm), width=6.5, height=2.4)
+        for i, R in enumerate(p.circle_radii_mm):
+            t0 = 0.0
+            for f in p.circle_frequencies_hz:
+                v = self.grid["dissertation"][(R, f)]
+                rec = v["record"]
+                if rec["diverged"]:
+                    continue
+                t = t0 + np.arange(len(v["ref"])) * self.dt
+                axes[i, 0].plot(t, 1000 * v["ref"][:, 0], color="tab:blue", lw=0.8)
+                axes[i, 0].plot(t, 1000 * rec["tip"][:, 0], color="tab:red", lw=0.8)
+                axes[i, 1].plot(t, rec["duty"][:, 0], color="tab:blue", lw=0.7)
+                axes[i, 1].plot(t, rec["u_static"][:, 0], color="goldenrod", lw=0.7)
+                axes[i, 1].plot(t, 0.575 + rec["u_dynamic"][:, 0], color="tab:red", lw=0.7)
+                t0 = t[-1] + 0.5
+            axes[i, 0].set_ylabel(f"R = {R:g} mm\ntip x (mm)")
+            axes[i, 1].set_ylabel("muscle 1 input")
+        axes[0, 0].set_title("reference (blue), tip (red); frequencies in turn")
+        axes[0, 1].set_title("total (blue), static G z_ref (yellow), 0.575 + dynamic (red)")
+        axes[-1, 0].set_xlabel("time (s)")
+        self.figures.append(save(fig, self.out_dir, "circles.png",
+                                 "Fig. 4.9 analogue: circles in the X-Y plane at "
+                                 f"{p.circle_frequencies_hz} Hz, the dissertation's controller"))
+        fig, axes = new_figure(ncols=2, width=5.0, height=3.6)
+        for ax, name in zip(axes[0], ("dissertation", "improved")):
+            grid = np.array([[100 * self.grid[name][(R, f)]["rms"] / (R / 1000)
+                              for f in p.circle_frequencies_hz] for R in p.circle_radii_mm])
+            im = ax.imshow(grid, cmap="viridis_r", aspect="auto", vmin=0)
+            for (i, j), value in np.ndenumerate(grid):
+                ax.text(j, i, f"{value:.0f}", ha="center", va="center", color="w", fontsize=8)
+            ax.set_xticks(range(len(p.circle_frequencies_hz)), p.circle_frequencies_hz)
+            ax.set_yticks(range(len(p.circle_radii_mm)), p.circle_radii_mm)
+            ax.set_xlabel("frequency (Hz)")
+            ax.set_ylabel("radius (mm)")
+            ax.set_title(f"{name}: RMS error, % of radius", fontsize=9)
+            fig.colorbar(im, ax=ax)
+        self.figures.append(save(fig, self.out_dir, "circle_grid.png",
+                                 "RMS tip error over the circle grid: the dissertation's "
+                                 "controller and the improved reference"))
+
+    def pointing(self, arm_name="robot1"):
+        """Static targets across the workspace, each held; the reference for steady errors."""
+        p = self.p
+        rng = np.random.default_rng(self.seed + 11)
+        r = rng.uniform(0.05, 0.2, p.pointing_targets)
+        angle = rng.uniform(0, 2 * np.pi, p.pointing_targets)
+        targets = np.stack([r * np.cos(angle), r * np.sin(angle), self.bowls[arm_name](r)], 1)
+        per = int(round(p.pointing_hold_s * p.rate_hz))
+        ref = np.repeat(targets, per, axis=0)
+        last = np.tile(np.arange(per) >= per - int(p.rate_hz), p.pointing_targets)
+        return ref, last
+
+    def pointing_error(self, record, ref, last):
+        """(mean steady tip error (m), worst jitter (m), held) over the held targets.
+
+        Jitter is the RMS distance of the tip from its own mean over the last
+        second of a target; the loop holds the arm when it stays below
+        ``hold_jitter_mm`` at every target.
+        """
+        if record["diverged"]:
+            return float("nan"), float("nan"), False
+        tips = record["tip"][last].reshape(self.p.pointing_targets, -1, 3)
+        error = np.linalg.norm(tips - ref[last].reshape(tips.shape), axis=2).mean()
+        jitter = np.sqrt(((tips - tips.mean(axis=1, keepdims=True)) ** 2).sum(axis=2).mean(
+            axis=1)).max()
+        return float(error), float(jitter), bool(jitter < self.p.hold_jitter_mm / 1000)
+
+    def baselines(self):
+        p = self.p
+        ref, last = self.pointing()
+        designs = {"Koopman-LQR + pregain": self.d_diss, "improved": self.d_best,
+                   "pregain only": self.d_pregain, "LQR only": self.d_lqr, "LQI": self.d_lqi}
+        cells = [(R, f) for R in p.circle_radii_mm for f in p.baseline_frequencies_hz]
+        circles = [self.circle("robot1", R / 1000, f) for R, f in cells]
+        jobs = [self.job("robot1", d, ref) for d in designs.values()]
+        jobs += [self.job("robot1", d, c) for d in list(designs.values())[2:] for c, _ in circles]
+        records = run_all(jobs, desc="baselines")
+        steady = {name: self.pointing_error(rec, ref, last)[0]
+                  for name, rec in zip(designs, records)}
+        self.metric("pregain_steady_state_improvement",
+                    steady["LQR only"] / steady["Koopman-LQR + pregain"], "",
+                    "steady pointing error of LQR only over Koopman-LQR with the pregain",
+                    f"{p.pointing_targets} held targets: " + ", ".join(
+                        f"{k} {1000 * v:.1f} mm" for k, v in steady.items()))
+        rest = records[len(designs):]
+        table = {}
+        for i, name in enumerate(list(designs)[2:]):
+            for (R, f), (c, mask), rec in zip(cells, circles, rest[i * len(cells):]):
+                table[(name, R, f)] = 100 * self.rms(rec, c, mask) / (R / 1000)
+        for R, f in cells:
+            table[("Koopman-LQR + pregain", R, f)] = 100 * self.grid["dissertation"].get(
+                (R, f), {"rms": np.nan})["rms"] / (R / 1000)
+        fast = (max(p.circle_radii_mm), max(p.baseline_frequencies_hz))
+        self.metric("lqi_rms_ratio", table[("LQI",) + fast] / table[("Koopman-LQR + pregain",)
+                                                                      + fast], "",
+                    f"LQI's RMS error over Koopman-LQR's at {fast[0]:g} mm, {fast[1]:g} Hz",
+                    f"LQI integrates the tip's x-y error with weight {p.lqi_weight:g}")
+        lines = ["| controller | " + " | ".join(f"{R:g} mm, {f:g} Hz" for R, f in cells)
+                 + " | steady pointing error |", "|" + " --- |" * (len(cells) + 2)]
+        for name in designs:
+            if name == "improved":
+                row = [100 * self.grid["improved"][(R, f)]["rms"] / (R / 1000)
+                       if (R, f) in self.grid["improved"] else np.nan for R, f in cells]
+            else:
+                row = [table.get((name, R, f), np.nan) for R, f in cells]
+            lines.append(f"| {name} | " + " | ".join(f"{v:.1f} %" for v in row)
+                         + f" | {1000 * steady[name]:.1f} mm |")
+        self.sections.append(("Baselines", "RMS tip error in % of the radius on the circles, "
+                              "and the mean steady error over held targets. NaN: the run "
+                              "diverged.\n\n" + "\n".join(lines)))
+
+    def sweep(self):
+        """Fig. 4.13B: closed-loop pointing error vs delays and training minutes."""
+        p = self.p
+        ref, last = self.pointing()
+        base = p.dissertation
+        combos = [(d, base.training_minutes) for d in p.sweep_delays]
+        combos += [(base.delays, m) for m in p.sweep_minutes if m != base.training_minutes]
+        designs, ok = [], []
+        for d, m in combos:
+            try:
+                designs.append(self.design("robot1", dc.replace(base, delays=d,
+                                                                training_minutes=m)))
+                ok.append(True)
+            except ValueError:
+                designs.append(None)
+                ok.append(False)
+        records = run_all([self.job("robot1", d, ref) for d in designs if d is not None],
+                          desc="delays x minutes")
+        it = iter(records)
+        result = {}
+        for (d, m), good in zip(combos, ok):
+            result[(d, m)] = (self.pointing_error(next(it), ref, last) if good
+                              else (np.nan, np.nan, False))
+        delays = {d: result[(d, base.training_minutes)] for d in p.sweep_delays}
+        minutes = {m: result[(base.delays, m)] for m in sorted(set(p.sweep_minutes)
+                                                                | {base.training_minutes})
+                   if (base.delays, m) in result}
+        def text(values):
+            return ", ".join(f"{k:g}: {1000 * v[0]:.1f} mm, jitter {1000 * v[1]:.1f} mm"
+                             for k, v in values.items())
+
+        if 0 in delays:
+            self.metric("zero_delays_stable", bool(delays[0][2]), "",
+                        "zero delays hold the arm at the targets",
+                        f"steady error {1000 * delays[0][0]:.1f} mm, jitter "
+                        f"{1000 * delays[0][1]:.1f} mm (held: under {p.hold_jitter_mm:g} mm)")
+        errors = np.array([v[0] if v[2] else np.inf for v in delays.values()])
+        needed = [d for d, e in zip(delays, errors) if np.isfinite(e) and e <= 1.1 * errors.min()]
+        self.metric("delays_needed", int(needed[0]) if needed else None, "",
+                    "fewest delays that hold the arm within 10 % of the best steady error",
+                    "delays " + text(delays))
+        merrors = np.array([v[0] if v[2] else np.inf for v in minutes.values()])
+        mneeded = [m for m, e in zip(minutes, merrors)
+                   if np.isfinite(e) and e <= 1.1 * merrors.min()]
+        self.metric("training_minutes_needed", float(mneeded[0]) if mneeded else None, "min",
+                    "fewest training minutes that hold the arm within 10 % of the best error",
+                    "minutes " + text(minutes))
+        fig, axes = new_figure(ncols=2, width=5.0, height=3.6)
+        axes[0, 0].plot(list(delays), [1000 * v[0] for v in delays.values()], "o-")
+        axes[0, 0].set_xlabel("delays")
+        axes[0, 0].set_ylabel("mean steady pointing error (mm)")
+        axes[0, 1].plot(list(minutes), [1000 * v[0] for v in minutes.values()], "o-")
+        axes[0, 1].set_xlabel("training minutes")
+        self.figures.append(save(fig, self.out_dir, "delays_minutes_closed_loop.png",
+                                 "Fig. 4.13B analogue: closed-loop pointing error vs delays "
+                                 f"({base.training_minutes:g} min) and training minutes "
+                                 f"({base.delays} delays); missing points diverged"))
+
+    def linearization(self):
+        """LQR on a direct (finite-difference) linearization of the plant, full-state feedback."""
+        arm = self.arms["robot1"]
+        lin = linearize_arm(arm, self.p.rate_hz)
+        ctrl = LinearizedLqr(lin, q_tip=self.p.improved.q_tip, r=self.p.improved.r)
+        results = []
+        for radius in (0.12, 0.2):
+            target = np.array([radius, 0.0, float(self.bowls["robot1"](radius))])
+            rec = ctrl.hold(arm, target, 2.0 if self.quick else 4.0)
+            if rec["diverged"]:
+                results.append((radius, False, np.nan))
+                continue
+            last = rec["tip"][-int(self.p.rate_hz):]
+            still = np.linalg.norm(np.diff(last, axis=0), axis=1).max() / self.dt < 0.05
+            results.append((radius, bool(still), float(np.linalg.norm(last[-1] - target))))
+        self.metric("linearization_lqr_stable", all(ok for _, ok, _ in results), "",
+                    "LQR on a direct linearization holds static targets",
+                    f"{lin.A.shape[0]} states (joint angles, rates, pressures) linearized at the "
+                    f"straight pose, full-state feedback; closed-loop radius "
+                    f"{ctrl.closed_loop_radius:.3f}; " + ", ".join(
+                        f"{100 * r:g} cm target: {'held' if ok else 'not held'}, error "
+                        f"{1000 * e:.0f} mm" for r, ok, e in results))
+
+    def disturbance(self):
+        """Fig. A.5: three tip impulses under a static reference; recovery and effort split."""
+        p = self.p
+        target = np.array([0.12, 0.0, float(self.bowls["robot1"](0.12))])
+        gap, width = p.disturbance_gap_s, p.disturbance_duration_s
+        T = int(round((4 * gap) * p.rate_hz))
+        ref = np.tile(target, (T, 1))
+        force = np.zeros((T, 3))
+        starts = [int(round(k * gap * p.rate_hz)) for k in (1, 2, 3)]
+        directions = np.array([[1.0, 0, 0], [0, 1.0, 0], [-1.0, 0, 0]])
+        span = max(1, int(round(width * p.rate_hz)))
+        for s, direction in zip(starts, directions):
+            force[s:s + span] = p.disturbance_force_n * direction
+        (rec,) = run_all([self.job("robot1", self.d_diss, ref, force)], workers=1,
+                         desc="disturbance")
+        if rec["diverged"]:
+            self.metric("disturbance_recovery_s", None, "s", "recovery after tip impulses",
+                        rec["diverged"])
+            return
+        error = np.linalg.norm(rec["tip"] - ref, axis=1)
+        tol = p.recovery_tolerance_mm / 1000
+        recovery, dyn, stat = [], [], []
+        for s in starts:
+            end = s + span
+            window = slice(end, min(T, end + int(round(gap * p.rate_hz)) - span))
+            outside = np.nonzero(error[window] > tol)[0]
+            recovery.append((outside[-1] + 1 if outside.size else 0) * self.dt)
+            dyn.append(np.sqrt(np.mean(rec["u_dynamic"][window] ** 2)))
+            stat.append(np.sqrt(np.mean((rec["u_static"][window] - rec["u_static"][0]) ** 2)))
+        self.metric("disturbance_recovery_s", float(np.mean(recovery)), "s",
+                    f"time after each {p.disturbance_force_n:g} N, {width:g} s tip impulse until "
+                    f"the tip stays within {p.recovery_tolerance_mm:g} mm",
+                    "mean of three impulses; " + ", ".join(f"{r:.2f} s" for r in recovery))
+        self.metric("disturbance_dynamic_share", float(np.mean(dyn)), "duty",
+                    "RMS of the LQR input while recovering", "the pregain does not move: its "
+                    f"RMS change is {np.mean(stat):.2g}")
+        fig, axes = new_figure(nrows=2, width=8.0, height=2.6)
+        t = np.arange(T) * self.dt
+        axes[0, 0].plot(t, 1000 * error)
+        axes[0, 0].axhline(p.recovery_tolerance_mm, color="0.5", ls="--", lw=0.8)
+        axes[0, 0].set_ylabel("tip error (mm)")
+        for s in starts:
+            axes[0, 0].axvline(s * self.dt, color="tab:red", lw=0.6)
+        axes[1, 0].plot(t, rec["u_static"][:, 0], color="goldenrod", label="static")
+        axes[1, 0].plot(t, rec["u_dynamic"][:, 0], color="tab:red", label="dynamic")
+        axes[1, 0].set_ylabel("muscle 1 input")
+        axes[1, 0].set_xlabel("time (s)")
+        axes[1, 0].legend(fontsize=7)
+        self.figures.append(save(fig, self.out_dir, "disturbance.png",
+                                 "Fig. A.5 analogue: three tip impulses (red lines) under a "
+                                 "static reference; the effort split"))
+
+    def moving_path(self, arm_name, seconds):
+        """A smooth random path through the workspace with the set peak speed (a moved pole)."""
+        p = self.p
+        rng = np.random.default_rng(self.seed + 23)
+        t = np.arange(int(round(seconds * p.rate_hz))) * self.dt
+        freqs = rng.uniform(0.15, 0.5, size=(2, 3))
+        phases = rng.uniform(0, 2 * np.pi, size=(2, 3))
+        amps = rng.uniform(0.5, 1.0, size=(2, 3))
+
+        def path(scale):
+            xy = (amps[..., None] * np.sin(2 * np.pi * scale * freqs[..., None] * t
+                                           + phases[..., None])).sum(axis=1).T
+            return 0.18 * xy / np.abs(xy).max()
+
+        xy = path(1.0)
+        speed = np.linalg.norm(np.diff(xy, axis=0), axis=1).max() / self.dt
+        xy = path(p.moving_speed_mps / speed)
+        z = self.bowls[arm_name](np.hypot(xy[:, 0], xy[:, 1]))
+        return np.column_stack([xy, z])
+
+    def moving(self):
+        """Fig. 4.10: a pole tip moved through the workspace; time within contact."""
+        p = self.p
+        ref = self.moving_path("robot1", p.moving_duration_s)
+        jobs = [self.job("robot1", self.d_diss, ref)]
+        names = ["robot1"]
+        if p.robot2:
+            names.append("robot2")
+            jobs.append(self.job("robot2", self.d_r2, self.moving_path("robot2",
+                                                                       p.moving_duration_s)))
+        records = run_all(jobs, desc="moving target")
+        fig, axes = new_figure(ncols=len(names), width=4.5, height=4.5)
+        for ax, name, job, rec in zip(axes[0], names, jobs, records):
+            key = ("" if name == "robot1" else "r2_") + "moving_target_contact_fraction"
+            if rec["diverged"]:
+                self.metric(key, None, "", f"{name}: share of time within contact",
+                            rec["diverged"])
+                continue
+            skip = int(p.rate_hz)
+            error = np.linalg.norm(rec["tip"][skip:] - job.reference[skip:], axis=1)
+            speed = np.linalg.norm(np.diff(job.reference, axis=0), axis=1) / self.dt
+            self.metric(key, float(np.mean(error < p.contact_radius_mm / 1000)), "",
+                        f"{name}: share of time the tip is within {p.contact_radius_mm:g} mm of "
+                        "the moving target", f"target peak speed {speed.max():.2f} m/s, mean "
+                        f"{speed.mean():.2f} m/s; first second left out")
+            ax.plot(job.reference[:, 0], job.reference[:, 1], color="tab:blue", lw=0.8,
+                    label="target")
+            ax.plot(rec["tip"][:, 0], rec["tip"][:, 1], color="tab:red", lw=0.8, label="tip")
+            ax.set_aspect("equal")
+            ax.set_title(name)
+            ax.legend(fontsize=7)
+        self.figures.append(save(fig, self.out_dir, "moving_target.png",
+                                 "Fig. 4.10 analogue: tracking a target moved through the "
+                                 f"workspace at up to {p.moving_speed_mps:g} m/s"))
+
+    def robot2(self):
+        """Movie S5: Robot 2 with only its parameter set changed."""
+        p = self.p
+        start = time.perf_counter()
+        self.d_r2 = self.design("robot2", p.dissertation)
+        build = time.perf_counter() - start
+        cells = [(R, f) for R in p.circle_radii_mm for f in p.baseline_frequencies_hz]
+        circles = [self.circle("robot2", R / 1000, f) for R, f in cells]
+        records = run_all([self.job("robot2", self.d_r2, c) for c, _ in circles],
+                          desc="robot 2 circles")
+        pct = [100 * self.rms(rec, c, mask) / (R / 1000)
+               for (R, f), (c, mask), rec in zip(cells, circles, records)]
+        cells_text = ", ".join(f"{R:g} mm/{f:g} Hz {v:.1f} %" for (R, f), v in zip(cells, pct))
+        self.metric("r2_circle_rms_pct_radius_max",
+                    float(np.nanmax(pct)) if np.isfinite(pct).any() else None, "%",
+                    "Robot 2: worst RMS circle error, % of the radius",
+                    f"{len(cells)} circles at {p.baseline_frequencies_hz} Hz; the controller "
+                    f"built in {build:.2f} s from its own {p.dissertation.training_minutes:g} "
+                    f"minutes of steps; {cells_text}")
+
+    def recording(self):
+        """Meshcat replay of the fastest circle and the closed-loop diagram."""
+        from pydrake.geometry import Meshcat
+
+        p = self.p
+        meshcat = Meshcat()
+        R, f = max(p.circle_radii_mm), max(p.circle_frequencies_hz)
+        ref, _ = self.circle("robot1", R / 1000, f)
+        sim = ClosedLoopSimulation(self.arms["robot1"], self.markers["robot1"], self.d_diss,
+                                   self.seed, meshcat=meshcat)
+        visualizer = sim.parts.visualizer
+        visualizer.StartRecording()
+        sim.run(ref[: int(round(4 * p.rate_hz))])
+        visualizer.StopRecording()
+        visualizer.PublishRecording()
+        (self.out_dir / "fastest_circle.html").write_text(meshcat.StaticHtml())
+        svg = write_diagram(sim.diagram, self.out_dir)
+        self.sections.append(("Replay and diagram", (
+            f"- Meshcat replay of Robot 1 on the {R:g} mm, {f:g} Hz circle (first 4 s): "
+            "[fastest_circle.html](fastest_circle.html).\n"
+            f"- Closed-loop Drake diagram: {svg}; Graphviz source [diagram.dot](diagram.dot).")))
+
+
+def _differences(state: _Run) -> str:
+    v = {k: m.value for k, m in state.metrics.items()}
+
+    def f(key, fmt=".3g"):
+        return "n/a" if v.get(key) is None else format(v[key], fmt)
+
+    return "\n".join([
+        "- **Training excitation.** The dissertation drew step heights uniformly in duty "
+        "cycle. With our valves' sigmoid (see `arm-plant`), most such steps land on its flat "
+        "ends: in five minutes only a handful of settled poses fell in the middle of the "
+        "workspace, and the pregain and the reference map were poor there. Here the heights "
+        "are uniform in steady muscle pressure (`training.levels: pressure`), which spreads "
+        "the settled poses over the workspace; everything else is the dissertation's recipe.",
+        f"- **Circles.** The dissertation's controller (2 delays, tiled reference, Q on the "
+        f"whole lifted state) tracks the grid with at worst {f('circle_rms_pct_radius_max')} % "
+        f"of the radius; the reference's own history in the delay slots with Q on the tip "
+        f"brings that to {f('improved_circle_rms_pct_radius_max')} %. Our Robot 1's first "
+        "bending mode is 4.5 Hz, far from the 1.1 Hz circles, which makes the fast circles "
+        "easier than on an arm whose first mode sits near 1.3 Hz (the probe in the design "
+        "notes).",
+        f"- **Speed.** Peak tip speed {f('peak_tip_speed_mps', '.2f')} m/s and acceleration "
+        f"{f('peak_tip_accel_mps2', '.1f')} m/s^2 on the 220 mm, 1.1 Hz circle; the ideal "
+        "circle needs 1.52 m/s and 10.5 m/s^2, the dissertation measured 1.52 and 11.6.",
+        f"- **Pregain.** Without it the LQR leaves a steady error "
+        f"{f('pregain_steady_state_improvement', '.1f')} times larger, as the dissertation "
+        "found; the LQR part is a small share of the input "
+        f"(it rises with frequency: {v.get('lqr_share_rises_with_frequency')}).",
+        f"- **LQI.** Integral action instead of the pregain: {f('lqi_rms_ratio', '.2f')} times "
+        "the Koopman-LQR error on the fastest baseline circle.",
+        "- **Direct linearization.** The dissertation's linear model without delays (its "
+        "\"simple linearized model\", Fig. 4.8A) could not stabilize the arm (Fig. 4.13B); "
+        f"ours with zero delays holds still: {v.get('zero_delays_stable')}. A true Jacobian "
+        "linearization of the Drake plant at the straight pose, with the full state fed back, "
+        f"holds static targets: {v.get('linearization_lqr_stable')}. That is the optimistic "
+        "version: the real arm had only markers and no model of its state.",
+    ])
+
+
+def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
+    """Computes every metric, figure and file of the study into ``out_dir``."""
+    state = _Run(params, quick, seed, out_dir)
+    parts = [state.designs, state.circles, state.baselines, state.linearization, state.sweep,
+             state.disturbance]
+    if state.p.robot2:
+        parts.append(state.robot2)
+    parts += [state.moving, state.recording]
+    for part in tqdm(parts, desc=NAME, file=sys.stderr, leave=False, disable=None):
+        part()
+    state.sections.append(("Where we differ from the dissertation, and why",
+                           _differences(state)))
+    return state.result(NAME, TITLE, quick, seed, params)

@@ -1,0 +1,43 @@
+import json
+
+import pytest
+
+from studies import arm_control
+
+REQUIRED = [
+    "circle_rms_pct_radius_max", "circle_rms_mm", "peak_tip_speed_mps", "peak_tip_accel_mps2",
+    "speed_to_length_per_s", "max_curvature_closed_loop_deg", "pregain_steady_state_improvement",
+    "lqr_share_rises_with_frequency", "lqi_rms_ratio", "zero_delays_stable", "delays_needed",
+    "training_minutes_needed", "disturbance_recovery_s", "moving_target_contact_fraction",
+    "r2_circle_rms_pct_radius_max", "model_and_controller_build_s",
+]
+
+
+@pytest.fixture(scope="module")
+def quick_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("control") / "out"
+    assert arm_control.main(["--quick", "--out", str(out)]) == 0
+    return out, json.loads((out / "summary.json").read_text())
+
+
+def test_summary(quick_run):
+    out, summary = quick_run
+    m = {k: v["value"] for k, v in summary["metrics"].items()}
+    for key in REQUIRED:
+        assert key in m, key
+    assert m["model_and_controller_build_s"] > 0
+    # Even on the quick run's 48 s of training, the pregain lowers the steady error.
+    assert m["pregain_steady_state_improvement"] > 1
+    assert set(m["circle_rms_mm"]) == {"180mm_0.5Hz", "180mm_1.1Hz"}
+    assert summary["metrics"]["peak_tip_speed_mps"]["paper"] == 1.52
+    assert (out / "fastest_circle.html").exists() and (out / "diagram.dot").exists()
+    assert len(list(out.glob("*.png"))) == 5
+    assert "Baselines" in (out / "report.md").read_text()
+
+
+def test_bad_params(tmp_path, capsys):
+    params = tmp_path / "p.yaml"
+    params.write_text("improved: {r: -1.0}\n")
+    assert arm_control.main(["--quick", "--out", str(tmp_path / "o"), "--params",
+                             str(params)]) == 2
+    assert "improved.r" in capsys.readouterr().err
