@@ -17,7 +17,7 @@ robot2: &helical                 # the helical arm of Sec. 4.2.3, recycled as Ro
   # (Sec. 4.3.5): shear stiffness a tenth of the axial one.
   twist_membrane_stiffness_n_per_m: 3000.0
   twist: true
-  damping_ratio: 0.1             # chosen: fabric structural damping (the probe's arm: 0.13)
+  damping_ratio: 0.1             # chosen: a light structural damping for coated fabric
   muscles:                       # three muscles with differing helical offsets (Sec. 4.2.3)
     - {angle_deg: 0.0, helix_deg: 20.0, diameter_cm: 1.25}
     - {angle_deg: 120.0, helix_deg: 30.0, diameter_cm: 1.25}
