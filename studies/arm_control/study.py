@@ -160,7 +160,8 @@ class _Run(ResultCollector):
         best = {k: 100 * v["rms"] / (k[0] / 1000) for k, v in self.grid["improved"].items()}
         self.metric("improved_circle_rms_pct_radius_max", float(np.nanmax(list(best.values()))),
                     "%", "worst RMS error, % of the radius, with the reference history and Q on "
-                    "the tip", "beyond the dissertation: z_ref holds the reference's own recent history")
+                    "the tip",
+                    "beyond the dissertation: z_ref holds the reference's own recent history")
         fastest = table[(max(p.circle_radii_mm), max(p.circle_frequencies_hz))]
         rec, mask = fastest["record"], fastest["mask"]
         if not rec["diverged"]:
