@@ -106,3 +106,18 @@ class MarkerSensor(LeafSystem):
     def _output(self, context, output):
         buffer = context.get_discrete_state(self._buffer).get_value()
         output.SetFromVector(buffer[self._delay * self._size:])
+
+
+def tip_tangent_angle_deg(markers: np.ndarray) -> np.ndarray:
+    """Angle (deg) of the last marker segment against the hanging axis (-z), per sample.
+
+    ``markers`` (T, 3 M), backbone markers in order, the last at the tip: the
+    direction from the second-last to the last marker is the tip's tangent,
+    and for a constant-curvature bend its angle is the total bend.
+    """
+    p = np.asarray(markers, dtype=float).reshape(len(markers), -1, 3)
+    if p.shape[1] < 2:
+        raise ValueError(f"need at least two markers for a tangent, got {p.shape[1]}")
+    tangent = p[:, -1] - p[:, -2]
+    cos = -tangent[:, 2] / np.linalg.norm(tangent, axis=1)
+    return np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))

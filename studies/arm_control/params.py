@@ -4,19 +4,9 @@ import dataclasses as dc
 from typing import Optional
 
 from controllers.koopman_lqr import KoopmanLqrParams, validate_lqr_params
-from plants.arm.excitation import CO_CONTRACTION
 from plants.arm.sensors import MarkerParams
-from plants.arm.training import LEVELS
 from plants.common.validation import require_positive
-
-
-@dc.dataclass
-class Training:
-    steps: int = 50
-    hold_s: float = 6.0
-    settle_s: float = 1.0
-    co_contraction: str = "complementary"
-    levels: str = "pressure"
+from studies.arm_training import StepTraining, validate_step_training
 
 
 @dc.dataclass
@@ -26,7 +16,7 @@ class Params:
     robot1_markers: MarkerParams = dc.field(default_factory=MarkerParams)
     robot2_markers: MarkerParams = dc.field(
         default_factory=lambda: MarkerParams(layout="muscles", count=5))
-    training: Training = dc.field(default_factory=Training)
+    training: StepTraining = dc.field(default_factory=lambda: StepTraining(levels="pressure"))
     robot1_training_episodes: int = 2
     dissertation: KoopmanLqrParams = dc.field(default_factory=lambda: KoopmanLqrParams(
         q_other=1.0, r=3.0, reference="tiled"))
@@ -61,17 +51,8 @@ def validate(params: Params) -> None:
                 "recovery_tolerance_mm", "moving_speed_mps", "moving_duration_s",
                 "contact_radius_mm"):
         require_positive(key, getattr(params, key))
+    validate_step_training(params.training)
     t = params.training
-    if t.steps < 1:
-        raise ValueError(f"training.steps must be >= 1, got {t.steps}")
-    require_positive("training.hold_s", t.hold_s)
-    if not 0 <= t.settle_s < t.hold_s:
-        raise ValueError(f"training.settle_s must lie in [0, hold_s), got {t.settle_s}")
-    if t.co_contraction not in CO_CONTRACTION:
-        raise ValueError(f"training.co_contraction must be one of {CO_CONTRACTION}, "
-                         f"got {t.co_contraction!r}")
-    if t.levels not in LEVELS:
-        raise ValueError(f"training.levels must be one of {LEVELS}, got {t.levels!r}")
     if params.robot1_training_episodes < 1:
         raise ValueError(f"robot1_training_episodes must be >= 1, got "
                          f"{params.robot1_training_episodes}")

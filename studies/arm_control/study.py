@@ -13,6 +13,7 @@ from controllers.koopman import Observables, from_arm_record, split_samples, sta
 from controllers.koopman_lqr import design_koopman_lqr
 from controllers.linearized_lqr import LinearizedLqr, linearize_arm
 from plants.arm.params import ARM_PARAMS_FILE, load_arm
+from plants.arm.sensors import tip_tangent_angle_deg
 from studies import episode_cache
 from studies.arm_control.params import Params
 from studies.closed_loop_runs import LoopRun, run_all
@@ -39,12 +40,6 @@ def shrink(params: Params, quick: bool) -> Params:
         disturbance_gap_s=1.5, moving_duration_s=3.0)
 
 
-def _tip_angle_deg(markers):
-    p = markers.reshape(len(markers), -1, 3)
-    tangent = p[:, -1] - p[:, -2]
-    return np.degrees(np.arccos(np.clip(-tangent[:, 2] / np.linalg.norm(tangent, axis=1), -1, 1)))
-
-
 class _Run(ResultCollector):
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(out_dir)
@@ -57,8 +52,7 @@ class _Run(ResultCollector):
         self.markers = {"robot1": p.robot1_markers, "robot2": p.robot2_markers}
         self.dt = 1.0 / p.rate_hz
         t = p.training
-        options = dict(steps=t.steps, hold_s=t.hold_s, rate_hz=p.rate_hz, settle_s=t.settle_s,
-                       co_contraction=t.co_contraction, levels=t.levels)
+        options = t.options(p.rate_hz)
         seeds = np.random.SeedSequence([seed, 7]).generate_state(8)
         jobs = [EpisodeJob(self.arms["robot1"], p.robot1_markers, "steps", int(seeds[i]),
                            options) for i in range(p.robot1_training_episodes)]
@@ -175,7 +169,7 @@ class _Run(ResultCollector):
                         "difference of the tip velocity at 60 Hz")
             self.metric("speed_to_length_per_s", float(speed.max() / arm.length), "1/s",
                         "peak tip speed over the arm length", f"L = {arm.length:g} m")
-        angles = [(_tip_angle_deg(v["record"]["markers"][v["mask"]]).max()
+        angles = [(tip_tangent_angle_deg(v["record"]["markers"][v["mask"]]).max()
                    if not v["record"]["diverged"] else np.nan) for v in table.values()]
         self.metric("max_curvature_closed_loop_deg", float(np.nanmax(angles)), "deg",
                     "largest tip angle over the grid", "from the last two markers")

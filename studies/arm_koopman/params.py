@@ -3,17 +3,9 @@
 import dataclasses as dc
 from typing import Optional
 
-from plants.arm.excitation import CO_CONTRACTION
 from plants.arm.sensors import MarkerParams
 from plants.common.validation import require_in_range, require_positive
-
-
-@dc.dataclass
-class Training:
-    steps: int = 50
-    hold_s: float = 6.0
-    settle_s: float = 1.0
-    co_contraction: str = "complementary"
+from studies.arm_training import StepTraining, validate_step_training
 
 
 @dc.dataclass
@@ -23,7 +15,7 @@ class Params:
     robot1_markers: MarkerParams = dc.field(default_factory=MarkerParams)
     robot2_markers: MarkerParams = dc.field(
         default_factory=lambda: MarkerParams(layout="muscles", count=5))
-    training: Training = dc.field(default_factory=Training)
+    training: StepTraining = dc.field(default_factory=StepTraining)
     robot1_training_episodes: int = 2
     robot2_training_episodes: int = 1
     robot2_validation_s: float = 150.0
@@ -60,15 +52,8 @@ def validate(params: Params) -> None:
                 "converged_within", "circle_cycles"):
         require_positive(key, getattr(params, key))
     require_in_range("circle_lead_s", params.circle_lead_s, 0.0, 60.0)
+    validate_step_training(params.training)
     t = params.training
-    if t.steps < 1:
-        raise ValueError(f"training.steps must be >= 1, got {t.steps}")
-    require_positive("training.hold_s", t.hold_s)
-    if not 0 <= t.settle_s < t.hold_s:
-        raise ValueError(f"training.settle_s must lie in [0, hold_s), got {t.settle_s}")
-    if t.co_contraction not in CO_CONTRACTION:
-        raise ValueError(f"training.co_contraction must be one of {CO_CONTRACTION}, "
-                         f"got {t.co_contraction!r}")
     _integers("robot1_training_episodes", [params.robot1_training_episodes], 1)
     _integers("robot2_training_episodes", [params.robot2_training_episodes], 1)
     _integers("sample_counts", params.sample_counts, 1)

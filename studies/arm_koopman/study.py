@@ -30,6 +30,7 @@ from controllers.koopman import (
     step_normalized_rms,
 )
 from plants.arm.params import ARM_PARAMS_FILE, load_arm
+from plants.arm.sensors import tip_tangent_angle_deg
 from studies import episode_cache
 from studies.arm_koopman.params import Params
 from studies.episode_cache import EpisodeJob
@@ -58,8 +59,7 @@ def data_jobs(params: Params, seed: int) -> dict[str, list[EpisodeJob]]:
     arms_file = params.arms_file or ARM_PARAMS_FILE
     r1, r2 = load_arm("robot1", arms_file), load_arm("robot2", arms_file)
     t = params.training
-    steps = dict(steps=t.steps, hold_s=t.hold_s, rate_hz=params.rate_hz, settle_s=t.settle_s,
-                 co_contraction=t.co_contraction)
+    steps = t.options(params.rate_hz)
     seeds = np.random.SeedSequence(seed).generate_state(64)
     jobs = {
         "r1_train": [EpisodeJob(r1, params.robot1_markers, "steps", int(seeds[i]), steps)
@@ -105,14 +105,6 @@ def _fit(episodes, obs, dt):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RankDeficientWarning)
         return fit_hdmdc(episodes, obs, dt)
-
-
-def _tip_angle_deg(states):
-    """Tip tangent from the last two backbone markers, against the hanging axis (-z)."""
-    p = states.reshape(len(states), -1, 3)
-    tangent = p[:, -1] - p[:, -2]
-    cos = -tangent[:, 2] / np.linalg.norm(tangent, axis=1)
-    return np.degrees(np.arccos(np.clip(cos, -1, 1)))
 
 
 class _Run(ResultCollector):
@@ -364,7 +356,7 @@ class _Run(ResultCollector):
                 axes[i, 0].plot(t, 100 * pred[:, -3], color="tab:red", lw=0.9)
                 t0 = t[-1] + self.dt
             circling = self.circles[level].step >= 0  # the lead step overshoots
-            deflection = _tip_angle_deg(self.circles[level].states[circling]).max()
+            deflection = tip_tangent_angle_deg(self.circles[level].states[circling]).max()
             axes[i, 0].set_ylabel("tip x (cm)")
             axes[i, 0].set_title(f"{level} deflection (tip up to {deflection:.0f} deg): "
                                  "measured dashed, model red", fontsize=9)

@@ -235,3 +235,15 @@ def test_a_third_arm_is_just_yaml(tmp_path):
     assert isinstance(arm, ArmParams) and len(arm.muscles) == 2
     tip = ArmSimulation(arm, MarkerParams(count=1)).run(np.tile([0.85, 0.3], (20, 1)), 60.0)
     assert tip["tip"][-1][0] > 0
+
+
+def test_tip_tangent_angle():
+    from plants.arm.sensors import tip_tangent_angle_deg
+
+    hanging = np.array([[0, 0, -0.1, 0, 0, -0.2]])
+    sideways = np.array([[0, 0, -0.1, 0.1, 0, -0.1]])
+    up = np.array([[0, 0, -0.1, 0, 0, 0.0]])
+    np.testing.assert_allclose(tip_tangent_angle_deg(np.vstack([hanging, sideways, up])),
+                               [0.0, 90.0, 180.0], atol=1e-9)
+    with pytest.raises(ValueError, match="two markers"):
+        tip_tangent_angle_deg(np.zeros((1, 3)))
