@@ -8,7 +8,8 @@ twist, as implicit PD actuators toward straight, which SAP integrates stably
 at 1 ms even for light segments. An inflated tube cannot carry more than its
 collapse moment pi P r^3 (Comer and Levy 1963; eq. 2.4 of the vine chapter):
 the bending actuators' effort is capped there, so a body bent past it folds
-at nearly constant moment, which makes the static map sigmoidal. The
+at nearly constant moment. (The sigmoidal static map comes from the valves,
+see ``muscles``.) The
 structural damping is joint damping (implicit), set so the first bending
 mode has the arm's damping ratio.
 Muscles and valves are ``MuscleActuation``; markers are ``MarkerSensor``.
@@ -19,7 +20,11 @@ import dataclasses as dc
 import numpy as np
 from pydrake.geometry import Cylinder, Sphere
 from pydrake.math import RigidTransform
-from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
+from pydrake.multibody.plant import (
+    AddMultibodyPlant,
+    ExternallyAppliedSpatialForceMultiplexer,
+    MultibodyPlantConfig,
+)
 from pydrake.multibody.tree import (
     FixedOffsetFrame,
     PdControllerGains,
@@ -47,6 +52,8 @@ class PneumaticArm:
     joints: list
     muscles: MuscleActuation
     params: ArmParams
+    extras: object = None
+    force_inputs: list = dc.field(default_factory=list)
 
 
 def _segment_inertia(mass: float, length: float, radius: float, tip_mass: float = 0.0):
@@ -183,10 +190,19 @@ def first_mode(arm: ArmParams) -> tuple[float, float, float]:
     return float(omegas[0]), zeta, float(higher[0]) if higher.size else float("nan")
 
 
-def AddPneumaticArm(builder, arm: ArmParams) -> PneumaticArm:
+def AddPneumaticArm(builder, arm: ArmParams, add_bodies=None,
+                    extra_force_inputs: int = 0) -> PneumaticArm:
     """Adds the arm, its muscles and its rest-state PD targets to ``builder``.
 
     The muscles' ``duty`` and ``tip_force`` inputs are left for the caller.
+
+    Args:
+        add_bodies: optional ``f(plant)`` called before the plant is
+            finalized, to add bodies of your own (a ball, say); what it returns
+            is kept as ``PneumaticArm.extras``.
+        extra_force_inputs: how many more ExternallyAppliedSpatialForce
+            sources the plant takes besides the muscles; their input ports are
+            ``PneumaticArm.force_inputs``.
     """
     validate_arm(arm)
     damping = joint_damping_for(arm)
@@ -194,6 +210,7 @@ def AddPneumaticArm(builder, arm: ArmParams) -> PneumaticArm:
         MultibodyPlantConfig(time_step=arm.time_step_ms * 1e-3,
                              discrete_contact_approximation="lagged"), builder)
     model, segments, joints = _build_structure(plant, arm, damping)
+    extras = add_bodies(plant) if add_bodies is not None else None
     plant.Finalize()
     na = plant.num_actuated_dofs(model)
     rest = builder.AddSystem(ConstantVectorSource(np.zeros(2 * na)))
@@ -204,5 +221,15 @@ def AddPneumaticArm(builder, arm: ArmParams) -> PneumaticArm:
     muscles = builder.AddSystem(MuscleActuation(arm, [b.index() for b in segments]))
     muscles.set_name("muscles")
     builder.Connect(plant.get_body_poses_output_port(), muscles.get_input_port(1))
-    builder.Connect(muscles.get_output_port(0), plant.get_applied_spatial_force_input_port())
-    return PneumaticArm(plant, scene_graph, model, segments, joints, muscles, arm)
+    force_inputs = []
+    if extra_force_inputs > 0:
+        mux = builder.AddSystem(ExternallyAppliedSpatialForceMultiplexer(1 + extra_force_inputs))
+        mux.set_name("spatial_forces")
+        builder.Connect(muscles.get_output_port(0), mux.get_input_port(0))
+        builder.Connect(mux.get_output_port(), plant.get_applied_spatial_force_input_port())
+        force_inputs = [mux.get_input_port(i + 1) for i in range(extra_force_inputs)]
+    else:
+        builder.Connect(muscles.get_output_port(0),
+                        plant.get_applied_spatial_force_input_port())
+    return PneumaticArm(plant, scene_graph, model, segments, joints, muscles, arm, extras,
+                        force_inputs)

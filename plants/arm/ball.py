@@ -1,0 +1,225 @@
+"""A magnetic ball for the arm to catch and throw (Sec. 4.3.3, Figs. 4.11-4.12).
+
+The dissertation's ball is a ping pong ball with a small magnet, caught by a
+magnet at the arm's tip. Here:
+
+- the ball is a free body in the arm's plant (``AddBall``);
+- ``TipMagnet`` captures it when its centre comes within the capture radius
+  of the tip point, then holds it there with a stiff spring-damper between
+  ball and tip (equal and opposite forces), and lets go for good when its
+  ``release`` input goes above 0.5;
+- ``PendulumString`` hangs the ball from a pivot on a string: a tension-only
+  spring-damper that goes slack when the ball is closer than the string's
+  length, and is cut once the magnet holds the ball.
+
+Forces are explicit (computed from the state at the start of each step), so
+the spring stiffness is kept under m / dt^2 of the ball.
+"""
+
+import dataclasses as dc
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.geometry import Sphere
+from pydrake.math import RigidTransform
+from pydrake.multibody.math import SpatialForce, SpatialVelocity
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce
+from pydrake.multibody.tree import SpatialInertia
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+from plants.common.validation import require_nonnegative, require_positive
+
+
+@dc.dataclass
+class BallParams:
+    """The ball, the tip magnet and the string (units in the names).
+
+    Attributes:
+        mass_g: ping pong ball (2.7 g) and its magnet (chosen: 1 g).
+        diameter_cm: a ping pong ball's 4 cm.
+        capture_radius_cm: the magnet captures a ball centre this close to the tip.
+        hold_stiffness_n_per_m, hold_damping_ratio: the captured ball's spring to the tip.
+        string_length_cm, string_stiffness_n_per_m, string_damping_ratio: the pendulum.
+    """
+
+    mass_g: float = 3.7
+    diameter_cm: float = 4.0
+    capture_radius_cm: float = 3.0
+    hold_stiffness_n_per_m: float = 300.0
+    hold_damping_ratio: float = 0.7
+    string_length_cm: float = 60.0
+    string_stiffness_n_per_m: float = 300.0
+    string_damping_ratio: float = 0.3
+
+    @property
+    def mass(self) -> float:
+        return self.mass_g * 1e-3
+
+    @property
+    def radius(self) -> float:
+        return self.diameter_cm * 1e-2 / 2
+
+
+def validate_ball(p: BallParams, time_step_s: float) -> None:
+    for key in ("mass_g", "diameter_cm", "capture_radius_cm", "hold_stiffness_n_per_m",
+                "string_length_cm", "string_stiffness_n_per_m"):
+        require_positive(key, getattr(p, key))
+    require_nonnegative("hold_damping_ratio", p.hold_damping_ratio)
+    require_nonnegative("string_damping_ratio", p.string_damping_ratio)
+    limit = 0.5 * p.mass / time_step_s**2
+    for key in ("hold_stiffness_n_per_m", "string_stiffness_n_per_m"):
+        if getattr(p, key) > limit:
+            raise ValueError(f"{key} = {getattr(p, key):g} N/m is too stiff for explicit forces "
+                             f"at a {1e3 * time_step_s:g} ms step: keep it under {limit:.0f} N/m")
+
+
+def AddBall(plant, params: BallParams, name: str = "ball"):
+    """Adds the ball as a free body (before ``plant.Finalize()``); returns the body."""
+    model = plant.AddModelInstance(name)
+    body = plant.AddRigidBody(name, model,
+                              SpatialInertia.SolidSphereWithMass(params.mass, params.radius))
+    plant.RegisterVisualGeometry(body, RigidTransform(), Sphere(params.radius), name,
+                                 np.array([1.0, 0.55, 0.1, 1.0]))
+    return body
+
+
+def _damping(ratio, stiffness, mass):
+    return 2.0 * ratio * np.sqrt(stiffness * mass)
+
+
+def _point_velocity(V: SpatialVelocity, offset_W) -> np.ndarray:
+    return V.translational() + np.cross(V.rotational(), offset_W)
+
+
+class TipMagnet(LeafSystem):
+    """Captures the ball near the tip, holds it, releases it on command.
+
+    Input ports: ``body_poses``, ``body_spatial_velocities`` (the plant's),
+    ``release`` (1: > 0.5 lets go, and the magnet will not catch again).
+    Output ports: ``spatial_forces`` (on the ball and the tip body),
+    ``captured`` (1 while holding), ``gap`` (distance from the ball centre to
+    the tip point, m).
+    """
+
+    def __init__(self, params: BallParams, tip_body_index, tip_offset, ball_body_index,
+                 time_step_s: float):
+        super().__init__()
+        validate_ball(params, time_step_s)
+        self._p = params
+        self._tip_index, self._ball_index = tip_body_index, ball_body_index
+        self._tip = int(tip_body_index)
+        self._ball = int(ball_body_index)
+        self._offset = np.asarray(tip_offset, dtype=float)
+        self._k = params.hold_stiffness_n_per_m
+        self._c = _damping(params.hold_damping_ratio, self._k, params.mass)
+        self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
+        self.DeclareAbstractInputPort("body_spatial_velocities",
+                                      AbstractValue.Make([SpatialVelocity()]))
+        self.DeclareVectorInputPort("release", 1)
+        self._state = self.DeclareDiscreteState(2)  # [captured, released]
+        self.DeclarePeriodicDiscreteUpdateEvent(time_step_s, 0.0, self._update)
+        self.DeclareAbstractOutputPort(
+            "spatial_forces", lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
+            self._calc_forces)
+        self.DeclareVectorOutputPort("captured", BasicVector(1), self._calc_captured,
+                                     {self.xd_ticket()})
+        self.DeclareVectorOutputPort("gap", BasicVector(1), self._calc_gap)
+
+    def _points(self, context):
+        poses = self.get_input_port(0).Eval(context)
+        X_tip, X_ball = poses[self._tip], poses[self._ball]
+        offset_W = X_tip.rotation().multiply(self._offset)
+        return X_tip.translation() + offset_W, offset_W, X_ball.translation()
+
+    def _update(self, context, state):
+        captured, released = context.get_discrete_state(self._state).get_value()
+        if captured and self.get_input_port(2).Eval(context)[0] > 0.5:
+            captured, released = 0.0, 1.0
+        elif not captured and not released:
+            tip, _, ball = self._points(context)
+            if np.linalg.norm(ball - tip) < self._p.capture_radius_cm * 1e-2:
+                captured = 1.0
+        state.set_value(self._state, [captured, released])
+
+    def captured(self, context) -> bool:
+        return bool(context.get_discrete_state(self._state).get_value()[0])
+
+    def _calc_captured(self, context, output):
+        output.SetFromVector([context.get_discrete_state(self._state).get_value()[0]])
+
+    def _calc_gap(self, context, output):
+        tip, _, ball = self._points(context)
+        output.SetFromVector([np.linalg.norm(ball - tip)])
+
+    def _calc_forces(self, context, output):
+        if not self.captured(context):
+            output.set_value([])
+            return
+        tip, offset_W, ball = self._points(context)
+        velocities = self.get_input_port(1).Eval(context)
+        v_tip = _point_velocity(velocities[self._tip], offset_W)
+        v_ball = velocities[self._ball].translational()
+        force = self._k * (tip - ball) + self._c * (v_tip - v_ball)
+        on_ball = ExternallyAppliedSpatialForce()
+        on_ball.body_index = self._ball_index
+        on_ball.p_BoBq_B = np.zeros(3)
+        on_ball.F_Bq_W = SpatialForce(np.zeros(3), force)
+        on_tip = ExternallyAppliedSpatialForce()
+        on_tip.body_index = self._tip_index
+        on_tip.p_BoBq_B = self._offset
+        on_tip.F_Bq_W = SpatialForce(np.zeros(3), -force)
+        output.set_value([on_ball, on_tip])
+
+
+class PendulumString(LeafSystem):
+    """The ball on a string from a fixed pivot, cut once the magnet holds the ball.
+
+    Input ports: ``body_poses``, ``body_spatial_velocities``, ``cut`` (1: > 0.5
+    cuts the string for good). Output port: ``spatial_forces`` (on the ball).
+    """
+
+    def __init__(self, params: BallParams, pivot, ball_body_index, time_step_s: float):
+        super().__init__()
+        validate_ball(params, time_step_s)
+        self._pivot = np.asarray(pivot, dtype=float)
+        self._length = params.string_length_cm * 1e-2
+        self._k = params.string_stiffness_n_per_m
+        self._c = _damping(params.string_damping_ratio, self._k, params.mass)
+        self._ball_index = ball_body_index
+        self._ball = int(ball_body_index)
+        self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
+        self.DeclareAbstractInputPort("body_spatial_velocities",
+                                      AbstractValue.Make([SpatialVelocity()]))
+        self.DeclareVectorInputPort("cut", 1)
+        self._cut = self.DeclareDiscreteState(1)
+        self.DeclarePeriodicDiscreteUpdateEvent(time_step_s, 0.0, self._update)
+        self.DeclareAbstractOutputPort(
+            "spatial_forces", lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
+            self._calc_forces)
+
+    def _update(self, context, state):
+        if self.get_input_port(2).Eval(context)[0] > 0.5:
+            state.set_value(self._cut, [1.0])
+
+    def is_cut(self, context) -> bool:
+        return bool(context.get_discrete_state(self._cut).get_value()[0])
+
+    def _calc_forces(self, context, output):
+        if self.is_cut(context):
+            output.set_value([])
+            return
+        ball = self.get_input_port(0).Eval(context)[self._ball].translation()
+        velocity = self.get_input_port(1).Eval(context)[self._ball].translational()
+        r = ball - self._pivot
+        distance = np.linalg.norm(r)
+        stretch = distance - self._length
+        if stretch <= 0 or distance == 0:
+            output.set_value([])
+            return
+        direction = r / distance
+        tension = self._k * stretch + self._c * float(velocity @ direction)
+        force = ExternallyAppliedSpatialForce()
+        force.body_index = self._ball_index
+        force.p_BoBq_B = np.zeros(3)
+        force.F_Bq_W = SpatialForce(np.zeros(3), -max(tension, 0.0) * direction)
+        output.set_value([force])

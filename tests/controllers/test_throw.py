@@ -1,0 +1,49 @@
+import numpy as np
+import pytest
+
+from controllers.koopman import KoopmanModel, Observables
+from controllers.throw import GRAVITY, flight_time, landing_point, plan_throw
+
+
+def test_landing_point_matches_the_projectile_formulas():
+    p, v = np.array([0.1, -0.2, 0.0]), np.array([1.0, 0.5, 2.0])
+    # Rising at 2 m/s from z = 0 to land at z = -0.5: 0 = -0.5 - 2 t + g t^2 / 2.
+    t = (2.0 + np.sqrt(4.0 + 2 * GRAVITY * 0.5)) / GRAVITY
+    assert flight_time(p, v, -0.5) == pytest.approx(t)
+    np.testing.assert_allclose(landing_point(p, v, -0.5), [0.1 + t, -0.2 + 0.5 * t, -0.5])
+    # Thrown level from the landing height: back down after 2 v_z / g.
+    assert flight_time([0, 0, 0], [1, 0, 3.0], 0.0) == pytest.approx(6.0 / GRAVITY)
+    with pytest.raises(ValueError, match="never reaches"):
+        flight_time([0, 0, 0], [0, 0, 1.0], 1.0)
+
+
+def small_model():
+    """A tip that integrates its inputs: x+ = x + 0.8 (x - x_prev) + B u, one delay."""
+    I, Z = np.eye(3), np.zeros((3, 3))
+    A = np.block([[1.8 * I, -0.8 * I], [I, Z]])
+    B = np.vstack([0.002 * np.array([[1.0, -1.0], [0.0, 0.0], [0.5, 0.5]]), np.zeros((3, 2))])
+    return KoopmanModel(A, B, Observables(1).output_matrix(3), Observables(1), 1 / 60)
+
+
+def test_plan_meets_bounds_and_lands_in_the_bin():
+    model = small_model()
+    plan = plan_throw(model, np.zeros(6), [0.15, 0.0], -0.3, horizon=30,
+                      duty_range=[0.3, 0.85], tolerance_m=1e-3)
+    assert plan.status == "Solve_Succeeded"
+    assert plan.inputs.min() >= 0.3 - 1e-6 and plan.inputs.max() <= 0.85 + 1e-6
+    assert plan.inputs.shape == (plan.release_step, 2)
+    # Roll the model out on the planned inputs ourselves and fly the ball.
+    z = model.simulate(np.zeros(6), plan.inputs)
+    velocity = (z[-1, :3] - z[-1, 3:]) * 60
+    landing = landing_point(z[-1, :3], velocity, -0.3)
+    assert np.linalg.norm(landing[:2] - [0.15, 0.0]) < 1.5e-3
+    assert any(plan.candidates.values())
+
+
+def test_unreachable_bins_and_models_without_delays_are_refused():
+    model = small_model()
+    with pytest.raises(ValueError, match="out of reach"):
+        plan_throw(model, np.zeros(6), [50.0, 0.0], -0.3, horizon=12, duty_range=[0.3, 0.85])
+    still = KoopmanModel(np.eye(3), np.zeros((3, 2)), np.eye(3), Observables(0), 1 / 60)
+    with pytest.raises(ValueError, match="delay"):
+        plan_throw(still, np.zeros(3), [0.1, 0.0], -0.3, horizon=12, duty_range=[0.3, 0.85])

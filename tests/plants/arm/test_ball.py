@@ -1,0 +1,88 @@
+import dataclasses as dc
+
+import numpy as np
+import pytest
+from pydrake.systems.analysis import Simulator
+
+from plants.arm.ball import BallParams, validate_ball
+from plants.arm.ball_scene import MakeArmWithBall, set_ball
+from plants.arm.params import load_arm
+from plants.arm.sensors import MarkerParams
+
+ARM = load_arm("robot1")
+# A 10 m string from the mount never tightens: the ball moves freely near the arm.
+SLACK = BallParams(string_length_cm=1000.0)
+
+
+def scene(ball=SLACK, pivot=(0.0, 0.0, 0.0)):
+    parts = MakeArmWithBall(ARM, MarkerParams(count=4, noise_mm=0.0), ball, pivot)
+    sim = Simulator(parts.diagram)
+    context = sim.get_mutable_context()
+    parts.diagram.GetInputPort("duty").FixValue(context, np.full(4, 0.575))
+    parts.diagram.GetInputPort("tip_force").FixValue(context, np.zeros(3))
+    parts.diagram.GetInputPort("release").FixValue(context, [0.0])
+    return parts, sim, context
+
+
+def out(parts, context, name):
+    return parts.diagram.GetOutputPort(name).Eval(context).copy()
+
+
+def test_magnet_captures_inside_its_radius_and_holds():
+    parts, sim, context = scene()
+    tip = out(parts, context, "tip_state")[:3]
+    set_ball(parts, context, tip + [0.0, 0.0, -0.02])      # 2 cm < 3 cm capture radius
+    sim.Initialize()
+    sim.AdvanceTo(0.5)
+    assert out(parts, context, "captured")[0] == 1.0
+    # Held: still within a centimetre of the tip after half a second under gravity.
+    assert out(parts, context, "gap")[0] < 0.01
+
+
+def test_magnet_ignores_a_ball_outside_and_releases_on_command():
+    parts, sim, context = scene()
+    tip = out(parts, context, "tip_state")[:3]
+    set_ball(parts, context, tip + [0.0, 0.0, -0.05])      # 5 cm: outside
+    sim.Initialize()
+    sim.AdvanceTo(0.1)
+    assert out(parts, context, "captured")[0] == 0.0
+    ball = out(parts, context, "ball_state")
+    assert ball[2] < tip[2] - 0.05 and ball[5] < -0.5        # falling freely
+    parts, sim, context = scene()
+    tip = out(parts, context, "tip_state")[:3]
+    set_ball(parts, context, tip + [0.0, 0.0, -0.01])
+    sim.Initialize()
+    sim.AdvanceTo(0.2)
+    assert out(parts, context, "captured")[0] == 1.0
+    parts.diagram.GetInputPort("release").FixValue(context, [1.0])
+    sim.AdvanceTo(0.5)
+    assert out(parts, context, "captured")[0] == 0.0
+    assert out(parts, context, "gap")[0] > 0.1               # gone, not caught again
+
+
+def test_pendulum_string_swings_at_its_period():
+    ball = BallParams(string_length_cm=40.0)
+    pivot = np.array([0.6, 0.0, 0.0])                          # away from the arm
+    parts, sim, context = scene(ball, pivot)
+    angle = np.radians(10)
+    start = pivot + 0.4 * np.array([np.sin(angle), 0.0, -np.cos(angle)])
+    set_ball(parts, context, start)
+    sim.Initialize()
+    times, xs = [], []
+    for k in range(1, 301):
+        sim.AdvanceTo(k * 0.005)
+        times.append(k * 0.005)
+        xs.append(out(parts, context, "ball_state")[0] - pivot[0])
+    xs = np.array(xs)
+    crossings = np.array(times)[1:][np.diff(np.sign(xs)) != 0]
+    period = 2 * np.mean(np.diff(crossings))
+    assert period == pytest.approx(2 * np.pi * np.sqrt(0.4 / 9.81), rel=0.05)
+    distance = np.linalg.norm(out(parts, context, "ball_state")[:3] - pivot)
+    assert distance == pytest.approx(0.4, abs=0.01)
+
+
+def test_bad_ball_params():
+    with pytest.raises(ValueError, match="mass_g"):
+        validate_ball(dc.replace(BallParams(), mass_g=0.0), 1e-3)
+    with pytest.raises(ValueError, match="too stiff"):
+        validate_ball(dc.replace(BallParams(), hold_stiffness_n_per_m=1e5), 1e-3)
