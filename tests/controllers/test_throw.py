@@ -19,8 +19,8 @@ def test_landing_point_matches_the_projectile_formulas():
 
 def small_model():
     """A tip that integrates its inputs: x+ = x + 0.8 (x - x_prev) + B u, one delay."""
-    I, Z = np.eye(3), np.zeros((3, 3))
-    A = np.block([[1.8 * I, -0.8 * I], [I, Z]])
+    eye, zero = np.eye(3), np.zeros((3, 3))
+    A = np.block([[1.8 * eye, -0.8 * eye], [eye, zero]])
     B = np.vstack([0.002 * np.array([[1.0, -1.0], [0.0, 0.0], [0.5, 0.5]]), np.zeros((3, 2))])
     return KoopmanModel(A, B, Observables(1).output_matrix(3), Observables(1), 1 / 60)
 
