@@ -126,6 +126,27 @@ class ReferenceMap:
 
 
 @dc.dataclass
+class Bowl:
+    """The tip's height over its distance from the axis, fitted to settled poses:
+    z = -L + a r^2 + b r^4 (through the straight pose, even in r)."""
+
+    length: float
+    a: float
+    b: float
+
+    @classmethod
+    def fit(cls, settled_tips: np.ndarray, length: float) -> "Bowl":
+        r = np.hypot(settled_tips[:, 0], settled_tips[:, 1])
+        coef = np.linalg.lstsq(np.stack([r**2, r**4], 1), settled_tips[:, 2] + length,
+                               rcond=None)[0]
+        return cls(float(length), float(coef[0]), float(coef[1]))
+
+    def __call__(self, radius):
+        r2 = np.square(radius)
+        return -self.length + self.a * r2 + self.b * r2**2
+
+
+@dc.dataclass
 class KoopmanLqrDesign:
     """Everything the controller needs, built from data by ``design_koopman_lqr``."""
 

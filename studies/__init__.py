@@ -17,6 +17,7 @@ STUDIES = {
     "arm-plant": "studies.arm_plant",
     "arm-koopman": "studies.arm_koopman",
     "arm-control": "studies.arm_control",
+    "catch-throw": "studies.catch_throw",
     "bench": "studies.bench",
 }
 

@@ -313,3 +313,23 @@ def _koopman_lqr(params: Params, quick: bool) -> dict[str, Metric]:
                                               "closed loop (plant at 1 kHz, controller 60 Hz)",
                                               f"{hold_s:g} s static hold"),
     }
+
+
+@bench_entry("throw_plan")
+def _throw_plan(params: Params, quick: bool) -> dict[str, Metric]:
+    from controllers.koopman import KoopmanModel, Observables
+    from controllers.throw import plan_throw
+
+    # The tip of a lightly damped arm-like model, driven by two antagonistic inputs.
+    eye, zero = np.eye(3), np.zeros((3, 3))
+    A = np.block([[1.8 * eye, -0.8 * eye], [eye, zero]])
+    B = np.vstack([0.002 * np.array([[1.0, -1.0], [0.0, 0.0], [0.5, 0.5]]), np.zeros((3, 2))])
+    model = KoopmanModel(A, B, Observables(1).output_matrix(3), Observables(1), 1 / 60)
+    out = {}
+    for horizon in ((18, 30) if quick else (18, 30, 45)):
+        seconds = best_time(lambda h=horizon: plan_throw(model, np.zeros(6), [0.15, 0.0], -0.3,
+                                                         h, [0.3, 0.85]), 1)
+        out[f"throw_plan_s_{horizon}_steps"] = Metric(
+            seconds, "s", f"CasADi/IPOPT throw plan, {horizon} steps",
+            "all release steps tried (every third from N/3 to N); 6 lifted states, 2 inputs")
+    return out

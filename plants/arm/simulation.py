@@ -104,11 +104,14 @@ class ArmSimulation:
         markers: the marker sensor's layout and sampling.
         seed: seeds the marker noise.
         meshcat: optional Meshcat to draw into.
+        parts: optional prebuilt ArmDiagram whose first ports match
+            ``MakeArmDiagram``'s (the ball scene of ``plants.arm.ball_scene``).
     """
 
-    def __init__(self, arm: ArmParams, markers: MarkerParams, seed: int = 0, meshcat=None):
+    def __init__(self, arm: ArmParams, markers: MarkerParams, seed: int = 0, meshcat=None,
+                 parts: ArmDiagram | None = None):
         self.arm = arm
-        self.parts = MakeArmDiagram(arm, markers, seed, meshcat)
+        self.parts = parts if parts is not None else MakeArmDiagram(arm, markers, seed, meshcat)
         self.diagram = self.parts.diagram
         self.simulator = Simulator(self.diagram)
         self.simulator.set_target_realtime_rate(0.0)

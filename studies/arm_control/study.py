@@ -10,7 +10,7 @@ from tqdm import tqdm
 
 from controllers.arm_loop import ClosedLoopSimulation
 from controllers.koopman import Observables, from_arm_record, split_samples, static_data
-from controllers.koopman_lqr import design_koopman_lqr
+from controllers.koopman_lqr import Bowl, design_koopman_lqr
 from controllers.linearized_lqr import LinearizedLqr, linearize_arm
 from plants.arm.params import ARM_PARAMS_FILE, load_arm
 from plants.arm.sensors import tip_tangent_angle_deg
@@ -23,6 +23,16 @@ from studies.report import ResultCollector, StudyResult
 
 NAME = "arm-control"
 TITLE = "Koopman-LQR with the static Koopman pregain on the soft arms (Ch. 4)"
+
+
+def robot1_controller(params: Params, quick: bool, seed: int):
+    """Robot 1, its markers, the dissertation-form design and the bowl, from the study's data.
+
+    For studies that build on this one (catch and throw); the data come from the cache.
+    """
+    state = _Run(dc.replace(params, robot2=False), quick, seed, Path("."))
+    return (state.arms["robot1"], state.markers["robot1"],
+            state.design("robot1", state.p.dissertation), state.bowls["robot1"])
 
 
 def shrink(params: Params, quick: bool) -> Params:
@@ -73,13 +83,8 @@ class _Run(ResultCollector):
                              self.p.improved.delays + 12)
 
     def _bowl(self, name):
-        """Tip height over the tip's distance from the axis, fitted to the settled poses:
-        z = -L + a r^2 + b r^4 (through the straight pose, even in r)."""
         tips = static_data(self.train[name], Observables(0, 1))[0][:, -3:]
-        r = np.hypot(tips[:, 0], tips[:, 1])
-        length = self.arms[name].length
-        coef = np.linalg.lstsq(np.stack([r**2, r**4], 1), tips[:, 2] + length, rcond=None)[0]
-        return lambda R: -length + coef[0] * np.square(R) + coef[1] * np.square(R) ** 2
+        return Bowl.fit(tips, self.arms[name].length)
 
     def design(self, arm_name, lqr_params):
         return design_koopman_lqr(self._episodes(arm_name, lqr_params.training_minutes),

@@ -5,7 +5,7 @@ from studies import bench
 
 def test_registry_has_the_composite_entry():
     assert {"composite_path", "orientation_heatmap", "vine_plant", "arm_plant",
-            "koopman_fit", "koopman_lqr"} <= set(
+            "koopman_fit", "koopman_lqr", "throw_plan"} <= set(
         bench.entries())
 
 
@@ -25,6 +25,7 @@ def test_quick_bench(tmp_path):
     assert metrics["koopman_fit_over_pydmd"]["value"] > 0
     assert metrics["koopman_lqr_update_us"]["value"] > 0
     assert metrics["koopman_lqr_closed_loop_rtf"]["value"] > 0
+    assert 0 < metrics["throw_plan_s_18_steps"]["value"]
 
 
 def test_best_time_and_memory():

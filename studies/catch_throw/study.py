@@ -1,0 +1,397 @@
+"""Study ``catch-throw``: catching a swinging ball and throwing it into two bins (Sec. 4.3.3)."""
+
+import dataclasses as dc
+import multiprocessing
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+from pydrake.common.yaml import yaml_load_typed
+from tqdm import tqdm
+
+from controllers.arm_loop import ClosedLoopSimulation
+from controllers.catch import intercept, predict_pendulum
+from controllers.throw import plan_throw
+from plants.arm.ball_scene import MakeArmWithBall, set_ball
+from plants.arm.simulation import ArmSimulation, ArmSimulationError
+from studies import arm_control
+from studies.arm_control.study import robot1_controller
+from studies.catch_throw.params import Params
+from studies.plotting import new_figure, save
+from studies.report import ResultCollector, StudyResult
+
+NAME = "catch-throw"
+TITLE = "Catching a swinging ball and throwing it into bins with Koopman models (Ch. 4)"
+
+
+def shrink(params: Params, quick: bool) -> Params:
+    if not quick:
+        return params
+    return dc.replace(params, catch_trials=2, throw_trials=1, catch_s=2.5, max_corrections=2,
+                      horizon_steps=24)
+
+
+@dc.dataclass
+class CatchTrial:
+    arm: object
+    markers: object
+    design: object
+    bowl: object
+    p: Params
+    pivot: np.ndarray
+    start: np.ndarray
+    velocity: np.ndarray
+    seed: int
+    label: str
+
+
+def run_catch(trial: CatchTrial, meshcat=None) -> dict:
+    """One swing: wait at the neutral pose, plan an intercept once the ball is seen, hold it."""
+    p = trial.p
+    sim = ClosedLoopSimulation(trial.arm, trial.markers, trial.design, trial.seed, meshcat,
+                               ball=p.ball, pivot=trial.pivot)
+    sim.set_ball(trial.start, trial.velocity)
+    if meshcat is not None:
+        sim.parts.visualizer.StartRecording()
+    rng = np.random.default_rng(trial.seed)
+    dt = trial.design.model.dt
+    neutral = np.array([0.0, 0.0, -trial.arm.length])
+    plan = {"target": None, "time": None, "reason": "the ball never came into view"}
+
+    def reference(k, sim):
+        if plan["target"] is None:
+            ball = sim.output("ball_state")
+            if np.hypot(ball[0], ball[1]) <= p.visible_radius_m:
+                seen = ball[:3] + p.ball_noise_mm * 1e-3 * rng.standard_normal(3)
+                times, path = predict_pendulum(trial.pivot, seen, ball[3:], 3.0, dt / 4)
+                hit = intercept(times, path, trial.bowl, p.reach_radius_m, p.reach_tolerance_m,
+                                p.lead_s)
+                if hit is None:
+                    plan["reason"] = "the predicted swing never enters the reachable workspace"
+                    plan["target"] = neutral
+                else:
+                    plan["target"], plan["time"], plan["reason"] = hit[1], k * dt + hit[0], ""
+        return neutral if plan["target"] is None else plan["target"]
+
+    try:
+        record = sim.run(reference, stop=int(round(p.catch_s / dt)))
+    except ArmSimulationError as err:
+        return dict(label=trial.label, success=False, reason=str(err))
+    if meshcat is not None:
+        sim.parts.visualizer.StopRecording()
+        sim.parts.visualizer.PublishRecording()
+    caught = np.nonzero(record["captured"] > 0.5)[0]
+    out = dict(label=trial.label, success=bool(caught.size), reason=plan["reason"] or (
+        "" if caught.size else "the tip missed the ball"), planned_time=plan["time"],
+        tip=record["tip"], ball=record["ball"][:, :3])
+    if caught.size:
+        k = int(caught[0])
+        out.update(capture_time=float(record["time"][k]),
+                   tip_speed=float(np.linalg.norm(record["tip_velocity"][k])))
+    return out
+
+
+@dc.dataclass
+class ThrowTrial:
+    arm: object
+    markers: object
+    model: object
+    p: Params
+    bin_xy: np.ndarray
+    seed: int
+    label: str
+
+
+def execute_throw(arm, markers, p: Params, plan, seed: int, rate: float = 60.0,
+                  meshcat=None) -> dict:
+    """Runs a plan open loop on the Drake arm with the ball; returns where the ball came down."""
+    # The string is 10 m long from the mount: slack, so only the magnet holds the ball.
+    ball = dc.replace(p.ball, string_length_cm=1000.0)
+    parts = MakeArmWithBall(arm, markers, ball, pivot=[0.0, 0.0, 0.0], seed=seed,
+                            meshcat=meshcat)
+    sim = ArmSimulation(arm, markers, seed, parts=parts)
+    release_port = sim.diagram.GetInputPort("release")
+    release_port.FixValue(sim.context, [0.0])
+    mid = np.full(len(arm.muscles), np.mean(arm.duty_range))
+    sim.run(np.tile(mid, (int(1.5 * rate), 1)), rate)          # settle at the start pose
+    set_ball(parts, sim.context, sim.outputs()["tip_state"][:3])
+    sim.simulator.Initialize()
+    if meshcat is not None:
+        parts.visualizer.StartRecording()
+    record = sim.run(plan.inputs, rate)
+    release_port.FixValue(sim.context, [1.0])
+    hold = np.tile(plan.inputs[-1], (int(2.0 * rate), 1))
+    ball_path = []
+    for row in hold:
+        sim.run(row[None], rate)
+        ball = sim.diagram.GetOutputPort("ball_state").Eval(sim.context).copy()
+        ball_path.append(ball)
+        if ball[2] < p.bin_height_m:
+            break
+    if meshcat is not None:
+        parts.visualizer.StopRecording()
+        parts.visualizer.PublishRecording()
+    ball_path = np.array(ball_path)
+    if ball_path[-1, 2] >= p.bin_height_m:
+        return dict(landing=None, tip=record["tip"], ball=ball_path)
+    a, b = ball_path[-2], ball_path[-1]
+    w = (a[2] - p.bin_height_m) / (a[2] - b[2])
+    return dict(landing=(a + w * (b - a))[:2], tip=record["tip"], ball=ball_path,
+                release_velocity=record["tip_velocity"][-1])
+
+
+def run_throw(trial: ThrowTrial) -> dict:
+    """Plan on the Koopman model, run on the Drake arm, correct the aim by the miss."""
+    p = trial.p
+    rate = 1.0 / trial.model.dt
+    sim = ArmSimulation(trial.arm, trial.markers, trial.seed)
+    mid = np.full(len(trial.arm.muscles), np.mean(trial.arm.duty_range))
+    rest = sim.run(np.tile(mid, (int(1.5 * rate), 1)), rate)["markers"]
+    d = trial.model.observables.delays
+    z0 = trial.model.observables.lift_history(rest[-(d + 1):])
+    aim = np.asarray(trial.bin_xy, float).copy()
+    history = []
+    previous = None
+    for iteration in range(p.max_corrections + 1):
+        try:
+            plan = plan_throw(trial.model, z0, aim, p.bin_height_m, p.horizon_steps,
+                              trial.arm.duty_range)
+        except ValueError as err:
+            return dict(label=trial.label, success=False, reason=str(err), history=history,
+                        iterations=iteration)
+        result = execute_throw(trial.arm, trial.markers, p, plan, trial.seed, rate)
+        if result["landing"] is None:
+            history.append(dict(plan_s=plan.seconds, status=plan.status, error=np.inf))
+            return dict(label=trial.label, success=False, history=history,
+                        reason="the ball never came down to the bin's rim", iterations=iteration)
+        miss = np.asarray(trial.bin_xy) - result["landing"]
+        history.append(dict(plan_s=plan.seconds, status=plan.status,
+                            error=float(np.linalg.norm(miss)), planned_tip=plan.tip,
+                            tip=result["tip"], ball=result["ball"]))
+        if np.linalg.norm(miss) <= p.bin_radius_m:
+            return dict(label=trial.label, success=True, reason="", history=history,
+                        iterations=iteration, plan=plan)
+        # Secant step: the landing moves by about ``gain`` times the aim's move.
+        if previous is not None:
+            moved = np.linalg.norm(result["landing"] - previous[1])
+            shifted = np.linalg.norm(aim - previous[0])
+            gain = float(np.clip(moved / shifted, 0.2, 1.0)) if shifted > 0 else 1.0
+        else:
+            gain = 1.0
+        previous = (aim.copy(), result["landing"].copy())
+        aim = aim + miss / gain
+    return dict(label=trial.label, success=False, history=history, plan=plan,
+                reason=f"still {1000 * history[-1]['error']:.0f} mm off after "
+                       f"{p.max_corrections} corrections", iterations=p.max_corrections)
+
+
+def _pool_map(fn, jobs, desc):
+    workers = min(len(jobs), os.cpu_count() or 1)
+    bar = dict(total=len(jobs), desc=desc, unit="trial", file=sys.stderr, leave=False,
+               disable=None)
+    if workers <= 1:
+        return [fn(j) for j in tqdm(jobs, **bar)]
+    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+        return list(tqdm(pool.map(fn, jobs), **bar))
+
+
+class _Run(ResultCollector):
+    def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
+        super().__init__(out_dir)
+        self.p = shrink(params, quick)
+        self.quick = quick
+        self.seed = seed
+        control_file = params.control_params or arm_control.DEFAULT_PARAMS
+        control = yaml_load_typed(schema=arm_control.Params, filename=str(control_file))
+        arm_control.validate(control)
+        start = time.perf_counter()
+        self.arm, self.markers, self.design, self.bowl = robot1_controller(control, quick, seed)
+        self.setup_s = time.perf_counter() - start
+        self.rng = np.random.default_rng(seed)
+
+    def swing(self, direction: int):
+        """Pivot, start position and velocity of a randomized swing (direction 1: along y,
+        2: along x), whose lowest point lies on the reachable surface at catch_radius_m."""
+        p = self.p
+        length = p.ball.string_length_cm * 1e-2
+        lowest = np.array([p.catch_radius_m, 0.0, self.bowl(p.catch_radius_m)])
+        pivot = lowest + [0.0, 0.0, length]
+        pivot[:2] += p.pivot_noise_mm * 1e-3 * self.rng.standard_normal(2)
+        amplitude = np.radians(self.rng.uniform(*p.swing_deg))
+        phase = self.rng.uniform(0, 2 * np.pi)
+        omega = np.sqrt(9.81 / length)
+        angle, rate = amplitude * np.cos(phase), -amplitude * omega * np.sin(phase)
+        axis = np.array([0.0, 1.0, 0.0]) if direction == 1 else np.array([1.0, 0.0, 0.0])
+        down = np.array([0.0, 0.0, -1.0])
+        start = pivot + length * (np.cos(angle) * down + np.sin(angle) * axis)
+        velocity = length * rate * (-np.sin(angle) * down + np.cos(angle) * axis)
+        return pivot, start, velocity
+
+    def catches(self):
+        p = self.p
+        jobs = []
+        for direction in (1, 2):
+            for i in range(p.catch_trials):
+                pivot, start, velocity = self.swing(direction)
+                jobs.append(CatchTrial(self.arm, self.markers, self.design, self.bowl, p,
+                                       pivot, start, velocity, int(self.rng.integers(2**31)),
+                                       f"dir{direction}[{i}]"))
+        results = _pool_map(run_catch, jobs, "catches")
+        self.catch_results = results
+        fig, axes = new_figure(ncols=2, width=5.0, height=4.2)
+        for direction in (1, 2):
+            rows = [r for r in results if r["label"].startswith(f"dir{direction}")]
+            rate = np.mean([r["success"] for r in rows])
+            times = [r["capture_time"] for r in rows if r["success"]]
+            speeds = [r["tip_speed"] for r in rows if r["success"]]
+            failures = sorted({r["reason"] for r in rows if not r["success"]})
+            self.metric(f"catch_success_rate_dir{direction}", float(rate), "",
+                        f"catches, swing along {'y' if direction == 1 else 'x'}",
+                        f"{len(rows)} randomized swings ({p.swing_deg[0]:g}-{p.swing_deg[1]:g} "
+                        f"deg, random phase, pivot noise {p.pivot_noise_mm:g} mm)"
+                        + (f"; failures: {'; '.join(failures)}" if failures else ""))
+            self.metric(f"catch_time_median_dir{direction}_s",
+                        float(np.median(times)) if times else None, "s",
+                        "median time from the start of the swing to capture", "")
+            self.metric(f"catch_tip_speed_median_dir{direction}_mps",
+                        float(np.median(speeds)) if speeds else None, "m/s",
+                        "median tip speed at capture", "")
+            ax = axes[0, direction - 1]
+            for r in rows[:5]:
+                if "ball" in r:
+                    ax.plot(r["ball"][:, 0], r["ball"][:, 1], color="tab:orange", lw=0.7)
+                    ax.plot(r["tip"][:, 0], r["tip"][:, 1], color="tab:blue", lw=0.7)
+            ax.set_aspect("equal")
+            ax.set_xlabel("x (m)")
+            ax.set_ylabel("y (m)")
+            ax.set_title(f"direction {direction}: ball (orange), tip (blue)", fontsize=9)
+        self.figures.append(save(fig, self.out_dir, "catches.png",
+                                 "Fig. 4.11 analogue: ball and tip paths (top view) of the "
+                                 "first five swings per direction"))
+
+    def throws(self):
+        p = self.p
+        jobs = []
+        for b, centre in enumerate(p.bins, start=1):
+            for i in range(p.throw_trials):
+                jitter = p.bin_jitter_m * self.rng.uniform(-1, 1, 2)
+                jobs.append(ThrowTrial(self.arm, self.markers, self.design.model, p,
+                                       np.asarray(centre) + jitter,
+                                       int(self.rng.integers(2**31)), f"bin{b}[{i}]"))
+        results = _pool_map(run_throw, jobs, "throws")
+        self.throw_results = results
+        errors, plan_s, iterations = [], [], []
+        statuses = set()
+        for r in results:
+            if r["history"]:
+                errors.append(r["history"][-1]["error"])
+                plan_s += [h["plan_s"] for h in r["history"]]
+                statuses |= {h["status"] for h in r["history"]}
+            if r["success"]:
+                iterations.append(r["iterations"])
+        for b in (1, 2):
+            rows = [r for r in results if r["label"].startswith(f"bin{b}")]
+            failures = sorted({r["reason"] for r in rows if not r["success"]})
+            self.metric(f"throw_success_rate_bin{b}", float(np.mean([r["success"] for r in rows])),
+                        "", f"throws into bin {b} at {tuple(p.bins[b - 1])} m",
+                        f"{len(rows)} trials, bin moved by up to {100 * p.bin_jitter_m:g} cm, "
+                        f"radius {100 * p.bin_radius_m:g} cm, rim at z = {p.bin_height_m:g} m"
+                        + (f"; failures: {'; '.join(failures)}" if failures else ""))
+        finite = [e for e in errors if np.isfinite(e)]
+        self.metric("throw_landing_error_mm_median", 1000 * float(np.median(finite))
+                    if finite else None, "mm", "median landing error after the last correction",
+                    "distance from the bin's centre at its rim height")
+        self.metric("throw_optimization_s", float(np.median(plan_s)) if plan_s else None, "s",
+                    "median time of one throw plan (all release steps tried)",
+                    f"CasADi Opti with IPOPT, {p.horizon_steps} steps; statuses: "
+                    f"{', '.join(sorted(statuses))}")
+        self.metric("throw_correction_iterations", float(np.mean(iterations))
+                    if iterations else None, "", "mean corrections of the successful throws",
+                    "each correction moves the aim by the last miss over the measured "
+                    "landing gain (secant) and plans again")
+        fig, axes = new_figure(ncols=2, width=5.5, height=4.2)
+        for b in (1, 2):
+            ax = axes[0, b - 1]
+            rows = [r for r in results if r["label"].startswith(f"bin{b}") and r["history"]]
+            for r in rows[:3]:
+                h = r["history"][-1]
+                if "tip" not in h:
+                    continue
+                ax.plot(h["planned_tip"][:, 0], h["planned_tip"][:, 2], "--", color="tab:green",
+                        lw=0.8)
+                ax.plot(h["tip"][:, 0], h["tip"][:, 2], color="tab:blue", lw=0.8)
+                ax.plot(h["ball"][:, 0], h["ball"][:, 2], color="tab:orange", lw=0.8)
+            centre = p.bins[b - 1]
+            ax.plot([centre[0] - p.bin_radius_m, centre[0] + p.bin_radius_m],
+                    [p.bin_height_m] * 2, color="k", lw=3)
+            ax.set_xlabel("x (m)")
+            ax.set_ylabel("z (m)")
+            ax.set_title(f"bin {b}: planned tip (green), tip (blue), ball (orange)", fontsize=8)
+        self.figures.append(save(fig, self.out_dir, "throws.png",
+                                 "Fig. 4.12 analogue: planned and executed tip paths and the "
+                                 "ball's flight (side view, x-z), last correction"))
+
+    def recordings(self):
+        """Meshcat replays: one catch, and one throw per bin (the last corrected plan)."""
+        from pydrake.geometry import Meshcat
+
+        p = self.p
+        links = []
+        pivot, start, velocity = self.swing(1)
+        meshcat = Meshcat()
+        run_catch(CatchTrial(self.arm, self.markers, self.design, self.bowl, p, pivot, start,
+                             velocity, self.seed, "recorded"), meshcat)
+        (self.out_dir / "catch.html").write_text(meshcat.StaticHtml())
+        links.append("one catch (direction 1): [catch.html](catch.html)")
+        for b, centre in enumerate(p.bins, start=1):
+            result = run_throw(ThrowTrial(self.arm, self.markers, self.design.model, p,
+                                          np.asarray(centre, float), self.seed, f"bin {b}"))
+            if result.get("plan") is None:
+                links.append(f"bin {b}: no plan to replay ({result['reason']})")
+                continue
+            meshcat = Meshcat()
+            execute_throw(self.arm, self.markers, p, result["plan"], self.seed,
+                          1.0 / self.design.model.dt, meshcat)
+            (self.out_dir / f"throw_bin{b}.html").write_text(meshcat.StaticHtml())
+            links.append(f"a throw into bin {b}: [throw_bin{b}.html](throw_bin{b}.html)")
+        self.sections.append(("Replays", "- " + "\n- ".join(links)))
+
+
+def _differences(state: _Run) -> str:
+    v = {k: m.value for k, m in state.metrics.items()}
+
+    def f(key, fmt=".2f"):
+        return "n/a" if v.get(key) is None else format(v[key], fmt)
+
+    return "\n".join([
+        "- **Ball and magnet.** A 3.7 g, 4 cm ball (ping pong ball and a chosen 1 g magnet) is "
+        "a free body in the arm's plant. The magnet captures it within "
+        f"{state.p.ball.capture_radius_cm:g} cm of the tip and holds it on a spring-damper; "
+        "nothing else touches: the ball passes through the arm's body, which the real ball "
+        "could not.",
+        f"- **Catch.** {f('catch_success_rate_dir1', '.0%')} and "
+        f"{f('catch_success_rate_dir2', '.0%')} of the swings are caught in the two directions. "
+        "The arm waits at the neutral pose, predicts the pendulum from one tracked ball state "
+        "and goes to the first point of the swing it can reach with the lead time; the "
+        "dissertation shows catches (Fig. 4.11, Movie S3) without a success rate.",
+        f"- **Throw.** Planned on the Koopman model (2 delays) with CasADi and IPOPT, run open "
+        f"loop on the Drake arm, the magnet letting go at the planned step. Model mismatch "
+        f"makes the first throws miss; correcting the aim by the miss lands "
+        f"{f('throw_success_rate_bin1', '.0%')} and {f('throw_success_rate_bin2', '.0%')} of "
+        f"the throws within the bin radius, after {f('throw_correction_iterations', '.1f')} "
+        "corrections on average.",
+    ])
+
+
+def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
+    """Computes every metric, figure and file of the study into ``out_dir``."""
+    state = _Run(params, quick, seed, out_dir)
+    for part in tqdm([state.catches, state.throws, state.recordings], desc=NAME,
+                     file=sys.stderr, leave=False, disable=None):
+        part()
+    state.sections.append(("Where we differ from the dissertation, and why",
+                           _differences(state)))
+    return state.result(NAME, TITLE, quick, seed, params)
