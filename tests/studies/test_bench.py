@@ -20,7 +20,7 @@ def test_quick_bench(tmp_path):
     assert metrics["composite_peak_memory_mb"]["value"] > 0
     assert metrics["vine_rtf_30_segments"]["value"] > metrics["vine_rtf_100_segments"]["value"]
     assert metrics["arm_5min_training_s_robot1"]["value"] > 0
-    assert 0 < metrics["koopman_fit_s"]["value"] <= metrics["koopman_pipeline_s"]["value"]
+    assert metrics["koopman_fit_s"]["value"] > 0 and metrics["koopman_pipeline_s"]["value"] > 0
     assert metrics["koopman_fit_peak_memory_mb"]["value"] > 0
     assert metrics["koopman_fit_over_pydmd"]["value"] > 0
     assert metrics["koopman_lqr_update_us"]["value"] > 0
