@@ -382,7 +382,14 @@ def _differences(state: _Run) -> str:
         f"makes the first throws miss; correcting the aim by the miss lands "
         f"{f('throw_success_rate_bin1', '.0%')} and {f('throw_success_rate_bin2', '.0%')} of "
         f"the throws within the bin radius, after {f('throw_correction_iterations', '.1f')} "
-        "corrections on average.",
+        "corrections on average. The bins sit where this arm can throw: while choosing "
+        "them, a bin 0.55 m out along x stayed about 0.3 m short after six corrections "
+        "(beyond the open-loop throw's reach), and one 0.5 m out along +y failed for a reason "
+        "not yet run down, though -y works.",
+        f"- **Catch speed.** The tip moves at about "
+        f"{f('catch_tip_speed_median_dir1_mps')} m/s at capture: the arm reaches the "
+        "intercept before the ball and waits there, so these catches test the prediction and "
+        "the placement more than the arm's speed.",
     ])
 
 
