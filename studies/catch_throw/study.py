@@ -124,7 +124,7 @@ def execute_throw(arm, markers, p: Params, plan, seed: int, rate: float = 60.0,
     record = sim.run(plan.inputs, rate)
     release_port.FixValue(sim.context, [1.0])
     hold = np.tile(plan.inputs[-1], (int(2.0 * rate), 1))
-    ball_path = []
+    ball_path = [sim.diagram.GetOutputPort("ball_state").Eval(sim.context).copy()]
     for row in hold:
         sim.run(row[None], rate)
         ball = sim.diagram.GetOutputPort("ball_state").Eval(sim.context).copy()
