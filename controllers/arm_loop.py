@@ -109,25 +109,24 @@ class ClosedLoopSimulation:
         c = self.parts.controller
         return c.clipped_count(c.GetMyContextFromRoot(self.context))
 
-    def run(self, reference, tip_force=None, release=None, stop=None) -> dict:
+    def run(self, reference, tip_force=None, release=None, periods=None) -> dict:
         """Holds each row of ``reference`` (T, 3) for one period; returns the records.
 
         Args:
             reference: (T, 3) tip reference, or a function ``f(k, sim) -> (3,)``
-                called each period (for references that react, such as a catch)
-                together with an integer length via ``stop``.
+                called each period (for references that react, such as a catch).
             tip_force: optional (T, 3) external tip force.
             release: optional (T,) release command (ball scene).
-            stop: with a function reference, the number of periods; or an
-                optional ``f(k, sim) -> bool`` that ends the run early.
+            periods: how many periods to run a function reference for.
 
         Returns:
             dict: time (T,), reference, tip, tip_velocity (T, 3), markers, duty,
             u_static, u_dynamic, and in the ball scene ball (T, 6), captured (T,).
         """
         if callable(reference):
-            source, periods = reference, int(stop)
-            stop = None
+            if periods is None or periods < 1:
+                raise ValueError(f"periods must be >= 1 with a function reference, got {periods}")
+            source, periods = reference, int(periods)
         else:
             reference = np.asarray(reference, dtype=float)
             if (reference.ndim != 2 or reference.shape[1] != 3
@@ -165,6 +164,4 @@ class ClosedLoopSimulation:
             if self.has_ball:
                 out["ball"].append(self.output("ball_state"))
                 out["captured"].append(self.output("captured")[0])
-            if stop is not None and stop(k, self):
-                break
         return {k: np.asarray(v) for k, v in out.items()}

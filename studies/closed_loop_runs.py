@@ -1,16 +1,12 @@
 """Closed-loop runs of the arm with a Koopman-LQR design, in parallel worker processes."""
 
 import dataclasses as dc
-import multiprocessing
-import os
-import sys
-from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
-from tqdm import tqdm
 
 from controllers.arm_loop import ClosedLoopSimulation
 from plants.arm.simulation import ArmSimulationError
+from studies.parallel import process_map
 
 
 @dc.dataclass
@@ -48,10 +44,4 @@ def _run(job: LoopRun) -> dict:
 
 def run_all(jobs, workers: int | None = None, desc: str = "closed loop") -> list[dict]:
     """Records of ``jobs`` in order; a diverged run has ``diverged`` set to the error."""
-    jobs = list(jobs)
-    workers = workers or min(len(jobs), os.cpu_count() or 1)
-    bar = dict(total=len(jobs), desc=desc, unit="run", file=sys.stderr, leave=False, disable=None)
-    if workers <= 1:
-        return [_run(j) for j in tqdm(jobs, **bar)]
-    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-        return list(tqdm(pool.map(_run, jobs), **bar))
+    return process_map(_run, jobs, desc, "run", workers)

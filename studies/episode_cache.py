@@ -11,18 +11,15 @@ by default, ``results/.cache/arm-episodes``.
 import dataclasses as dc
 import hashlib
 import json
-import multiprocessing
 import os
-import sys
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 import numpy as np
-from tqdm import tqdm
 
 from plants.arm.params import ArmParams
 from plants.arm.sensors import MarkerParams
 from plants.arm.training import circle_episode, gaussian_episode, step_episode
+from studies.parallel import process_map
 
 # Bump when the simulation changes in a way the parameters do not show.
 SIMULATION_VERSION = 2
@@ -70,6 +67,10 @@ def _simulate(job: EpisodeJob, path: Path) -> Path:
     return path
 
 
+def _simulate_job(job_and_path) -> Path:
+    return _simulate(*job_and_path)
+
+
 def load(path: Path) -> dict:
     with np.load(path) as data:
         return {k: data[k] for k in data.files}
@@ -87,19 +88,5 @@ def episodes(jobs, workers: int | None = None, desc: str = "arm episodes") -> li
     missing = [(j, p) for j, p in zip(jobs, paths) if not p.exists()]
     missing = list({str(p): (j, p) for j, p in missing}.values())
     if missing:
-        workers = workers or min(len(missing), os.cpu_count() or 1)
-        bar = tqdm(total=len(missing), desc=desc, unit="episode", file=sys.stderr,
-                   leave=False, disable=None)
-        if workers <= 1:
-            for job, path in missing:
-                _simulate(job, path)
-                bar.update()
-        else:
-            context = multiprocessing.get_context("spawn")
-            with ProcessPoolExecutor(workers, mp_context=context) as pool:
-                futures = [pool.submit(_simulate, job, path) for job, path in missing]
-                for future in as_completed(futures):
-                    future.result()
-                    bar.update()
-        bar.close()
+        process_map(_simulate_job, missing, desc, "episode", workers)
     return [load(p) for p in paths]

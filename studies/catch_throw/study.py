@@ -1,11 +1,8 @@
 """Study ``catch-throw``: catching a swinging ball and throwing it into two bins (Sec. 4.3.3)."""
 
 import dataclasses as dc
-import multiprocessing
-import os
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +17,7 @@ from plants.arm.simulation import ArmSimulation, ArmSimulationError
 from studies import arm_control
 from studies.arm_control.study import robot1_controller
 from studies.catch_throw.params import Params
+from studies.parallel import process_map
 from studies.plotting import new_figure, save
 from studies.report import ResultCollector, StudyResult
 
@@ -77,7 +75,7 @@ def run_catch(trial: CatchTrial, meshcat=None) -> dict:
         return neutral if plan["target"] is None else plan["target"]
 
     try:
-        record = sim.run(reference, stop=int(round(p.catch_s / dt)))
+        record = sim.run(reference, periods=int(round(p.catch_s / dt)))
     except ArmSimulationError as err:
         return dict(label=trial.label, success=False, reason=str(err))
     if meshcat is not None:
@@ -188,16 +186,6 @@ def run_throw(trial: ThrowTrial) -> dict:
                        f"{p.max_corrections} corrections", iterations=p.max_corrections)
 
 
-def _pool_map(fn, jobs, desc):
-    workers = min(len(jobs), os.cpu_count() or 1)
-    bar = dict(total=len(jobs), desc=desc, unit="trial", file=sys.stderr, leave=False,
-               disable=None)
-    if workers <= 1:
-        return [fn(j) for j in tqdm(jobs, **bar)]
-    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-        return list(tqdm(pool.map(fn, jobs), **bar))
-
-
 class _Run(ResultCollector):
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(out_dir)
@@ -239,7 +227,7 @@ class _Run(ResultCollector):
                 jobs.append(CatchTrial(self.arm, self.markers, self.design, self.bowl, p,
                                        pivot, start, velocity, int(self.rng.integers(2**31)),
                                        f"dir{direction}[{i}]"))
-        results = _pool_map(run_catch, jobs, "catches")
+        results = process_map(run_catch, jobs, "catches", "trial")
         self.catch_results = results
         fig, axes = new_figure(ncols=2, width=5.0, height=4.2)
         for direction in (1, 2):
@@ -281,7 +269,7 @@ class _Run(ResultCollector):
                 jobs.append(ThrowTrial(self.arm, self.markers, self.design.model, p,
                                        np.asarray(centre) + jitter,
                                        int(self.rng.integers(2**31)), f"bin{b}[{i}]"))
-        results = _pool_map(run_throw, jobs, "throws")
+        results = process_map(run_throw, jobs, "throws", "trial")
         self.throw_results = results
         errors, plan_s, iterations = [], [], []
         statuses = set()
