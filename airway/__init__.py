@@ -1,1 +1,1 @@
-"""Soft robotic intubation: airway models and success-rate sweeps (Ch. 5, later issues)."""
+"""Airway anatomy, tissue proxy, intubation devices and attempts (Haggerty 2023, Ch. 5)."""

@@ -18,6 +18,7 @@ STUDIES = {
     "arm-koopman": "studies.arm_koopman",
     "arm-control": "studies.arm_control",
     "catch-throw": "studies.catch_throw",
+    "airway-attempt": "studies.airway_attempt",
     "bench": "studies.bench",
 }
 

@@ -77,6 +77,7 @@ class VineRobot:
     segment_bodies: list
     actuation: "VineActuation"
     params: VinePlantParams
+    extras: object = None
 
 
 class VineActuation(LeafSystem):
@@ -253,11 +254,33 @@ def _add_obstacle(plant, obstacle: Obstacle, index: int, properties: ProximityPr
                                  np.array([0.5, 0.5, 0.55, 1.0]))
 
 
-def AddVineRobot(builder, params: VinePlantParams, scenario: Scenario) -> VineRobot:
+def preformed_bends(scenario: Scenario, params: VinePlantParams) -> np.ndarray:
+    """Rest bend (rad) of every segment: the preformed shape, then ``initial_path``'s."""
+    rest = np.zeros(params.segment_count)
+    if scenario.preformed_path is not None:
+        geometry = compile_path(scenario.preformed_path)
+        mids = (np.arange(params.segment_count) + 0.5) * params.segment_length
+        headings = heading_at(np.minimum(mids, geometry.length), geometry)
+        rest = np.diff(np.concatenate([[0.0], headings]))
+    if scenario.hold_initial_shape:
+        bends, _ = initial_bends(scenario, params)
+        rest[: bends.size] = bends[: rest.size]
+    return rest
+
+
+def AddVineRobot(builder, params: VinePlantParams, scenario: Scenario,
+                 add_bodies=None) -> VineRobot:
     """Adds the vine robot, its obstacles and its actuation to ``builder``.
 
     Connects the actuation system's outputs to the plant; its ``pressure``
     input is left for the caller to connect or export.
+
+    Args:
+        add_bodies: optional ``f(plant, builder)`` called before the plant is
+            finalized, to add bodies of your own (an airway, say); what it
+            returns is kept as ``VineRobot.extras``. It may connect its own
+            systems after ``Finalize`` through ``extras.connect(builder)``
+            when the returned object has such a method.
     """
     p = params
     plant, scene_graph = AddMultibodyPlant(
@@ -297,6 +320,9 @@ def AddVineRobot(builder, params: VinePlantParams, scenario: Scenario) -> VineRo
         grow_joints.append(grow)
         bodies.append(body)
         parent = body.body_frame()
+    extras = add_bodies(plant, builder) if add_bodies is not None else None
+    # World geometry after every body: Drake 1.51 segfaults looking up the
+    # contact data of world geometry registered before a body was added.
     for i, obstacle in enumerate(scenario.obstacles):
         _add_obstacle(plant, obstacle, i, contact)
     plant.Finalize()
@@ -304,10 +330,7 @@ def AddVineRobot(builder, params: VinePlantParams, scenario: Scenario) -> VineRo
         CollisionFilterDeclaration().ExcludeWithin(GeometrySet(geometries)))
 
     na = plant.num_actuated_dofs(model)
-    rest = np.zeros(na)
-    if scenario.hold_initial_shape:
-        bends, _ = initial_bends(scenario, p)
-        rest[: bends.size] = bends[:na]
+    rest = preformed_bends(scenario, p)
     builder.Connect(builder.AddSystem(ConstantVectorSource(np.zeros(na))).get_output_port(),
                     plant.get_actuation_input_port(model))
     actuation = builder.AddSystem(VineActuation(
@@ -320,4 +343,7 @@ def AddVineRobot(builder, params: VinePlantParams, scenario: Scenario) -> VineRo
     builder.Connect(actuation.get_output_port(0), plant.get_applied_generalized_force_input_port())
     builder.Connect(actuation.get_output_port(1), plant.get_applied_spatial_force_input_port())
     builder.Connect(actuation.get_output_port(2), plant.get_desired_state_input_port(model))
-    return VineRobot(plant, scene_graph, model, bend_joints, grow_joints, bodies, actuation, p)
+    if hasattr(extras, "connect"):
+        extras.connect(builder)
+    return VineRobot(plant, scene_graph, model, bend_joints, grow_joints, bodies, actuation, p,
+                     extras)

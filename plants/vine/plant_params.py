@@ -182,6 +182,11 @@ class Scenario:
             past its wrinkling moment) or the body springs back to straight.
         srm_position_cm: arc length of the SRM's front at the start (SRM
             robots; None puts it at the tip).
+        clamped_bends: how many bend joints from the base a rigid nozzle
+            holds at their rest angle (a mouthpiece, say); 0 for none.
+        preformed_path: a shape set into the body when it was made (a
+            heat-formed spline): every segment's rest bend follows it as the
+            segment grows, beyond ``initial_path``'s own. None: straight.
         obstacles: pegs and boxes.
         commands: the operating sequence.
     """
@@ -192,6 +197,8 @@ class Scenario:
     initial_path: Optional[PathSpec] = None
     hold_initial_shape: bool = True
     srm_position_cm: Optional[float] = None
+    preformed_path: Optional[PathSpec] = None
+    clamped_bends: int = 0
     obstacles: list[Obstacle] = dc.field(default_factory=list)
     commands: list[Command] = dc.field(default_factory=list)
 
@@ -250,6 +257,8 @@ def validate_scenario(scenario: Scenario, p: VinePlantParams) -> None:
                 f"{total / CM:.1f} cm of segments (segment_count x segment_length_cm)")
     if scenario.srm_position_cm is not None:
         require_nonnegative("srm_position_cm", scenario.srm_position_cm)
+    if int(scenario.clamped_bends) != scenario.clamped_bends or scenario.clamped_bends < 0:
+        raise ValueError(f"clamped_bends must be an integer >= 0, got {scenario.clamped_bends!r}")
     base = np.array([scenario.base_x_cm, scenario.base_y_cm]) * CM
     for i, obstacle in enumerate(scenario.obstacles):
         where = f"obstacles[{i}]"

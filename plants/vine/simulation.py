@@ -56,16 +56,18 @@ class VineSimulation:
         scenario: base pose, initial shape, obstacles and commands.
         meshcat: optional Meshcat to draw into.
         chunk_s: simulated time between topology updates.
+        add_bodies: passed to ``AddVineRobot`` (bodies of your own, such as an
+            airway); its result is ``self.robot.extras``.
     """
 
     def __init__(self, params: VinePlantParams, scenario: Scenario, meshcat=None,
-                 chunk_s: float = 0.005):
+                 chunk_s: float = 0.005, add_bodies=None):
         validate_plant_params(params)
         validate_scenario(scenario, params)
         self.params, self.scenario = params, scenario
         self.chunk_s = chunk_s
         builder = DiagramBuilder()
-        self.robot = AddVineRobot(builder, params, scenario)
+        self.robot = AddVineRobot(builder, params, scenario, add_bodies)
         builder.ExportInput(self.robot.actuation.get_input_port(0), "pressure")
         self.visualizer = (MeshcatVisualizer.AddToBuilder(builder, self.robot.scene_graph,
                                                           meshcat) if meshcat else None)
@@ -207,7 +209,10 @@ class VineSimulation:
             joint.Lock(self.plant_context)
         self._free_grow, self._free_bend = set(), set()
         bends, length = initial_bends(self.scenario, p)
-        q = np.zeros(self.plant.num_positions())
+        # Joints of other bodies (``add_bodies``) keep their default positions.
+        q = self.plant.GetPositions(self.plant_context).copy()
+        for joint in (*self.robot.grow_joints, *self.robot.bend_joints):
+            q[joint.position_start()] = 0.0
         full = int(np.floor(length / p.segment_length + 1e-9))
         tip = min(max(int(np.ceil(length / p.segment_length - 1e-9)) - 1, 0), p.segment_count - 1)
         for i, joint in enumerate(self.robot.grow_joints[: tip + 1]):
@@ -249,7 +254,8 @@ class VineSimulation:
         rigid, hinge = self._srm_joints()
         growing = self._reel != "lock" and (self._reel == "in" or self.net_growth_force() > 0)
         free_grow = {tip} if growing else set()
-        free_bend = {i for i in range(tip + 1) if i not in rigid or i == hinge}
+        free_bend = {i for i in range(tip + 1) if (i not in rigid or i == hinge)
+                     and i >= self.scenario.clamped_bends}
         speed = 0.0
         for i in self._free_grow - free_grow:
             speed = self.robot.grow_joints[i].get_translation_rate(self.plant_context)

@@ -70,3 +70,19 @@ arm-control:
   training_minutes_needed: {paper: 5, source: "Fig. 4.13B"}
   model_and_controller_build_s: {paper: 3, source: "Movie S4 (about 3 s)"}
   linearization_lqr_stable: {paper: false, source: "Figs. 4.8, 4.13B (the state-only, \"simple linearized\" model did not stabilize)"}
+
+airway-attempt:
+  size_centers_cm: {paper: null, source: "Fig. 5.2 (three sizes; centres not printed)"}
+  size_coverage: {paper: 0.997, source: "Sec. 5.2.2 (three sigma of adults)"}
+  branch_window_half_cm: {paper: 1.5, source: "Sec. 5.2.2 (within +/-1.5 cm of the tracheal opening, mannequin average)"}
+  mannequin_fps_trucorp_normal: {paper: 1.0, source: "Table 5.1 (20/20)"}
+  mannequin_fps_trucorp_difficult1: {paper: 0.95, source: "Table 5.1 (19/20)"}
+  mannequin_fps_trucorp_difficult2: {paper: 0.90, source: "Table 5.1 (18/20)"}
+  mannequin_fps_laerdal_normal: {paper: 0.90, source: "Table 5.1 (18/20)"}
+  mannequin_fps_laerdal_difficult: {paper: 0.95, source: "Table 5.1 (19/20)"}
+  mannequin_fps_mean: {paper: 0.94, source: "Table 5.1"}
+  fastest_time_s_mannequin: {paper: 6, source: "Sec. 5.2.2 (successes in as little as 6 s)"}
+  successes_over_35kpa: {paper: 0, source: "Sec. 5.2.2 (all successes under the 35 kPa hand pump)"}
+  cadaver_fps_design1: {paper: 0.667, source: "Sec. 5.2.3 (early cadaver tests of the mannequin design: 4 of 6)"}
+  cadaver_fps_design2: {paper: 0.871, source: "Table 5.2 (27/31; broadened success)"}
+  median_time_s_design2: {paper: 30, source: "Sec. 5.2.3 (under 30 s to deploy on average)"}

@@ -1,0 +1,431 @@
+"""One intubation attempt in Drake: placement, eversion by a hand pump, outcome.
+
+``run_attempt(specimen, device, provider, condition, seed)`` places the
+device as the provider does (with the provider's placement scatter), grows
+its everting bodies through the deformable-proxy airway (``AddAirway``) in a
+``plants.vine`` simulation fed by the hand pump, and reads the outcome off
+the final mechanical state:
+
+* ``success``: the intubating body fully everted with its tip in the trachea;
+* ``esophageal``: its tip ended in the esophagus;
+* ``epiglottis_folded``: the epiglottis ended folded down over the inlet;
+* ``stuck_pressure_limit``: growth stalled with the pump at its limit;
+* ``wrong_depth``: fully everted, but somewhere other than the trachea (or,
+  design 2, the vallecula lay outside the assembly's throw);
+* ``timeout``: still growing when the stage's time ran out.
+
+Design 1 runs two stages: the primary body, then the secondary, which
+branches from the primary body (now static, a row of spheres) with the
+tissue as the primary left it. Design 2's introducer and assembly are rigid
+hand tools; their seating is a force balance (the assembly's push lifts the
+epiglottis through the glossoepiglottic fold against its hinge stiffness;
+a flap it cannot lift stays folded over the inlet), then the sheath grows
+in Drake from the seated assembly.
+
+Time to intubate (Sec. 5.2.6: from entering the airway to the final forward
+motion of the tube) = the provider's handling time + simulated growth time
+(+ the assembly's advance for design 2) + the condition's extra time.
+"""
+
+import dataclasses as dc
+import os
+import time
+
+import numpy as np
+from pydrake.common.yaml import yaml_load_typed
+
+from airway.device import Device, check_reach, vine_params
+from airway.geometry import AirwayGeometry, airway_geometry, epiglottis_hinge_stiffness
+from airway.plant import airway_adder
+from airway.tissue import Specimen, tissue_at_attempt, validate_specimen
+from plants.common.units import CM, KPA
+from plants.vine.path import PathSection, PathSpec
+from plants.vine.plant_params import Obstacle, Scenario
+from plants.vine.simulation import VineSimulation, VineSimulationError
+
+PARAMS_DIR = os.path.join(os.path.dirname(__file__), "params")
+OUTCOMES = ("success", "esophageal", "epiglottis_folded", "stuck_pressure_limit",
+            "wrong_depth", "timeout")
+_ATM = 101.325e3
+_CHUNK = 0.01  # s between pump updates, topology updates and checks (longest)
+_STALL_SPEED = 0.005  # m/s
+_STALL_S = 1.0
+_STAGE_TIMEOUT_S = 12.0
+_ASSEMBLY_THICKNESS = 0.6 * CM
+
+
+@dc.dataclass
+class Spread:
+    median: float = 1.0
+    log_sd: float = 0.0
+
+
+@dc.dataclass
+class Provider:
+    """Placement scatter and handling times of one skill level (providers.yaml)."""
+
+    depth_sd_cm: float = 0.3
+    angle_sd_deg: float = 4.0
+    seat_sd_cm: float = 0.3
+    push_fraction: float = 1.0
+    handling_s: Spread = dc.field(default_factory=Spread)
+    assembly_s: Spread = dc.field(default_factory=Spread)
+
+
+@dc.dataclass
+class Condition:
+    """Clean or soiled airway (Sec. 5.2.6)."""
+
+    friction_factor: float = 1.0
+    neck_mobility_factor: float = 1.0
+    extra_time_s: float = 0.0
+
+
+@dc.dataclass
+class ProviderSet:
+    providers: dict[str, Provider] = dc.field(default_factory=dict)
+    conditions: dict[str, Condition] = dc.field(default_factory=dict)
+
+
+def load_providers(path: str | None = None) -> ProviderSet:
+    path = path or os.path.join(PARAMS_DIR, "providers.yaml")
+    return yaml_load_typed(schema=ProviderSet, filename=path)
+
+
+def provider(name: str, path: str | None = None) -> Provider:
+    sets = load_providers(path)
+    if name not in sets.providers:
+        raise ValueError(f"provider must be one of {sorted(sets.providers)}, got {name!r}")
+    return sets.providers[name]
+
+
+def condition(name: str, path: str | None = None) -> Condition:
+    sets = load_providers(path)
+    if name not in sets.conditions:
+        raise ValueError(f"condition must be one of {sorted(sets.conditions)}, got {name!r}")
+    return sets.conditions[name]
+
+
+@dc.dataclass
+class Placement:
+    """Where the provider put the device (design 1: mouthpiece; design 2: introducer)."""
+
+    depth_error_cm: float = 0.0
+    angle_error_deg: float = 0.0
+    seat_error_cm: float = 0.0
+    push_fraction: float = 1.0
+    handling_s: float = 0.0
+    assembly_s: float = 0.0
+
+
+def sample_placement(rng: np.random.Generator, who: Provider) -> Placement:
+    return Placement(
+        depth_error_cm=float(rng.normal(0.0, who.depth_sd_cm)),
+        angle_error_deg=float(rng.normal(0.0, who.angle_sd_deg)),
+        seat_error_cm=float(rng.normal(0.0, who.seat_sd_cm)),
+        push_fraction=who.push_fraction,
+        handling_s=float(who.handling_s.median * np.exp(who.handling_s.log_sd
+                                                        * rng.standard_normal())),
+        assembly_s=float(who.assembly_s.median * np.exp(who.assembly_s.log_sd
+                                                        * rng.standard_normal())))
+
+
+@dc.dataclass
+class Outcome:
+    """What one attempt gave."""
+
+    success: bool
+    failure_mode: str
+    time_to_intubate_s: float
+    growth_time_s: float
+    peak_pressure_kpa: float
+    peak_tissue_force_n: float
+    epiglottis_tilt_deg: float
+    tip_depth_cm: float
+    tip_anterior_cm: float
+    wall_s: float
+    branch_offset_cm: float = float("nan")
+
+    def row(self) -> dict:
+        return dc.asdict(self)
+
+
+@dc.dataclass
+class StageResult:
+    sim: VineSimulation
+    full: bool
+    stalled: bool
+    timed_out: bool
+    time_s: float
+    peak_pressure: float
+    peak_force: float
+
+
+def _pump_stage(sim: VineSimulation, body_length: float, area: float, pump,
+                stages=None) -> StageResult:
+    """Grows ``sim``'s body on the hand pump until full, stalled at the limit, or timed out."""
+    if stages is not None:
+        stages.append(sim)
+    if sim.visualizer is not None:
+        sim.visualizer.StartRecording()
+        try:
+            return _pump(sim, body_length, area, pump)
+        finally:
+            sim.visualizer.StopRecording()
+            sim.visualizer.PublishRecording()
+    return _pump(sim, body_length, area, pump)
+
+
+def _pump(sim: VineSimulation, body_length: float, area: float, pump) -> StageResult:
+    """The hand pump's air balance, integrated between simulation chunks.
+
+    dP/dt = (Q - A v) (P_atm + P) / V (isothermal, V = dead volume + A L),
+    capped at the pump's limit. A chunk ends early when the tip segment is
+    about to fill, so a full segment hands over to the next without idling.
+    """
+    limit = pump.limit_kpa * KPA
+    flow = pump.flow_cm3_per_s * 1e-6
+    pressure, stall, peak_force, peak_pressure, speed = 0.0, 0.0, 0.0, 0.0, 0.0
+    length = sim.length()
+    seg = sim.params.segment_length
+    step = sim.params.time_step_ms * 1e-3
+    t0 = sim.context.get_time()
+    plant, ctx = sim.plant, sim.plant_context
+    port = plant.get_contact_results_output_port()
+    while True:
+        left = seg - sim.grow_lengths()[sim.tip]
+        dt = _CHUNK
+        if speed > 1e-3:
+            dt = float(np.clip(step * np.ceil(left / speed / step - 1e-9), step, _CHUNK))
+        sim.set_pressure(pressure / KPA)
+        sim.advance(dt)
+        new_length = sim.length()
+        speed = max((new_length - length) / dt, 0.0)
+        length = new_length
+        volume = pump.dead_volume_cm3 * 1e-6 + area * length
+        pressure += (flow - area * speed) * (_ATM + pressure) / volume * dt
+        pressure = float(np.clip(pressure, 0.0, limit))
+        peak_pressure = max(peak_pressure, pressure)
+        results = port.Eval(ctx)
+        force = sum(np.linalg.norm(results.point_pair_contact_info(i).contact_force())
+                    for i in range(results.num_point_pair_contacts()))
+        peak_force = max(peak_force, force)
+        elapsed = sim.context.get_time() - t0
+        if length >= body_length - 0.3 * seg:
+            return StageResult(sim, True, False, False, elapsed, peak_pressure, peak_force)
+        stall = stall + dt if (pressure >= limit - 0.2 * KPA and speed < _STALL_SPEED) else 0.0
+        if stall >= _STALL_S:
+            return StageResult(sim, False, True, False, elapsed, peak_pressure, peak_force)
+        if elapsed >= _STAGE_TIMEOUT_S:
+            return StageResult(sim, False, False, True, elapsed, peak_pressure, peak_force)
+
+
+def _path(body) -> PathSpec:
+    return PathSpec(name="preformed", sections=[
+        PathSection(length_cm=body.straight_cm, turn_deg=body.turn_deg,
+                    turn_radius_cm=body.turn_radius_cm),
+        PathSection(length_cm=max(body.length_cm - body.straight_cm, 1.0))])
+
+
+def _grown_points(sim: VineSimulation) -> np.ndarray:
+    """Points (m) every half radius along the grown body, for a later stage's static body."""
+    points = np.vstack([[sim.scenario.base_x_cm * CM, sim.scenario.base_y_cm * CM],
+                        sim.segment_positions()])
+    out = []
+    for p0, p1 in zip(points[:-1], points[1:]):
+        count = max(int(np.ceil(np.linalg.norm(p1 - p0) / (0.5 * sim.params.radius))), 1)
+        out.extend(p0 + f * (p1 - p0) for f in np.arange(count) / count)
+    out.append(points[-1])
+    return np.array(out)
+
+
+def _tissue_state(sim: VineSimulation) -> dict:
+    airway = sim.robot.extras
+    q = sim.plant.GetPositions(sim.plant_context)
+    return {name: float(q[j.position_start()]) for name, j in airway.joints.items()}
+
+
+def _set_tissue(sim: VineSimulation, state: dict) -> None:
+    sim.robot.extras.set_positions(sim.plant, sim.plant_context, state)
+
+
+def _classify(stage: StageResult, g: AirwayGeometry) -> tuple[str, dict]:
+    sim = stage.sim
+    airway = sim.robot.extras
+    x, y, _ = sim.tip_pose()
+    a, b = g.local(np.array([x, y]))
+    shift = airway.larynx_shift(sim.plant, sim.plant_context)
+    tilt = airway.epiglottis_tilt(sim.plant, sim.plant_context)
+    divider = g.esophagus_open + shift + g.party_wall / 2
+    info = {"tilt": tilt, "a": a, "b": b}
+    if stage.full and a > g.a_cords and b > divider:
+        return "success", info
+    if tilt > g.epiglottis_fold:
+        return "epiglottis_folded", info
+    if a > g.a_arytenoid and b < divider:
+        return "esophageal", info
+    if stage.stalled:
+        return "stuck_pressure_limit", info
+    if stage.timed_out:
+        return "timeout", info
+    return "wrong_depth", info
+
+
+def _outcome(mode, info, time_s, growth_s, peak_p, peak_f, wall0, branch_offset=np.nan):
+    return Outcome(success=mode == "success", failure_mode=mode,
+                   time_to_intubate_s=float(time_s), growth_time_s=float(growth_s),
+                   peak_pressure_kpa=float(peak_p / KPA), peak_tissue_force_n=float(peak_f),
+                   epiglottis_tilt_deg=float(np.rad2deg(info.get("tilt", np.nan))),
+                   tip_depth_cm=float(info.get("a", np.nan) / CM),
+                   tip_anterior_cm=float(info.get("b", np.nan) / CM),
+                   wall_s=time.perf_counter() - wall0, branch_offset_cm=float(branch_offset))
+
+
+def run_attempt(specimen: Specimen, device: Device, who: Provider, where: Condition,
+                seed: int | np.random.SeedSequence, meshcat=None, stages=None) -> Outcome:
+    """One first pass of ``device`` by ``who`` on ``specimen`` in ``where``.
+
+    ``seed`` (an int or a SeedSequence) drives the placement scatter only; the
+    outcome follows from the mechanics, so the same seed gives the same
+    outcome. ``meshcat`` records the intubating stage (publish it with
+    ``meshcat.StaticHtml()``); ``stages``, a list, receives each stage's
+    ``VineSimulation`` for drawing.
+    """
+    wall0 = time.perf_counter()
+    validate_specimen(specimen)
+    rng = np.random.default_rng(seed)
+    placement = sample_placement(rng, who)
+    tissue = tissue_at_attempt(specimen)
+    tissue = dc.replace(tissue, friction=min(tissue.friction * where.friction_factor, 1.0),
+                        neck_mobility=tissue.neck_mobility * where.neck_mobility_factor)
+    anatomy = specimen.anatomy
+    g = airway_geometry(anatomy, tissue)
+    extra = placement.handling_s + where.extra_time_s
+    if device.design == "design1":
+        check_reach(device, anatomy.itg_cm)
+        return _design1(specimen, device, tissue, g, placement, extra, wall0, meshcat, stages)
+    return _design2(specimen, device, tissue, g, placement, extra, wall0, meshcat, stages)
+
+
+def _design1(specimen, device, tissue, g, placement, extra, wall0, meshcat, stages) -> Outcome:
+    d = device.params
+    devices = device.devices
+    primary = vine_params(d.primary, devices, tissue.friction)
+    base_x = d.mouthpiece_exit_cm + placement.depth_error_cm
+    scenario = Scenario(base_x_cm=base_x, base_y_cm=0.0,
+                        base_heading_deg=placement.angle_error_deg,
+                        preformed_path=_path(d.primary), clamped_bends=1)
+    adder = airway_adder(g, specimen.anatomy, tissue)
+    sim = VineSimulation(primary, scenario, add_bodies=adder, chunk_s=_CHUNK)
+    area_p = primary.area
+    try:
+        stage1 = _pump_stage(sim, d.primary.length_cm * CM, area_p, devices.pump, stages)
+    except VineSimulationError:
+        return _outcome("stuck_pressure_limit", {}, extra, 0.0, 0.0, 0.0, wall0)
+    if not stage1.full:  # the primary never reached the esophagus
+        mode, info = _classify(stage1, g)
+        return _outcome(mode, info, extra + stage1.time_s, stage1.time_s,
+                        stage1.peak_pressure, stage1.peak_force, wall0)
+    # The branch point on the grown primary body, at its arc length from the incisors.
+    arc = device.branch_arc - base_x * CM
+    points = np.vstack([[base_x * CM, 0.0], sim.segment_positions()])
+    steps = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    s = np.concatenate([[0.0], np.cumsum(steps)])
+    i = int(np.clip(np.searchsorted(s, arc) - 1, 0, len(steps) - 1))
+    frac = np.clip((arc - s[i]) / max(steps[i], 1e-9), 0.0, 1.0)
+    point = points[i] + frac * (points[i + 1] - points[i])
+    heading = float(np.arctan2(*(points[i + 1] - points[i])[::-1]))
+    anterior = np.array([np.sin(heading), -np.cos(heading)])
+    secondary = vine_params(d.secondary, devices, tissue.friction)
+    base = point + anterior * (primary.radius + secondary.radius + 0.1 * CM)
+    a_branch = g.local(point)[0]
+    state = _tissue_state(sim)
+    scenario2 = Scenario(base_x_cm=base[0] / CM, base_y_cm=base[1] / CM,
+                         base_heading_deg=float(np.rad2deg(heading) - d.branch_angle_deg),
+                         preformed_path=_path(d.secondary))
+    placed = (_grown_points(sim), primary.radius)
+    sim2 = VineSimulation(secondary, scenario2, chunk_s=_CHUNK, meshcat=meshcat,
+                          add_bodies=airway_adder(g, specimen.anatomy, tissue, placed))
+    _set_tissue(sim2, state)
+    try:
+        stage2 = _pump_stage(sim2, d.secondary.length_cm * CM, secondary.area, devices.pump,
+                             stages)
+    except VineSimulationError:
+        return _outcome("stuck_pressure_limit", {}, extra + stage1.time_s, stage1.time_s,
+                        stage1.peak_pressure, stage1.peak_force, wall0)
+    mode, info = _classify(stage2, g)
+    growth = stage1.time_s + stage2.time_s
+    return _outcome(mode, info, extra + growth, growth,
+                    max(stage1.peak_pressure, stage2.peak_pressure),
+                    max(stage1.peak_force, stage2.peak_force), wall0,
+                    branch_offset=(a_branch - g.a_glottis) / CM)
+
+
+def assembly_travel(g: AirwayGeometry, d, placement: Placement) -> tuple[bool, float]:
+    """Design 2: (whether the vallecula lies within the throw, the introducer's seat depth m).
+
+    The introducer's tip indexes on the posterior wall at ``introducer_seat_cm``
+    below the oral axis (give or take the provider's seating error); the
+    assembly then travels from there to the vallecula at the epiglottis hinge.
+    """
+    seat = (d.introducer_seat_cm + placement.seat_error_cm) * CM
+    lo, hi = np.asarray(d.throw_cm) * CM
+    return bool(lo <= g.a_hinge - seat <= hi), float(seat)
+
+
+def epiglottis_lift(g: AirwayGeometry, specimen: Specimen, tissue, device: Device,
+                    push_fraction: float) -> float:
+    """Design 2: the epiglottis' tilt (rad) with the assembly seated in the vallecula.
+
+    The assembly presses the glossoepiglottic fold with up to its push limit;
+    about the hinge that is a moment F l, resisted by the hinge's stiffness
+    3 E I / L. The tilt cannot go below upright against the tongue base.
+    """
+    d = device.params
+    k = epiglottis_hinge_stiffness(specimen.anatomy, tissue)
+    moment = d.push_limit_n * push_fraction * d.lift_lever_cm * CM
+    return float(max(g.epiglottis_rest - moment / k, 0.0))
+
+
+def _design2(specimen, device, tissue, g, placement, extra, wall0, meshcat, stages) -> Outcome:
+    d = device.params
+    devices = device.devices
+    extra += placement.assembly_s
+    reached, seat = assembly_travel(g, d, placement)
+    if not reached:
+        info = {"tilt": g.epiglottis_rest, "a": seat, "b": g.gap_open}
+        return _outcome("wrong_depth", info, extra, 0.0, 0.0, 0.0, wall0)
+    tilt = epiglottis_lift(g, specimen, tissue, device, placement.push_fraction)
+    if tilt > np.deg2rad(d.lift_needed_deg):  # the push cannot lift the flap off the inlet
+        info = {"tilt": tilt, "a": g.a_hinge, "b": g.b_hinge}
+        return _outcome("epiglottis_folded", info, extra, 0.0, 0.0, 0.0, wall0)
+    sheath = vine_params(d.sheath, devices, tissue.friction)
+    up, post = np.asarray(d.sheath_offset_cm) * CM
+    # The seated assembly lies along the tongue base and holds it forward: the
+    # pharynx is open to at least the sheath's width behind it.
+    face = max(g.gap_open, 2 * sheath.radius + 0.15 * CM)
+    a0, a1 = seat, g.a_hinge - 0.4 * CM
+    mid = g.point((a0 + a1) / 2, face + _ASSEMBLY_THICKNESS / 2)
+    assembly = Obstacle(kind="box", x_cm=mid[0] / CM, y_cm=mid[1] / CM,
+                        size_cm=[(a1 - a0) / CM, _ASSEMBLY_THICKNESS / CM],
+                        angle_deg=float(np.rad2deg(g.heading())))
+    b_base = float(np.clip(g.b_hinge - post, sheath.radius + 0.05 * CM,
+                           face - sheath.radius - 0.05 * CM))
+    base = g.point(g.a_hinge - up, b_base)
+    heading = np.rad2deg(g.heading()) - d.sheath_angle_deg
+    scenario = Scenario(base_x_cm=base[0] / CM, base_y_cm=base[1] / CM,
+                        base_heading_deg=float(heading), preformed_path=_path(d.sheath),
+                        obstacles=[assembly])
+    held = dc.replace(tissue, epiglottis_rest_deg=float(np.rad2deg(tilt)),
+                      lumen_open_fraction=(face + _ASSEMBLY_THICKNESS) / g.gap_open,
+                      tongue_preload_n=0.0)
+    g = airway_geometry(specimen.anatomy, held)
+    sim = VineSimulation(sheath, scenario, add_bodies=airway_adder(g, specimen.anatomy, held),
+                         chunk_s=_CHUNK, meshcat=meshcat)
+    try:
+        stage = _pump_stage(sim, d.sheath.length_cm * CM, sheath.area, devices.pump, stages)
+    except VineSimulationError:
+        return _outcome("stuck_pressure_limit", {"tilt": tilt}, extra, 0.0, 0.0, 0.0, wall0)
+    mode, info = _classify(stage, g)
+    return _outcome(mode, info, extra + stage.time_s, stage.time_s, stage.peak_pressure,
+                    stage.peak_force, wall0)

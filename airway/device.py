@@ -1,0 +1,259 @@
+"""The two intubation devices, as everting vine bodies and rigid placement tools.
+
+Design 1 (Sec. 5.2.2, Figs. 5.1-5.4): a mouthpiece datumed on the upper
+incisors; a primary body preformed to follow the oral cavity and turn down
+the pharynx into the esophagus; a secondary body that branches anteriorly at
+a size-dependent arc length from the incisors and is preformed to turn down
+into the trachea. Three sizes.
+
+Design 2 (Sec. 5.2.3, Figs. 5.6-5.7): an introducer whose tip indexes on the
+oropharyngeal (posterior) wall; a bi-stable assembly pushed along the tongue
+base until it drops into the vallecula, where pressing the glossoepiglottic
+fold lifts the epiglottis; a toroidal everting sheath that grows from the
+assembly's posterior face through the inlet into the trachea. One size:
+the plunger throw covers the population.
+
+Each everting body is a ``plants.vine`` robot (``VinePlantParams``): the
+same segments, growth law (eq. 2.1), capstan tail (eq. 2.2) and wrinkling
+cap (eq. 2.4) as the vine studies, with the body's own numbers. Air comes
+from a hand pump limited to 35 kPa (``Pump``).
+"""
+
+import dataclasses as dc
+import os
+
+import numpy as np
+from pydrake.common.yaml import yaml_load_typed
+
+from plants.common.units import CM, KPA
+from plants.common.validation import require_in_range, require_positive
+from plants.vine.plant_params import VinePlantParams, validate_plant_params
+
+PARAMS_DIR = os.path.join(os.path.dirname(__file__), "params")
+PUMP_LIMIT_KPA = 35.0  # the hand pump of Sec. 5.2.2
+
+
+@dc.dataclass
+class Pump:
+    """A hand pump feeding a dead volume and the growing body.
+
+    Attributes:
+        limit_kpa: largest pressure the pump reaches (35 kPa, Sec. 5.2.2).
+        flow_cm3_per_s: mean delivered flow while squeezed.
+        dead_volume_cm3: volume of the pump's hose and housing.
+    """
+
+    limit_kpa: float = PUMP_LIMIT_KPA
+    flow_cm3_per_s: float = 40.0
+    dead_volume_cm3: float = 30.0
+
+
+@dc.dataclass
+class EvertingBody:
+    """One everting body (YAML units in names).
+
+    Attributes:
+        diameter_cm, length_cm: the body when grown.
+        segment_length_cm: discretization of the Drake chain.
+        yield_pressure_kpa: Y of eq. 2.1 for this body's membrane.
+        tube_drag_n: holding tension C of the internal tube and tail (eq. 2.2).
+        capstan_mu: tail friction over the body's bends.
+        bending_stiffness_n_m2: EI toward the preformed shape.
+        extensibility_mm_per_s_kpa: phi of eq. 2.1.
+        straight_cm: grown length before the preformed turn.
+        turn_deg: signed preformed turn (positive to the left, i.e. toward
+            the anterior for a body heading down the pharynx).
+        turn_radius_cm: radius of the preformed turn.
+    """
+
+    diameter_cm: float = 1.8
+    length_cm: float = 20.0
+    segment_length_cm: float = 1.5
+    yield_pressure_kpa: float = 4.0
+    tube_drag_n: float = 0.2
+    capstan_mu: float = 0.15
+    bending_stiffness_n_m2: float = 0.05
+    extensibility_mm_per_s_kpa: float = 60.0
+    straight_cm: float = 5.0
+    turn_deg: float = -90.0
+    turn_radius_cm: float = 2.0
+
+
+@dc.dataclass
+class Design1:
+    """Mouthpiece, primary body into the esophagus, secondary body into the trachea.
+
+    Attributes:
+        mouthpiece_exit_cm: where the primary body leaves the mouthpiece,
+            posterior of the incisors.
+        primary, secondary: the two bodies.
+        branch_angle_deg: the secondary's heading from the primary's, toward
+            the anterior.
+        sizes: size name -> the ITG (cm) the size is centred on.
+        branch_lead_cm: how far above the size's ITG (along the primary body,
+            from the incisors) the secondary branches: it descends while it
+            crosses the hypopharynx, so it must leave above the glottis. The
+            study ``airway-attempt`` measures the window this sets.
+    """
+
+    mouthpiece_exit_cm: float = 1.5
+    branch_lead_cm: float = 1.0
+    primary: EvertingBody = dc.field(default_factory=EvertingBody)
+    secondary: EvertingBody = dc.field(default_factory=EvertingBody)
+    branch_angle_deg: float = 70.0
+    sizes: dict[str, float] = dc.field(default_factory=dict)
+
+
+@dc.dataclass
+class Design2:
+    """Introducer, bi-stable assembly in the vallecula, everting sheath.
+
+    Attributes:
+        introducer_seat_cm: depth below the oral axis at which the
+            introducer's tip indexes on the posterior pharyngeal wall.
+        throw_cm: [min, max] travel of the assembly beyond the introducer's
+            tip; the vallecula must lie within it.
+        push_limit_n: largest push the assembly's bi-stable element passes to
+            the vallecula before it snaps (the lift force).
+        lift_lever_cm: lever of the glossoepiglottic fold about the
+            epiglottis hinge.
+        lift_needed_deg: the epiglottis must come within this tilt of
+            upright for the snap to swing the sheath's exit under it; a flap
+            the push cannot lift that far stays folded over the inlet.
+        sheath_offset_cm: [above the hinge, posterior of the hinge] of the
+            sheath's exit on the seated assembly.
+        sheath_angle_deg: the sheath's heading from the pharyngeal axis,
+            toward the anterior.
+        sheath: the everting sheath.
+    """
+
+    introducer_seat_cm: float = 1.5
+    throw_cm: list[float] = dc.field(default_factory=lambda: [1.0, 8.0])
+    push_limit_n: float = 6.0
+    lift_lever_cm: float = 1.0
+    lift_needed_deg: float = 25.0
+    sheath_offset_cm: list[float] = dc.field(default_factory=lambda: [2.2, 1.2])
+    sheath_angle_deg: float = 15.0
+    sheath: EvertingBody = dc.field(default_factory=EvertingBody)
+
+
+@dc.dataclass
+class DeviceSet:
+    """Both designs and the pump, as in ``airway/params/devices.yaml``."""
+
+    pump: Pump = dc.field(default_factory=Pump)
+    design1: Design1 = dc.field(default_factory=Design1)
+    design2: Design2 = dc.field(default_factory=Design2)
+    time_step_ms: float = 2.0
+    segment_mass_g: float = 0.5
+    contact_stiffness_n_per_m: float = 2.0e4
+
+
+@dc.dataclass(frozen=True)
+class Device:
+    """One device as an attempt uses it: the design, its size, the shared settings."""
+
+    design: str
+    size: str
+    devices: DeviceSet
+
+    @property
+    def params(self):
+        return self.devices.design1 if self.design == "design1" else self.devices.design2
+
+    @property
+    def branch_arc(self) -> float:
+        """Design 1: arc length (m) from the incisors at which the secondary branches."""
+        d = self.devices.design1
+        return (d.sizes[self.size] - d.branch_lead_cm) * CM
+
+
+DESIGNS = ("design1", "design2")
+
+
+def load_devices(path: str | None = None) -> DeviceSet:
+    path = path or os.path.join(PARAMS_DIR, "devices.yaml")
+    devices = yaml_load_typed(schema=DeviceSet, filename=path, child_name="devices")
+    validate_devices(devices)
+    return devices
+
+
+def validate_devices(d: DeviceSet) -> None:
+    require_in_range("pump.limit_kpa", d.pump.limit_kpa, 1.0, PUMP_LIMIT_KPA, closed_high=True)
+    require_positive("pump.flow_cm3_per_s", d.pump.flow_cm3_per_s)
+    require_positive("pump.dead_volume_cm3", d.pump.dead_volume_cm3)
+    for name, body in (("design1.primary", d.design1.primary),
+                       ("design1.secondary", d.design1.secondary),
+                       ("design2.sheath", d.design2.sheath)):
+        for key in ("diameter_cm", "length_cm", "segment_length_cm", "yield_pressure_kpa",
+                    "bending_stiffness_n_m2", "extensibility_mm_per_s_kpa", "turn_radius_cm"):
+            require_positive(f"{name}.{key}", getattr(body, key))
+        if body.yield_pressure_kpa >= d.pump.limit_kpa:
+            raise ValueError(f"{name}.yield_pressure_kpa = {body.yield_pressure_kpa:g} is not "
+                             f"below the pump limit {d.pump.limit_kpa:g} kPa")
+    if not d.design1.sizes:
+        raise ValueError("design1.sizes is empty: give at least one size (name: branch arc cm)")
+    for size, arc in d.design1.sizes.items():
+        require_positive(f"design1.sizes.{size}", arc)
+    lo, hi = d.design2.throw_cm
+    if not 0 <= lo < hi:
+        raise ValueError(f"design2.throw_cm must be [min, max] with 0 <= min < max, got "
+                         f"{d.design2.throw_cm!r}")
+    require_positive("design2.push_limit_n", d.design2.push_limit_n)
+
+
+def make_device(design: str, size: str | None = None, devices: DeviceSet | None = None) -> Device:
+    """A device by design and size; ValueError names the bad one and what exists."""
+    devices = devices or load_devices()
+    if design not in DESIGNS:
+        raise ValueError(f"design must be one of {DESIGNS}, got {design!r}")
+    if design == "design1":
+        if size not in devices.design1.sizes:
+            raise ValueError(f"size must be one of {sorted(devices.design1.sizes)} for design1, "
+                             f"got {size!r}")
+    else:
+        size = "one_size"
+    return Device(design=design, size=size, devices=devices)
+
+
+def check_reach(device: Device, itg_cm: float) -> None:
+    """Raises ValueError when a design-1 size's branch cannot reach the glottis region.
+
+    The branch must leave the primary body within one inlet length (about
+    3 cm) of the glottis; a size further off is a configuration error, not
+    an attempt.
+    """
+    if device.design != "design1":
+        return
+    arc = device.devices.design1.sizes[device.size]
+    if abs(arc - itg_cm) > 4.0:
+        raise ValueError(f"size {device.size!r} is centred on an ITG of {arc:g} cm but itg_cm "
+                         f"is {itg_cm:g}: more than 4 cm off, it cannot reach the glottis")
+    d = device.devices.design1
+    material = d.primary.length_cm + d.mouthpiece_exit_cm
+    if device.branch_arc / CM >= material:
+        raise ValueError(f"size {device.size!r} branches at {device.branch_arc / CM:g} cm, "
+                         f"beyond the primary body's reach ({material:g} cm from the incisors)")
+
+
+def vine_params(body: EvertingBody, devices: DeviceSet, friction: float,
+                wrinkling_kpa: float = 15.0) -> VinePlantParams:
+    """The body as a ``plants.vine`` robot."""
+    count = int(np.ceil(body.length_cm / body.segment_length_cm - 1e-9))
+    params = VinePlantParams(
+        diameter_cm=body.diameter_cm, segment_count=count,
+        segment_length_cm=body.length_cm / count, segment_mass_g=devices.segment_mass_g,
+        yield_pressure_kpa=body.yield_pressure_kpa, hold_tension_n=body.tube_drag_n,
+        capstan_mu=body.capstan_mu, extensibility_mm_per_s_kpa=body.extensibility_mm_per_s_kpa,
+        bending_stiffness_n_m2=body.bending_stiffness_n_m2,
+        wrinkling_pressure_kpa=wrinkling_kpa, wall_friction=friction,
+        contact_stiffness_n_per_m=devices.contact_stiffness_n_per_m,
+        time_step_ms=devices.time_step_ms, reel="base")
+    validate_plant_params(params)
+    return params
+
+
+def threshold_pressure(body: EvertingBody) -> float:
+    """Pressure (Pa) to evert the body straight and free: Y + C / A (eqs. 2.1-2.2)."""
+    area = np.pi * (body.diameter_cm * CM / 2) ** 2
+    return body.yield_pressure_kpa * KPA + body.tube_drag_n / area

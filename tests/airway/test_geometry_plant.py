@@ -1,0 +1,89 @@
+"""Airway layout, the Drake proxy and sizing."""
+
+import dataclasses as dc
+
+import numpy as np
+import pytest
+from pydrake.systems.framework import DiagramBuilder
+
+from airway.anatomy import Anatomy, sample_itg
+from airway.geometry import airway_geometry, epiglottis_hinge_stiffness, pharyngeal_turn
+from airway.plant import airway_adder
+from airway.sizing import coverage, nearest_size, tile_centers
+from airway.tissue import load_cadaver_set, load_mannequins, sample_cadaver
+from plants.vine.path import PathSection, PathSpec
+from plants.vine.plant import AddVineRobot, preformed_bends
+from plants.vine.plant_params import Scenario, VinePlantParams, validate_scenario
+
+
+def test_glottis_sits_where_the_itg_puts_it():
+    man = load_mannequins()["trucorp_normal"]
+    g = airway_geometry(man.anatomy, man.tissue)
+    # path along the ETT reference (1 cm off the PPW): oral leg + drop to the glottis
+    assert (g.oral_depth - 0.01) + g.a_glottis == pytest.approx(man.anatomy.itg_cm * 0.01)
+    assert g.a_arytenoid - g.a_hinge == pytest.approx(man.anatomy.inlet_length_cm * 0.01)
+    a, b = g.local(g.point(0.03, 0.01))
+    assert (a, b) == pytest.approx((0.03, 0.01))
+
+
+def test_locked_neck_sharpens_the_turn_and_stiff_flaps_are_stiffer():
+    assert pharyngeal_turn(0.0) > pharyngeal_turn(1.0)
+    man = load_mannequins()["trucorp_normal"]
+    soft = dc.replace(man.tissue, epiglottis_modulus_mpa=1.0)
+    assert epiglottis_hinge_stiffness(man.anatomy, man.tissue) == pytest.approx(
+        6.0 * epiglottis_hinge_stiffness(man.anatomy, soft))
+
+
+def test_sampled_cadavers_always_lay_out():
+    rng = np.random.default_rng(3)
+    cadavers = load_cadaver_set()
+    for kind in ("full_body", "bust", "head"):
+        for _ in range(30):
+            s = sample_cadaver(rng, kind, cadavers)
+            g = airway_geometry(s.anatomy, s.tissue, neck_mobility=0.0)
+            assert g.a_hinge > g.oral_half_height
+    head = sample_cadaver(np.random.default_rng(0), "head", cadavers)
+    full = sample_cadaver(np.random.default_rng(0), "full_body", cadavers)
+    assert head.tissue.larynx_stiffness_n_per_m < full.tissue.larynx_stiffness_n_per_m
+
+
+def test_airway_builds_into_the_vine_plant_with_free_tissue_joints():
+    man = load_mannequins()["trucorp_normal"]
+    g = airway_geometry(man.anatomy, man.tissue)
+    builder = DiagramBuilder()
+    robot = AddVineRobot(builder, VinePlantParams(segment_count=5), Scenario(),
+                         add_bodies=airway_adder(g, man.anatomy, man.tissue))
+    airway = robot.extras
+    assert set(airway.joints) == {"tongue", "epiglottis", "larynx", "arytenoid", "cords"}
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    plant_context = robot.plant.GetMyContextFromRoot(context)
+    assert airway.epiglottis_tilt(robot.plant, plant_context) == pytest.approx(g.epiglottis_rest)
+    assert airway.positions(robot.plant, plant_context)["tongue"] == pytest.approx(g.tongue_rest)
+
+
+def test_preformed_shape_and_clamp_are_checked():
+    p = VinePlantParams(segment_count=10, segment_length_cm=1.0)
+    path = PathSpec(sections=[PathSection(length_cm=3.0, turn_deg=-90.0, turn_radius_cm=2.0),
+                              PathSection(length_cm=5.0)])
+    rest = preformed_bends(Scenario(preformed_path=path), p)
+    assert rest[:2] == pytest.approx([0.0, 0.0])
+    assert np.rad2deg(rest.sum()) == pytest.approx(-90.0, abs=1.0)
+    with pytest.raises(ValueError, match="clamped_bends"):
+        validate_scenario(Scenario(clamped_bends=-1), p)
+
+
+def test_three_sizes_tile_the_prior():
+    itg = sample_itg(np.random.default_rng(0), 50000)
+    centers = tile_centers(itg, 1.5)
+    assert np.diff(centers) == pytest.approx([3.0, 3.0])
+    assert coverage(itg, centers, 1.5) > 0.995
+    assert coverage(itg, centers, 0.5) < 0.8
+    u = np.linspace(0.0, 10.0, 10001)
+    assert coverage(u, [1.0], 1.0) == pytest.approx(0.2, abs=1e-3)
+    assert nearest_size({"a": 10.0, "b": 12.0}, 11.2) == "b"
+
+
+def test_anatomy_defaults_lay_out():
+    g = airway_geometry(Anatomy(), load_cadaver_set().base)
+    assert g.a_cords > g.a_arytenoid > g.a_glottis > g.a_hinge
