@@ -37,7 +37,7 @@ from pydrake.common.yaml import yaml_load_typed
 from airway.device import Device, check_reach, vine_params
 from airway.geometry import AirwayGeometry, airway_geometry, epiglottis_hinge_stiffness
 from airway.plant import airway_adder
-from airway.tissue import Specimen, tissue_at_attempt, validate_specimen
+from airway.tissue import Specimen, Spread, tissue_at_attempt, validate_specimen
 from plants.common.units import CM, KPA
 from plants.vine.path import PathSection, PathSpec
 from plants.vine.plant_params import Obstacle, Scenario
@@ -52,12 +52,6 @@ _STALL_SPEED = 0.005  # m/s
 _STALL_S = 1.0
 _STAGE_TIMEOUT_S = 12.0
 _ASSEMBLY_THICKNESS = 0.6 * CM
-
-
-@dc.dataclass
-class Spread:
-    median: float = 1.0
-    log_sd: float = 0.0
 
 
 @dc.dataclass
@@ -281,6 +275,17 @@ def _outcome(mode, info, time_s, growth_s, peak_p, peak_f, wall0, branch_offset=
                    wall_s=time.perf_counter() - wall0, branch_offset_cm=float(branch_offset))
 
 
+def prepare_attempt(specimen: Specimen, who: Provider, where: Condition, seed):
+    """(placement, tissue, geometry) of an attempt: the draws, the tissue's history
+    and condition; shared by ``run_attempt`` and the surrogate so both meet the same."""
+    validate_specimen(specimen)
+    placement = sample_placement(np.random.default_rng(seed), who)
+    tissue = tissue_at_attempt(specimen)
+    tissue = dc.replace(tissue, friction=min(tissue.friction * where.friction_factor, 1.0),
+                        neck_mobility=tissue.neck_mobility * where.neck_mobility_factor)
+    return placement, tissue, airway_geometry(specimen.anatomy, tissue)
+
+
 def run_attempt(specimen: Specimen, device: Device, who: Provider, where: Condition,
                 seed: int | np.random.SeedSequence, meshcat=None, stages=None) -> Outcome:
     """One first pass of ``device`` by ``who`` on ``specimen`` in ``where``.
@@ -292,14 +297,8 @@ def run_attempt(specimen: Specimen, device: Device, who: Provider, where: Condit
     ``VineSimulation`` for drawing.
     """
     wall0 = time.perf_counter()
-    validate_specimen(specimen)
-    rng = np.random.default_rng(seed)
-    placement = sample_placement(rng, who)
-    tissue = tissue_at_attempt(specimen)
-    tissue = dc.replace(tissue, friction=min(tissue.friction * where.friction_factor, 1.0),
-                        neck_mobility=tissue.neck_mobility * where.neck_mobility_factor)
+    placement, tissue, g = prepare_attempt(specimen, who, where, seed)
     anatomy = specimen.anatomy
-    g = airway_geometry(anatomy, tissue)
     extra = placement.handling_s + where.extra_time_s
     if device.design == "design1":
         check_reach(device, anatomy.itg_cm)

@@ -34,11 +34,11 @@ from airway.attempt import (
     Provider,
     assembly_travel,
     epiglottis_lift,
-    sample_placement,
+    prepare_attempt,
 )
 from airway.device import Device, check_reach, vine_params
-from airway.geometry import AirwayGeometry, airway_geometry, epiglottis_hinge_stiffness
-from airway.tissue import Specimen, tissue_at_attempt, validate_specimen
+from airway.geometry import AirwayGeometry, epiglottis_hinge_stiffness
+from airway.tissue import Specimen
 from plants.common.units import CM, KPA
 from plants.vine.buckling import incidence_threshold
 
@@ -113,14 +113,8 @@ def fast_attempt(specimen: Specimen, device: Device, who: Provider, where: Condi
     """The surrogate's outcome of the same attempt as ``run_attempt``."""
     wall0 = time.perf_counter()
     fast = fast or load_fast_params()
-    validate_specimen(specimen)
-    rng = np.random.default_rng(seed)
-    placement = sample_placement(rng, who)
-    tissue = tissue_at_attempt(specimen)
-    tissue = dc.replace(tissue, friction=min(tissue.friction * where.friction_factor, 1.0),
-                        neck_mobility=tissue.neck_mobility * where.neck_mobility_factor)
+    placement, tissue, g = prepare_attempt(specimen, who, where, seed)
     anatomy = specimen.anatomy
-    g = airway_geometry(anatomy, tissue)
     limit = device.devices.pump.limit_kpa * KPA
     mu = tissue.friction
     extra = placement.handling_s + where.extra_time_s
