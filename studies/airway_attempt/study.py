@@ -392,7 +392,12 @@ def _differences(state: _Run) -> str:
         "- **Mannequin rates** come from placement scatter (providers.yaml), the lubricant's "
         "friction rising between renewals and each mannequin's geometry against the size "
         "picked for it; the dissertation's 20/19/18/18/19 are single samples of 20 "
-        "(chi-square across mannequins p = 0.65: no evidence that they differ).",
+        "(chi-square across mannequins p = 0.65: no evidence that they differ). The mannequin "
+        "geometry is ours (the device was designed for these mannequins), and nothing else "
+        "can go wrong in the model (no user error, no device defects), so an expert's 0.3 cm "
+        "scatter inside a +/-0.9 cm window gives near-perfect rates. With the 3.8 cm epiglottis "
+        "we first gave trucorp_difficult2, the flap reached the oral axis and design 1 "
+        "landed in front of it every time; its file now uses 3.3 cm.",
         "- **Cadavers, design 1.** The dissertation reports only an early 4/6 for the "
         "mannequin design in cadavers and says the design did not carry over. Our cadaver "
         "proxy (collapsed pharynx, floppy epiglottis, rigor) stalls the primary body at the "
@@ -408,7 +413,14 @@ def _differences(state: _Run) -> str:
         "pump of 40 cm3/s; the paper tracked only the fastest mannequin success (6 s) and a "
         "< 30 s average deployment for design 2.",
         "- **Surrogate.** Its branch window and corner shortening are measured from the Drake "
-        "model (airway/params/fast.yaml); the confusion matrix above shows where it departs.",
+        "model (airway/params/fast.yaml). It matches the Drake attempt on success vs failure "
+        "but not always on the failure mode: where Drake's design-1 primary body stalls at "
+        "the oropharyngeal turn of a locked neck, the surrogate's wedge model lets it pass "
+        "and then folds the epiglottis (the confusion matrix above). The corner stall is not "
+        "yet captured in closed form.",
+        "- **Chain hand-over.** The Drake body grows in 1 cm segments; each full segment idles "
+        "a step before the next moves, so growth on the pump runs about 20 % below Q / A and "
+        "the pressure a few kPa above the closed form Y + C / A + v / phi.",
     ])
 
 
