@@ -59,6 +59,13 @@ class FastParams:
             point lies, the primary body cutting the corner.
         floor_clearance_cm: how far below the oral axis the body's centre
             can go before the oral floor holds it.
+        corner_stall_turn_deg, corner_collapsed_below: a re-entrant corner.
+            With the neck locked past this turn the posterior wall leans into
+            the oncoming body; with the tongue base collapsed to below this
+            fraction of the gap the slit is closed. The body then carries the
+            wall's reaction in compression and its proximal joints yield at
+            the wrinkling moment (the chain's axial buckle, eq. 2.9's regime)
+            before the tip can wedge the slit open: it stalls.
     """
 
     window_low_cm: float = 0.1
@@ -67,6 +74,8 @@ class FastParams:
     ramp_angle_deg: float = 20.0
     growth_speed_cm_per_s: float = 17.0
     floor_clearance_cm: float = 0.4
+    corner_stall_turn_deg: float = 92.0
+    corner_collapsed_below: float = 0.5
 
 
 def load_fast_params(path: str | None = None) -> FastParams:
@@ -142,6 +151,9 @@ def fast_attempt(specimen: Specimen, device: Device, who: Provider, where: Condi
         incidence, free = _corner_incidence(g, d.primary, base_x,
                                             np.deg2rad(placement.angle_error_deg), r, fast)
         if incidence < incidence_threshold(r, free, mu):
+            return done("stuck_pressure_limit", free, limit)
+        if (g.turn > np.deg2rad(fast.corner_stall_turn_deg)
+                and tissue.lumen_open_fraction < fast.corner_collapsed_below):
             return done("stuck_pressure_limit", free, limit)
         opening = max(0.0, 2 * r - g.tongue_rest)
         f_open = (tissue.tongue_preload_n + tissue.tongue_stiffness_n_per_m * opening) * wedge

@@ -412,12 +412,13 @@ def _differences(state: _Run) -> str:
         "- **Time** is handling (chosen in providers.yaml) plus simulated eversion on a hand "
         "pump of 40 cm3/s; the paper tracked only the fastest mannequin success (6 s) and a "
         "< 30 s average deployment for design 2.",
-        "- **Surrogate.** Its branch window and corner shortening are measured from the Drake "
-        "model (airway/params/fast.yaml). It matches the Drake attempt on success vs failure "
-        "but not always on the failure mode: where Drake's design-1 primary body stalls at "
-        "the oropharyngeal turn of a locked neck, the surrogate's wedge model lets it pass "
-        "and then folds the epiglottis (the confusion matrix above). The corner stall is not "
-        "yet captured in closed form.",
+        "- **Surrogate.** Its branch window, corner shortening and re-entrant-corner rule are "
+        "read off the Drake model (airway/params/fast.yaml), not the dissertation. Eq. 2.6 "
+        "alone lets design 1 past the turn of a locked neck, where the Drake chain buckles "
+        "at its proximal joints against a wall that leans into it; the rule (turn above 92 "
+        "deg with the tongue collapsed) stands in for that. Where the two still differ is in "
+        "the confusion matrix above: a few locked-neck cadavers in which the Drake body does "
+        "pass the turn and then folds the epiglottis.",
         "- **Chain hand-over.** The Drake body grows in 1 cm segments; each full segment idles "
         "a step before the next moves, so growth on the pump runs about 20 % below Q / A and "
         "the pressure a few kPa above the closed form Y + C / A + v / phi.",
