@@ -228,13 +228,14 @@ def load_cadaver_set(path: str | None = None) -> CadaverSet:
 
 def sample_cadaver(rng: np.random.Generator, specimen_type: str = "full_body",
                    cadavers: CadaverSet | None = None, anatomy: Anatomy | None = None,
-                   name: str = "cadaver") -> Specimen:
-    """A cadaver: anatomy from the population (unless given) and tissue from ``cadavers``."""
+                   name: str = "cadaver", priors=None) -> Specimen:
+    """A cadaver: anatomy from the population ``priors`` (unless given) and tissue from
+    ``cadavers``; pass both when drawing many."""
     cadavers = cadavers or load_cadaver_set()
     if specimen_type not in cadavers.specimen_types:
         raise ValueError(f"specimen_type must be one of {sorted(cadavers.specimen_types)}, "
                          f"got {specimen_type!r}")
-    anatomy = anatomy if anatomy is not None else sample_anatomy(rng, name=name)
+    anatomy = anatomy if anatomy is not None else sample_anatomy(rng, priors, name=name)
     values = {}
     for key in _SPREAD_FIELDS:
         spread = getattr(cadavers, key)

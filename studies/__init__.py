@@ -19,6 +19,8 @@ STUDIES = {
     "arm-control": "studies.arm_control",
     "catch-throw": "studies.catch_throw",
     "airway-attempt": "studies.airway_attempt",
+    "airway-sweep": "studies.airway_sweep",
+    "airway-trial": "studies.airway_trial",
     "bench": "studies.bench",
 }
 

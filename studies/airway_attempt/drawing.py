@@ -4,7 +4,7 @@ import matplotlib.patches as mpatches
 import numpy as np
 from pydrake.geometry import Box, Cylinder, Role, Sphere
 
-_COLORS = {"vine": "#d9a441", "airway": "#c96b6b", "world": "#8c8c8c"}
+_COLORS = {"vine": "#d9a441", "placed": "#b89a5a", "airway": "#c96b6b", "world": "#8c8c8c"}
 
 
 def draw_state(ax, plant, plant_context, title: str = "") -> None:

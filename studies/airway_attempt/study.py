@@ -215,7 +215,8 @@ class _Run(ResultCollector):
         index = 0
         for kind, count in p.specimens.items():
             for _ in range(count):
-                specimen = sample_cadaver(rng, kind, cadavers, name=f"{kind}_{index:02d}")
+                specimen = sample_cadaver(rng, kind, cadavers, name=f"{kind}_{index:02d}",
+                                          priors=priors)
                 size = nearest_size(self.devices.design1.sizes,
                                     itg_estimate(specimen.anatomy, priors))
                 for design in ("design1", "design2"):
@@ -310,12 +311,14 @@ class _Run(ResultCollector):
             self._jobs = []
             sets = load_mannequins()
             cadavers = load_cadaver_set()
+            priors = load_population()
             rng = np.random.default_rng(_seed(self.seed, 3))
             specimens = {}
             index = 0
             for kind, count in self.p.specimens.items():
                 for _ in range(count):
-                    s = sample_cadaver(rng, kind, cadavers, name=f"{kind}_{index:02d}")
+                    s = sample_cadaver(rng, kind, cadavers, name=f"{kind}_{index:02d}",
+                                       priors=priors)
                     specimens[s.name] = (s, index)
                     index += 1
             for row in self.rows:
@@ -334,6 +337,17 @@ class _Run(ResultCollector):
         return self._jobs
 
     # ----------------------------------------------------------- pictures
+    def _forced_failure(self, design: str, jobs: list[dict]):
+        """A failure in Drake to show when the run had none: a cadaver with cords 50x stiffer."""
+        job = next((j for j, r in zip(jobs, self.rows)
+                    if r["design"] == design and r["group"] == "cadaver"), None)
+        if job is None:
+            return None, ""
+        spec = job["specimen"]
+        tissue = dc.replace(spec.tissue,
+                            cord_stiffness_n_per_m=50 * spec.tissue.cord_stiffness_n_per_m)
+        return dict(job, specimen=dc.replace(spec, tissue=tissue)), " (its cords made 50x stiffer)"
+
     def pictures(self):
         """Sagittal drawings and Meshcat replays of one success and one failure per design."""
         from pydrake.geometry import Meshcat
@@ -347,6 +361,9 @@ class _Run(ResultCollector):
                          and r["success"] == want and r["growth_time_s"] > 0]
                 found.sort(key=lambda jr: jr[1]["group"] != "cadaver")
                 pick = found[0][0] if found else None
+                note = ""
+                if pick is None and not want:
+                    pick, note = self._forced_failure(design, jobs)
                 if pick is None:
                     links.append(f"{design}: no {'success' if want else 'failure'} to show")
                     continue
@@ -359,7 +376,7 @@ class _Run(ResultCollector):
                 if meshcat is not None:
                     (self.out_dir / f"{tag}.html").write_text(meshcat.StaticHtml())
                     links.append(f"{design}, {outcome.failure_mode} on "
-                                 f"{pick['specimen'].name}: [{tag}.html]({tag}.html)")
+                                 f"{pick['specimen'].name}{note}: [{tag}.html]({tag}.html)")
                 if stages:
                     panels.append((stages[-1], f"{design}: {outcome.failure_mode} "
                                                f"({pick['specimen'].name})"))
@@ -371,8 +388,9 @@ class _Run(ResultCollector):
             for ax, (sim, title) in zip(axs[0], panels):
                 draw_state(ax, sim.plant, sim.plant_context, title)
             self.figures.append(save(fig, self.out_dir, "attempts.png",
-                                     "Final states (sagittal plane): device (gold), tissue "
-                                     "proxy (red), walls (grey)"))
+                                     "Final states (sagittal plane): growing body (gold), "
+                                     "design 1's grown primary (brown), tissue proxy (red), "
+                                     "walls (grey)"))
         text = "\n".join(f"- {line}" for line in links)
         text += f"\n- Drake diagram of a design-1 branch stage: {self.examples.get('diagram')}"
         self.sections.append(("Meshcat replays and the Drake diagram", text))

@@ -86,3 +86,10 @@ airway-attempt:
   cadaver_fps_design1: {paper: 0.667, source: "Sec. 5.2.3 (early cadaver tests of the mannequin design: 4 of 6)"}
   cadaver_fps_design2: {paper: 0.871, source: "Table 5.2 (27/31; broadened success)"}
   median_time_s_design2: {paper: 30, source: "Sec. 5.2.3 (under 30 s to deploy on average)"}
+
+airway-sweep:
+  weighted_average_fps_target: {paper: 0.93, source: "eq. 5.1 (0.88 x 0.95 + 0.08 x 0.85 + 0.04 x 0.65)"}
+  device_weighted_fps: {paper: 0.93, source: "eq. 5.1 (the device's target)"}
+  resume_lost_attempts: {paper: 0, source: "requirement (issue), not the dissertation"}
+  resume_duplicate_attempts: {paper: 0, source: "requirement (issue), not the dissertation"}
+  worker_count_invariant: {paper: true, source: "requirement (issue), not the dissertation"}

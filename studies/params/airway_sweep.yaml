@@ -1,0 +1,11 @@
+# Study airway-sweep: first-pass success maps with the closed-form surrogate, on Dask.
+attempts_per_cell: 300
+setting_attempts: 2000
+workers: null            # LocalCluster processes: one per core
+scheduler: null          # or "tcp://host:8786" for an existing cluster
+settings:                # the provider and airway that stand for each setting of eq. 5.1 [U]
+  or: [expert, clean]
+  in_hospital: [expert, soiled]
+  out_of_hospital: [novice, soiled]
+resume_attempts: 2000
+speedup_attempts: 16
