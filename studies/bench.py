@@ -8,6 +8,7 @@ issues add entries for their models here.
 
 
 import dataclasses as dc
+import os
 import sys
 import time
 import tracemalloc
@@ -333,3 +334,55 @@ def _throw_plan(params: Params, quick: bool) -> dict[str, Metric]:
             seconds, "s", f"CasADi/IPOPT throw plan, {horizon} steps",
             "all release steps tried (every third from N/3 to N); 6 lifted states, 2 inputs")
     return out
+
+
+@bench_entry("airway_attempts")
+def _airway_attempts(params: Params, quick: bool) -> dict[str, Metric]:
+    """Attempts per second per core for both fidelities, and a sweep's 1 -> 2 worker speed-up."""
+    import tempfile
+
+    from airway.attempt import condition, provider, run_attempt
+    from airway.device import make_device
+    from airway.fast import fast_attempt, load_fast_params
+    from airway.sweep import parse_sweep, run_sweep
+    from airway.tissue import mannequin
+
+    spec = mannequin("trucorp_normal")
+    device = make_device("design1", "medium")
+    who, where = provider("expert"), condition("clean")
+    drake_n = 2 if quick else 6
+    t0 = time.perf_counter()
+    for k in range(drake_n):
+        run_attempt(spec, device, who, where, k)
+    drake_rate = drake_n / (time.perf_counter() - t0)
+    fast = load_fast_params()
+    fast_n = 500 if quick else 5000
+    t0 = time.perf_counter()
+    for k in range(fast_n):
+        fast_attempt(spec, device, who, where, k, fast)
+    fast_rate = fast_n / (time.perf_counter() - t0)
+    timings = {}
+    attempts = 4 if quick else 12
+    with tempfile.TemporaryDirectory() as tmp:
+        for workers in (1, 2):
+            sweep = parse_sweep(dict(name=f"bench_{workers}", fidelity="drake",
+                                     attempts_per_cell=attempts, batch_size=1, seed=0,
+                                     base={"design": "design1", "specimen": "trucorp_normal"},
+                                     factors={"provider": ["expert"]}))
+            t0 = time.perf_counter()
+            run_sweep(sweep, Path(tmp) / str(workers), workers=workers, progress=False)
+            timings[workers] = time.perf_counter() - t0
+    return {
+        "airway_drake_attempts_per_s": Metric(
+            drake_rate, "1/s", "Drake intubation attempts per second, one core",
+            f"{drake_n} design-1 attempts in trucorp_normal (two stages each)"),
+        "airway_fast_attempts_per_s": Metric(
+            fast_rate, "1/s", "surrogate attempts per second, one core",
+            f"{fast_n} attempts; no peer library models this attempt"),
+        "airway_fast_over_drake": Metric(
+            fast_rate / drake_rate, "", "surrogate speed over the Drake attempt", ""),
+        "airway_sweep_speedup_2_workers": Metric(
+            timings[1] / timings[2], "", "Dask sweep of Drake attempts: 1 worker / 2 workers",
+            f"{attempts} attempts in batches of 1, cluster start included; "
+            f"{os.cpu_count()} cores"),
+    }

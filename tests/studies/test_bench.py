@@ -5,7 +5,7 @@ from studies import bench
 
 def test_registry_has_the_composite_entry():
     assert {"composite_path", "orientation_heatmap", "vine_plant", "arm_plant",
-            "koopman_fit", "koopman_lqr", "throw_plan"} <= set(
+            "koopman_fit", "koopman_lqr", "throw_plan", "airway_attempts"} <= set(
         bench.entries())
 
 
@@ -26,6 +26,9 @@ def test_quick_bench(tmp_path):
     assert metrics["koopman_lqr_update_us"]["value"] > 0
     assert metrics["koopman_lqr_closed_loop_rtf"]["value"] > 0
     assert 0 < metrics["throw_plan_s_18_steps"]["value"]
+    # the surrogate exists to be much cheaper than the Drake attempt
+    assert metrics["airway_fast_over_drake"]["value"] > 10
+    assert metrics["airway_sweep_speedup_2_workers"]["value"] > 0
 
 
 def test_best_time_and_memory():
