@@ -18,7 +18,7 @@ from pathlib import Path
 from pydrake.common.yaml import yaml_load_typed
 
 from studies import STUDIES, load_study
-from studies.report import StudyResult, index_markdown, write_atomic, write_result
+from studies.report import StudyResult, index_html, index_markdown, write_atomic, write_result
 
 RESULTS_DIR = Path("results")
 EXIT_BAD_INPUT = 2
@@ -135,8 +135,11 @@ def run_all(argv=None) -> int:
             failed.append(name)
             print(f"{name}: failed: {err}", file=sys.stderr)
     args.out.mkdir(parents=True, exist_ok=True)
-    write_atomic(args.out / "index.md", index_markdown(results, folders))
-    print(f"wrote {args.out}/index.md ({len(results)} studies)")
+    replays = {f: sorted(p.name for p in (args.out / f).glob("*.html")) for f in folders}
+    text = index_markdown(results, folders, replays)
+    write_atomic(args.out / "index.md", text)
+    write_atomic(args.out / "index.html", index_html(text, args.out))
+    print(f"wrote {args.out}/index.md and index.html ({len(results)} studies)")
     return 1 if failed else 0
 
 

@@ -40,6 +40,9 @@ class Metric:
     note: str = ""
     paper: Optional[Any] = None
     source: str = ""
+    tolerance: float = 0.10
+    bound: str = ""
+    not_reproducible: str = ""
 
 
 @dc.dataclass
@@ -95,8 +98,12 @@ def attach_paper_values(study: str, metrics: dict[str, Metric]) -> None:
     """Fills ``paper`` and ``source`` of each metric from the data file."""
     for key, entry in load_dissertation_numbers(study).items():
         if key in metrics:
-            metrics[key].paper = entry.get("paper")
-            metrics[key].source = entry.get("source", "")
+            m = metrics[key]
+            m.paper = entry.get("paper")
+            m.source = entry.get("source", "")
+            m.tolerance = float(entry.get("tolerance", 0.10))
+            m.bound = entry.get("bound", "")
+            m.not_reproducible = entry.get("not_reproducible", "")
 
 
 def _plain(value):
@@ -152,6 +159,38 @@ def write_atomic(path: Path, text: str) -> None:
         raise
 
 
+def _close(value, paper, m: "Metric") -> bool:
+    if isinstance(paper, bool) or isinstance(value, bool):
+        return bool(value) == bool(paper)
+    if isinstance(paper, (list, tuple)):
+        return (isinstance(value, (list, tuple)) and len(value) == len(paper)
+                and all(_close(v, q, m) for v, q in zip(value, paper)))
+    if not isinstance(paper, (int, float)) or not isinstance(value, (int, float)):
+        return value == paper
+    if not np.isfinite(value):
+        return False
+    if m.bound == "upper":
+        return value <= paper * (1 + m.tolerance)
+    if m.bound == "lower":
+        return value >= paper * (1 - m.tolerance)
+    return abs(value - paper) <= m.tolerance * max(abs(paper), 1e-12) or (
+        paper == 0 and abs(value) < 1e-9)
+
+
+def row_status(m: "Metric") -> str:
+    """reproduced, differs, not reproducible from the text, or no number in the text.
+
+    A number is reproduced within ``tolerance`` (relative, default 10 %), or
+    on the right side of a stated ``bound``; why a row differs is in its note
+    and the report's differences section.
+    """
+    if m.not_reproducible:
+        return f"not reproducible from the text: {m.not_reproducible}"
+    if m.paper is None:
+        return "no number in the text"
+    return "reproduced" if _close(_plain(m.value), _plain(m.paper), m) else "differs (see note)"
+
+
 def format_value(value, digits: int = 4) -> str:
     """Compact text for a table cell."""
     value = _plain(value)
@@ -169,8 +208,8 @@ def format_value(value, digits: int = 4) -> str:
 def metrics_table(result: StudyResult) -> str:
     """Markdown table: quantity | dissertation | this package | unit | note."""
     lines = [
-        "| quantity | dissertation | this package | unit | note |",
-        "| --- | --- | --- | --- | --- |",
+        "| quantity | dissertation | this package | unit | note | status |",
+        "| --- | --- | --- | --- | --- | --- |",
     ]
     for key, m in result.metrics.items():
         label = m.label or key
@@ -178,8 +217,10 @@ def metrics_table(result: StudyResult) -> str:
         if m.source and m.paper is not None:
             paper = f"{paper} ({m.source})"
         note = m.note.replace("|", "\\|").replace("\n", " ")
+        status = row_status(m).replace("|", "\\|")
         lines.append(
-            f"| {label} (`{key}`) | {paper} | {format_value(m.value)} | {m.unit} | {note} |"
+            f"| {label} (`{key}`) | {paper} | {format_value(m.value)} | {m.unit} | {note} "
+            f"| {status} |"
         )
     return "\n".join(lines)
 
@@ -212,17 +253,64 @@ def write_result(result: StudyResult, out_dir: Path) -> None:
     write_atomic(out_dir / "summary.json", json.dumps(summary_dict(result), indent=2) + "\n")
 
 
-def index_markdown(results: list[StudyResult], study_dirs: list[str]) -> str:
-    """results/index.md: every study's table and figures, side by side."""
+def status_counts(result: StudyResult) -> str:
+    """'n reproduced, n differ, ...' over the rows with a number in the text."""
+    counts = {"reproduced": 0, "differ": 0, "not reproducible": 0}
+    for m in result.metrics.values():
+        status = row_status(m)
+        if status == "reproduced":
+            counts["reproduced"] += 1
+        elif status.startswith("differs"):
+            counts["differ"] += 1
+        elif status.startswith("not reproducible"):
+            counts["not reproducible"] += 1
+    return ", ".join(f"{v} {k}" for k, v in counts.items())
+
+
+def index_markdown(results: list[StudyResult], study_dirs: list[str],
+                   replays: dict[str, list[str]] | None = None) -> str:
+    """results/index.md: every study's table, status counts, figures and replays."""
     parts = [
         "# Results: the dissertation's numbers beside this package's",
         "",
-        "Each section is one study; its folder holds summary.json and report.md.",
+        "Each section is one study; its folder holds summary.json and report.md, whose "
+        "last section explains every difference. Status per row: reproduced (within 10 % "
+        "unless the data file says otherwise, or on the right side of a stated bound), "
+        "differs, not reproducible from the text, or no number in the text.",
         "",
     ]
     for result, folder in zip(results, study_dirs):
-        parts += [f"## {result.title} (`{result.study}`)", "", f"Folder: `{folder}/`", ""]
+        parts += [f"## {result.title} (`{result.study}`)", "",
+                  f"Folder: `{folder}/`. Rows with a number in the text: "
+                  f"{status_counts(result)}.", ""]
         parts += [metrics_table(result), ""]
+        for link in (replays or {}).get(folder, []):
+            parts += [f"- Meshcat replay: [{link}]({folder}/{link})"]
+        parts += [""]
         for fig in result.figures:
             parts += [f"![{fig.caption}]({folder}/{fig.filename})", ""]
     return "\n".join(parts)
+
+
+def index_html(markdown_text: str, root: Path) -> str:
+    """The index as one HTML page, figures embedded (base64), replay links kept."""
+    import base64
+    import re
+
+    import markdown
+
+    body = markdown.markdown(markdown_text, extensions=["tables"])
+
+    def embed(match):
+        path = Path(root) / match.group(2)
+        if not path.is_file():
+            return match.group(0)
+        data = base64.b64encode(path.read_bytes()).decode()
+        return f'{match.group(1)}data:image/png;base64,{data}"'
+
+    body = re.sub(r'(<img alt="[^"]*" src=")([^"]+\.png)"', embed, body)
+    style = ("body{font-family:sans-serif;max-width:1200px;margin:auto}table{border-collapse:"
+             "collapse;font-size:12px}td,th{border:1px solid #ccc;padding:2px 4px}"
+             "img{max-width:100%}")
+    return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>Results</title>"
+            f"<style>{style}</style></head><body>{body}</body></html>")

@@ -69,3 +69,28 @@ def test_write_result_and_index(tmp_path):
     assert "![a figure](f.png)" in (tmp_path / "report.md").read_text()
     index = index_markdown([result()], ["demo"])
     assert "![a figure](demo/f.png)" in index and "| the x (`x`)" in index
+
+
+def test_row_status_judges_each_row():
+    from studies.report import row_status
+
+    assert row_status(Metric(1.05, paper=1.0)) == "reproduced"
+    assert row_status(Metric(1.3, paper=1.0)).startswith("differs")
+    assert row_status(Metric(8.0, paper=30.0, bound="upper")) == "reproduced"
+    assert row_status(Metric(40.0, paper=30.0, bound="upper")).startswith("differs")
+    assert row_status(Metric(True, paper=True)) == "reproduced"
+    assert row_status(Metric([1.0, 2.0], paper=[1.0, 2.5])).startswith("differs")
+    assert row_status(Metric(1.0)) == "no number in the text"
+    assert row_status(Metric(1.0, paper=2.0, not_reproducible="no diameter")).startswith(
+        "not reproducible")
+
+
+def test_index_html_embeds_figures(tmp_path):
+    from studies.report import index_html
+
+    (tmp_path / "demo").mkdir()
+    (tmp_path / "demo" / "f.png").write_bytes(b"\x89PNG fake")
+    text = index_markdown([result()], ["demo"], {"demo": ["replay.html"]})
+    assert "[replay.html](demo/replay.html)" in text
+    page = index_html(text, tmp_path)
+    assert "data:image/png;base64," in page and "<table>" in page
