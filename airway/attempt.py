@@ -234,9 +234,7 @@ def _grown_points(sim: VineSimulation) -> np.ndarray:
 
 
 def _tissue_state(sim: VineSimulation) -> dict:
-    airway = sim.robot.extras
-    q = sim.plant.GetPositions(sim.plant_context)
-    return {name: float(q[j.position_start()]) for name, j in airway.joints.items()}
+    return sim.robot.extras.positions(sim.plant, sim.plant_context)
 
 
 def _set_tissue(sim: VineSimulation, state: dict) -> None:

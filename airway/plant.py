@@ -39,6 +39,7 @@ from pydrake.geometry import (
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.plant import CoulombFriction
 from pydrake.multibody.tree import (
+    FixedOffsetFrame,
     PdControllerGains,
     PrismaticJoint,
     RevoluteJoint,
@@ -90,9 +91,8 @@ class Airway:
 
     def positions(self, plant, plant_context) -> dict:
         """Joint positions by name (m or rad)."""
-        return {name: float(j.GetOnePosition(plant_context)) if hasattr(j, "GetOnePosition")
-                else float(plant.GetPositions(plant_context)[j.position_start()])
-                for name, j in self.joints.items()}
+        q = plant.GetPositions(plant_context)
+        return {name: float(q[j.position_start()]) for name, j in self.joints.items()}
 
     def set_positions(self, plant, plant_context, values: dict) -> None:
         q = plant.GetPositions(plant_context).copy()
@@ -116,15 +116,15 @@ def _properties(tissue: Tissue, dissipation: float = 5.0) -> ProximityProperties
 
 
 def _frame(g: AirwayGeometry, a: float, b: float) -> RigidTransform:
-    """Pose at pharynx coordinates (a, b), x along u, y along -n... (z shared)."""
+    """The pharynx frame moved to (a, b): x along u (down the PPW), y along -n, z out of plane."""
     R = RotationMatrix.MakeZRotation(g.heading())
     return RigidTransform(R, np.append(g.point(a, b), 0.0))
 
 
 def _box_pose_local(g: AirwayGeometry, a0, a1, b0, b1) -> tuple[RigidTransform, Box]:
     """A box spanning [a0, a1] x [b0, b1] in pharynx coordinates, posed in the pharynx frame."""
-    # In the pharynx frame (x along u, y along -n rotated... ) we place by a, b directly:
-    # the frame's x axis is u and its y axis is R(90 deg) u = -n.
+    # The pharynx frame's x axis is u and its y axis is R(90 deg) u = -n, so a point
+    # (a, b) sits at (a, -b) in it.
     center = np.array([(a0 + a1) / 2, -(b0 + b1) / 2, 0.0])
     return RigidTransform(center), Box(abs(a1 - a0), abs(b1 - b0), _DEPTH)
 
@@ -159,7 +159,7 @@ def AddAirway(plant, geometry: AirwayGeometry, anatomy: Anatomy, tissue: Tissue,
 
     def add_prismatic(name, parent_frame, X_PF, axis, mass, lower, upper, stiffness, target):
         body = plant.AddRigidBody(name, model, SpatialInertia.SolidSphereWithMass(mass, 0.01))
-        frame = plant.AddFrame(_fixed(f"{name}_frame", parent_frame, X_PF))
+        frame = plant.AddFrame(FixedOffsetFrame(f"{name}_frame", parent_frame, X_PF))
         joint = plant.AddJoint(PrismaticJoint(f"{name}_joint", frame, body.body_frame(), axis,
                                               pos_lower_limit=lower, pos_upper_limit=upper))
         _servo(plant, joint, stiffness, mass, target, joints, rest, name)
@@ -194,7 +194,7 @@ def AddAirway(plant, geometry: AirwayGeometry, anatomy: Anatomy, tissue: Tissue,
                              SpatialInertia.SolidSphereWithMass(_MASS["epiglottis"], 0.005))
     X_WH = RigidTransform(RotationMatrix.MakeZRotation(g.heading() + np.pi),
                           np.append(g.point(g.a_hinge, g.b_hinge), 0.0))
-    hinge = plant.AddFrame(_fixed("epiglottis_hinge", plant.world_frame(), X_WH))
+    hinge = plant.AddFrame(FixedOffsetFrame("epiglottis_hinge", plant.world_frame(), X_WH))
     joint = plant.AddJoint(RevoluteJoint("epiglottis_joint", hinge, epi.body_frame(), [0, 0, 1],
                                          pos_lower_limit=-np.deg2rad(130),
                                          pos_upper_limit=np.deg2rad(40)))
@@ -265,11 +265,6 @@ def AddAirway(plant, geometry: AirwayGeometry, anatomy: Anatomy, tissue: Tissue,
 
     return Airway(geometry=g, model=model, joints=joints, rest=rest, geometries=geometries,
                   plant=plant)
-
-
-def _fixed(name, parent, X):
-    from pydrake.multibody.tree import FixedOffsetFrame
-    return FixedOffsetFrame(name, parent, X)
 
 
 def _servo(plant, joint, stiffness, inertia, target, joints, rest, name):
