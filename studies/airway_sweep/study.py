@@ -5,6 +5,7 @@ import os
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -197,8 +198,10 @@ class _Run(ResultCollector):
         spec = dict(name="resume_check", fidelity="fast", attempts_per_cell=p.resume_attempts // 4,
                     batch_size=20, seed=self.seed, base={"design": "design2"},
                     factors={"provider": ["expert", "novice"], "condition": ["clean", "soiled"]})
-        work = self.out_dir / "engine"
-        work.mkdir()
+        # Scratch sweeps: a temporary folder, not the study's output (a folder there
+        # could not replace the previous run's on publishing).
+        self._scratch = tempfile.TemporaryDirectory(prefix="airway-engine-")
+        work = Path(self._scratch.name)
         path = work / "sweep.yaml"
         path.write_text(yaml.safe_dump(spec))
         killed = work / "killed"
@@ -246,6 +249,7 @@ class _Run(ResultCollector):
                     "Drake-attempt sweep: wall time on 1 worker / on 2",
                     f"{p.speedup_attempts} Drake attempts, batches of 1; {timings[1]:.1f} s vs "
                     f"{timings[2]:.1f} s, cluster start included; {os.cpu_count()} cores")
+        self._scratch.cleanup()
         self.metric("attempts_per_s_fast_sweep", self.fast_count / max(self.fast_time, 1e-9),
                     "1/s", "surrogate attempts per second through the Dask sweeps",
                     f"{self.fast_count} attempts, cluster start and Parquet writes included")

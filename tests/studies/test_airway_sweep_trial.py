@@ -39,6 +39,8 @@ def test_quick_sweep_study(tmp_path, monkeypatch):
     assert m["resume_duplicate_attempts"]["value"] == 0
     assert m["worker_count_invariant"]["value"] is True
     assert 0.0 < m["device_weighted_fps"]["value"] <= 1.0
+    # only files: a folder in the output could not replace a previous run's on publishing
+    assert all(p.is_file() for p in out.iterdir())
 
 
 def test_quick_trial_study(tmp_path):
