@@ -1,9 +1,10 @@
 """The study command line: ``list``, ``run NAME [...]`` and ``all [...]``.
 
 A run loads the study's default YAML, overlays ``--params FILE`` if given,
-computes in a scratch folder and moves the files into ``--out`` only when the
-study finished, summary.json last. Bad input prints one line and exits 2
-without writing anything.
+validates, computes in a scratch folder and moves the files into ``--out``
+only when the study finished, summary.json last. Bad input prints one line
+and exits 2 without writing anything. Tests and scripts call
+``main(["run", NAME, ...])``.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from pathlib import Path
 
 from pydrake.common.yaml import yaml_load_typed
 
-from studies import STUDIES, load_study
+from studies.framework import Study, study_class, study_names
 from studies.report import StudyResult, index_html, index_markdown, write_atomic, write_result
 
 RESULTS_DIR = Path("results")
@@ -59,9 +60,9 @@ def run_parser(name: str) -> argparse.ArgumentParser:
     return parser
 
 
-def load_params(study, params_file: Path | None):
+def load_params(study: type[Study], params_file: Path | None):
     """The study's parameters: defaults from its YAML, overlaid by ``params_file``."""
-    defaults = yaml_load_typed(schema=study.Params, filename=str(study.DEFAULT_PARAMS))
+    defaults = study.default_params()
     if params_file is None:
         return defaults
     if not params_file.is_file():
@@ -73,13 +74,14 @@ def load_params(study, params_file: Path | None):
         raise StudyInputError(f"--params {params_file}: {message}") from err
 
 
-def execute(study, params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
+def execute(study: type[Study], params, *, quick: bool, seed: int,
+            out_dir: Path) -> StudyResult:
     """Runs ``study`` in a scratch folder and publishes its files into ``out_dir``."""
     out_dir = Path(out_dir)
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     scratch = Path(tempfile.mkdtemp(dir=out_dir.parent, prefix=f".{out_dir.name}-"))
     try:
-        result = study.run(params, quick=quick, seed=seed, out_dir=scratch)
+        result = study.compute(params, quick=quick, seed=seed, out_dir=scratch)
         write_result(result, scratch)
         out_dir.mkdir(exist_ok=True)
         files = sorted(scratch.iterdir(), key=lambda p: p.name == "summary.json")
@@ -95,8 +97,8 @@ def _fail(message: str) -> int:
     return EXIT_BAD_INPUT
 
 
-def run_study(study, argv=None) -> int:
-    """Entry point shared by every study's ``main``."""
+def run_study(study: type[Study], argv=None) -> int:
+    """``run NAME [options]`` for one study; returns the exit code."""
     try:
         args = run_parser(study.NAME).parse_args(argv)
         params = load_params(study, args.params)
@@ -123,8 +125,8 @@ def run_all(argv=None) -> int:
     except StudyInputError as err:
         return _fail(str(err))
     results, folders, failed = [], [], []
-    for name in STUDIES:
-        study = load_study(name)
+    for name in study_names():
+        study = study_class(name)
         try:
             params = load_params(study, None)
             study.validate(params)
@@ -151,17 +153,17 @@ def main(argv=None) -> int:
         return 0 if argv else EXIT_BAD_INPUT
     command, rest = argv[0], argv[1:]
     if command == "list":
-        for name in STUDIES:
-            print(f"{name}\t{load_study(name).TITLE}")
+        for name in study_names():
+            print(f"{name}\t{study_class(name).TITLE}")
         return 0
     if command == "all":
         return run_all(rest)
     if command == "run":
         if not rest or rest[0].startswith("-"):
-            return _fail(f"run needs a study name; known: {', '.join(STUDIES)}")
+            return _fail(f"run needs a study name; known: {', '.join(study_names())}")
         try:
-            study = load_study(rest[0])
+            study = study_class(rest[0])
         except KeyError:
-            return _fail(f"unknown study {rest[0]!r}; known: {', '.join(STUDIES)}")
-        return study.main(rest[1:])
+            return _fail(f"unknown study {rest[0]!r}; known: {', '.join(study_names())}")
+        return run_study(study, rest[1:])
     return _fail(f"unknown command {command!r}; {usage}")

@@ -20,6 +20,14 @@ import yaml
 
 DISSERTATION_FILE = Path(__file__).parent / "data" / "dissertation.yaml"
 
+# Per-row statuses the data file may set, in place of "reproduced" when the row agrees:
+# a value fitted to that same printed number, a row that cannot differ, a design target.
+ROW_STATUSES = ("calibrated", "by construction", "target")
+
+# Columns of the index's summary table, in order: the counted statuses.
+STATUS_COLUMNS = ("reproduced", *ROW_STATUSES, "differs", "not reproducible",
+                  "no number in the text")
+
 
 @dc.dataclass
 class Metric:
@@ -32,6 +40,11 @@ class Metric:
         note: how it was computed, and why it differs from the paper.
         paper: the dissertation's number; filled from the data file.
         source: where in the dissertation ``paper`` is stated.
+        tolerance: relative difference still counted as agreement.
+        bound: "upper" or "lower" when the text states a limit, else "".
+        not_reproducible: why the text does not allow the number, else "".
+        status: what agreement means for this row, one of ``ROW_STATUSES``
+            (calibrated, by construction, target), or "" for a prediction.
     """
 
     value: Any
@@ -43,6 +56,7 @@ class Metric:
     tolerance: float = 0.10
     bound: str = ""
     not_reproducible: str = ""
+    status: str = ""
 
 
 @dc.dataclass
@@ -67,26 +81,6 @@ class StudyResult:
     sections: list[tuple[str, str]] = dc.field(default_factory=list)
 
 
-class ResultCollector:
-    """What the parts of one study run add to: metrics, figures, report sections."""
-
-    def __init__(self, out_dir: Path):
-        self.out_dir = Path(out_dir)
-        self.metrics: dict[str, Metric] = {}
-        self.figures: list[Figure] = []
-        self.sections: list[tuple[str, str]] = []
-
-    def metric(self, key, value, unit="", label="", note=""):
-        self.metrics[key] = Metric(value=value, unit=unit, label=label, note=note)
-
-    def result(self, study: str, title: str, quick: bool, seed: int, params) -> StudyResult:
-        """The StudyResult, with the dissertation's numbers attached."""
-        attach_paper_values(study, self.metrics)
-        return StudyResult(study=study, title=title, quick=quick, seed=seed,
-                           params=dc.asdict(params), metrics=self.metrics,
-                           figures=self.figures, sections=self.sections)
-
-
 def load_dissertation_numbers(study: str) -> dict[str, dict]:
     """The dissertation's numbers for ``study``: {key: {paper, source}}."""
     with open(DISSERTATION_FILE) as f:
@@ -104,6 +98,10 @@ def attach_paper_values(study: str, metrics: dict[str, Metric]) -> None:
             m.tolerance = float(entry.get("tolerance", 0.10))
             m.bound = entry.get("bound", "")
             m.not_reproducible = entry.get("not_reproducible", "")
+            m.status = entry.get("status", "")
+            if m.status and m.status not in ROW_STATUSES:
+                raise ValueError(f"{DISSERTATION_FILE.name}: {study}.{key}.status must be one "
+                                 f"of {', '.join(ROW_STATUSES)}, got {m.status!r}")
 
 
 def _plain(value):
@@ -178,17 +176,31 @@ def _close(value, paper, m: "Metric") -> bool:
 
 
 def row_status(m: "Metric") -> str:
-    """reproduced, differs, not reproducible from the text, or no number in the text.
+    """How a row compares with the dissertation.
 
-    A number is reproduced within ``tolerance`` (relative, default 10 %), or
-    on the right side of a stated ``bound``; why a row differs is in its note
-    and the report's differences section.
+    A row agrees within ``tolerance`` (relative, default 10 %), or on the right
+    side of a stated ``bound``. An agreeing row is "reproduced" when it is a
+    prediction, or its data-file ``status`` (calibrated, by construction,
+    target) when agreement was put in by hand. Otherwise it "differs (see
+    note)", is "not reproducible from the text: <why>", or has "no number in
+    the text"; why a row differs is in its note and the report's differences
+    section.
     """
     if m.not_reproducible:
         return f"not reproducible from the text: {m.not_reproducible}"
     if m.paper is None:
         return "no number in the text"
-    return "reproduced" if _close(_plain(m.value), _plain(m.paper), m) else "differs (see note)"
+    if not _close(_plain(m.value), _plain(m.paper), m):
+        return "differs (see note)"
+    return m.status or "reproduced"
+
+
+def status_column(status: str) -> str:
+    """The ``STATUS_COLUMNS`` entry a ``row_status`` text is counted under."""
+    for column in STATUS_COLUMNS:
+        if status.startswith(column):
+            return column
+    raise ValueError(f"row status {status!r} is none of {', '.join(STATUS_COLUMNS)}")
 
 
 def format_value(value, digits: int = 4) -> str:
@@ -253,36 +265,53 @@ def write_result(result: StudyResult, out_dir: Path) -> None:
     write_atomic(out_dir / "summary.json", json.dumps(summary_dict(result), indent=2) + "\n")
 
 
-def status_counts(result: StudyResult) -> str:
-    """'n reproduced, n differ, ...' over the rows with a number in the text."""
-    counts = {"reproduced": 0, "differ": 0, "not reproducible": 0}
+def status_counts(result: StudyResult) -> dict[str, int]:
+    """Number of rows under each of ``STATUS_COLUMNS``, every column present."""
+    counts = dict.fromkeys(STATUS_COLUMNS, 0)
     for m in result.metrics.values():
-        status = row_status(m)
-        if status == "reproduced":
-            counts["reproduced"] += 1
-        elif status.startswith("differs"):
-            counts["differ"] += 1
-        elif status.startswith("not reproducible"):
-            counts["not reproducible"] += 1
-    return ", ".join(f"{v} {k}" for k, v in counts.items())
+        counts[status_column(row_status(m))] += 1
+    return counts
+
+
+def _anchor(result: StudyResult) -> str:
+    """The HTML id of a study's section in the index page."""
+    return f"study-{result.study}"
+
+
+def summary_table(results: list[StudyResult], study_dirs: list[str]) -> str:
+    """Markdown table: one row per study, its status counts and links."""
+    header = ["study", *STATUS_COLUMNS, "links"]
+    lines = ["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
+    for result, folder in zip(results, study_dirs):
+        counts = status_counts(result)
+        links = f"[report.md]({folder}/report.md), [section](#{_anchor(result)})"
+        cells = [f"`{result.study}`", *(str(counts[c]) for c in STATUS_COLUMNS), links]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
 
 
 def index_markdown(results: list[StudyResult], study_dirs: list[str],
                    replays: dict[str, list[str]] | None = None) -> str:
-    """results/index.md: every study's table, status counts, figures and replays."""
+    """results/index.md: a summary table, then every study's table, figures and replays."""
     parts = [
         "# Results: the dissertation's numbers beside this package's",
         "",
-        "Each section is one study; its folder holds summary.json and report.md, whose "
-        "last section explains every difference. Status per row: reproduced (within 10 % "
-        "unless the data file says otherwise, or on the right side of a stated bound), "
-        "differs, not reproducible from the text, or no number in the text.",
+        "One row per study: how many of its rows have each status, and links to its "
+        "report (whose last section explains every difference) and its section below. "
+        "A row agrees within 10 % unless the data file says otherwise, or on the right "
+        "side of a stated bound. An agreeing row is *reproduced* when it is a prediction, "
+        "*calibrated* when a parameter was fitted to that same printed number, *by "
+        "construction* when it cannot differ, and *target* when the printed number is a "
+        "design target or requirement; other rows *differ*, are *not reproducible* from "
+        "the text, or have *no number in the text*.",
+        "",
+        summary_table(results, study_dirs),
         "",
     ]
     for result, folder in zip(results, study_dirs):
-        parts += [f"## {result.title} (`{result.study}`)", "",
-                  f"Folder: `{folder}/`. Rows with a number in the text: "
-                  f"{status_counts(result)}.", ""]
+        parts += [f'<a id="{_anchor(result)}"></a>', "",
+                  f"## {result.title} (`{result.study}`)", "",
+                  f"Folder: `{folder}/`, report: [{folder}/report.md]({folder}/report.md).", ""]
         parts += [metrics_table(result), ""]
         for link in (replays or {}).get(folder, []):
             parts += [f"- Meshcat replay: [{link}]({folder}/{link})"]

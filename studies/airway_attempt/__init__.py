@@ -1,16 +1,7 @@
-"""Study ``airway-attempt``: sizes, and first passes of the two devices (Ch. 5)."""
+"""Study ``airway-attempt``: sizes, and first passes of the two devices (Ch. 5).
 
-import sys
-from pathlib import Path
+The study is the class registered in ``studies/airway_attempt/study.py``; run it with
+``python -m studies run airway-attempt [--quick]``. Its parameters are ``params.Params``.
+"""
 
-from studies.airway_attempt.params import Params, validate
-from studies.airway_attempt.study import NAME, TITLE, run
-from studies.cli import run_study
-
-DEFAULT_PARAMS = Path(__file__).parents[1] / "params" / "airway_attempt.yaml"
-
-__all__ = ["NAME", "TITLE", "DEFAULT_PARAMS", "Params", "validate", "run", "main"]
-
-
-def main(argv=None) -> int:
-    return run_study(sys.modules[__name__], argv)
+__all__: list[str] = []

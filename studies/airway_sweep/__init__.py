@@ -1,16 +1,7 @@
-"""Study ``airway-sweep``: first-pass success over device, anatomy and setting (Ch. 5)."""
+"""Study ``airway-sweep``: first-pass success over device, anatomy and setting (Ch. 5).
 
-import sys
-from pathlib import Path
+The study is the class registered in ``studies/airway_sweep/study.py``; run it with
+``python -m studies run airway-sweep [--quick]``. Its parameters are ``params.Params``.
+"""
 
-from studies.airway_sweep.params import Params, validate
-from studies.airway_sweep.study import NAME, TITLE, run
-from studies.cli import run_study
-
-DEFAULT_PARAMS = Path(__file__).parents[1] / "params" / "airway_sweep.yaml"
-
-__all__ = ["NAME", "TITLE", "DEFAULT_PARAMS", "Params", "validate", "run", "main"]
-
-
-def main(argv=None) -> int:
-    return run_study(sys.modules[__name__], argv)
+__all__: list[str] = []

@@ -1,16 +1,7 @@
-"""Study ``airway-trial``: the head-to-head cadaver trial of Sec. 5.2.6, emulated."""
+"""Study ``airway-trial``: the head-to-head cadaver trial of Sec. 5.2.6, emulated.
 
-import sys
-from pathlib import Path
+The study is the class registered in ``studies/airway_trial/study.py``; run it with
+``python -m studies run airway-trial [--quick]``. Its parameters are ``params.Params``.
+"""
 
-from studies.airway_trial.params import Params, validate
-from studies.airway_trial.study import NAME, TITLE, run
-from studies.cli import run_study
-
-DEFAULT_PARAMS = Path(__file__).parents[1] / "params" / "airway_trial.yaml"
-
-__all__ = ["NAME", "TITLE", "DEFAULT_PARAMS", "Params", "validate", "run", "main"]
-
-
-def main(argv=None) -> int:
-    return run_study(sys.modules[__name__], argv)
+__all__: list[str] = []

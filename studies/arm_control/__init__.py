@@ -1,16 +1,7 @@
-"""Study ``arm-control``: Koopman-LQR with the static pregain on the arms (Haggerty 2023, Ch. 4)."""
+"""Study ``arm-control``: Koopman-LQR with the static pregain on the arms (Haggerty 2023, Ch. 4).
 
-import sys
-from pathlib import Path
+The study is the class registered in ``studies/arm_control/study.py``; run it with
+``python -m studies run arm-control [--quick]``. Its parameters are ``params.Params``.
+"""
 
-from studies.arm_control.params import Params, validate
-from studies.arm_control.study import NAME, TITLE, run
-from studies.cli import run_study
-
-DEFAULT_PARAMS = Path(__file__).parents[1] / "params" / "arm_control.yaml"
-
-__all__ = ["NAME", "TITLE", "DEFAULT_PARAMS", "Params", "validate", "run", "main"]
-
-
-def main(argv=None) -> int:
-    return run_study(sys.modules[__name__], argv)
+__all__: list[str] = []

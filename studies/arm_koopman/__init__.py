@@ -1,16 +1,7 @@
-"""Study ``arm-koopman``: Koopman models of the simulated soft arms (Haggerty 2023, Ch. 4)."""
+"""Study ``arm-koopman``: Koopman models of the simulated soft arms (Haggerty 2023, Ch. 4).
 
-import sys
-from pathlib import Path
+The study is the class registered in ``studies/arm_koopman/study.py``; run it with
+``python -m studies run arm-koopman [--quick]``. Its parameters are ``params.Params``.
+"""
 
-from studies.arm_koopman.params import Params, validate
-from studies.arm_koopman.study import NAME, TITLE, run
-from studies.cli import run_study
-
-DEFAULT_PARAMS = Path(__file__).parents[1] / "params" / "arm_koopman.yaml"
-
-__all__ = ["NAME", "TITLE", "DEFAULT_PARAMS", "Params", "validate", "run", "main"]
-
-
-def main(argv=None) -> int:
-    return run_study(sys.modules[__name__], argv)
+__all__: list[str] = []

@@ -1,16 +1,7 @@
-"""Study ``catch-throw``: catching a swinging ball and throwing it into bins (Ch. 4)."""
+"""Study ``catch-throw``: catching a swinging ball and throwing it into bins (Ch. 4).
 
-import sys
-from pathlib import Path
+The study is the class registered in ``studies/catch_throw/study.py``; run it with
+``python -m studies run catch-throw [--quick]``. Its parameters are ``params.Params``.
+"""
 
-from studies.catch_throw.params import Params, validate
-from studies.catch_throw.study import NAME, TITLE, run
-from studies.cli import run_study
-
-DEFAULT_PARAMS = Path(__file__).parents[1] / "params" / "catch_throw.yaml"
-
-__all__ = ["NAME", "TITLE", "DEFAULT_PARAMS", "Params", "validate", "run", "main"]
-
-
-def main(argv=None) -> int:
-    return run_study(sys.modules[__name__], argv)
+__all__: list[str] = []

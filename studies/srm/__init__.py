@@ -1,16 +1,7 @@
-"""Study ``srm``: the steering-reeling mechanism's closed-form models (Haggerty 2023, Ch. 3)."""
+"""Study ``srm``: the steering-reeling mechanism's closed-form models (Haggerty 2023, Ch. 3).
 
-import sys
-from pathlib import Path
+The study is the class registered in ``studies/srm/study.py``; run it with
+``python -m studies run srm [--quick]``. Its parameters are ``params.Params``.
+"""
 
-from studies.cli import run_study
-from studies.srm.params import Params, validate
-from studies.srm.study import NAME, TITLE, run
-
-DEFAULT_PARAMS = Path(__file__).parents[1] / "params" / "srm.yaml"
-
-__all__ = ["NAME", "TITLE", "DEFAULT_PARAMS", "Params", "validate", "run", "main"]
-
-
-def main(argv=None) -> int:
-    return run_study(sys.modules[__name__], argv)
+__all__: list[str] = []

@@ -6,11 +6,9 @@ pressure on the serpentine peg course (eq. 3.1), and the PRP workspace and
 tip-orientation ranges (eqs. 3.10-3.11) against a constant-curvature robot.
 """
 
-import sys
 from pathlib import Path
 
 import numpy as np
-from tqdm import tqdm
 
 from plants.common.units import CM, KPA, MM, UM
 from plants.vine.kinematics import (
@@ -41,12 +39,11 @@ from plants.vine.srm import (
     steering_torque,
 )
 from studies.plotting import new_figure, save
-from studies.report import ResultCollector, StudyResult, attach_paper_values
-from studies.srm.params import Params
+from studies.framework import Study, register
+from studies.srm.params import Params, validate
 from studies.vine_environment.constants import tail_constants
 
 NAME = "srm"
-TITLE = "Vine robot with a steering-reeling mechanism: closed-form models (Ch. 3)"
 
 
 def _slope(x, y) -> float:
@@ -54,14 +51,21 @@ def _slope(x, y) -> float:
     return float(np.polyfit(np.log(x), np.log(y), 1)[0])
 
 
-class _Run(ResultCollector):
+@register(NAME)
+class _Run(Study):
     """State shared by the parts of one study run."""
 
+    TITLE = "Vine robot with a steering-reeling mechanism: closed-form models (Ch. 3)"
+    Params = Params
+    PARTS = ("spool", "torques", "movement", "peg_course", "workspace")
+    validate = staticmethod(validate)
+
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
-        super().__init__(out_dir)
-        self.p = params
-        self.quick = quick
+        super().__init__(params, quick, seed, out_dir)
         self.rng = np.random.default_rng(seed)
+
+    def differences(self) -> str:
+        return _differences(self)
 
     # ---------------------------------------------------------------- spool
     def spool(self):
@@ -418,14 +422,3 @@ def _differences(state: "_Run") -> str:
         f"{state.metrics['constant_curvature_max_orientations'].note}.",
     ]
     return "\n".join(lines)
-
-
-def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
-    """Computes every metric and figure of the study into ``out_dir``."""
-    state = _Run(params, quick, seed, out_dir)
-    parts = [state.spool, state.torques, state.movement, state.peg_course, state.workspace]
-    for part in tqdm(parts, desc=NAME, file=sys.stderr, leave=False, disable=None):
-        part()
-    attach_paper_values(NAME, state.metrics)
-    state.sections.append(("Where we differ from the dissertation, and why", _differences(state)))
-    return state.result(NAME, TITLE, quick, seed, params)

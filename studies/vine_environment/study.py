@@ -9,11 +9,9 @@ membrane compliance).
 """
 
 import dataclasses as dc
-import sys
 from pathlib import Path
 
 import numpy as np
-from tqdm import tqdm
 
 from plants.common.units import CM, GRAM, KPA, MPA, STANDARD_GRAVITY, UM
 from plants.vine.buckling import critical_pressure, critical_pressure_root, theta_min
@@ -39,17 +37,11 @@ from plants.vine.path import (
     tail_tension,
 )
 from studies.plotting import new_figure, save
-from studies.report import (
-    ResultCollector,
-    StudyResult,
-    attach_paper_values,
-    format_value,
-    load_dissertation_numbers,
-)
-from studies.vine_environment.params import Params
+from studies.framework import Study, register
+from studies.report import format_value, load_dissertation_numbers
+from studies.vine_environment.params import Params, validate
 
 NAME = "vine-environment"
-TITLE = "Vine robots in constrained paths (Ch. 2)"
 
 
 @dc.dataclass
@@ -62,15 +54,29 @@ class Calibration:
     wall_thickness: float
 
 
-class _Run(ResultCollector):
+@register(NAME)
+class _Run(Study):
     """State shared by the parts of one study run."""
 
-    def __init__(self, params: Params, quick: bool, out_dir: Path):
-        super().__init__(out_dir)
-        self.p = params
-        self.quick = quick
+    TITLE = "Vine robots in constrained paths (Ch. 2)"
+    Params = Params
+    PARTS = ("calibrate", "transverse", "tortuous_path", "scale", "tail", "compliance")
+    validate = staticmethod(validate)
+
+    def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
+        super().__init__(params, quick, seed, out_dir)
         self.cal: Calibration | None = None
         self.diag: dict = {}
+
+    def calibrate(self):
+        """The wrap-test and axial-buckling fits the path models use (``self.cal``)."""
+        wrap = self.wrap_test()
+        axial, thickness = self.axial_buckling()
+        wall = self.p.robot.wall_thickness_um
+        self.cal = Calibration(
+            wrap=wrap, axial=axial,
+            yield_pressure=self.p.yield_pressure.mean_kpa * KPA,
+            wall_thickness=thickness.thickness if wall is None else wall * UM)
 
     def step(self, path_step_cm: float) -> float:
         return (5.0 if self.quick else 1.0) * path_step_cm * CM
@@ -547,27 +553,3 @@ class _Run(ResultCollector):
                 f"The rest of the gap rests on the unstated diameter and burst strength. The "
                 f"rolled-tail robot reaches {v['rolled_tail_max_revolutions']:.1f} revolutions at "
                 f"near-constant pressure.")
-
-def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
-    """Computes every metric and figure of the study into ``out_dir``."""
-    state = _Run(params, quick, out_dir)
-    parts = [state.transverse, state.tortuous_path, state.scale, state.tail, state.compliance]
-    with tqdm(total=2 + len(parts), desc=NAME, file=sys.stderr, leave=False,
-              disable=None) as bar:
-        wrap = state.wrap_test()
-        bar.update()
-        axial, thickness = state.axial_buckling()
-        bar.update()
-        wall = params.robot.wall_thickness_um
-        state.cal = Calibration(
-            wrap=wrap, axial=axial,
-            yield_pressure=params.yield_pressure.mean_kpa * KPA,
-            wall_thickness=thickness.thickness if wall is None else wall * UM)
-        for part in parts:
-            part()
-            bar.update()
-    attach_paper_values(NAME, state.metrics)
-    state.sections.append(("Where we differ from the dissertation, and why",
-                           state.differences()))
-    return state.result(NAME, TITLE, quick, seed, params)
-
