@@ -8,15 +8,14 @@ issues add entries for their models here.
 
 
 import dataclasses as dc
+import functools
 import os
-import sys
 import time
 import tracemalloc
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
-from tqdm import tqdm
 
 from plants.common.units import CM, KPA
 from plants.vine.kinematics import JointLimits, ObstacleSupport, orientation_feasibility
@@ -27,12 +26,10 @@ from plants.vine.path import (
     compile_path,
     required_pressure,
 )
-from studies.cli import run_study
-from studies.report import Metric, StudyResult
+from studies.framework import Study, register, study_class
+from studies.report import Metric
 
 NAME = "bench"
-TITLE = "Speed and memory of the models"
-DEFAULT_PARAMS = Path(__file__).parent / "params" / "bench.yaml"
 
 _ENTRIES: dict[str, Callable] = {}
 
@@ -161,13 +158,11 @@ def _orientation_heatmap(params: Params, quick: bool) -> dict[str, Metric]:
 
 @bench_entry("vine_plant")
 def _vine_plant(params: Params, quick: bool) -> dict[str, Metric]:
-    from pydrake.common.yaml import yaml_load_typed
-
-    from studies import vine_sim
     from studies.vine_sim.experiments import real_time_factor
+    from studies.vine_sim.study import robots
 
-    sim_params = yaml_load_typed(schema=vine_sim.Params, filename=str(vine_sim.DEFAULT_PARAMS))
-    robot, _ = vine_sim.study.robots(sim_params)
+    sim_params = study_class("vine-sim").default_params()
+    robot, _ = robots(sim_params)
     course = sim_params.peg_course.course()
     duration = params.vine_sim_s / (4 if quick else 1)
     out = {}
@@ -205,21 +200,19 @@ def _arm_plant(params: Params, quick: bool) -> dict[str, Metric]:
     return out
 
 
-def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
-    metrics: dict[str, Metric] = {}
-    for fn in tqdm(entries().values(), desc=NAME, file=sys.stderr, leave=False,
-              disable=None):
-        metrics.update(fn(params, quick))
-    return StudyResult(study=NAME, title=TITLE, quick=quick, seed=seed,
-                       params=dc.asdict(params), metrics=metrics)
+@register(NAME)
+class Bench(Study):
+    """One part per bench entry, each adding its figures to the metrics."""
 
+    TITLE = "Speed and memory of the models"
+    Params = Params
+    validate = staticmethod(validate)
 
-def main(argv=None) -> int:
-    return run_study(sys.modules[__name__], argv)
+    def parts(self):
+        return [functools.partial(self._measure, entry) for entry in entries().values()]
 
-
-if __name__ == "__main__":
-    sys.exit(main())
+    def _measure(self, entry: Callable) -> None:
+        self.metrics.update(entry(self.p, self.quick))
 
 
 def _chain_data(samples: int, states: int, inputs: int, seed: int = 0):

@@ -1,12 +1,10 @@
 """Study ``airway-attempt``: sizes, mannequin and cadaver first passes (Sec. 5.2.2-5.2.4)."""
 
 import dataclasses as dc
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
-from tqdm import tqdm
 
 from airway.anatomy import itg_estimate, load_population, sample_itg
 from airway.attempt import condition, provider, run_attempt
@@ -15,13 +13,12 @@ from airway.fast import fast_attempt
 from airway.sizing import coverage, nearest_size, tile_centers
 from airway.tissue import load_cadaver_set, load_mannequins, sample_cadaver
 from studies.airway_attempt.drawing import draw_state
-from studies.airway_attempt.params import Params
+from studies.airway_attempt.params import Params, validate
+from studies.framework import Study, register
 from studies.parallel import process_map
 from studies.plotting import new_figure, save, write_diagram
-from studies.report import ResultCollector, StudyResult
 
 NAME = "airway-attempt"
-TITLE = "Intubation attempts in a deformable-proxy airway: sizes, mannequins, cadavers (Ch. 5)"
 MANNEQUINS = ("trucorp_normal", "trucorp_difficult1", "trucorp_difficult2", "laerdal_normal",
               "laerdal_difficult")
 PAPER_MANNEQUIN = {"trucorp_normal": 20, "trucorp_difficult1": 19, "trucorp_difficult2": 18,
@@ -29,14 +26,6 @@ PAPER_MANNEQUIN = {"trucorp_normal": 20, "trucorp_difficult1": 19, "trucorp_diff
 MODES = ("success", "esophageal", "epiglottis_folded", "stuck_pressure_limit", "wrong_depth",
          "timeout")
 AT_LIMIT_KPA = 34.8
-
-
-def shrink(params: Params, quick: bool) -> Params:
-    if not quick:
-        return params
-    return dc.replace(params, attempts_per_mannequin=3,
-                      specimens={"full_body": 3, "bust": 1, "head": 1}, itg_draws=20000,
-                      window_sweep_cm=[-2.0, 1.5, 0.5], fast_bench_attempts=500)
 
 
 def attempt_job(job: dict) -> dict:
@@ -50,17 +39,32 @@ def _seed(seed: int, *key: int) -> np.random.SeedSequence:
     return np.random.SeedSequence(seed, spawn_key=tuple(key))
 
 
-class _Run(ResultCollector):
+@register(NAME)
+class _Run(Study):
+    TITLE = ("Intubation attempts in a deformable-proxy airway: sizes, mannequins, cadavers "
+             "(Ch. 5)")
+    Params = Params
+    PARTS = ("sizes", "window", "mannequins", "cadavers", "surrogate", "pictures")
+    validate = staticmethod(validate)
+
+    @staticmethod
+    def shrink(params: Params) -> Params:
+        """``--quick``: three attempts per mannequin, five cadavers, fewer draws."""
+        return dc.replace(params, attempts_per_mannequin=3,
+                          specimens={"full_body": 3, "bust": 1, "head": 1}, itg_draws=20000,
+                          window_sweep_cm=[-2.0, 1.5, 0.5], fast_bench_attempts=500)
+
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
-        super().__init__(out_dir)
-        self.p = shrink(params, quick)
-        self.quick, self.seed = quick, seed
+        super().__init__(params, quick, seed, out_dir)
         self.devices = load_devices()
         self.expert = provider(self.p.mannequin_provider)
         self.cadaver_provider = provider(self.p.cadaver_provider)
         self.clean = condition("clean")
         self.rows: list[dict] = []
         self.examples: dict = {}
+
+    def differences(self) -> str:
+        return _differences(self)
 
     # ----------------------------------------------------------- sizing
     def sizes(self):
@@ -441,15 +445,3 @@ def _differences(state: _Run) -> str:
         "a step before the next moves, so growth on the pump runs about 20 % below Q / A and "
         "the pressure a few kPa above the closed form Y + C / A + v / phi.",
     ])
-
-
-def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
-    """Computes every metric, figure and file of the study into ``out_dir``."""
-    state = _Run(params, quick, seed, out_dir)
-    for part in tqdm([state.sizes, state.window, state.mannequins, state.cadavers,
-                      state.surrogate, state.pictures], desc=NAME, file=sys.stderr,
-                     leave=False, disable=None):
-        part()
-    state.sections.append(("Where we differ from the dissertation, and why",
-                           _differences(state)))
-    return state.result(NAME, TITLE, quick, seed, params)

@@ -11,38 +11,42 @@ from pathlib import Path
 
 import numpy as np
 import yaml
-from tqdm import tqdm
 
 from airway import stats
 from airway.sweep import load_results, parse_sweep, run_sweep
-from studies.airway_sweep.params import Params
+from studies.airway_sweep.params import Params, validate
+from studies.framework import Study, register
 from studies.plotting import new_figure, save
-from studies.report import ResultCollector, StudyResult
 
 NAME = "airway-sweep"
-TITLE = "Airway success-rate sweeps: device size, placement, tissue, setting (Ch. 5)"
 ANCHORS = Path(__file__).parents[2] / "airway" / "params" / "anchors.yaml"
-
-
-def shrink(params: Params, quick: bool) -> Params:
-    if not quick:
-        return params
-    return dc.replace(params, attempts_per_cell=20, setting_attempts=100, resume_attempts=400,
-                      speedup_attempts=4)
 
 
 def cache_root() -> Path:
     return Path(os.environ.get("SOFTROBOTS_CACHE", Path("results") / ".cache")) / "airway-sweeps"
 
 
-class _Run(ResultCollector):
+@register(NAME)
+class _Run(Study):
+    TITLE = "Airway success-rate sweeps: device size, placement, tissue, setting (Ch. 5)"
+    Params = Params
+    PARTS = ("maps", "odds", "settings", "engine")
+    validate = staticmethod(validate)
+
+    @staticmethod
+    def shrink(params: Params) -> Params:
+        """``--quick``: fewer attempts per cell, setting, resume and speed-up check."""
+        return dc.replace(params, attempts_per_cell=20, setting_attempts=100,
+                          resume_attempts=400, speedup_attempts=4)
+
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
-        super().__init__(out_dir)
-        self.p = shrink(params, quick)
-        self.quick, self.seed = quick, seed
+        super().__init__(params, quick, seed, out_dir)
         self.anchors = yaml.safe_load(ANCHORS.read_text())
         self.fast_time = 0.0
         self.fast_count = 0
+
+    def differences(self) -> str:
+        return _differences(self)
 
     def sweep(self, name: str, base: dict, factors: dict, attempts: int, fidelity="fast",
               batch=200, workers=None):
@@ -270,13 +274,3 @@ def _differences(state: _Run) -> str:
         "- The speed-up from 1 to 2 workers includes the cluster's start-up and is bounded "
         "by the machine's cores.",
     ])
-
-
-def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
-    state = _Run(params, quick, seed, out_dir)
-    for part in tqdm([state.maps, state.odds, state.settings, state.engine], desc=NAME,
-                     file=sys.stderr, leave=False, disable=None):
-        part()
-    state.sections.append(("Where we differ from the dissertation, and why",
-                           _differences(state)))
-    return state.result(NAME, TITLE, quick, seed, params)

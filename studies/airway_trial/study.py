@@ -28,21 +28,14 @@ from airway.attempt import load_providers
 from airway.device import load_devices, make_device
 from airway.fast import fast_attempt, load_fast_params
 from airway.tissue import load_cadaver_set, sample_cadaver
-from studies.airway_trial.params import Params
+from studies.airway_trial.params import Params, validate
+from studies.framework import Study, register
 from studies.plotting import new_figure, save
-from studies.report import ResultCollector, StudyResult
 
 NAME = "airway-trial"
-TITLE = "The head-to-head cadaver trial of Sec. 5.2.6, emulated and replicated (Ch. 5)"
 ANCHORS = Path(__file__).parents[2] / "airway" / "params" / "anchors.yaml"
 CLASSES = [(m, t, b, o) for m in (True, False) for t in (True, False) for b in (True, False)
            for o in (True, False)]  # Table 5.3: the full 2^4 design
-
-
-def shrink(params: Params, quick: bool) -> Params:
-    if not quick:
-        return params
-    return dc.replace(params, replicates=20, scale_factors=[1, 4], scale_replicates=10)
 
 
 class Trial:
@@ -128,12 +121,24 @@ def summarize(rows: list[dict], alpha: float) -> dict:
                 gap_trad=t[expert].mean() - t[~expert].mean(), n=len(rows))
 
 
-class _Run(ResultCollector):
+@register(NAME)
+class _Run(Study):
+    TITLE = "The head-to-head cadaver trial of Sec. 5.2.6, emulated and replicated (Ch. 5)"
+    Params = Params
+    PARTS = ("headline", "power")
+    validate = staticmethod(validate)
+
+    @staticmethod
+    def shrink(params: Params) -> Params:
+        """``--quick``: fewer replicated trials and trial sizes."""
+        return dc.replace(params, replicates=20, scale_factors=[1, 4], scale_replicates=10)
+
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
-        super().__init__(out_dir)
-        self.p = shrink(params, quick)
-        self.seed = seed
+        super().__init__(params, quick, seed, out_dir)
         self.trial = Trial(self.p)
+
+    def differences(self) -> str:
+        return _differences(self)
 
     def headline(self):
         rows = self.trial.run(np.random.SeedSequence(self.seed, spawn_key=(0,)))
@@ -217,13 +222,3 @@ def _differences(state: _Run) -> str:
         "- The device arm uses the closed-form surrogate of the Drake attempt so that "
         "hundreds of trials can be replicated.",
     ])
-
-
-def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
-    state = _Run(params, quick, seed, out_dir)
-    for part in tqdm([state.headline, state.power], desc=NAME, file=sys.stderr, leave=False,
-                     disable=None):
-        part()
-    state.sections.append(("Where we differ from the dissertation, and why",
-                           _differences(state)))
-    return state.result(NAME, TITLE, quick, seed, params)

@@ -1,12 +1,10 @@
 """Study ``arm-control``: Koopman-LQR with the static pregain on the simulated arms (Sec. 4.3)."""
 
 import dataclasses as dc
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
-from tqdm import tqdm
 
 from controllers.arm_loop import ClosedLoopSimulation
 from controllers.koopman import Observables, from_arm_record, split_samples, static_data
@@ -15,14 +13,13 @@ from controllers.linearized_lqr import LinearizedLqr, linearize_arm
 from plants.arm.params import ARM_PARAMS_FILE, load_arm
 from plants.arm.sensors import tip_tangent_angle_deg
 from studies import episode_cache
-from studies.arm_control.params import Params
+from studies.arm_control.params import Params, validate
 from studies.closed_loop_runs import LoopRun, run_all
 from studies.episode_cache import EpisodeJob
+from studies.framework import Study, register
 from studies.plotting import new_figure, save, write_diagram
-from studies.report import ResultCollector, StudyResult
 
 NAME = "arm-control"
-TITLE = "Koopman-LQR with the static Koopman pregain on the soft arms (Ch. 4)"
 
 
 def robot1_controller(params: Params, quick: bool, seed: int):
@@ -30,32 +27,34 @@ def robot1_controller(params: Params, quick: bool, seed: int):
 
     For studies that build on this one (catch and throw); the data come from the cache.
     """
-    state = _Run(dc.replace(params, robot2=False), quick, seed, Path("."))
+    params = dc.replace(params, robot2=False)
+    state = _Run(_Run.shrink(params) if quick else params, quick, seed, Path("."))
     return (state.arms["robot1"], state.markers["robot1"],
             state.design("robot1", state.p.dissertation), state.bowls["robot1"])
 
 
-def shrink(params: Params, quick: bool) -> Params:
-    """The parameters a run uses: ``--quick`` keeps every path on a minute of data."""
-    if not quick:
-        return params
-    t = dc.replace(params.training, steps=16, hold_s=3.0, settle_s=0.5)
-    return dc.replace(
-        params, training=t, robot1_training_episodes=2,
-        dissertation=dc.replace(params.dissertation, training_minutes=0.8),
-        improved=dc.replace(params.improved, training_minutes=0.8),
-        circle_radii_mm=[180], circle_frequencies_hz=[0.5, 1.1], circle_min_s=2.0,
-        circle_hold_s=1.0, baseline_frequencies_hz=[1.1], pointing_targets=2,
-        pointing_hold_s=2.0, sweep_delays=[0, 2], sweep_minutes=[0.4, 0.8],
-        disturbance_gap_s=1.5, moving_duration_s=3.0)
+@register(NAME)
+class _Run(Study):
+    TITLE = "Koopman-LQR with the static Koopman pregain on the soft arms (Ch. 4)"
+    Params = Params
+    validate = staticmethod(validate)
 
+    @staticmethod
+    def shrink(params: Params) -> Params:
+        """``--quick``: every path on a minute of data."""
+        t = dc.replace(params.training, steps=16, hold_s=3.0, settle_s=0.5)
+        return dc.replace(
+            params, training=t, robot1_training_episodes=2,
+            dissertation=dc.replace(params.dissertation, training_minutes=0.8),
+            improved=dc.replace(params.improved, training_minutes=0.8),
+            circle_radii_mm=[180], circle_frequencies_hz=[0.5, 1.1], circle_min_s=2.0,
+            circle_hold_s=1.0, baseline_frequencies_hz=[1.1], pointing_targets=2,
+            pointing_hold_s=2.0, sweep_delays=[0, 2], sweep_minutes=[0.4, 0.8],
+            disturbance_gap_s=1.5, moving_duration_s=3.0)
 
-class _Run(ResultCollector):
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
-        super().__init__(out_dir)
-        self.p = p = shrink(params, quick)
-        self.quick = quick
-        self.seed = seed
+        super().__init__(params, quick, seed, out_dir)
+        p = self.p
         arms_file = params.arms_file or ARM_PARAMS_FILE
         self.arms = {"robot1": load_arm("robot1", arms_file), "robot2": load_arm("robot2",
                                                                                  arms_file)}
@@ -76,6 +75,14 @@ class _Run(ResultCollector):
             self.train["robot2"] = [from_arm_record(records[-1], name="robot2")]
         self.bowls = {name: self._bowl(name) for name in self.train}
         self.rng = np.random.default_rng(seed)
+
+    def parts(self):
+        robot2 = [self.robot2] if self.p.robot2 else []
+        return [self.designs, self.circles, self.baselines, self.linearization, self.sweep,
+                self.disturbance, *robot2, self.moving, self.recording]
+
+    def differences(self) -> str:
+        return _differences(self)
 
     # Helpers ----------------------------------------------------------
     def _episodes(self, arm_name, minutes):
@@ -590,18 +597,3 @@ def _differences(state: _Run) -> str:
         f"holds static targets: {yes('linearization_lqr_stable')}. That is the optimistic "
         "version: the real arm had only markers and no model of its state.",
     ])
-
-
-def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
-    """Computes every metric, figure and file of the study into ``out_dir``."""
-    state = _Run(params, quick, seed, out_dir)
-    parts = [state.designs, state.circles, state.baselines, state.linearization, state.sweep,
-             state.disturbance]
-    if state.p.robot2:
-        parts.append(state.robot2)
-    parts += [state.moving, state.recording]
-    for part in tqdm(parts, desc=NAME, file=sys.stderr, leave=False, disable=None):
-        part()
-    state.sections.append(("Where we differ from the dissertation, and why",
-                           _differences(state)))
-    return state.result(NAME, TITLE, quick, seed, params)

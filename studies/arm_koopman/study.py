@@ -32,26 +32,12 @@ from controllers.koopman import (
 from plants.arm.params import ARM_PARAMS_FILE, load_arm
 from plants.arm.sensors import tip_tangent_angle_deg
 from studies import episode_cache
-from studies.arm_koopman.params import Params
+from studies.arm_koopman.params import Params, validate
 from studies.episode_cache import EpisodeJob
+from studies.framework import Study, register
 from studies.plotting import new_figure, save
-from studies.report import ResultCollector, StudyResult
 
 NAME = "arm-koopman"
-TITLE = "Koopman models of the soft arms: observables, modes, static operator (Ch. 4)"
-
-
-def shrink(params: Params, quick: bool) -> Params:
-    """The parameters a run uses: ``--quick`` keeps every path on minutes of data."""
-    if not quick:
-        return params
-    t = dc.replace(params.training, steps=8, hold_s=3.0, settle_s=0.5)
-    return dc.replace(
-        params, training=t, robot2_validation_s=20.0,
-        sample_counts=[300, 600, 1400], monomial_orders=[1, 2, 3], delays=[0, 1, 2, 4],
-        early_delays=4, reduced_modes=12, sweep_delays=[0, 1, 2, 3],
-        minutes=[0.2, 0.4, 0.8], control_minutes=0.4,
-        circle_frequencies_hz=[0.4, 1.1], circle_cycles=1.0, circle_lead_s=1.0)
 
 
 def data_jobs(params: Params, seed: int) -> dict[str, list[EpisodeJob]]:
@@ -107,11 +93,27 @@ def _fit(episodes, obs, dt):
         return fit_hdmdc(episodes, obs, dt)
 
 
-class _Run(ResultCollector):
+@register(NAME)
+class _Run(Study):
+    TITLE = "Koopman models of the soft arms: observables, modes, static operator (Ch. 4)"
+    Params = Params
+    PARTS = ("observables_sweep", "spectra", "reduced", "delays_and_minutes", "reconstruction",
+             "static_and_timing")
+    validate = staticmethod(validate)
+
+    @staticmethod
+    def shrink(params: Params) -> Params:
+        """``--quick``: every path on minutes of data."""
+        t = dc.replace(params.training, steps=8, hold_s=3.0, settle_s=0.5)
+        return dc.replace(
+            params, training=t, robot2_validation_s=20.0,
+            sample_counts=[300, 600, 1400], monomial_orders=[1, 2, 3], delays=[0, 1, 2, 4],
+            early_delays=4, reduced_modes=12, sweep_delays=[0, 1, 2, 3],
+            minutes=[0.2, 0.4, 0.8], control_minutes=0.4,
+            circle_frequencies_hz=[0.4, 1.1], circle_cycles=1.0, circle_lead_s=1.0)
+
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
-        super().__init__(out_dir)
-        self.p = shrink(params, quick)
-        self.quick = quick
+        super().__init__(params, quick, seed, out_dir)
         arms_file = params.arms_file or ARM_PARAMS_FILE
         self.r1 = load_arm("robot1", arms_file)
         self.r2 = load_arm("robot2", arms_file)
@@ -132,6 +134,9 @@ class _Run(ResultCollector):
         self.control_samples = int(round(self.p.control_minutes * per_minute))
         self.control_train = split_samples(self.r1_train, self.control_samples, self.min_len)
         self.floor = self.p.step_floor_mm * 1e-3
+
+    def differences(self) -> str:
+        return _differences(self)
 
     # Sec. 4.2.6 error on Robot 2's validation data.
     def _early_error(self, model, valid=None):
@@ -522,15 +527,3 @@ def _differences(state: _Run) -> str:
         f"{v['pipeline_time_s']:.3f} s here for 18,000 samples of 12 marker coordinates "
         "(the dissertation: under 1 s and about 3 s).",
     ])
-
-
-def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
-    """Computes every metric, figure and file of the study into ``out_dir``."""
-    state = _Run(params, quick, seed, out_dir)
-    parts = [state.observables_sweep, state.spectra, state.reduced, state.delays_and_minutes,
-             state.reconstruction, state.static_and_timing]
-    for part in tqdm(parts, desc=NAME, file=sys.stderr, leave=False, disable=None):
-        part()
-    state.sections.append(("Where we differ from the dissertation, and why",
-                           _differences(state)))
-    return state.result(NAME, TITLE, quick, seed, params)

@@ -6,12 +6,10 @@ bending modes from the physical parameters, five minutes of step training
 data (saved), a Gaussian-sum excitation, a Meshcat replay and the diagram.
 """
 
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
-from tqdm import tqdm
 
 from plants.arm.calibration import full_actuation, steady_pose
 from plants.arm.muscles import valve_pressure
@@ -21,25 +19,30 @@ from plants.arm.simulation import ArmSimulation
 from plants.arm.training import gaussian_episode, step_episode
 from plants.common.units import KPA
 from studies.arm_plant.data import save_episode
-from studies.arm_plant.params import Params
+from studies.arm_plant.params import Params, validate
+from studies.framework import Study, register
 from studies.plotting import new_figure, save, write_diagram
-from studies.report import ResultCollector, StudyResult
 
 NAME = "arm-plant"
-TITLE = "Pneumatic soft arms in Drake: plants, sensors, training data (Ch. 4)"
 ROBOTS = ("robot1", "robot2")
 
 
-class _Run(ResultCollector):
+@register(NAME)
+class _Run(Study):
+    TITLE = "Pneumatic soft arms in Drake: plants, sensors, training data (Ch. 4)"
+    Params = Params
+    PARTS = ("modes", "poses", "static_map", "steps", "training", "recording")
+    validate = staticmethod(validate)
+
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
-        super().__init__(out_dir)
-        self.p = params
-        self.quick = quick
-        self.seed = seed
+        super().__init__(params, quick, seed, out_dir)
         arms_file = params.arms_file or ARM_PARAMS_FILE
         self.arms = {name: load_arm(name, arms_file) for name in ROBOTS}
         self.markers = {"robot1": params.robot1_markers, "robot2": params.robot2_markers}
         self.settle = params.settle_s / (2 if quick else 1)
+
+    def differences(self) -> str:
+        return _differences(self)
 
     def poses(self):
         fig, axes = new_figure(ncols=2, width=5.0, height=5.0)
@@ -262,15 +265,3 @@ def _differences(state: _Run) -> str:
         f"{v['r1_peak_tip_accel_mps2']:.0f} m/s^2 for Robot 1: an uncontrolled full step on "
         "a light arm. The text's 11.6 m/s^2 is a closed-loop figure, not comparable.",
     ])
-
-
-def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
-    """Computes every metric, figure and file of the study into ``out_dir``."""
-    state = _Run(params, quick, seed, out_dir)
-    parts = [state.modes, state.poses, state.static_map, state.steps, state.training,
-             state.recording]
-    for part in tqdm(parts, desc=NAME, file=sys.stderr, leave=False, disable=None):
-        part()
-    state.sections.append(("Where we differ from the dissertation, and why",
-                           _differences(state)))
-    return state.result(NAME, TITLE, quick, seed, params)

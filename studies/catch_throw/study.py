@@ -1,35 +1,24 @@
 """Study ``catch-throw``: catching a swinging ball and throwing it into two bins (Sec. 4.3.3)."""
 
 import dataclasses as dc
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 from pydrake.common.yaml import yaml_load_typed
-from tqdm import tqdm
 
 from controllers.arm_loop import ClosedLoopSimulation
 from controllers.catch import intercept, predict_pendulum
 from controllers.throw import plan_throw
 from plants.arm.ball_scene import MakeArmWithBall, set_ball
 from plants.arm.simulation import ArmSimulation, ArmSimulationError
-from studies import arm_control
 from studies.arm_control.study import robot1_controller
-from studies.catch_throw.params import Params
+from studies.catch_throw.params import Params, validate
+from studies.framework import Study, register, study_class
 from studies.parallel import process_map
 from studies.plotting import new_figure, save
-from studies.report import ResultCollector, StudyResult
 
 NAME = "catch-throw"
-TITLE = "Catching a swinging ball and throwing it into bins with Koopman models (Ch. 4)"
-
-
-def shrink(params: Params, quick: bool) -> Params:
-    if not quick:
-        return params
-    return dc.replace(params, catch_trials=2, throw_trials=1, catch_s=2.5, max_corrections=2,
-                      horizon_steps=24)
 
 
 @dc.dataclass
@@ -186,19 +175,32 @@ def run_throw(trial: ThrowTrial) -> dict:
                        f"{p.max_corrections} corrections", iterations=p.max_corrections)
 
 
-class _Run(ResultCollector):
+@register(NAME)
+class _Run(Study):
+    TITLE = "Catching a swinging ball and throwing it into bins with Koopman models (Ch. 4)"
+    Params = Params
+    PARTS = ("catches", "throws", "recordings")
+    validate = staticmethod(validate)
+
+    @staticmethod
+    def shrink(params: Params) -> Params:
+        """``--quick``: two catches, one throw, shorter plans."""
+        return dc.replace(params, catch_trials=2, throw_trials=1, catch_s=2.5,
+                          max_corrections=2, horizon_steps=24)
+
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
-        super().__init__(out_dir)
-        self.p = shrink(params, quick)
-        self.quick = quick
-        self.seed = seed
-        control_file = params.control_params or arm_control.DEFAULT_PARAMS
-        control = yaml_load_typed(schema=arm_control.Params, filename=str(control_file))
-        arm_control.validate(control)
+        super().__init__(params, quick, seed, out_dir)
+        control_study = study_class("arm-control")
+        control_file = params.control_params or control_study.DEFAULT_PARAMS
+        control = yaml_load_typed(schema=control_study.Params, filename=str(control_file))
+        control_study.validate(control)
         start = time.perf_counter()
         self.arm, self.markers, self.design, self.bowl = robot1_controller(control, quick, seed)
         self.setup_s = time.perf_counter() - start
         self.rng = np.random.default_rng(seed)
+
+    def differences(self) -> str:
+        return _differences(self)
 
     def swing(self, direction: int):
         """Pivot, start position and velocity of a randomized swing (direction 1: along y,
@@ -379,14 +381,3 @@ def _differences(state: _Run) -> str:
         "intercept before the ball and waits there, so these catches test the prediction and "
         "the placement more than the arm's speed.",
     ])
-
-
-def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
-    """Computes every metric, figure and file of the study into ``out_dir``."""
-    state = _Run(params, quick, seed, out_dir)
-    for part in tqdm([state.catches, state.throws, state.recordings], desc=NAME,
-                     file=sys.stderr, leave=False, disable=None):
-        part()
-    state.sections.append(("Where we differ from the dissertation, and why",
-                           _differences(state)))
-    return state.result(NAME, TITLE, quick, seed, params)

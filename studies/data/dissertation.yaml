@@ -5,14 +5,20 @@
 # Each entry may say how a row is judged (studies/report.py, row_status):
 #   tolerance: relative difference still counted as reproduced (default 0.10);
 #   bound: upper | lower, when the text states a limit ("under 30 s", "up to 3 m");
-#   not_reproducible: why the text does not allow the number to be recomputed.
+#   not_reproducible: why the text does not allow the number to be recomputed;
+#   status: what agreement means when it was put in by hand (default: the row
+#     is a prediction, and agreement reads "reproduced"):
+#       calibrated       a parameter was fitted to this same printed number;
+#       by construction  the row cannot differ (a definition, a closed form's
+#                        exponent, a limit the model enforces);
+#       target           the printed number is a design target or requirement.
 
 vine-environment:
   capstan_mu_15g: {paper: 0.222, source: "Sec. 2.4.1"}
   capstan_mu_20g: {paper: 0.245, source: "Sec. 2.4.1"}
   capstan_mu_mean: {paper: 0.234, source: "Sec. 2.4.1"}
   tail_tension_0g_n: {paper: 0.0824, source: "Sec. 2.4.1"}
-  axial_pcr_25cm_kpa: {paper: 27.689, source: "Table 2.2, measured mean"}
+  axial_pcr_25cm_kpa: {paper: 27.689, source: "Table 2.2, measured mean", status: calibrated}  # wall thickness fitted to this measured row
   axial_pcr_printed_25cm_kpa: {paper: 29.418, source: "Table 2.2, predicted", not_reproducible: "the printed prediction does not follow eq. 2.9 with one wall thickness (it falls like L^-1.6, the equation like L^-2)"}
   scale_lowest_pressure_diameter_cm: {paper: 2.4, source: "Sec. 2.5.2"}
   scale_4p86_bursts_at_first_buckle: {paper: true, source: "Sec. 2.5.2, Fig. 2.9"}
@@ -24,12 +30,13 @@ vine-environment:
 srm:
   spool_diameter_mm_for_2p4m: {paper: 42, source: "Sec. 3.5.1"}
   spool_length_m_42mm: {paper: 3, source: "Sec. 3.5.2 (reel of up to 3 m)", bound: upper}
-  min_robot_diameter_mm: {paper: 68, source: "Sec. 3.5.1"}
-  reel_torque_nm: {paper: 0.30, source: "Sec. 3.5.1"}
-  steer_torque_nm: {paper: 0.84, source: "Sec. 3.5.1"}
-  spool_length_scaling_exponent: {paper: 2, source: "Sec. 3.5.1 (L ~ r^2)"}
+  min_robot_diameter_mm: {paper: 68, source: "Sec. 3.5.1", status: calibrated}  # frame allowance = 68 - 42 mm
+  # P_max is back-solved so that both torque specifications hold at 68 mm.
+  reel_torque_nm: {paper: 0.30, source: "Sec. 3.5.1", status: calibrated}
+  steer_torque_nm: {paper: 0.84, source: "Sec. 3.5.1", status: calibrated}
+  spool_length_scaling_exponent: {paper: 2, source: "Sec. 3.5.1 (L ~ r^2)", status: by construction}  # closed form
   reel_torque_scaling_exponent: {paper: 3, source: "Sec. 3.5.1 (~ r^3)"}
-  steer_torque_scaling_exponent: {paper: 3, source: "Sec. 3.5.1 (~ r^3)"}
+  steer_torque_scaling_exponent: {paper: 3, source: "Sec. 3.5.1 (~ r^3)", status: by construction}  # pi P r^3
   srm_advance_threshold_kpa: {paper: 0.41, source: "Sec. 3.6.3, predicted; measured 0.39 +/- 0.04"}
   srm_advance_threshold_sd_kpa: {paper: 0.04, source: "Sec. 3.6.3, SD of the measured threshold"}
   peg_pressure_ratio_srm_630deg: {paper: 1, source: "Sec. 3.6.1, Fig. 3.6 (roughly constant)"}
@@ -45,11 +52,12 @@ vine-sim:
   retraction_base_reel_buckles: {paper: true, source: "Sec. 3.2 (ref. 68)"}
 
 arm-plant:
-  r1_max_curvature_deg: {paper: 110, source: "Sec. 4.3.5"}
-  r2_max_curvature_deg: {paper: 180, source: "Sec. 4.3.5"}
+  # Each arm's muscle force factor is fitted to its stated curvature.
+  r1_max_curvature_deg: {paper: 110, source: "Sec. 4.3.5", status: calibrated}
+  r2_max_curvature_deg: {paper: 180, source: "Sec. 4.3.5", status: calibrated}
   r1_time_to_max_deflection_s: {paper: 0.5, source: "Fig. 4.7 (under half a second)", bound: upper}
   r2_time_to_max_deflection_s: {paper: 0.5, source: "Fig. 4.7 (under half a second)", bound: upper}
-  training_samples_5min: {paper: 18000, source: "Sec. 4.3.1"}
+  training_samples_5min: {paper: 18000, source: "Sec. 4.3.1", status: by construction}  # 60 Hz x 300 s
 
 arm-koopman:
   r2_delays_help: {paper: true, source: "Sec. 4.2.6, Fig. 4.5"}
@@ -58,9 +66,10 @@ arm-koopman:
   delay_error_monotone_to_5: {paper: true, source: "Fig. 4.13A"}
   monomial_best_gain_pct: {paper: 0, source: "Fig. 4.13A (no improvement to order 4)"}
   minutes_to_converge: {paper: 1, source: "Fig. 4.13A"}
-  circle_deflection_low_deg: {paper: 15, source: "App. A, Fig. A.2"}
-  circle_deflection_medium_deg: {paper: 25, source: "App. A, Fig. A.2"}
-  circle_deflection_high_deg: {paper: 110, source: "App. A, Fig. A.2"}
+  # The circle amplitudes are chosen for these deflections (arm_koopman.yaml).
+  circle_deflection_low_deg: {paper: 15, source: "App. A, Fig. A.2", status: calibrated}
+  circle_deflection_medium_deg: {paper: 25, source: "App. A, Fig. A.2", status: calibrated}
+  circle_deflection_high_deg: {paper: 110, source: "App. A, Fig. A.2", status: calibrated}
   fit_time_s: {paper: 0.5, source: "Abstract of Sec. 4.3 (as little as 0.5 s; under 1 s)", bound: upper}
   pipeline_time_s: {paper: 3, source: "Movie S4 (model and controller, about 3 s)", bound: upper}
 
@@ -78,7 +87,7 @@ arm-control:
 
 airway-attempt:
   size_centers_cm: {paper: null, source: "Fig. 5.2 (three sizes; centres not printed)"}
-  size_coverage: {paper: 0.997, source: "Sec. 5.2.2 (three sigma of adults)", bound: lower}
+  size_coverage: {paper: 0.997, source: "Sec. 5.2.2 (three sigma of adults)", bound: lower, status: target}
   branch_window_half_cm: {paper: 1.5, source: "Sec. 5.2.2 (within +/-1.5 cm of the tracheal opening, mannequin average)"}
   mannequin_fps_trucorp_normal: {paper: 1.0, source: "Table 5.1 (20/20)"}
   mannequin_fps_trucorp_difficult1: {paper: 0.95, source: "Table 5.1 (19/20)"}
@@ -87,14 +96,14 @@ airway-attempt:
   mannequin_fps_laerdal_difficult: {paper: 0.95, source: "Table 5.1 (19/20)"}
   mannequin_fps_mean: {paper: 0.94, source: "Table 5.1"}
   fastest_time_s_mannequin: {paper: 6, source: "Sec. 5.2.2 (successes in as little as 6 s)", bound: upper}
-  successes_over_35kpa: {paper: 0, source: "Sec. 5.2.2 (all successes under the 35 kPa hand pump)"}
+  successes_over_35kpa: {paper: 0, source: "Sec. 5.2.2 (all successes under the 35 kPa hand pump)", status: by construction}  # the pump cannot exceed its limit
   cadaver_fps_design1: {paper: 0.667, source: "Sec. 5.2.3 (early cadaver tests of the mannequin design: 4 of 6)"}
   cadaver_fps_design2: {paper: 0.871, source: "Table 5.2 (27/31; broadened success)"}
   median_time_s_design2: {paper: 30, source: "Sec. 5.2.3 (under 30 s to deploy on average)", bound: upper}
 
 airway-sweep:
-  weighted_average_fps_target: {paper: 0.93, source: "eq. 5.1 (0.88 x 0.95 + 0.08 x 0.85 + 0.04 x 0.65)"}
-  device_weighted_fps: {paper: 0.93, source: "eq. 5.1 (the device's target)"}
-  resume_lost_attempts: {paper: 0, source: "requirement (issue), not the dissertation"}
-  resume_duplicate_attempts: {paper: 0, source: "requirement (issue), not the dissertation"}
-  worker_count_invariant: {paper: true, source: "requirement (issue), not the dissertation"}
+  weighted_average_fps_target: {paper: 0.93, source: "eq. 5.1 (0.88 x 0.95 + 0.08 x 0.85 + 0.04 x 0.65)", status: target}
+  device_weighted_fps: {paper: 0.93, source: "eq. 5.1 (the device's target)", status: target}
+  resume_lost_attempts: {paper: 0, source: "requirement (issue), not the dissertation", status: target}
+  resume_duplicate_attempts: {paper: 0, source: "requirement (issue), not the dissertation", status: target}
+  worker_count_invariant: {paper: true, source: "requirement (issue), not the dissertation", status: target}

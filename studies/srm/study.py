@@ -38,8 +38,8 @@ from plants.vine.srm import (
     spool_radius_for_length,
     steering_torque,
 )
-from studies.plotting import new_figure, save
 from studies.framework import Study, register
+from studies.plotting import new_figure, save
 from studies.srm.params import Params, validate
 from studies.vine_environment.constants import tail_constants
 

@@ -36,8 +36,8 @@ from plants.vine.path import (
     required_pressure,
     tail_tension,
 )
-from studies.plotting import new_figure, save
 from studies.framework import Study, register
+from studies.plotting import new_figure, save
 from studies.report import format_value, load_dissertation_numbers
 from studies.vine_environment.params import Params, validate
 

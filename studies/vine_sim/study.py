@@ -8,27 +8,24 @@ with an SRM and with a base reel, and tip poses against the PRP kinematics
 """
 
 import dataclasses as dc
-import sys
 from pathlib import Path
 
 import numpy as np
 from matplotlib.patches import Circle
 from pydrake.common.yaml import yaml_load_typed
-from tqdm import tqdm
 
 from plants.common.units import CM, KPA
 from plants.vine.buckling import theta_min
 from plants.vine.plant_params import Scenario, VinePlantParams
 from plants.vine.simulation import VineSimulation
+from studies.framework import Study, register
 from studies.plotting import new_figure, save, write_diagram
-from studies.report import ResultCollector, StudyResult
 from studies.vine_environment.constants import tail_constants
 from studies.vine_sim import experiments as ex
-from studies.vine_sim.params import Params
+from studies.vine_sim.params import Params, validate
 
 PARAMS_DIR = Path(__file__).parents[1] / "params"
 NAME = "vine-sim"
-TITLE = "Drake vine robot with SRM against the closed forms (Ch. 2-3)"
 
 
 def robots(params: Params) -> tuple[VinePlantParams, VinePlantParams]:
@@ -43,13 +40,18 @@ def robots(params: Params) -> tuple[VinePlantParams, VinePlantParams]:
     return ldpe, srm
 
 
-class _Run(ResultCollector):
+@register(NAME)
+class _Run(Study):
     """State shared by the experiments of one study run."""
 
-    def __init__(self, params: Params, quick: bool, out_dir: Path):
-        super().__init__(out_dir)
-        self.p = params
-        self.quick = quick
+    TITLE = "Drake vine robot with SRM against the closed forms (Ch. 2-3)"
+    Params = Params
+    PARTS = ("wrap", "transverse", "peg_course", "srm_threshold", "retraction", "workspace",
+             "sequence", "speed", "recording")
+    validate = staticmethod(validate)
+
+    def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
+        super().__init__(params, quick, seed, out_dir)
         self.ldpe, self.srm = robots(params)
         self.base = dc.replace(self.srm, reel="base")
 
@@ -301,13 +303,3 @@ class _Run(ResultCollector):
             f"- Meshcat replay of the SRM robot on {rec.pegs} pegs: "
             "[peg_course_replay.html](peg_course_replay.html) (self-contained page).\n"
             f"- Drake system diagram: {svg}; Graphviz source [diagram.dot](diagram.dot).")))
-
-
-def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
-    """Runs every experiment and writes figures, the replay and the diagram into ``out_dir``."""
-    state = _Run(params, quick, out_dir)
-    parts = [state.wrap, state.transverse, state.peg_course, state.srm_threshold,
-             state.retraction, state.workspace, state.sequence, state.speed, state.recording]
-    for part in tqdm(parts, desc=NAME, file=sys.stderr, leave=False, disable=None):
-        part()
-    return state.result(NAME, TITLE, quick, seed, params)

@@ -2,7 +2,7 @@ import json
 
 import pytest
 
-from studies import arm_control
+from studies.cli import main
 
 REQUIRED = [
     "circle_rms_pct_radius_max", "circle_rms_mm", "peak_tip_speed_mps", "peak_tip_accel_mps2",
@@ -16,7 +16,7 @@ REQUIRED = [
 @pytest.fixture(scope="module")
 def quick_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("control") / "out"
-    assert arm_control.main(["--quick", "--out", str(out)]) == 0
+    assert main(["run", "arm-control", "--quick", "--out", str(out)]) == 0
     return out, json.loads((out / "summary.json").read_text())
 
 
@@ -38,6 +38,6 @@ def test_summary(quick_run):
 def test_bad_params(tmp_path, capsys):
     params = tmp_path / "p.yaml"
     params.write_text("improved: {r: -1.0}\n")
-    assert arm_control.main(["--quick", "--out", str(tmp_path / "o"), "--params",
+    assert main(["run", "arm-control", "--quick", "--out", str(tmp_path / "o"), "--params",
                              str(params)]) == 2
     assert "improved.r" in capsys.readouterr().err

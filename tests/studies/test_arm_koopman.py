@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from controllers.koopman import KoopmanModel
-from studies import arm_koopman
+from studies.cli import main
 
 REQUIRED = [
     "erms_state_only_pct", "erms_delay2_pct", "erms_delay5_pct", "erms_delay10_pct",
@@ -16,7 +16,7 @@ REQUIRED = [
 @pytest.fixture(scope="module")
 def quick_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("koopman") / "out"
-    assert arm_koopman.main(["--quick", "--out", str(out), "--seed", "1"]) == 0
+    assert main(["run", "arm-koopman", "--quick", "--out", str(out), "--seed", "1"]) == 0
     return out, json.loads((out / "summary.json").read_text())
 
 
@@ -41,6 +41,6 @@ def test_summary(quick_run):
 def test_bad_params(tmp_path, capsys):
     params = tmp_path / "p.yaml"
     params.write_text("minutes: [1, 50]\n")
-    assert arm_koopman.main(["--quick", "--out", str(tmp_path / "o"), "--params",
+    assert main(["run", "arm-koopman", "--quick", "--out", str(tmp_path / "o"), "--params",
                              str(params)]) == 2
     assert "minutes" in capsys.readouterr().err

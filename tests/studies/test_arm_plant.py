@@ -3,8 +3,8 @@ import json
 import numpy as np
 import pytest
 
-from studies import arm_plant
 from studies.arm_plant.data import load_episode
+from studies.cli import main
 
 REQUIRED = [
     "r1_max_curvature_deg", "r2_max_curvature_deg", "r1_first_mode_hz", "r2_first_mode_hz",
@@ -16,7 +16,7 @@ REQUIRED = [
 @pytest.fixture(scope="module")
 def quick_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("arm") / "out"
-    assert arm_plant.main(["--quick", "--out", str(out), "--seed", "2"]) == 0
+    assert main(["run", "arm-plant", "--quick", "--out", str(out), "--seed", "2"]) == 0
     return out, json.loads((out / "summary.json").read_text())
 
 
@@ -47,5 +47,6 @@ def test_training_file_and_replay(quick_run):
 def test_bad_co_contraction(tmp_path, capsys):
     params = tmp_path / "p.yaml"
     params.write_text("training:\n  co_contraction: sometimes\n")
-    assert arm_plant.main(["--quick", "--out", str(tmp_path / "o"), "--params", str(params)]) == 2
+    assert main(["run", "arm-plant", "--quick", "--out", str(tmp_path / "o"),
+                 "--params", str(params)]) == 2
     assert "training.co_contraction" in capsys.readouterr().err

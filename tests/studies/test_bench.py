@@ -1,6 +1,7 @@
 import json
 
 from studies import bench
+from studies.cli import main
 
 
 def test_registry_has_the_composite_entry():
@@ -11,7 +12,7 @@ def test_registry_has_the_composite_entry():
 
 def test_quick_bench(tmp_path):
     out = tmp_path / "bench"
-    assert bench.main(["--quick", "--out", str(out)]) == 0
+    assert main(["run", "bench", "--quick", "--out", str(out)]) == 0
     metrics = json.loads((out / "summary.json").read_text())["metrics"]
     assert metrics["composite_evals_per_s"]["value"] > 0
     assert metrics["composite_evals_per_s"]["unit"] == "1/s"

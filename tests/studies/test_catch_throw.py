@@ -1,6 +1,6 @@
 import json
 
-from studies import catch_throw
+from studies.cli import main
 
 REQUIRED = ["catch_success_rate_dir1", "catch_success_rate_dir2", "throw_success_rate_bin1",
             "throw_success_rate_bin2", "throw_landing_error_mm_median", "throw_optimization_s",
@@ -9,7 +9,7 @@ REQUIRED = ["catch_success_rate_dir1", "catch_success_rate_dir2", "throw_success
 
 def test_quick_catch_and_throw_run_end_to_end(tmp_path):
     out = tmp_path / "out"
-    assert catch_throw.main(["--quick", "--out", str(out)]) == 0
+    assert main(["run", "catch-throw", "--quick", "--out", str(out)]) == 0
     metrics = json.loads((out / "summary.json").read_text())["metrics"]
     for key in REQUIRED:
         assert key in metrics, key
@@ -24,6 +24,6 @@ def test_quick_catch_and_throw_run_end_to_end(tmp_path):
 def test_a_swing_that_misses_the_workspace_is_rejected(tmp_path, capsys):
     params = tmp_path / "p.yaml"
     params.write_text("catch_radius_m: 0.5\n")
-    assert catch_throw.main(["--quick", "--out", str(tmp_path / "o"), "--params",
+    assert main(["run", "catch-throw", "--quick", "--out", str(tmp_path / "o"), "--params",
                              str(params)]) == 2
     assert "never enters the workspace" in capsys.readouterr().err

@@ -2,7 +2,7 @@ import json
 
 import pytest
 
-from studies import srm
+from studies.cli import main
 
 REQUIRED = [
     "spool_length_m_42mm", "spool_length_eq34_as_printed_m", "spool_diameter_mm_for_2p4m",
@@ -17,7 +17,7 @@ REQUIRED = [
 @pytest.fixture(scope="module")
 def quick_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("srm") / "out"
-    assert srm.main(["--quick", "--out", str(out)]) == 0
+    assert main(["run", "srm", "--quick", "--out", str(out)]) == 0
     return out, json.loads((out / "summary.json").read_text())
 
 
@@ -39,6 +39,7 @@ def test_summary(quick_run):
 def test_bad_limits_are_rejected(tmp_path, capsys):
     params = tmp_path / "p.yaml"
     params.write_text("workspace:\n  model_limits_deg: [105, -105]\n")
-    assert srm.main(["--quick", "--out", str(tmp_path / "o"), "--params", str(params)]) == 2
+    assert main(["run", "srm", "--quick", "--out", str(tmp_path / "o"),
+                 "--params", str(params)]) == 2
     assert "workspace.model_limits_deg" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()

@@ -3,7 +3,7 @@ import json
 import numpy as np
 import pytest
 
-from studies import vine_environment
+from studies.cli import main
 from studies.report import load_dissertation_numbers
 
 REQUIRED = [
@@ -18,7 +18,7 @@ REQUIRED = [
 @pytest.fixture(scope="module")
 def quick_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("vine") / "out"
-    assert vine_environment.main(["--quick", "--out", str(out), "--seed", "3"]) == 0
+    assert main(["run", "vine-environment", "--quick", "--out", str(out), "--seed", "3"]) == 0
     return out, json.loads((out / "summary.json").read_text())
 
 
@@ -73,7 +73,8 @@ def test_params_override_changes_the_result(tmp_path):
     params = tmp_path / "p.yaml"
     params.write_text("wrap_test:\n  diameter_cm: 2.4\ntransverse:\n  wall_mu: 0.0\n")
     out = tmp_path / "out"
-    assert vine_environment.main(["--quick", "--out", str(out), "--params", str(params)]) == 0
+    assert main(["run", "vine-environment", "--quick", "--out", str(out),
+                 "--params", str(params)]) == 0
     m = json.loads((out / "summary.json").read_text())["metrics"]
     assert m["wrap_test_diameter_cm"]["value"] == 2.4
     assert m["theta_min_deg_15cm_mu"]["value"] == pytest.approx(np.rad2deg(np.arctan(1.2 / 15.24)))

@@ -2,7 +2,7 @@ import json
 
 import pytest
 
-from studies import vine_sim
+from studies.cli import main
 
 REQUIRED = [
     "growth_onset_error_pct_max", "transverse_agreement", "peg_base_exp_fit_r2",
@@ -15,7 +15,7 @@ REQUIRED = [
 @pytest.fixture(scope="module")
 def quick_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("vine_sim") / "out"
-    assert vine_sim.main(["--quick", "--out", str(out)]) == 0
+    assert main(["run", "vine-sim", "--quick", "--out", str(out)]) == 0
     return out, json.loads((out / "summary.json").read_text())
 
 
@@ -45,5 +45,6 @@ def test_replay_and_diagram(quick_run):
 def test_bad_workspace_sample(tmp_path, capsys):
     params = tmp_path / "p.yaml"
     params.write_text("workspace:\n  samples: [[50.0, 150.0]]\n")
-    assert vine_sim.main(["--quick", "--out", str(tmp_path / "o"), "--params", str(params)]) == 2
+    assert main(["run", "vine-sim", "--quick", "--out", str(tmp_path / "o"),
+                 "--params", str(params)]) == 2
     assert "workspace.samples[0] hinge_deg" in capsys.readouterr().err
