@@ -6,6 +6,7 @@ bending modes from the physical parameters, five minutes of step training
 data (saved), a Gaussian-sum excitation, a Meshcat replay and the diagram.
 """
 
+import dataclasses as dc
 import time
 from pathlib import Path
 
@@ -34,12 +35,22 @@ class _Run(Study):
     PARTS = ("modes", "poses", "static_map", "steps", "training", "recording")
     validate = staticmethod(validate)
 
+    @staticmethod
+    def shrink(params: Params) -> Params:
+        """``--quick``: shorter settling, fewer map points and steps, shorter runs."""
+        t = params.training
+        return dc.replace(
+            params, settle_s=params.settle_s / 2,
+            static_map_points=max(5, params.static_map_points // 2),
+            training=dc.replace(t, steps=5, hold_s=min(t.hold_s, 2.0)),
+            gaussian_s=params.gaussian_s / 4, recording_s=params.recording_s / 3)
+
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
         arms_file = params.arms_file or ARM_PARAMS_FILE
         self.arms = {name: load_arm(name, arms_file) for name in ROBOTS}
         self.markers = {"robot1": params.robot1_markers, "robot2": params.robot2_markers}
-        self.settle = params.settle_s / (2 if quick else 1)
+        self.settle = params.settle_s
 
     def differences(self) -> str:
         return _differences(self)
@@ -78,7 +89,7 @@ class _Run(Study):
         arm = self.arms["robot1"]
         low, high = arm.duty_range
         mid, half = (low + high) / 2, (high - low) / 2
-        points = max(5, self.p.static_map_points // (2 if self.quick else 1))
+        points = max(5, self.p.static_map_points)
         differential = np.linspace(-1.0, 1.0, points)
         deflection = []
         for d in differential:
@@ -169,8 +180,7 @@ class _Run(Study):
     def training(self):
         t = self.p.training
         arm = self.arms["robot1"]
-        steps = 5 if self.quick else t.steps
-        hold = min(t.hold_s, 2.0) if self.quick else t.hold_s
+        steps, hold = t.steps, t.hold_s
         start = time.perf_counter()
         episode = step_episode(arm, self.markers["robot1"], self.seed, steps, hold, t.rate_hz,
                                min(t.settle_s, hold / 2), t.co_contraction)
@@ -187,7 +197,7 @@ class _Run(Study):
                     "robot1 real-time factor during training", "1 ms SAP, muscles in Python")
         self.metric("training_clipped_inputs", int(episode["clipped"]), "",
                     "input samples outside the duty range (clipped)", "steps lie in the range")
-        gauss_s = self.p.gaussian_s / (4 if self.quick else 1)
+        gauss_s = self.p.gaussian_s
         start = time.perf_counter()
         smooth = gaussian_episode(self.arms["robot2"], self.markers["robot2"], self.seed,
                                   gauss_s, t.rate_hz)
@@ -217,7 +227,7 @@ class _Run(Study):
         visualizer = sim.parts.visualizer
         visualizer.StartRecording()
         rate = self.p.training.rate_hz
-        seconds = self.p.recording_s / (3 if self.quick else 1)
+        seconds = self.p.recording_s
         rng = np.random.default_rng(self.seed)
         low, high = arm.duty_range
         inputs = np.repeat(rng.uniform(low, high, size=(3, len(arm.muscles))),

@@ -6,6 +6,7 @@ pressure on the serpentine peg course (eq. 3.1), and the PRP workspace and
 tip-orientation ranges (eqs. 3.10-3.11) against a constant-curvature robot.
 """
 
+import dataclasses as dc
 from pathlib import Path
 
 import numpy as np
@@ -59,6 +60,16 @@ class _Run(Study):
     Params = Params
     PARTS = ("spool", "torques", "movement", "peg_course", "workspace")
     validate = staticmethod(validate)
+
+    @staticmethod
+    def shrink(params: Params) -> Params:
+        """``--quick``: a tenth of the Monte Carlo draws, a coarser workspace."""
+        c, w = params.srm_contact, params.workspace
+        return dc.replace(
+            params,
+            srm_contact=dc.replace(c, monte_carlo_samples=c.monte_carlo_samples // 10),
+            workspace=dc.replace(w, grid_step=w.grid_step * 2.5, phi_step_deg=w.phi_step_deg * 2,
+                                 samples=w.samples // 4))
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
@@ -162,7 +173,7 @@ class _Run(Study):
                                               c.inversion_force_mean_n, c.inversion_force_sd_n,
                                               area)
         hold = contact.hold_pressure(area)
-        n = c.monte_carlo_samples // (10 if self.quick else 1)
+        n = c.monte_carlo_samples
         friction = np.clip(self.rng.normal(c.friction_force_mean_n, c.friction_force_sd_n, n),
                            1e-6, None)
         inversion = np.clip(self.rng.normal(c.inversion_force_mean_n, c.inversion_force_sd_n, n),
@@ -268,11 +279,11 @@ class _Run(Study):
         device = JointLimits.from_degrees(*w.device_limits_deg)
         obstacle = ObstacleSupport(w.obstacle_distance, np.deg2rad(w.obstacle_support_deg),
                                    np.deg2rad(w.obstacle_support_deg))
-        step = w.grid_step * (2.5 if self.quick else 1.0)
+        step = w.grid_step
         xs = np.arange(w.x_range[0], w.x_range[1] + 1e-12, step)
         ys = np.arange(w.y_range[0], w.y_range[1] + 1e-12, step)
         grid = np.column_stack([g.ravel() for g in np.meshgrid(xs, ys)])
-        phi = np.deg2rad(np.arange(-180.0, 270.0, w.phi_step_deg * (2 if self.quick else 1)))
+        phi = np.deg2rad(np.arange(-180.0, 270.0, w.phi_step_deg))
 
         def ranges(points, limits, obs):
             feasible = orientation_feasibility(points, phi, total, limits, obs,
@@ -331,7 +342,7 @@ class _Run(Study):
                     label=f"L1 = {100 * fraction:.0f} %")
         ax.set_title("(A) no obstacle")
         ax = axes[0, 1]
-        samples = self.p.workspace.samples // (4 if self.quick else 1)
+        samples = self.p.workspace.samples
         free = sample_configurations(self.rng, samples, total, limits)["tip"]
         held = sample_configurations(self.rng, samples, total, limits, obstacle)["tip"]
         ax.plot(free[:, 0], free[:, 1], ".", ms=3, color="gray", label="W_o")

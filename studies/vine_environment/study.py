@@ -63,6 +63,18 @@ class _Run(Study):
     PARTS = ("calibrate", "transverse", "tortuous_path", "scale", "tail", "compliance")
     validate = staticmethod(validate)
 
+    @staticmethod
+    def shrink(params: Params) -> Params:
+        """``--quick``: five times coarser path steps, every other shear ratio."""
+        def coarse(case):
+            return dc.replace(case, step_cm=5.0 * case.step_cm)
+
+        c = params.compliance
+        return dc.replace(
+            params, tortuous_path=coarse(params.tortuous_path),
+            all_axial_path=coarse(params.all_axial_path),
+            compliance=dc.replace(c, shear_ratio_sweep=c.shear_ratio_sweep[::2]))
+
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
         self.cal: Calibration | None = None
@@ -79,7 +91,7 @@ class _Run(Study):
             wall_thickness=thickness.thickness if wall is None else wall * UM)
 
     def step(self, path_step_cm: float) -> float:
-        return (5.0 if self.quick else 1.0) * path_step_cm * CM
+        return path_step_cm * CM
 
     # ------------------------------------------------------------------ fits
     def wrap_test(self):
@@ -452,7 +464,7 @@ class _Run(Study):
         ratio = rigid_peak / compliant_pressure.max()
         sideways = compliant_vine.yield_pressure + tail_tension(s, geometry, compliant_vine) / (
             compliant_vine.area)
-        sweep = np.asarray(c.shear_ratio_sweep[::2] if self.quick else c.shear_ratio_sweep)
+        sweep = np.asarray(c.shear_ratio_sweep)
         ratios = []
         for r in sweep:
             p = peaks(r * c.thread_stiffness_n_per_m)

@@ -50,6 +50,19 @@ class _Run(Study):
              "sequence", "speed", "recording")
     validate = staticmethod(validate)
 
+    @staticmethod
+    def shrink(params: Params) -> Params:
+        """``--quick``: fewer wraps, bisection steps and poses, shorter simulations."""
+        w, pc = params.wrap, params.peg_course
+        return dc.replace(
+            params,
+            wrap=dc.replace(w, wraps_pi=w.wraps_pi[::2], iterations=max(4, w.iterations - 5)),
+            peg_course=dc.replace(pc, iterations=max(3, pc.iterations - 3)),
+            workspace=dc.replace(params.workspace, samples=params.workspace.samples[:2]),
+            speed=dc.replace(params.speed, duration_s=params.speed.duration_s / 4),
+            recording=dc.replace(params.recording,
+                                 duration_s=params.recording.duration_s / 4))
+
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
         self.ldpe, self.srm = robots(params)
@@ -57,9 +70,8 @@ class _Run(Study):
 
     def wrap(self):
         w = self.p.wrap
-        wraps = w.wraps_pi[::2] if self.quick else w.wraps_pi
-        rows = ex.wrap_onset(self.ldpe, w.cylinder_diameter_cm, wraps,
-                             max(4, w.iterations - 5) if self.quick else w.iterations, w.probe_s)
+        rows = ex.wrap_onset(self.ldpe, w.cylinder_diameter_cm, w.wraps_pi, w.iterations,
+                             w.probe_s)
         errors = [100 * abs(r["sim_kpa"] / r["closed_kpa"] - 1) for r in rows]
         self.metric("growth_onset_error_pct_max", max(errors), "%",
                     "largest growth-onset error, simulated vs eq. 2.2 with capstan",
@@ -111,8 +123,7 @@ class _Run(Study):
     def peg_course(self):
         pc = self.p.peg_course
         rows = ex.peg_course(self.base, self.srm, pc.course(), pc.max_pegs, pc.srm_tip_gap_cm,
-                             max(3, pc.iterations - 3) if self.quick else pc.iterations,
-                             pc.probe_s)
+                             pc.iterations, pc.probe_s)
         angles = np.array([r["path_angle"] for r in rows])
         base = np.array([r["base_sim_kpa"] for r in rows])
         srm = np.array([r["srm_sim_kpa"] for r in rows])
@@ -193,8 +204,7 @@ class _Run(Study):
 
     def workspace(self):
         w = self.p.workspace
-        samples = w.samples[:2] if self.quick else w.samples
-        rows = ex.prp_workspace(self.srm, samples, w.grow_kpa, w.settle_s, w.grow_s)
+        rows = ex.prp_workspace(self.srm, w.samples, w.grow_kpa, w.settle_s, w.grow_s)
         errors = [1e3 * r["error_m"] for r in rows]
         self.metric("prp_tip_error_mm_max", max(errors), "mm",
                     "largest tip distance, Drake vs eq. 3.10",
@@ -277,8 +287,7 @@ class _Run(Study):
         sp = self.p.speed
         course = self.p.peg_course.course()
         for count in sp.segments:
-            rtf = ex.real_time_factor(self.ldpe, count, course, sp.pressure_kpa,
-                                      sp.duration_s / (4 if self.quick else 1))
+            rtf = ex.real_time_factor(self.ldpe, count, course, sp.pressure_kpa, sp.duration_s)
             self.metric(f"rtf_{count}_segments", rtf, "x real time",
                         f"real-time factor, {count} segments, three pegs",
                         f"{self.ldpe.time_step_ms:g} ms SAP steps, 10 ms topology chunks")
@@ -294,7 +303,7 @@ class _Run(Study):
         sim.visualizer.StartRecording()
         sim.set_pressure(rec.pressure_kpa)
         sim.set_reel("out")
-        sim.advance(rec.duration_s / (4 if self.quick else 1))
+        sim.advance(rec.duration_s)
         sim.visualizer.StopRecording()
         sim.visualizer.PublishRecording()
         (self.out_dir / "peg_course_replay.html").write_text(meshcat.StaticHtml())

@@ -2,8 +2,8 @@ import json
 
 import pytest
 
-from studies import STUDIES
 from studies.cli import main
+from studies.framework import study_class, study_names
 
 
 def run(argv, capsys):
@@ -15,7 +15,9 @@ def run(argv, capsys):
 def test_list(capsys):
     code, out, _ = run(["list"], capsys)
     assert code == 0
-    assert [line.split("\t")[0] for line in out.splitlines()] == list(STUDIES)
+    rows = [line.split("\t") for line in out.splitlines()]
+    assert [name for name, _ in rows] == study_names()
+    assert all(title == study_class(name).TITLE for name, title in rows)
 
 
 def test_unknown_study(tmp_path, capsys):
@@ -79,8 +81,40 @@ def test_all_writes_index(tmp_path, capsys):
     code, out, _ = run(["all", "--quick", "--out", str(tmp_path)], capsys)
     assert code == 0
     index = (tmp_path / "index.md").read_text()
-    for name in STUDIES:
+    for name in study_names():
         summary = json.loads((tmp_path / name / "summary.json").read_text())
         assert summary["study"] == name
         assert f"(`{name}`)" in index
     assert "](vine-environment/wrap_test.png)" in index
+
+
+def test_quick_summary_records_the_shrunk_params(tmp_path):
+    out = tmp_path / "srm"
+    assert main(["run", "srm", "--quick", "--out", str(out)]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    used = summary["params"]
+    defaults = study_class("srm").default_params()
+    assert summary["quick"] is True
+    assert used["srm_contact"]["monte_carlo_samples"] == (
+        defaults.srm_contact.monte_carlo_samples // 10)
+    assert used["workspace"]["samples"] == defaults.workspace.samples // 4
+    assert used["workspace"]["grid_step"] == defaults.workspace.grid_step * 2.5
+    assert used["design"]["packing_fraction"] == defaults.design.packing_fraction
+
+
+def test_full_run_records_the_params_as_given(tmp_path):
+    params = tmp_path / "p.yaml"
+    params.write_text("srm_contact:\n  monte_carlo_samples: 500\n"
+                      "workspace:\n  grid_step: 0.1\n  phi_step_deg: 5.0\n  samples: 100\n")
+    out = tmp_path / "srm"
+    assert main(["run", "srm", "--out", str(out), "--params", str(params)]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["quick"] is False
+    assert summary["params"]["srm_contact"]["monte_carlo_samples"] == 500
+    assert summary["params"]["workspace"]["samples"] == 100
+    assert summary["params"]["workspace"]["grid_step"] == 0.1
+
+
+def test_run_without_a_name(capsys):
+    code, _, err = run(["run", "--quick"], capsys)
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "needs a study name" in err

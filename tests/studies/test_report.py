@@ -1,6 +1,7 @@
 import json
 
 import numpy as np
+import pytest
 
 from studies.report import (
     Figure,
@@ -94,3 +95,81 @@ def test_index_html_embeds_figures(tmp_path):
     assert "[replay.html](demo/replay.html)" in text
     page = index_html(text, tmp_path)
     assert "data:image/png;base64," in page and "<table>" in page
+
+
+def test_row_status_names_agreement_put_in_by_hand():
+    from studies.report import row_status
+
+    assert row_status(Metric(110.0, paper=110.0, status="calibrated")) == "calibrated"
+    assert row_status(Metric(18000, paper=18000, status="by construction")) == "by construction"
+    assert row_status(Metric(0.999, paper=0.997, bound="lower", status="target")) == "target"
+    # A calibrated row that misses its own number is a difference, not a calibration.
+    assert row_status(Metric(150.0, paper=110.0, status="calibrated")).startswith("differs")
+
+
+def test_attach_reads_the_status_of_a_row():
+    metrics = {"r1_max_curvature_deg": Metric(109.5), "training_samples_5min": Metric(18000),
+               "r1_time_to_max_deflection_s": Metric(0.2)}
+    attach_paper_values("arm-plant", metrics)
+    assert metrics["r1_max_curvature_deg"].status == "calibrated"
+    assert metrics["training_samples_5min"].status == "by construction"
+    assert metrics["r1_time_to_max_deflection_s"].status == ""
+
+
+def test_statuses_in_the_data_file_are_known(monkeypatch, tmp_path):
+    import studies.report as report
+
+    data = tmp_path / "d.yaml"
+    data.write_text("demo:\n  x: {paper: 1, status: fitted}\n")
+    monkeypatch.setattr(report, "DISSERTATION_FILE", data)
+    with pytest.raises(ValueError, match=r"demo\.x\.status .*'fitted'"):
+        attach_paper_values("demo", {"x": Metric(1.0)})
+
+
+def status_result():
+    return StudyResult(
+        study="demo", title="Demo", quick=True, seed=0, params={},
+        metrics={
+            "predicted": Metric(1.0, paper=1.02),
+            "fitted": Metric(2.0, paper=2.0, status="calibrated"),
+            "defined": Metric(3, paper=3, status="by construction"),
+            "goal": Metric(0.9, paper=0.93, status="target"),
+            "off": Metric(5.0, paper=1.0),
+            "unknowable": Metric(1.0, paper=2.0, not_reproducible="no diameter"),
+            "ours": Metric(4.0),
+        })
+
+
+def test_status_counts_has_every_column():
+    from studies.report import STATUS_COLUMNS, status_counts
+
+    counts = status_counts(status_result())
+    assert list(counts) == list(STATUS_COLUMNS)
+    assert counts == {"reproduced": 1, "calibrated": 1, "by construction": 1, "target": 1,
+                      "differs": 1, "not reproducible": 1, "no number in the text": 1}
+
+
+def test_index_opens_with_one_summary_table():
+    from studies.report import summary_table
+
+    other = StudyResult(study="other", title="Other", quick=True, seed=0, params={},
+                        metrics={"x": Metric(1.0, paper=1.0, status="calibrated")})
+    table = summary_table([status_result(), other], ["demo", "other"])
+    lines = table.splitlines()
+    assert lines[0] == ("| study | reproduced | calibrated | by construction | target | differs "
+                        "| not reproducible | no number in the text | links |")
+    assert lines[2] == ("| `demo` | 1 | 1 | 1 | 1 | 1 | 1 | 1 | [report.md](demo/report.md), "
+                        "[section](#study-demo) |")
+    assert lines[3].startswith("| `other` | 0 | 1 | 0 |")
+    index = index_markdown([status_result(), other], ["demo", "other"])
+    assert index.index(table) < index.index("## Demo")
+    assert index.count("| study | reproduced |") == 1
+    assert '<a id="study-demo"></a>' in index and '<a id="study-other"></a>' in index
+
+
+def test_index_html_keeps_the_section_anchors(tmp_path):
+    from studies.report import index_html
+
+    page = index_html(index_markdown([status_result()], ["demo"]), tmp_path)
+    assert 'href="#study-demo"' in page and 'id="study-demo"' in page
+    assert 'href="demo/report.md"' in page
