@@ -115,10 +115,10 @@ def _composite_path(params: Params, quick: bool) -> dict[str, Metric]:
     vine = VineProperties(radius=1.2 * CM, yield_pressure=3.21 * KPA, hold_tension=0.08,
                           capstan_mu=0.2, wall_mu=0.3, axial_stiffness=2.5e4,
                           shear_stiffness=5e2, material_length=2 * geometry.length)
-    batch = params.composite_batch // (10 if quick else 1)
+    batch = params.composite_batch
     positions = np.linspace(0.0, geometry.length, batch)
     loop_positions = positions[:: max(1, batch // 200)]
-    repeats = 1 if quick else params.repeats
+    repeats = params.repeats
     vectorized = best_time(lambda: required_pressure(positions, geometry, vine), repeats)
     looped = best_time(lambda: [required_pressure([p], geometry, vine) for p in loop_positions],
                        repeats)
@@ -139,12 +139,12 @@ def _composite_path(params: Params, quick: bool) -> dict[str, Metric]:
 @bench_entry("orientation_heatmap")
 def _orientation_heatmap(params: Params, quick: bool) -> dict[str, Metric]:
     rng = np.random.default_rng(0)
-    count = params.heatmap_points // (10 if quick else 1)
+    count = params.heatmap_points
     points = rng.uniform([-0.6, -0.6], [1.0, 0.9], size=(count, 2))
     phi = np.linspace(-np.pi, 1.5 * np.pi, params.heatmap_orientations)
     limits = JointLimits.from_degrees(-105.0, 105.0)
     obstacle = ObstacleSupport(0.3, np.pi / 4, np.pi / 4)
-    repeats = 1 if quick else params.repeats
+    repeats = params.repeats
     seconds = best_time(lambda: orientation_feasibility(points, phi, 1.0, limits, obstacle,
                                                         min_last_length=0.0625), repeats)
     note = f"{count} points x {phi.size} orientations, one obstacle (Fig. 3.5 map)"
@@ -164,7 +164,7 @@ def _vine_plant(params: Params, quick: bool) -> dict[str, Metric]:
     sim_params = study_class("vine-sim").default_params()
     robot, _ = robots(sim_params)
     course = sim_params.peg_course.course()
-    duration = params.vine_sim_s / (4 if quick else 1)
+    duration = params.vine_sim_s
     out = {}
     for count in params.vine_segments:
         rtf = real_time_factor(robot, count, course, sim_params.speed.pressure_kpa, duration)
@@ -182,7 +182,7 @@ def _arm_plant(params: Params, quick: bool) -> dict[str, Metric]:
     from plants.arm.training import step_episode
 
     out = {}
-    seconds = params.arm_training_s / (6 if quick else 1)
+    seconds = params.arm_training_s
     for name in ("robot1", "robot2"):
         arm = load_arm(name)
         hold = 2.0
@@ -207,6 +207,15 @@ class Bench(Study):
     TITLE = "Speed and memory of the models"
     Params = Params
     validate = staticmethod(validate)
+
+    @staticmethod
+    def shrink(params: Params) -> Params:
+        """``--quick``: one repeat and smaller workloads (entries shrink their fixed sizes)."""
+        return dc.replace(params, repeats=1, composite_batch=params.composite_batch // 10,
+                          heatmap_points=params.heatmap_points // 10,
+                          vine_sim_s=params.vine_sim_s / 4,
+                          arm_training_s=params.arm_training_s / 6,
+                          koopman_samples=params.koopman_samples // 6)
 
     def parts(self):
         return [functools.partial(self._measure, entry) for entry in entries().values()]
@@ -237,10 +246,10 @@ def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
     from controllers.koopman import Episode, Observables, fit_hdmdc, peers
     from studies.arm_koopman.study import model_pipeline
 
-    samples = params.koopman_samples // (6 if quick else 1)
+    samples = params.koopman_samples
     episodes = [Episode(*_chain_data(samples, params.koopman_states, 3))]
     obs = Observables(delays=2)
-    repeats = 1 if quick else params.repeats
+    repeats = params.repeats
     ours = best_time(lambda: fit_hdmdc(episodes, obs, 1 / 60), repeats)
     note = (f"{samples} samples, {params.koopman_states} states, 3 inputs, 2 delays "
             f"({obs.dimension(params.koopman_states)} lifted states), synthetic chain data")
@@ -291,7 +300,7 @@ def _koopman_lqr(params: Params, quick: bool) -> dict[str, Metric]:
         for _ in range(updates):
             context.SetDiscreteState(controller.EvalUniquePeriodicDiscreteUpdate(context))
 
-    seconds = best_time(run_updates, 1 if quick else params.repeats)
+    seconds = best_time(run_updates, params.repeats)
     hold_s = 1.0 if quick else 5.0
     sim = ClosedLoopSimulation(arm, markers, design)
     start = time.perf_counter()

@@ -339,7 +339,7 @@ def index_html(markdown_text: str, root: Path) -> str:
 
     body = re.sub(r'(<img alt="[^"]*" src=")([^"]+\.png)"', embed, body)
     style = ("body{font-family:sans-serif;max-width:1200px;margin:auto}table{border-collapse:"
-             "collapse;font-size:12px}td,th{border:1px solid #ccc;padding:2px 4px}"
-             "img{max-width:100%}")
+             "collapse;font-size:12px}td,th{border:1px solid #ccc;padding:2px 4px;"
+             "vertical-align:top}th{background:#f2f2f2}img{max-width:100%}")
     return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>Results</title>"
             f"<style>{style}</style></head><body>{body}</body></html>")
