@@ -1,1 +1,28 @@
-"""Airway anatomy, tissue proxy, intubation devices and attempts (Haggerty 2023, Ch. 5)."""
+"""Soft robotic intubation in simulation (Haggerty 2023, Ch. 5).
+
+Modules, from the patient to the sweep:
+
+* ``anatomy``: the adult population prior (sex, height, BMI, age -> airway
+  dimensions such as the incisor-to-glottis distance, ITG), sampled or
+  conditioned on the trial's subgroups.
+* ``tissue``: the tissue proxy; ``Specimen``, the five mannequins of Table 5.1
+  and cadavers drawn per specimen type of Table 5.2.
+* ``geometry``: the sagittal layout of one airway from its anatomy and tissue.
+* ``plant``: ``AddAirway``, the deformable-proxy airway in a MultibodyPlant
+  (walls; tongue, epiglottis, larynx, arytenoids and cords on spring-loaded
+  joints).
+* ``device``: design 1 and design 2 as ``plants.vine`` bodies and rigid tools,
+  and the 35 kPa hand pump.
+* ``attempt``: ``run_attempt``, one first pass in Drake with its outcome read
+  off the final state; providers and airway conditions.
+* ``fast``: the closed-form surrogate of ``run_attempt`` for large sweeps.
+* ``sizing``: size windows tiled over the ITG distribution.
+* ``sweep``: success-rate sweeps over factor grids on Dask, resumable, stored
+  as Parquet shards (also ``python -m airway.sweep``).
+* ``stats``: binomial intervals, odds ratios, paired tests and power.
+
+Parameters are YAML files in ``airway/params`` loaded into dataclasses.
+"""
+
+__all__ = ["anatomy", "attempt", "device", "fast", "geometry", "plant", "sizing", "stats",
+           "sweep", "tissue"]

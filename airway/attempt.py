@@ -284,18 +284,34 @@ def prepare_attempt(specimen: Specimen, who: Provider, where: Condition, seed):
     return placement, tissue, airway_geometry(specimen.anatomy, tissue)
 
 
+def aim_camera(meshcat, g: AirwayGeometry) -> None:
+    """Points ``meshcat``'s camera at the airway: its sagittal plane face on, superior up.
+
+    The view is centred between the incisors (the world origin), the glottis
+    and the lower end of the modelled trachea, from the subject's side (+z).
+    """
+    ends = np.array([[0.0, 0.0], g.point(g.a_glottis, 0.0),
+                     g.point(g.a_glottis + g.lower_length, 0.0)])
+    target = np.append(ends.mean(axis=0), 0.0)
+    # A little below the plane's normal, so the camera's up (toward +z) turns superior (+y).
+    meshcat.SetCameraPose(camera_in_world=target + np.array([0.0, -0.02, 0.3]),
+                          target_in_world=target)
+
+
 def run_attempt(specimen: Specimen, device: Device, who: Provider, where: Condition,
                 seed: int | np.random.SeedSequence, meshcat=None, stages=None) -> Outcome:
     """One first pass of ``device`` by ``who`` on ``specimen`` in ``where``.
 
     ``seed`` (an int or a SeedSequence) drives the placement scatter only; the
     outcome follows from the mechanics, so the same seed gives the same
-    outcome. ``meshcat`` records the intubating stage (publish it with
-    ``meshcat.StaticHtml()``); ``stages``, a list, receives each stage's
+    outcome. ``meshcat`` records the intubating stage, with the camera on the
+    airway (publish it with ``meshcat.StaticHtml()``); ``stages``, a list, receives each stage's
     ``VineSimulation`` for drawing.
     """
     wall0 = time.perf_counter()
     placement, tissue, g = prepare_attempt(specimen, who, where, seed)
+    if meshcat is not None:
+        aim_camera(meshcat, g)
     anatomy = specimen.anatomy
     extra = placement.handling_s + where.extra_time_s
     if device.design == "design1":

@@ -29,6 +29,7 @@ from plants.vine.path import (
 )
 from studies.cli import run_study
 from studies.report import Metric, StudyResult
+from studies.timing import best_time
 
 NAME = "bench"
 TITLE = "Speed and memory of the models"
@@ -81,16 +82,6 @@ def bench_entry(name: str):
 
 def entries() -> dict[str, Callable]:
     return dict(_ENTRIES)
-
-
-def best_time(fn, repeats: int) -> float:
-    """Shortest wall time (s) of ``repeats`` calls of ``fn``."""
-    times = []
-    for _ in range(max(1, repeats)):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def peak_memory(fn) -> float:
@@ -351,27 +342,22 @@ def _airway_attempts(params: Params, quick: bool) -> dict[str, Metric]:
     device = make_device("design1", "medium")
     who, where = provider("expert"), condition("clean")
     drake_n = 2 if quick else 6
-    t0 = time.perf_counter()
-    for k in range(drake_n):
-        run_attempt(spec, device, who, where, k)
-    drake_rate = drake_n / (time.perf_counter() - t0)
+    drake_rate = drake_n / best_time(lambda: [run_attempt(spec, device, who, where, k)
+                                              for k in range(drake_n)])
     fast = load_fast_params()
     fast_n = 500 if quick else 5000
-    t0 = time.perf_counter()
-    for k in range(fast_n):
-        fast_attempt(spec, device, who, where, k, fast)
-    fast_rate = fast_n / (time.perf_counter() - t0)
-    timings = {}
+    fast_rate = fast_n / best_time(lambda: [fast_attempt(spec, device, who, where, k, fast)
+                                            for k in range(fast_n)])
     attempts = 4 if quick else 12
+    timings = {}
     with tempfile.TemporaryDirectory() as tmp:
         for workers in (1, 2):
             sweep = parse_sweep(dict(name=f"bench_{workers}", fidelity="drake",
                                      attempts_per_cell=attempts, batch_size=1, seed=0,
                                      base={"design": "design1", "specimen": "trucorp_normal"},
                                      factors={"provider": ["expert"]}))
-            t0 = time.perf_counter()
-            run_sweep(sweep, Path(tmp) / str(workers), workers=workers, progress=False)
-            timings[workers] = time.perf_counter() - t0
+            timings[workers] = best_time(lambda sweep=sweep, n=workers: run_sweep(
+                sweep, Path(tmp) / str(n), workers=n, progress=False))
     return {
         "airway_drake_attempts_per_s": Metric(
             drake_rate, "1/s", "Drake intubation attempts per second, one core",

@@ -15,9 +15,11 @@ from tqdm import tqdm
 
 from airway import stats
 from airway.sweep import load_results, parse_sweep, run_sweep
+from studies.airway_sweep import figures
 from studies.airway_sweep.params import Params
-from studies.plotting import new_figure, save
+from studies.airway_sweep.text import differences
 from studies.report import ResultCollector, StudyResult
+from studies.timing import best_time
 
 NAME = "airway-sweep"
 TITLE = "Airway success-rate sweeps: device size, placement, tissue, setting (Ch. 5)"
@@ -76,21 +78,8 @@ class _Run(ResultCollector):
         soiled = self.sweep("condition", {"design": "design2"},
                             {"condition": ["clean", "soiled"], "provider": ["expert", "novice"],
                              "friction_scale": [0.5, 1.0, 2.0]}, n)
-        fig, axs = new_figure(3, 2, width=4.4, height=3.6)
-        self._heat(axs[0][0], size, "f_itg_cm", "f_size", "ITG (cm)", "size",
-                   "design 1 in trucorp_normal: size vs ITG")
-        self._heat(axs[0][1], place1, "f_placement_scale", "f_provider", "placement SD x",
-                   "provider", "design 1 (mannequin): placement error")
-        self._heat(axs[0][2], place, "f_placement_scale", "f_provider", "placement SD x",
-                   "provider", "design 2 (cadavers): placement error")
-        self._heat(axs[1][0], tissue, "f_epiglottis_modulus_scale", "f_tongue_stiffness_scale",
-                   "epiglottis modulus x", "tongue stiffness x", "design 2: tissue")
-        self._heat(axs[1][1], soiled[soiled["f_provider"] == "expert"], "f_friction_scale",
-                   "f_condition", "friction x", "condition", "design 2, expert")
-        self._heat(axs[1][2], soiled[soiled["f_provider"] == "novice"], "f_friction_scale",
-                   "f_condition", "friction x", "condition", "design 2, novice")
-        self.figures.append(save(fig, self.out_dir, "maps.png",
-                                 "First-pass success maps (surrogate, cadavers unless noted)"))
+        self.figures.append(figures.maps_figure(self.out_dir, size, place1, place, tissue,
+                                                soiled))
         by_size = size.groupby("f_size")["success"].mean()
         self.metric("fps_design1_by_size_mannequin", {k: round(float(v), 3)
                                                       for k, v in by_size.items()}, "",
@@ -101,21 +90,6 @@ class _Run(ResultCollector):
             self.metric(f"fps_design2_{label}", float(frame["success"].mean()), "",
                         f"design 2 first-pass success, {label} (all providers and frictions)",
                         f"{len(frame)} attempts")
-
-    @staticmethod
-    def _heat(ax, frame, xcol, ycol, xlabel, ylabel, title):
-        table = frame.pivot_table(index=ycol, columns=xcol, values="success", aggfunc="mean")
-        im = ax.imshow(table.values, vmin=0, vmax=1, cmap="viridis", aspect="auto",
-                       origin="lower")
-        ax.set_xticks(range(table.shape[1]), [f"{c:g}" if isinstance(c, float) else str(c)
-                                              for c in table.columns], fontsize=7)
-        ax.set_yticks(range(table.shape[0]), [str(r) for r in table.index], fontsize=7)
-        for (i, j), v in np.ndenumerate(table.values):
-            ax.text(j, i, f"{v:.2f}", ha="center", va="center", fontsize=6, color="w")
-        ax.set_xlabel(xlabel)
-        ax.set_ylabel(ylabel)
-        ax.set_title(title, fontsize=8)
-        ax.figure.colorbar(im, ax=ax, fraction=0.046)
 
     # ----------------------------------------------------------- odds ratios
     def odds(self):
@@ -184,13 +158,7 @@ class _Run(ResultCollector):
             f"- {k}: {v['value']:.3f} ({v['source']})" for k, v in trad.items()]
         self.sections.append(("Settings: the device against eq. 5.1 and traditional "
                               "intubation", "\n".join(lines)))
-        fig, axs = new_figure(1, 1, width=6.0, height=3.4)
-        ax = axs[0][0]
-        ax.hist(t, bins=40)
-        ax.axvline(180, color="k", ls="--", lw=0.8)
-        ax.set_xlabel("time to intubate, successes (s)")
-        self.figures.append(save(fig, self.out_dir, "times.png",
-                                 "Design 2's time to intubate over the three settings"))
+        self.figures.append(figures.times_figure(self.out_dir, t))
 
     # ----------------------------------------------------------- engine checks
     def engine(self):
@@ -242,9 +210,8 @@ class _Run(ResultCollector):
             spec = parse_sweep(dict(name=f"speed_{workers}", fidelity="drake",
                                     attempts_per_cell=p.speedup_attempts, batch_size=1,
                                     seed=self.seed, base=base, factors={"provider": ["expert"]}))
-            t0 = time.perf_counter()
-            run_sweep(spec, work / f"speed_{workers}", workers=workers, progress=False)
-            timings[workers] = time.perf_counter() - t0
+            timings[workers] = best_time(lambda spec=spec, n=workers: run_sweep(
+                spec, work / f"speed_{n}", workers=n, progress=False))
         self.metric("dask_speedup_2_workers", timings[1] / timings[2], "",
                     "Drake-attempt sweep: wall time on 1 worker / on 2",
                     f"{p.speedup_attempts} Drake attempts, batches of 1; {timings[1]:.1f} s vs "
@@ -256,20 +223,7 @@ class _Run(ResultCollector):
 
 
 def _differences(state: _Run) -> str:
-    return "\n".join([
-        "- The maps use the closed-form surrogate (airway/fast.py), which agrees with the "
-        "Drake attempt on the outcome in study airway-attempt; its thresholds come from the "
-        "Drake model.",
-        "- Settings are stood for by a provider and an airway condition (params file); the "
-        "dissertation gives the shares and the target rates of eq. 5.1 but no device rate "
-        "by setting.",
-        "- The anatomy odds ratios come from the model's mechanics only: a factor the "
-        "surrogate never meets (for design 2 most anatomy, within the assembly's throw) "
-        "shows an odds ratio near 1; the data-driven risks of traditional intubation "
-        "(male, age, BMI) are not built in.",
-        "- The speed-up from 1 to 2 workers includes the cluster's start-up and is bounded "
-        "by the machine's cores.",
-    ])
+    return differences({key: m.value for key, m in state.metrics.items()}, state.p)
 
 
 def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:

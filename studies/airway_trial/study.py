@@ -28,8 +28,9 @@ from airway.attempt import load_providers
 from airway.device import load_devices, make_device
 from airway.fast import fast_attempt, load_fast_params
 from airway.tissue import load_cadaver_set, sample_cadaver
+from studies.airway_trial import figures
 from studies.airway_trial.params import Params
-from studies.plotting import new_figure, save
+from studies.airway_trial.text import differences
 from studies.report import ResultCollector, StudyResult
 
 NAME = "airway-trial"
@@ -190,33 +191,13 @@ class _Run(ResultCollector):
                     f"sizes {curve[:, 0].astype(int).tolist()}, power "
                     f"{np.round(curve[:, 1], 2).tolist()}; independent-proportions "
                     f"formula: {stats.n_for_power(dev, trad, 0.8, p.alpha):.0f}")
-        fig, axs = new_figure(2, 1, width=4.8, height=3.4)
-        ax = axs[0][0]
-        ax.plot(curve[:, 0], curve[:, 1], "o-")
-        ax.axhline(0.8, color="k", ls="--", lw=0.8)
-        ax.set_xlabel("attempts per arm")
-        ax.set_ylabel("power (McNemar)")
-        ax = axs[0][1]
-        ax.hist([r["gap_trad"] * 100 for r in runs], bins=15, alpha=0.6, label="traditional")
-        ax.hist([r["gap_device"] * 100 for r in runs], bins=15, alpha=0.6, label="device")
-        ax.set_xlabel("expert minus novice first-pass success (pp)")
-        ax.legend(fontsize=7)
-        self.figures.append(save(fig, self.out_dir, "trial.png",
-                                 "The emulated trial: power against size, and the provider gap "
-                                 "with traditional tools and with the device"))
+        self.figures.append(figures.trial_figure(self.out_dir, curve,
+                                                 [r["gap_trad"] * 100 for r in runs],
+                                                 [r["gap_device"] * 100 for r in runs]))
 
 
 def _differences(state: _Run) -> str:
-    return "\n".join([
-        "- The trial has not been run in the dissertation (Sec. 5.2.6 is a protocol); every "
-        "number here is an emulation. The follow-up paper (Sci Transl Med 2025) reports, "
-        "for prehospital providers in cadavers, 87 % first pass with the device against 63 % "
-        "with video laryngoscopy.",
-        "- The traditional arm is a statistical model from literature anchors, not a "
-        "simulation; its rates by provider and airway are chosen in anchors.yaml.",
-        "- The device arm uses the closed-form surrogate of the Drake attempt so that "
-        "hundreds of trials can be replicated.",
-    ])
+    return differences({key: m.value for key, m in state.metrics.items()}, state.p)
 
 
 def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:

@@ -1,6 +1,8 @@
 import json
+import time
 
 from studies import bench
+from studies.timing import best_time
 
 
 def test_registry_has_the_composite_entry():
@@ -31,6 +33,18 @@ def test_quick_bench(tmp_path):
     assert metrics["airway_sweep_speedup_2_workers"]["value"] > 0
 
 
-def test_best_time_and_memory():
-    assert bench.best_time(lambda: sum(range(1000)), 3) >= 0
+def test_best_time_is_the_shortest_of_its_calls():
+    calls = []
+
+    def work():
+        calls.append(None)
+        time.sleep(0.02 if len(calls) == 1 else 0.001)
+
+    seconds = best_time(work, 3)
+    assert len(calls) == 3
+    assert 0.001 <= seconds < 0.02
+    assert best_time(lambda: None, 0) >= 0 and bench.best_time is best_time
+
+
+def test_peak_memory():
     assert bench.peak_memory(lambda: bytearray(10**6)) >= 10**6

@@ -1,0 +1,52 @@
+"""Figures of the ``airway-sweep`` study, drawn from its sweep tables."""
+
+from pathlib import Path
+
+import numpy as np
+
+from studies.plotting import new_figure, save
+from studies.report import Figure
+
+
+def _heat(ax, frame, xcol, ycol, xlabel, ylabel, title):
+    """Mean success of ``frame`` over two factor columns, as a labelled heat map."""
+    table = frame.pivot_table(index=ycol, columns=xcol, values="success", aggfunc="mean")
+    im = ax.imshow(table.values, vmin=0, vmax=1, cmap="viridis", aspect="auto", origin="lower")
+    ax.set_xticks(range(table.shape[1]), [f"{c:g}" if isinstance(c, float) else str(c)
+                                          for c in table.columns], fontsize=7)
+    ax.set_yticks(range(table.shape[0]), [str(r) for r in table.index], fontsize=7)
+    for (i, j), v in np.ndenumerate(table.values):
+        ax.text(j, i, f"{v:.2f}", ha="center", va="center", fontsize=6, color="w")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=8)
+    ax.figure.colorbar(im, ax=ax, fraction=0.046)
+
+
+def maps_figure(out_dir: Path, size, place1, place, tissue, soiled) -> Figure:
+    """The six first-pass success maps from the sweeps' tables (one row per attempt)."""
+    fig, axs = new_figure(3, 2, width=4.4, height=3.6)
+    _heat(axs[0][0], size, "f_itg_cm", "f_size", "ITG (cm)", "size",
+          "design 1 in trucorp_normal: size vs ITG")
+    _heat(axs[0][1], place1, "f_placement_scale", "f_provider", "placement SD x", "provider",
+          "design 1 (mannequin): placement error")
+    _heat(axs[0][2], place, "f_placement_scale", "f_provider", "placement SD x", "provider",
+          "design 2 (cadavers): placement error")
+    _heat(axs[1][0], tissue, "f_epiglottis_modulus_scale", "f_tongue_stiffness_scale",
+          "epiglottis modulus x", "tongue stiffness x", "design 2: tissue")
+    _heat(axs[1][1], soiled[soiled["f_provider"] == "expert"], "f_friction_scale",
+          "f_condition", "friction x", "condition", "design 2, expert")
+    _heat(axs[1][2], soiled[soiled["f_provider"] == "novice"], "f_friction_scale",
+          "f_condition", "friction x", "condition", "design 2, novice")
+    return save(fig, out_dir, "maps.png",
+                "First-pass success maps (surrogate, cadavers unless noted)")
+
+
+def times_figure(out_dir: Path, times_s: np.ndarray, limit_s: float = 180.0) -> Figure:
+    """Histogram of the successes' times to intubate, with the limit marked."""
+    fig, axs = new_figure(1, 1, width=6.0, height=3.4)
+    ax = axs[0][0]
+    ax.hist(times_s, bins=40)
+    ax.axvline(limit_s, color="k", ls="--", lw=0.8)
+    ax.set_xlabel("time to intubate, successes (s)")
+    return save(fig, out_dir, "times.png", "Design 2's time to intubate over the three settings")
