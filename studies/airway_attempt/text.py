@@ -145,15 +145,8 @@ def _surrogate(values: dict) -> str:
 
 
 def differences(values: dict, params: Params) -> str:
-    """The report's "where we differ from the dissertation" section.
-
-    Args:
-        values: {metric key: value} of one run.
-        params: the parameters the run used (after ``--quick`` shrinking).
-
-    Returns:
-        Markdown bullets; every comparison in them is chosen by ``values``.
-    """
+    """Markdown bullets of how an airway-attempt run (``values``: metric key -> value; ``params``
+    after ``--quick``) differs from the dissertation, each comparison chosen by its numbers."""
     return "\n".join([
         _window(values, params),
         _mannequins(values),

@@ -23,7 +23,7 @@ def _surrogate() -> str:
 def _settings(values: dict, params: Params) -> str:
     ours = _value(values, "device_weighted_fps")
     target = _value(values, "weighted_average_fps_target")
-    stands = ", ".join(f"{name} by {who}, {where}" for name, (who, where)
+    stands = "; ".join(f"{name}: {who}, {where}" for name, (who, where)
                        in params.settings.items())
     text = ("- Settings are stood for by a provider and an airway condition (" + stands + "); "
             "the dissertation gives the shares and the target rates of eq. 5.1 but no device "
@@ -60,8 +60,7 @@ def _odds(values: dict) -> str:
         text += (f"Near 1 ({lo:g}-{hi:g}) here: {', '.join(near)}, factors the surrogate "
                  "barely meets for design 2 (within the assembly's throw). ")
     if away:
-        text += (f"Away from 1: {', '.join(away)}; their 95 % intervals are in the table above "
-                 "and are wide at a quick run's size.")
+        text += f"Away from 1: {', '.join(away)}; their 95 % intervals are in the table above."
     return text.rstrip()
 
 
@@ -77,14 +76,7 @@ def _speedup(values: dict) -> str:
 
 
 def differences(values: dict, params: Params) -> str:
-    """The report's "where we differ from the dissertation" section.
-
-    Args:
-        values: {metric key: value} of one run.
-        params: the parameters the run used (after ``--quick`` shrinking).
-
-    Returns:
-        Markdown bullets; every comparison in them is chosen by ``values``.
-    """
+    """Markdown bullets of how an airway-sweep run (``values``: metric key -> value; ``params``
+    after ``--quick``) differs from the dissertation, each comparison chosen by its numbers."""
     return "\n".join([_surrogate(), _settings(values, params), _soiling(values), _odds(values),
                       _speedup(values)])

@@ -8,6 +8,10 @@ from studies.airway_trial.params import Params
 # laryngoscopy.
 FOLLOW_UP = (0.87, 0.63)
 POWER_GOAL = 0.8
+_ARMS = ("- The traditional arm is a statistical model from literature anchors, not a "
+         "simulation; its rates by provider and airway are chosen in anchors.yaml.\n"
+         "- The device arm uses the closed-form surrogate of the Drake attempt so that "
+         "hundreds of trials can be replicated.")
 
 
 def _value(values: dict, key: str) -> float:
@@ -57,21 +61,11 @@ def _gap(values: dict) -> str:
 
 
 def differences(values: dict, params: Params) -> str:
-    """The report's "where we differ from the dissertation" section.
-
-    Args:
-        values: {metric key: value} of one run.
-        params: the parameters the run used (after ``--quick`` shrinking).
-
-    Returns:
-        Markdown bullets; every comparison in them is chosen by ``values``.
-    """
+    """Markdown bullets of how an airway-trial run (``values``: metric key -> value; ``params``
+    after ``--quick``) differs from the dissertation, each comparison chosen by its numbers."""
     return "\n".join([
         _headline(values),
         _power(values, params),
         _gap(values),
-        "- The traditional arm is a statistical model from literature anchors, not a "
-        "simulation; its rates by provider and airway are chosen in anchors.yaml.",
-        "- The device arm uses the closed-form surrogate of the Drake attempt so that "
-        "hundreds of trials can be replicated.",
+        _ARMS,
     ])

@@ -139,3 +139,22 @@ def test_soiled_airway_raises_friction_and_locks_the_neck():
     clean, soiled = condition("clean"), condition("soiled")
     assert soiled.friction_factor > clean.friction_factor
     assert soiled.neck_mobility_factor < clean.neck_mobility_factor
+
+
+def test_replays_open_with_the_camera_on_the_airway():
+    from airway.attempt import aim_camera, prepare_attempt
+
+    class Camera:
+        def SetCameraPose(self, camera_in_world, target_in_world):
+            self.camera, self.target = np.asarray(camera_in_world), np.asarray(target_in_world)
+
+    spec = mannequin("trucorp_normal")
+    g = prepare_attempt(spec, STEADY, condition("clean"), 0)[2]
+    camera = Camera()
+    aim_camera(camera, g)
+    glottis = g.point(g.a_glottis, 0.0)
+    # between the incisors (the origin) and below the glottis, in the sagittal plane
+    assert 0.0 < camera.target[0] < glottis[0] + 0.02 and camera.target[1] < 0.0
+    assert camera.target[2] == 0.0
+    view = camera.camera - camera.target
+    assert view[2] > 0.2 and abs(view[0]) < 1e-12 and -0.1 < view[1] < 0.0

@@ -4,8 +4,10 @@ import json
 
 import pytest
 
+from studies.airway_sweep import text as sweep_text
 from studies.airway_sweep.params import Params as SweepParams
 from studies.airway_sweep.params import validate as validate_sweep
+from studies.airway_trial import text as trial_text
 from studies.airway_trial.params import Params as TrialParams
 from studies.airway_trial.params import validate as validate_trial
 from studies.airway_trial.study import CLASSES
@@ -52,3 +54,33 @@ def test_quick_trial_study(tmp_path):
         assert key in m, key
     assert 0.0 <= m["trial_power_32v32"]["value"] <= 1.0
     assert m["provider_gap_traditional_pp"]["value"] > 0
+
+
+SWEEP = {"device_weighted_fps": 0.874, "weighted_average_fps_target": 0.93,
+         "fps_design2_clean": 0.883, "fps_design2_soiled": 0.892, "odds_ratio_male": 1.26,
+         "odds_ratio_tall": 2.05, "odds_ratio_high_bmi": 1.1, "odds_ratio_old": 2.42,
+         "odds_ratio_soiled": 0.79, "dask_speedup_2_workers": 1.17}
+TRIAL = {"trial_device_fps": 0.906, "trial_traditional_fps": 0.781, "trial_power_32v32": 0.1,
+         "trial_attempts_for_80pct_power": None, "provider_gap_traditional_pp": 17.5,
+         "provider_gap_device_pp": 3.1}
+
+
+@pytest.mark.parametrize("study, key, value, before, after", [
+    (sweep_text, "device_weighted_fps", 0.95, "falls short of the target", "meets the target"),
+    (sweep_text, "fps_design2_soiled", 0.5, "no loss at this sample size", "loses first passes"),
+    (sweep_text, "odds_ratio_tall", 1.0, "tall (2.05)", "Near 1 (0.8-1.25) here: tall, high_bmi"),
+    (sweep_text, "odds_ratio_high_bmi", 3.0, "here: high_bmi", "high_bmi (3.00)"),
+    (sweep_text, "dask_speedup_2_workers", 0.8, "here 1.17x of at most 2",
+     "2 workers were slower"),
+    (trial_text, "trial_device_fps", 0.5, "the device ahead, as there", "traditional tools ahead"),
+    (trial_text, "trial_power_32v32", 0.9, "short of 80%", "enough for the protocol's purpose"),
+    (trial_text, "trial_attempts_for_80pct_power", 256.0, "None of the sizes tried (up to 256",
+     "256 attempts per arm reach 80%"),
+    (trial_text, "provider_gap_device_pp", 25.0, "the gap narrows", "the gap does not narrow"),
+])
+def test_differences_follow_the_metrics(study, key, value, before, after):
+    values, params = {sweep_text: (SWEEP, SweepParams()), trial_text: (TRIAL, TrialParams())}[study]
+    ours = study.differences(values, params)
+    contradicting = study.differences(dict(values, **{key: value}), params)
+    assert before in ours and before not in contradicting
+    assert after in contradicting and after not in ours
