@@ -60,7 +60,6 @@ class _Run(ResultCollector):
         self.clean = condition("clean")
         self.rows: list[dict] = []
         self.jobs: list[dict] = []  # the Drake attempt behind each of ``rows``
-        self.examples: dict = {}
 
     # ----------------------------------------------------------- sizing
     def sizes(self):
@@ -120,7 +119,6 @@ class _Run(ResultCollector):
                     f"half the span of successful offsets, swept in {step:g} cm steps "
                     f"(centre {centre:+.2f} cm from the size's ITG; the device's branch lead "
                     f"{self.devices.design1.branch_lead_cm:g} cm was set from this sweep)")
-        self.window_rows = rows
         self.figures.append(figures.window_figure(self.out_dir, rows))
 
     # ----------------------------------------------------------- mannequins
@@ -273,7 +271,7 @@ class _Run(ResultCollector):
         """Sagittal drawings and Meshcat replays of one success and one failure per design."""
         from pydrake.geometry import Meshcat
 
-        links, panels = [], []
+        links, panels, diagram = [], [], None
         for design in ("design1", "design2"):
             for want in (True, False):
                 # one with a Drake stage to show (not a rigid-tool failure)
@@ -300,13 +298,12 @@ class _Run(ResultCollector):
                 if stages:
                     panels.append((stages[-1], f"{design}: {outcome.failure_mode} "
                                                f"({pick['specimen'].name})"))
-                if stages and design == "design1" and want and "diagram" not in self.examples:
-                    self.examples["diagram"] = write_diagram(stages[-1].diagram, self.out_dir,
-                                                             "diagram")
+                if stages and design == "design1" and want and diagram is None:
+                    diagram = write_diagram(stages[-1].diagram, self.out_dir, "diagram")
         if panels:
             self.figures.append(figures.attempts_figure(self.out_dir, panels))
         text = "\n".join(f"- {line}" for line in links)
-        text += f"\n- Drake diagram of a design-1 branch stage: {self.examples.get('diagram')}"
+        text += f"\n- Drake diagram of a design-1 branch stage: {diagram}"
         self.sections.append(("Meshcat replays and the Drake diagram", text))
 
 
