@@ -42,8 +42,8 @@ def maps_figure(out_dir: Path, size, place1, place, tissue, soiled) -> Figure:
                 "First-pass success maps (surrogate, cadavers unless noted)")
 
 
-def times_figure(out_dir: Path, times_s: np.ndarray, limit_s: float = 180.0) -> Figure:
-    """Histogram of the successes' times to intubate, with the limit marked."""
+def times_figure(out_dir: Path, times_s: np.ndarray, limit_s: float) -> Figure:
+    """Histogram of the successes' times to intubate (s), with ``limit_s`` marked."""
     fig, axs = new_figure(1, 1, width=6.0, height=3.4)
     ax = axs[0][0]
     ax.hist(times_s, bins=40)

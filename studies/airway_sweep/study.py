@@ -24,6 +24,7 @@ from studies.timing import best_time
 NAME = "airway-sweep"
 TITLE = "Airway success-rate sweeps: device size, placement, tissue, setting (Ch. 5)"
 ANCHORS = Path(__file__).parents[2] / "airway" / "params" / "anchors.yaml"
+SLOW_S = 180.0  # the time-to-intubate mark of p_time_over_180s (its key names it)
 
 
 def shrink(params: Params, quick: bool) -> Params:
@@ -146,8 +147,8 @@ class _Run(ResultCollector):
                     f"by setting {', '.join(f'{k} {v:.3f}' for k, v in fps.items())}")
         t = np.concatenate(times)
         b = np.concatenate(bmis)
-        self.metric("p_time_over_180s", stats.exceedance(t, 180.0), "",
-                    "successes slower than 180 s", f"{t.size} successes over the settings")
+        self.metric("p_time_over_180s", stats.exceedance(t, SLOW_S), "",
+                    f"successes slower than {SLOW_S:g} s", f"{t.size} successes over the settings")
         self.metric("p_time_over_safe_apnoea", stats.exceedance(t, stats.safe_apnoea_s(b)), "",
                     "successes slower than the BMI-dependent safe apnoea time",
                     "Berthoud 1991: 595 s (BMI 25) to 196 s (BMI 45)")
@@ -158,7 +159,7 @@ class _Run(ResultCollector):
             f"- {k}: {v['value']:.3f} ({v['source']})" for k, v in trad.items()]
         self.sections.append(("Settings: the device against eq. 5.1 and traditional "
                               "intubation", "\n".join(lines)))
-        self.figures.append(figures.times_figure(self.out_dir, t))
+        self.figures.append(figures.times_figure(self.out_dir, t, SLOW_S))
 
     # ----------------------------------------------------------- engine checks
     def engine(self):
