@@ -71,7 +71,7 @@ def _speedup(values: dict) -> str:
         return text + "by the machine's cores; it was not measured in this run."
     if speedup < 1:
         return text + (f"by the machine's cores: here 2 workers were slower ({speedup:.2f}x), "
-                       "the start-up outweighing the few attempts timed.")
+                       "the start-up outweighing what the second worker saved.")
     return text + f"by the machine's cores: here {speedup:.2f}x of at most 2."
 
 
