@@ -1,11 +1,17 @@
-"""Parameters of a pneumatic soft arm, loaded from YAML (units in the names)."""
+"""Parameters of a pneumatic soft arm, loaded from a YAML arms file (units in the names).
+
+An arms file maps arm names to ``ArmParams``; ``plants/arm/arms.yaml`` holds the
+dissertation's Robot 1 and Robot 2, and a new arm is another named entry.
+"""
 
 import dataclasses as dc
 from pathlib import Path
 
 import numpy as np
-from pydrake.common.yaml import yaml_load_typed
+import yaml
+from pydrake.common.yaml import yaml_load_file, yaml_load_typed
 
+from plants.arm.sensors import MarkerParams
 from plants.common.units import CM, GRAM, KPA
 from plants.common.validation import require_in_range, require_nonnegative, require_positive
 
@@ -159,9 +165,84 @@ def validate_arm(p: ArmParams) -> None:
                              f"and exhaust are both shut at some command), got {p.duty_range!r}")
 
 
+def arm_names(filename: str | Path | None = None) -> list[str]:
+    """The names of the arms in an arms file (``plants/arm/arms.yaml`` by default)."""
+    return list(_arms_file(filename)[1])
+
+
 def load_arm(name: str, filename: str | Path | None = None) -> ArmParams:
-    """The named arm (``robot1``, ``robot2``, or your own) from a YAML file."""
-    path = Path(filename) if filename is not None else ARM_PARAMS_FILE
-    params = yaml_load_typed(schema=ArmParams, filename=str(path), child_name=name)
-    validate_arm(params)
+    """The named arm (``robot1``, ``robot2``, or your own) from an arms file.
+
+    Raises:
+        ValueError: the file is missing, has no arm ``name``, gives a key that
+            is not an arm parameter, or gives a bad value; the message names
+            the file, the arm and the field.
+    """
+    path, entries = _arms_file(filename)
+    if name not in entries:
+        raise ValueError(f"arms_file {path} has no arm {name!r}; it has: "
+                         f"{', '.join(map(str, entries)) or 'none'}")
+    entry = entries[name]
+    if not isinstance(entry, dict):
+        raise ValueError(f"arms_file {path}: arm {name!r} must be a mapping of arm parameters, "
+                         f"got {entry!r}")
+    _check_keys(f"{name}", entry, ArmParams, path)
+    for i, muscle in enumerate(entry.get("muscles") or []):
+        if not isinstance(muscle, dict):
+            raise ValueError(f"arms_file {path}: {name}.muscles[{i}] must be a mapping, "
+                             f"got {muscle!r}")
+        _check_keys(f"{name}.muscles[{i}]", muscle, MuscleParams, path)
+    try:
+        params = yaml_load_typed(schema=ArmParams, filename=str(path), child_name=name)
+    except (RuntimeError, TypeError) as err:
+        raise ValueError(f"arms_file {path}: arm {name!r}: {' '.join(str(err).split())}") from err
+    try:
+        validate_arm(params)
+    except ValueError as err:
+        raise ValueError(f"arms_file {path}: arm {name!r}: {err}") from err
     return params
+
+
+def load_arms(names, filename: str | Path | None = None) -> dict[str, ArmParams]:
+    """{name: arm} for each of ``names``, in order (see ``load_arm``)."""
+    names = list(names)
+    if not names:
+        raise ValueError("arms must name at least one arm, got none")
+    if len(set(names)) != len(names):
+        raise ValueError(f"arms must not repeat a name, got {names}")
+    return {name: load_arm(name, filename) for name in names}
+
+
+def default_markers(arm: ArmParams, rate_hz: float = 60.0) -> MarkerParams:
+    """Markers for an arm whose study gives none: a tracker set on the backbone at
+    every third segment end (Robot 1's four on twelve segments), at least two."""
+    return MarkerParams(layout="backbone", count=max(2, arm.segment_count // 3), rate_hz=rate_hz)
+
+
+def short_name(name: str) -> str:
+    """The prefix of an arm's metric keys: ``r1`` and ``r2`` for the dissertation's
+    Robot 1 and Robot 2, the arm's own name for any other."""
+    return {"robot1": "r1", "robot2": "r2"}.get(name, name)
+
+
+def _arms_file(filename) -> tuple[Path, dict]:
+    path = Path(filename) if filename is not None else ARM_PARAMS_FILE
+    if not path.is_file():
+        raise ValueError(f"arms_file {path}: no such file")
+    try:
+        entries = yaml_load_file(str(path))
+    except yaml.YAMLError as err:
+        raise ValueError(f"arms_file {path}: not readable as YAML: "
+                         f"{' '.join(str(err).split())}") from err
+    if not isinstance(entries, dict):
+        raise ValueError(f"arms_file {path} must map arm names to arm parameters, "
+                         f"got {type(entries).__name__}")
+    return path, entries
+
+
+def _check_keys(where: str, entry: dict, schema, path: Path) -> None:
+    allowed = [f.name for f in dc.fields(schema)]
+    unknown = [key for key in entry if key not in allowed]
+    if unknown:
+        raise ValueError(f"arms_file {path}: {where}.{unknown[0]} is not a parameter of "
+                         f"{schema.__name__}; allowed: {', '.join(allowed)}")
