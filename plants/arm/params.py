@@ -225,6 +225,11 @@ def short_name(name: str) -> str:
     return {"robot1": "r1", "robot2": "r2"}.get(name, name)
 
 
+def display_name(name: str) -> str:
+    """``Robot 1`` and ``Robot 2`` for the dissertation's arms, any other arm by its name."""
+    return {"robot1": "Robot 1", "robot2": "Robot 2"}.get(name, name)
+
+
 def _arms_file(filename) -> tuple[Path, dict]:
     path = Path(filename) if filename is not None else ARM_PARAMS_FILE
     if not path.is_file():

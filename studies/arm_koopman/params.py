@@ -3,6 +3,7 @@
 import dataclasses as dc
 from typing import Optional
 
+from plants.arm.params import load_arms
 from plants.arm.sensors import MarkerParams
 from plants.common.validation import require_in_range, require_positive
 from studies.arm_training import StepTraining, validate_step_training
@@ -10,11 +11,24 @@ from studies.arm_training import StepTraining, validate_step_training
 
 @dc.dataclass
 class Params:
+    """The study's parameters (the rest are documented in studies/params/arm_koopman.yaml).
+
+    Attributes:
+        arms_file: the arms file (null: plants/arm/arms.yaml).
+        arms: one or two arm names in ``arms_file``. The first takes Robot 1's
+            part (App. A and Sec. 4.3: circles, delays vs training minutes,
+            reconstruction, static operator, timing), the last Robot 2's
+            (Sec. 4.2: observables on a Gaussian-sum validation run, modes,
+            the reduced model, the peer cross-checks).
+        markers: marker sets by arm name; an arm not listed gets
+            ``plants.arm.params.default_markers`` at ``rate_hz``.
+    """
+
     arms_file: Optional[str] = None
+    arms: list[str] = dc.field(default_factory=lambda: ["robot1", "robot2"])
     rate_hz: float = 60.0
-    robot1_markers: MarkerParams = dc.field(default_factory=MarkerParams)
-    robot2_markers: MarkerParams = dc.field(
-        default_factory=lambda: MarkerParams(layout="muscles", count=5))
+    markers: dict[str, MarkerParams] = dc.field(default_factory=lambda: {
+        "robot1": MarkerParams(), "robot2": MarkerParams(layout="muscles", count=5)})
     training: StepTraining = dc.field(default_factory=StepTraining)
     robot1_training_episodes: int = 2
     robot2_training_episodes: int = 1
@@ -47,7 +61,14 @@ def _integers(key, values, low):
 
 
 def validate(params: Params) -> None:
-    """Checks every parameter up front; errors name the YAML key, value and domain."""
+    """Checks every parameter up front; errors name the YAML key, value and domain.
+
+    The arms are loaded here, so a missing arms file, an arm it lacks or a key
+    it should not have fails before any simulation.
+    """
+    if not 1 <= len(params.arms) <= 2:
+        raise ValueError(f"arms must name one or two arms (Robot 1's part, then Robot 2's), "
+                         f"got {params.arms}")
     for key in ("rate_hz", "robot2_validation_s", "step_floor_mm", "control_minutes",
                 "converged_within", "circle_cycles"):
         require_positive(key, getattr(params, key))
@@ -81,10 +102,14 @@ def validate(params: Params) -> None:
         raise ValueError("circle_amplitudes must name at least one deflection level")
     for level, a in params.circle_amplitudes.items():
         require_in_range(f"circle_amplitudes.{level}", a, 1e-6, 1.0, closed_high=True)
-    for name in ("robot1_markers", "robot2_markers"):
-        m = getattr(params, name)
+    load_arms(params.arms, params.arms_file)
+    for name in params.arms:
+        if name not in params.markers:
+            continue
+        m = params.markers[name]
         if m.rate_hz != params.rate_hz:
-            raise ValueError(f"{name}.rate_hz must equal rate_hz ({params.rate_hz:g}), "
+            raise ValueError(f"markers.{name}.rate_hz must equal rate_hz ({params.rate_hz:g}), "
                              f"got {m.rate_hz:g}")
         if m.layout not in ("backbone", "muscles"):
-            raise ValueError(f"{name}.layout must be 'backbone' or 'muscles', got {m.layout!r}")
+            raise ValueError(f"markers.{name}.layout must be 'backbone' or 'muscles', "
+                             f"got {m.layout!r}")

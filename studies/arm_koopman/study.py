@@ -1,4 +1,9 @@
-"""Study ``arm-koopman``: Koopman models of the simulated soft arms (Sec. 4.2.6, 4.3, App. A)."""
+"""Study ``arm-koopman``: Koopman models of the simulated soft arms (Sec. 4.2.6, 4.3, App. A).
+
+The first arm of ``arms`` takes Robot 1's part and the last Robot 2's (see
+``Params``); in the code ``r1`` and ``r2`` name those parts, and the metric keys
+carry the arm's short name (``r1``, ``r2`` or the arm's own).
+"""
 
 import dataclasses as dc
 import sys
@@ -29,10 +34,11 @@ from controllers.koopman import (
     static_data,
     step_normalized_rms,
 )
-from plants.arm.params import ARM_PARAMS_FILE, load_arm
+from plants.arm.params import default_markers, display_name, load_arms, short_name
 from plants.arm.sensors import tip_tangent_angle_deg
 from studies import episode_cache
 from studies.arm_koopman.params import Params
+from studies.arm_koopman.text import differences
 from studies.episode_cache import EpisodeJob
 from studies.plotting import new_figure, save
 from studies.report import ResultCollector, StudyResult
@@ -54,22 +60,29 @@ def shrink(params: Params, quick: bool) -> Params:
         circle_frequencies_hz=[0.4, 1.1], circle_cycles=1.0, circle_lead_s=1.0)
 
 
+def role_arms(params: Params) -> tuple:
+    """(name, arm, markers) of the arm in Robot 1's part, then of the one in Robot 2's."""
+    arms = load_arms(params.arms, params.arms_file)
+    return tuple((name, arms[name], params.markers.get(name)
+                  or default_markers(arms[name], params.rate_hz))
+                 for name in (params.arms[0], params.arms[-1]))
+
+
 def data_jobs(params: Params, seed: int) -> dict[str, list[EpisodeJob]]:
     """Every simulated episode the study needs, by role."""
-    arms_file = params.arms_file or ARM_PARAMS_FILE
-    r1, r2 = load_arm("robot1", arms_file), load_arm("robot2", arms_file)
+    (_, r1, m1), (_, r2, m2) = role_arms(params)
     t = params.training
     steps = t.options(params.rate_hz)
     seeds = np.random.SeedSequence(seed).generate_state(64)
     jobs = {
-        "r1_train": [EpisodeJob(r1, params.robot1_markers, "steps", int(seeds[i]), steps)
+        "r1_train": [EpisodeJob(r1, m1, "steps", int(seeds[i]), steps)
                      for i in range(params.robot1_training_episodes)],
-        "r2_train": [EpisodeJob(r2, params.robot2_markers, "steps", int(seeds[20 + i]), steps)
+        "r2_train": [EpisodeJob(r2, m2, "steps", int(seeds[20 + i]), steps)
                      for i in range(params.robot2_training_episodes)],
-        "r2_valid": [EpisodeJob(r2, params.robot2_markers, "gaussian", int(seeds[40]),
+        "r2_valid": [EpisodeJob(r2, m2, "gaussian", int(seeds[40]),
                                 dict(duration_s=params.robot2_validation_s,
                                      rate_hz=params.rate_hz))],
-        "r1_circles": [EpisodeJob(r1, params.robot1_markers, "circle", int(seeds[41 + i]),
+        "r1_circles": [EpisodeJob(r1, m1, "circle", int(seeds[41 + i]),
                                   dict(frequencies_hz=list(params.circle_frequencies_hz),
                                        cycles=params.circle_cycles, amplitude=float(a),
                                        rate_hz=params.rate_hz, lead_s=params.circle_lead_s))
@@ -112,14 +125,14 @@ class _Run(ResultCollector):
         super().__init__(out_dir)
         self.p = shrink(params, quick)
         self.quick = quick
-        arms_file = params.arms_file or ARM_PARAMS_FILE
-        self.r1 = load_arm("robot1", arms_file)
-        self.r2 = load_arm("robot2", arms_file)
+        (self.name1, self.r1, self.markers1), (self.name2, self.r2, _) = role_arms(self.p)
+        self.key1, self.key2 = short_name(self.name1), short_name(self.name2)
+        self.who1, self.who2 = display_name(self.name1), display_name(self.name2)
         self.dt = 1.0 / self.p.rate_hz
         data = load_data(self.p, seed)
-        self.r1_train = _episodes(data["r1_train"], "robot1 steps")
-        self.r2_train = _episodes(data["r2_train"], "robot2 steps")
-        self.r2_valid = _episodes(data["r2_valid"], "robot2 gaussian")
+        self.r1_train = _episodes(data["r1_train"], f"{self.name1} steps")
+        self.r2_train = _episodes(data["r2_train"], f"{self.name2} steps")
+        self.r2_valid = _episodes(data["r2_valid"], f"{self.name2} gaussian")
         levels = list(self.p.circle_amplitudes)
         self.circles = {lvl: from_arm_record(r, "markers", f"circle {lvl}")
                         for lvl, r in zip(levels, data["r1_circles"])}
@@ -175,7 +188,7 @@ class _Run(ResultCollector):
                                 label=f"{obs.label()} (m = {obs.dimension(n)})")
             ax.set_xlabel("training samples")
             ax.set_ylabel("one-step e_RMS (Sec. 4.2.6)")
-            ax.set_title(f"Robot 2: {family}")
+            ax.set_title(f"{self.who2}: {family}")
             ax.legend(fontsize=6)
         self.figures.append(save(fig, self.out_dir, "observables_sweep.png",
                                  "Figs. 4.4-4.5 analogue: one-step error vs training samples for "
@@ -186,19 +199,22 @@ class _Run(ResultCollector):
         best_mono = min(last[("monomials", o)] for o in families["monomials"] if o.order > 1) \
             if len(families["monomials"]) > 1 else state
         most = max(self.p.delays)
-        self.metric("r2_erms_state_only", float(state), "", "Robot 2: e_RMS, state only",
+        self.metric(f"{self.key2}_erms_state_only", float(state), "",
+                    f"{self.who2}: e_RMS, state only",
                     f"{counts[-1]} training samples; validation: {self.r2_valid[0].length} "
                     f"Gaussian-sum samples; steps under {self.p.step_floor_mm:g} mm left out")
-        self.metric("r2_erms_best_monomial", float(best_mono), "",
-                    "Robot 2: e_RMS, best monomial order > 1",
+        self.metric(f"{self.key2}_erms_best_monomial", float(best_mono), "",
+                    f"{self.who2}: e_RMS, best monomial order > 1",
                     f"orders {self.p.monomial_orders[1:]}")
-        self.metric(f"r2_erms_delay{most}", float(last[("delays", Observables(most, 1))]), "",
-                    f"Robot 2: e_RMS, {most} delays", "")
+        self.metric(f"{self.key2}_erms_delay{most}",
+                    float(last[("delays", Observables(most, 1))]), "",
+                    f"{self.who2}: e_RMS, {most} delays", "")
         delays_help = bool(last[("delays", Observables(most, 1))] < state)
-        self.metric("r2_delays_help", delays_help, "", "Robot 2: delays lower the error",
+        self.metric(f"{self.key2}_delays_help", delays_help, "",
+                    f"{self.who2}: delays lower the error",
                     "the most delays against the state only, all training samples")
-        self.metric("r2_monomials_help", bool(best_mono < state), "",
-                    "Robot 2: monomials lower the error", "")
+        self.metric(f"{self.key2}_monomials_help", bool(best_mono < state), "",
+                    f"{self.who2}: monomials lower the error", "")
 
     def spectra(self):
         """Fig. 4.6 (Robot 2, 10 delays, mean mode power) and Fig. 4.8A-B (Robot 1)."""
@@ -221,7 +237,7 @@ class _Run(ResultCollector):
             if zoom:
                 ax.set_xlim(0.8, 1.02)
                 ax.set_ylim(-0.25, 0.25)
-            ax.set_title("zoom" if zoom else f"Robot 2, {obs.label()}: {model.lifted_dim} "
+            ax.set_title("zoom" if zoom else f"{self.who2}, {obs.label()}: {model.lifted_dim} "
                          "eigenvalues")
             ax.legend(fontsize=7, loc="lower left")
         self.figures.append(save(fig, self.out_dir, "eigenvalues_early.png",
@@ -240,7 +256,7 @@ class _Run(ResultCollector):
             sc = ax.scatter(spec.eigenvalues.real, spec.eigenvalues.imag, c=power, cmap="magma_r",
                             s=18)
             fig.colorbar(sc, ax=ax, label="log10 max mode power")
-            ax.set_title(f"Robot 1, {obs.label()}")
+            ax.set_title(f"{self.who1}, {obs.label()}")
             f = spec.frequency_hz
             strong = power >= power.max() - 3
             band[d] = int(np.count_nonzero((f >= 1) & (f <= 5) & strong
@@ -248,12 +264,13 @@ class _Run(ResultCollector):
         self.figures.append(save(fig, self.out_dir, "eigenvalues_control.png",
                                  "Fig. 4.8A-B analogue: state only (left) and two delays (right); "
                                  "rays mark 1-5 Hz"))
-        self.metric("r1_modes_1_5hz_state_only", band[0], "",
-                    "Robot 1, state only: oscillatory modes in 1-5 Hz",
+        self.metric(f"{self.key1}_modes_1_5hz_state_only", band[0], "",
+                    f"{self.who1}, state only: oscillatory modes in 1-5 Hz",
                     "pairs within 3 decades of the largest max mode power")
-        self.metric(f"r1_modes_1_5hz_delay{self.p.control_delays}",
+        self.metric(f"{self.key1}_modes_1_5hz_delay{self.p.control_delays}",
                     band[self.p.control_delays], "",
-                    f"Robot 1, {self.p.control_delays} delays: oscillatory modes in 1-5 Hz", "")
+                    f"{self.who1}, {self.p.control_delays} delays: oscillatory modes in 1-5 Hz",
+                    "")
 
     def reduced(self):
         """The reduced model on the most powerful modes against the full model (Sec. 4.2.6)."""
@@ -264,7 +281,7 @@ class _Run(ResultCollector):
         rom_error = step_normalized_rms(pred, actual, prev, self.floor)
         self.metric("rom35_error_ratio", rom_error / full_error, "",
                     f"{rom.order}-mode model's one-step e_RMS over the full model's",
-                    f"Robot 2, {model.observables.label()}, {model.lifted_dim} lifted states; "
+                    f"{self.who2}, {model.observables.label()}, {model.lifted_dim} lifted states; "
                     f"full {full_error:.3g}, reduced {rom_error:.3g}")
         pred, actual, prev = reduce_model(model, spec, chosen, "least_squares").one_step(
             self.r2_valid)
@@ -273,12 +290,17 @@ class _Run(ResultCollector):
                     f"the same {rom.order} modes, lifted by least squares: error over the full "
                     "model's", f"reduced {lsq_error:.3g}; psi = T^+ z instead of the modal "
                     "coordinates V^-1 z")
+        condition = float(np.linalg.cond(spec.modes))
         recon = snapshot_matrices(self.r2_valid, model.observables)[0]
         back = recon @ rom.projection.T @ rom.C.T
         self.metric("rom35_state_reconstruction_pct", length_normalized_rms_pct(
             back, recon[:, :model.state_dim], self.r2.length), "%",
             f"RMS error of x from its {rom.order} modal coordinates, % of the arm length",
-            f"the condition number of the mode matrix V is {np.linalg.cond(spec.modes):.3g}")
+            f"the condition number of the mode matrix V is {condition:.3g}")
+        self.metric("rom35_mode_matrix_condition", condition, "",
+                    "condition number of the mode matrix V of the full model",
+                    f"{self.who2}, {model.observables.label()}; large: dropped modes still "
+                    "carry much of z")
 
     def delays_and_minutes(self):
         """Fig. 4.13A: one-step error on the circles vs delays and training minutes (Robot 1)."""
@@ -302,7 +324,7 @@ class _Run(ResultCollector):
         axes[0, 0].set_ylabel("one-step e_RMS (% of arm length, eq. A.2)")
         axes[0, 0].set_yscale("log")
         axes[0, 0].legend(fontsize=7)
-        axes[0, 0].set_title("Robot 1 on the circles")
+        axes[0, 0].set_title(f"{self.who1} on the circles")
         axes[0, 1].plot(list(control), list(control.values()), "o-", label="time delays")
         axes[0, 1].plot([q - 1 for q in monomials], list(monomials.values()), "s--",
                         label="monomials to order q (plotted at q - 1)")
@@ -313,7 +335,7 @@ class _Run(ResultCollector):
         self.figures.append(save(fig, self.out_dir, "delays_minutes.png",
                                  "Fig. 4.13A analogue: one-step error on the circle runs vs "
                                  "training minutes and delays; monomials for comparison"))
-        note = (f"Robot 1, {self.p.control_minutes:g} training minutes, one-step error over "
+        note = (f"{self.who1}, {self.p.control_minutes:g} training minutes, one-step error over "
                 f"the circle runs ({', '.join(self.circles)})")
         for d, key in ((0, "erms_state_only_pct"), (2, "erms_delay2_pct"),
                        (5, "erms_delay5_pct"), (10, "erms_delay10_pct")):
@@ -415,7 +437,7 @@ class _Run(ResultCollector):
         self.metric("pipeline_time_s", pipe_s, "s",
                     "lift, fit, spectrum, static operator and LQR gain",
                     "Drake DiscreteTimeLinearQuadraticRegulator, Q = I, R = 3 I; best of 3")
-        model.save(self.out_dir / "robot1_koopman.npz")
+        model.save(self.out_dir / f"{self.name1}_koopman.npz")
         self.metric("fit_condition_number", model.info.effective_condition, "",
                     "condition number of [X_lift; U] over its numerical rank",
                     f"rank {model.info.rank} of {model.info.unknowns}" + (
@@ -437,7 +459,7 @@ class _Run(ResultCollector):
             diff = max(np.linalg.norm(A - ours.A) / np.linalg.norm(ours.A),
                        np.linalg.norm(B - ours.B) / np.linalg.norm(ours.B))
             self.metric(key, float(diff), "", f"relative difference of A, B vs {key[:-9]}",
-                        f"Robot 2 steps, {ours.info.samples} samples, {obs.label()}, "
+                        f"{self.who2} steps, {ours.info.samples} samples, {obs.label()}, "
                         f"condition {ours.info.condition:.3g}")
 
 def _best_time(fn, repeats: int = 3):
@@ -475,53 +497,7 @@ def _unit_circle(ax, dt, rays):
 
 
 def _differences(state: _Run) -> str:
-    v = {k: m.value for k, m in state.metrics.items()}
-    return "\n".join([
-        "- **Data.** Every sample comes from the Drake arm plants with "
-        f"{state.p.robot1_markers.noise_mm:g} mm marker noise, not from motion capture. Robot 2's "
-        "validation run is the smooth Gaussian-sum regime of Sec. 4.2.5. Robot 1's error is "
-        "measured on open-loop circle runs; Fig. 4.13A measured it on closed-loop circles, "
-        "which need the controller of the next study.",
-        f"- **Sec. 4.2.6 error.** It divides by the step the arm took. Where the arm barely "
-        f"moves, that step is noise, so samples that moved less than "
-        f"{state.p.step_floor_mm:g} mm are left out (the text does not say how it handled them).",
-        f"- **Delays vs monomials.** Delays help and monomials do not, as in Figs. 4.4-4.5 and "
-        f"4.13A. On Robot 1 the error is {v['erms_state_only_pct']:.3g} % of the arm length "
-        f"with the state only, {v['erms_delay2_pct']:.3g} % with 2 delays and "
-        f"{v['erms_delay5_pct']:.3g} % with 5. The best monomial order (2-4) "
-        + (f"raises it by {-v['monomial_best_gain_pct']:.1f} %. "
-           if v['monomial_best_gain_pct'] <= 0 else
-           f"lowers it by {v['monomial_best_gain_pct']:.1f} %. ")
-        + "Here 2 delays already reach "
-        "the floor, which the one-step noise sets; the dissertation found improvement up to "
-        "5. Our plant's first mode (4.5 Hz) is well inside the 30 Hz that 60 Hz sampling "
-        "resolves, so a short history already carries the momentum.",
-        f"- **Training minutes.** The 5-delay error settles within "
-        f"{100 * state.p.converged_within:g} % of its best after {v['minutes_to_converge']:g} "
-        "minutes (the dissertation: about 1).",
-        f"- **Reduced model.** With the dissertation's modal coordinates (V^-1 z), the "
-        f"{state.p.reduced_modes}-mode model's one-step error is {v['rom35_error_ratio']:.3g} "
-        "times the full model's. The reason is the mode matrix: its condition number is "
-        "about 1e4, so the hundreds of dropped low-power modes still cancel to a large part "
-        f"of z, and x rebuilt from the kept modes misses by "
-        f"{v['rom35_state_reconstruction_pct']:.3g} % of the arm length. Lifting by least "
-        f"squares onto the same modes cuts the ratio to {v['rom35_lsq_error_ratio']:.3g}. The "
-        "dissertation reports no error for its reduced model, only that it held a static pose.",
-        f"- **Reconstruction (Fig. A.2).** The multi-step rollouts miss the swing of the tip "
-        f"(predicted over measured swing {v['reconstruction_amplitude_ratio_fastest']:.2f} at "
-        "1.1 Hz) and drift. Two causes, both in the plant's physics. The valves' sigmoid "
-        "(see `arm-plant`) is steepest near the middle of the duty range, where the circles "
-        "run, while one global linear B averages its slope over the whole training range. "
-        "And the tip rises as the arm bends either way, so its height is an even function of "
-        "the inputs, which no linear model follows: the model's steady state for the input "
-        f"that holds the arm straight puts the tip {v['model_straight_tip_height_error_cm']:.0f} "
-        "cm too high. (A noise-free training run gives the same steady state, so marker noise "
-        "is not the cause.) The dissertation's figure shows a closer reconstruction; it gives "
-        "no number.",
-        f"- **Timing.** The fit takes {v['fit_time_s']:.3f} s and the whole pipeline "
-        f"{v['pipeline_time_s']:.3f} s here for 18,000 samples of 12 marker coordinates "
-        "(the dissertation: under 1 s and about 3 s).",
-    ])
+    return differences({k: m.value for k, m in state.metrics.items()}, state.p)
 
 
 def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:

@@ -4,6 +4,7 @@ import dataclasses as dc
 from typing import Optional
 
 from plants.arm.excitation import CO_CONTRACTION
+from plants.arm.params import load_arms
 from plants.arm.sensors import MarkerParams
 from plants.common.validation import require_positive
 
@@ -19,10 +20,20 @@ class Training:
 
 @dc.dataclass
 class Params:
+    """The study's parameters.
+
+    Attributes:
+        arms_file: the arms file (null: plants/arm/arms.yaml).
+        arms: the arms to study, by name in ``arms_file``; step training runs
+            on the first, the Gaussian-sum example on the last.
+        markers: marker sets by arm name; an arm not listed gets
+            ``plants.arm.params.default_markers`` from its segment count.
+    """
+
     arms_file: Optional[str] = None
-    robot1_markers: MarkerParams = dc.field(default_factory=MarkerParams)
-    robot2_markers: MarkerParams = dc.field(
-        default_factory=lambda: MarkerParams(layout="muscles", count=5))
+    arms: list[str] = dc.field(default_factory=lambda: ["robot1", "robot2"])
+    markers: dict[str, MarkerParams] = dc.field(default_factory=lambda: {
+        "robot1": MarkerParams(), "robot2": MarkerParams(layout="muscles", count=5)})
     settle_s: float = 4.0
     static_map_points: int = 11
     step_duration_s: float = 2.0
@@ -33,7 +44,11 @@ class Params:
 
 
 def validate(params: Params) -> None:
-    """Checks every parameter up front; errors name the YAML key, value and domain."""
+    """Checks every parameter up front; errors name the YAML key, value and domain.
+
+    The arms are loaded here, so a missing arms file, an arm it lacks or a key
+    it should not have fails before any simulation.
+    """
     for key in ("settle_s", "step_duration_s", "step_rate_hz", "gaussian_s", "recording_s"):
         require_positive(key, getattr(params, key))
     if params.static_map_points < 3:
@@ -48,8 +63,12 @@ def validate(params: Params) -> None:
     if t.co_contraction not in CO_CONTRACTION:
         raise ValueError(f"training.co_contraction must be one of {CO_CONTRACTION}, "
                          f"got {t.co_contraction!r}")
-    for name in ("robot1_markers", "robot2_markers"):
-        m = getattr(params, name)
-        require_positive(f"{name}.rate_hz", m.rate_hz)
+    load_arms(params.arms, params.arms_file)
+    for name in params.arms:
+        if name not in params.markers:
+            continue
+        m = params.markers[name]
+        require_positive(f"markers.{name}.rate_hz", m.rate_hz)
         if m.layout not in ("backbone", "muscles"):
-            raise ValueError(f"{name}.layout must be 'backbone' or 'muscles', got {m.layout!r}")
+            raise ValueError(f"markers.{name}.layout must be 'backbone' or 'muscles', "
+                             f"got {m.layout!r}")

@@ -1,10 +1,14 @@
 # Parameters of the `arm-koopman` study (Haggerty 2023, Sec. 4.2.6, 4.3, App. A).
-# Arms come from plants/arm/arms.yaml; data are simulated by the arm plants
-# and cached (studies/episode_cache.py).
+# Arms come from plants/arm/arms.yaml (or your own arms_file); data are
+# simulated by the arm plants and cached.
 arms_file: null
+# The first arm takes Robot 1's part (circles, delays vs minutes, App. A), the
+# last Robot 2's (observables, modes, reduced model, Sec. 4.2); one arm may take both.
+arms: [robot1, robot2]
 rate_hz: 60.0
-robot1_markers: {layout: backbone, count: 4, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
-robot2_markers: {layout: muscles, count: 5, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
+markers:                         # arms not listed: a backbone marker every third segment
+  robot1: {layout: backbone, count: 4, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
+  robot2: {layout: muscles, count: 5, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
 training:                        # held random steps (Sec. 4.3.5), one episode = 5 minutes
   steps: 50
   hold_s: 6.0

@@ -1,10 +1,13 @@
 # Parameters of the `arm-plant` study (Haggerty 2023, Ch. 4). The arms
-# themselves are in plants/arm/arms.yaml (robot1, robot2).
+# themselves are in plants/arm/arms.yaml (robot1, robot2); a new arm is another
+# entry there (or in your own arms_file) and its name here.
 arms_file: null                  # null: plants/arm/arms.yaml
-robot1_markers: {layout: backbone, count: 4, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
-robot2_markers: {layout: muscles, count: 5, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
+arms: [robot1, robot2]           # step training on the first, the Gaussian-sum example on the last
+markers:                         # arms not listed: a backbone marker every third segment
+  robot1: {layout: backbone, count: 4, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
+  robot2: {layout: muscles, count: 5, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
 settle_s: 4.0                    # hold for steady poses
-static_map_points: 11            # differential inputs from -1 to 1 (Robot 1, pair 0-1)
+static_map_points: 11            # differential inputs from -1 to 1 (each arm's first antagonist pair)
 step_duration_s: 2.0
 step_rate_hz: 500.0              # recording rate of the step responses
 training:                        # Sec. 4.3.5: ~50 steps in 5 minutes at 60 Hz
