@@ -537,59 +537,9 @@ class _Run(ResultCollector):
 
 
 def _differences(state: _Run) -> str:
-    v = {k: m.value for k, m in state.metrics.items()}
+    from studies.arm_control.text import differences
 
-    def f(key, fmt=".3g"):
-        return "n/a" if v.get(key) is None else format(v[key], fmt)
-
-    def yes(key):
-        return {True: "yes", False: "no"}.get(v.get(key), "n/a")
-
-    return "\n".join([
-        "- **Training excitation.** The dissertation drew step heights uniformly in duty "
-        "cycle. With our valves' sigmoid (see `arm-plant`), most such steps land on its flat "
-        "ends: in five minutes only a handful of settled poses fell in the middle of the "
-        "workspace, and the pregain and the reference map were poor there. Here the heights "
-        "are uniform in steady muscle pressure (`training.levels: pressure`), which spreads "
-        "the settled poses over the workspace; everything else is the dissertation's recipe.",
-        f"- **Circles.** The dissertation's controller (2 delays, tiled reference, Q on the "
-        f"whole lifted state) tracks the grid with at worst {f('circle_rms_pct_radius_max')} % "
-        f"of the radius; the reference's own history in the delay slots with Q on the tip "
-        f"brings that to {f('improved_circle_rms_pct_radius_max')} %. Our Robot 1's first "
-        "bending mode is 4.5 Hz, far from the 1.1 Hz circles, which makes the fast circles "
-        "easier than on an arm whose first mode sits near 1.1 Hz (see Robot 2 below).",
-        f"- **Speed.** Peak tip speed {f('peak_tip_speed_mps', '.2f')} m/s and acceleration "
-        f"{f('peak_tip_accel_mps2', '.1f')} m/s^2 on the 220 mm, 1.1 Hz circle; the ideal "
-        "circle needs 1.52 m/s and 10.5 m/s^2, the dissertation measured 1.52 and 11.6.",
-        f"- **Pregain.** Without it the LQR leaves a steady error "
-        f"{f('pregain_steady_state_improvement', '.1f')} times larger, as the dissertation "
-        "found; the LQR part is a small share of the input "
-        f"(it rises with frequency: {yes('lqr_share_rises_with_frequency')}).",
-        f"- **LQI.** Integral action instead of the pregain: {f('lqi_rms_ratio', '.2f')} times "
-        "the Koopman-LQR error on the fastest baseline circle. Its integrator (weight "
-        f"{state.p.lqi_weight:g}, chosen) winds up slowly from zero input; the dissertation "
-        "rejected LQI for its noise sensitivity, which a larger weight would show.",
-        f"- **Delays and minutes (Fig. 4.13B).** Zero delays hold the arm: "
-        f"{yes('zero_delays_stable')} (the dissertation: no); {f('delays_needed', 'g')} "
-        f"delay(s) and {f('training_minutes_needed', 'g')} minutes reach within 10 % of the "
-        "best steady error (the dissertation: 2 and 5). With K-LQR the arm jitters by about "
-        "a millimetre at 8-10 Hz under marker noise; this chatter is what limits stronger "
-        "LQR gains.",
-        f"- **Robot 2.** With only its parameter set changed, its worst circle error is "
-        f"{f('r2_circle_rms_pct_radius_max', '.0f')} % of the radius, at 1.1 Hz: its first "
-        "bending mode (1.24 Hz in `arm-plant`) sits next to the circle frequency, so the "
-        "static pregain excites resonance; on a target moved at 0.8 m/s it is within contact "
-        f"{f('r2_moving_target_contact_fraction', '.0%')} of the time (Robot 1: "
-        f"{f('moving_target_contact_fraction', '.0%')}). The dissertation shows Robot 2 "
-        "tracking in Movie S5 without numbers.",
-        "- **Direct linearization.** The dissertation's linear model without delays (its "
-        "\"simple linearized model\", Fig. 4.8A) could not stabilize the arm (Fig. 4.13B); "
-        f"ours with zero delays holds the arm: {yes('zero_delays_stable')} (it jitters by "
-        "centimetres). A true Jacobian "
-        "linearization of the Drake plant at the straight pose, with the full state fed back, "
-        f"holds static targets: {yes('linearization_lqr_stable')}. That is the optimistic "
-        "version: the real arm had only markers and no model of its state.",
-    ])
+    return differences({k: m.value for k, m in state.metrics.items()}, state.p)
 
 
 def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:

@@ -349,36 +349,9 @@ class _Run(ResultCollector):
 
 
 def _differences(state: _Run) -> str:
-    v = {k: m.value for k, m in state.metrics.items()}
+    from studies.catch_throw.text import differences
 
-    def f(key, fmt=".2f"):
-        return "n/a" if v.get(key) is None else format(v[key], fmt)
-
-    return "\n".join([
-        "- **Ball and magnet.** A 3.7 g, 4 cm ball (ping pong ball and a chosen 1 g magnet) is "
-        "a free body in the arm's plant. The magnet captures it within "
-        f"{state.p.ball.capture_radius_cm:g} cm of the tip and holds it on a spring-damper; "
-        "nothing else touches: the ball passes through the arm's body, which the real ball "
-        "could not.",
-        f"- **Catch.** {f('catch_success_rate_dir1', '.0%')} and "
-        f"{f('catch_success_rate_dir2', '.0%')} of the swings are caught in the two directions. "
-        "The arm waits at the neutral pose, predicts the pendulum from one tracked ball state "
-        "and goes to the first point of the swing it can reach with the lead time; the "
-        "dissertation shows catches (Fig. 4.11, Movie S3) without a success rate.",
-        f"- **Throw.** Planned on the Koopman model (2 delays) with CasADi and IPOPT, run open "
-        f"loop on the Drake arm, the magnet letting go at the planned step. Model mismatch "
-        f"makes the first throws miss; correcting the aim by the miss lands "
-        f"{f('throw_success_rate_bin1', '.0%')} and {f('throw_success_rate_bin2', '.0%')} of "
-        f"the throws within the bin radius, after {f('throw_correction_iterations', '.1f')} "
-        "corrections on average. The bins sit where this arm can throw: while choosing "
-        "them, a bin 0.55 m out along x stayed about 0.3 m short after six corrections "
-        "(beyond the open-loop throw's reach), and one 0.5 m out along +y failed for a reason "
-        "not yet run down, though -y works.",
-        f"- **Catch speed.** The tip moves at about "
-        f"{f('catch_tip_speed_median_dir1_mps')} m/s at capture: the arm reaches the "
-        "intercept before the ball and waits there, so these catches test the prediction and "
-        "the placement more than the arm's speed.",
-    ])
+    return differences({k: m.value for k, m in state.metrics.items()}, state.p)
 
 
 def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
