@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
-from pydrake.common.yaml import yaml_load_file, yaml_load_typed
+from pydrake.common.yaml import yaml_dump, yaml_load_file, yaml_load_typed
 
 from plants.arm.sensors import MarkerParams
 from plants.common.units import CM, GRAM, KPA
@@ -194,8 +194,10 @@ def load_arm(name: str, filename: str | Path | None = None) -> ArmParams:
         _check_keys(f"{name}.muscles[{i}]", muscle, MuscleParams, path)
     try:
         params = yaml_load_typed(schema=ArmParams, filename=str(path), child_name=name)
-    except (RuntimeError, TypeError) as err:
-        raise ValueError(f"arms_file {path}: arm {name!r}: {' '.join(str(err).split())}") from err
+    except (RuntimeError, TypeError, ValueError) as err:
+        field = next((key for key in entry if not _loads(key, entry[key])), None)
+        where = f"{name}.{field} = {entry[field]!r}" if field is not None else f"arm {name!r}"
+        raise ValueError(f"arms_file {path}: {where}: {' '.join(str(err).split())}") from err
     try:
         validate_arm(params)
     except ValueError as err:
@@ -243,6 +245,15 @@ def _arms_file(filename) -> tuple[Path, dict]:
         raise ValueError(f"arms_file {path} must map arm names to arm parameters, "
                          f"got {type(entries).__name__}")
     return path, entries
+
+
+def _loads(key: str, value) -> bool:
+    """Whether ``key: value`` alone loads as an ``ArmParams`` field."""
+    try:
+        yaml_load_typed(schema=ArmParams, data=yaml_dump({key: value}))
+    except (RuntimeError, TypeError, ValueError):
+        return False
+    return True
 
 
 def _check_keys(where: str, entry: dict, schema, path: Path) -> None:

@@ -4,7 +4,10 @@ Each claim is chosen by a condition on the numbers it sits next to, so the
 text cannot contradict them.
 """
 
+import math
+
 from plants.arm.params import default_markers, display_name, load_arms, short_name
+from plants.arm.plant import first_mode
 
 # Two errors closer than this share count as the same level (the one-step floor).
 SAME_LEVEL = 0.05
@@ -14,6 +17,8 @@ ILL_CONDITIONED = 1e3
 TEXT_FIT_S, TEXT_PIPELINE_S = 1.0, 3.0
 # The study fits and times its pipeline on at most this many samples.
 TIMED_SAMPLES = 18000
+# A steady tip height error (cm) above this shows the even height the linear model misses.
+HEIGHT_MISS_CM = 1.0
 
 
 def _pct(x: float) -> str:
@@ -41,7 +46,7 @@ def _delays_robot2(values, params) -> str:
                    "; the dissertation found no gain from monomials") + "."
 
 
-def _delays_robot1(values, params) -> str:
+def _delays_robot1(values, params, arm) -> str:
     """Fig. 4.13A on the arm in Robot 1's part: one-step error on the circles."""
     who = display_name(params.arms[0])
     errors = {d: values.get(key) for d, key in ((0, "erms_state_only_pct"),
@@ -60,9 +65,13 @@ def _delays_robot1(values, params) -> str:
         text += "It falls with every delay up to 5, as in the dissertation. "
     elif errors[2] < errors[0] and errors[2] <= (1 + SAME_LEVEL) * min(errors[5], errors[10]):
         text += ("Here 2 delays already reach the floor, which the one-step noise sets; the "
-                 "dissertation found improvement up to 5. The plant's first bending mode lies "
-                 "well inside what 60 Hz sampling resolves, so a short history already carries "
-                 "the momentum. ")
+                 "dissertation found improvement up to 5. ")
+        mode_hz = first_mode(arm)[0] / (2 * math.pi)
+        nyquist = params.rate_hz / 2
+        if mode_hz < nyquist / 2:
+            text += (f"The plant's first bending mode ({mode_hz:.1f} Hz) is well inside the "
+                     f"{nyquist:g} Hz that {params.rate_hz:g} Hz sampling resolves, so a short "
+                     "history already carries the momentum. ")
     else:
         text += (f"The error is lowest with {best} delays but does not fall with every delay "
                  "up to 5, as the dissertation found. ")
@@ -104,9 +113,8 @@ def _reduced(values, params) -> str:
                  "the dropped low-power modes still cancel to a large part of z")
         text += (f", and x rebuilt from the kept modes misses by {recon:.3g} % of the arm "
                  "length. " if recon is not None else ". ")
-    elif ratio > 1 and condition is not None:
-        text += (f"The mode matrix is well conditioned ({condition:.2g}), so the loss is the "
-                 "dropped modes' own dynamics. ")
+    elif condition is not None:
+        text += f"The mode matrix's condition number is only {condition:.2g}. "
     if lsq is not None:
         text += (f"Lifting by least squares onto the same modes "
                  + (f"cuts the ratio to {lsq:.3g}. " if lsq < ratio else
@@ -135,12 +143,14 @@ def _reconstruction(values, params, arm) -> str:
         causes.append("The valves' sigmoid (see `arm-plant`) is steepest near the middle of the "
                       "duty range, where the circles run, while one global linear B averages "
                       "its slope over the whole training range.")
-    causes.append("The tip rises as the arm bends either way, so its height is an even "
-                  "function of the inputs, which no linear model follows: the model's steady "
-                  "state for the input that holds the arm straight puts the tip "
-                  f"{abs(height):.0f} cm too {'high' if height > 0 else 'low'}.")
-    text += ("Two causes, both in the plant's physics. " if len(causes) == 2 else "") + \
-        " ".join(causes)
+    if abs(height) > HEIGHT_MISS_CM:
+        causes.append("The tip rises as the arm bends either way, so its height is an even "
+                      "function of the inputs, which no linear model follows: the model's "
+                      "steady state for the input that holds the arm straight puts the tip "
+                      f"{abs(height):.1f} cm too {'high' if height > 0 else 'low'}.")
+    if len(causes) == 2:
+        text += "Two causes, both in the plant's physics. "
+    text += " ".join(causes)
     return text + (" The dissertation's figure shows a closer reconstruction; it gives no "
                    "number.")
 
@@ -182,7 +192,7 @@ def differences(values: dict, params) -> str:
         f"moves, that step is noise, so samples that moved less than {params.step_floor_mm:g} mm "
         "are left out (the text does not say how it handled them).",
         _delays_robot2(values, params),
-        _delays_robot1(values, params),
+        _delays_robot1(values, params, arms[first]),
         _minutes(values, params),
         _reduced(values, params),
         _reconstruction(values, params, arms[first]),

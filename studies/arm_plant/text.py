@@ -25,7 +25,7 @@ def _join(items: list[str]) -> str:
 
 def _curvature(values, arms) -> str:
     stated = load_dissertation_numbers("arm-plant")
-    parts, missed = [], []
+    fitted, missed, free = [], [], []
     for name, arm in arms.items():
         key = f"{short_name(name)}_max_curvature_deg"
         bend = values.get(key)
@@ -33,23 +33,25 @@ def _curvature(values, arms) -> str:
             continue
         target = (stated.get(key) or {}).get("paper")
         if target is None:
-            parts.append(f"{display_name(name)} {bend:.0f} deg (force factor "
-                         f"{arm.muscle_force_factor:g} as its arms file gives it; the text "
-                         "states no curvature)")
+            free.append(f"{display_name(name)} bends {bend:.0f} deg with the force factor "
+                        f"{arm.muscle_force_factor:g} its arms file gives")
         elif abs(bend - target) <= CURVATURE_TOLERANCE * target:
-            parts.append(f"{display_name(name)} {bend:.0f} deg for the stated {target:g}")
+            fitted.append(f"{display_name(name)} {bend:.0f} deg for the stated {target:g}")
         else:
-            parts.append(f"{display_name(name)} {bend:.0f} deg against the stated {target:g}")
+            fitted.append(f"{display_name(name)} {bend:.0f} deg against the stated {target:g}")
             missed.append(name)
     text = ("- **Curvature.** The text does not give the muscles' force, so one parameter per "
-            "arm, the share of the ideal McKibben force, is fitted to its stated curvature ("
-            + _join(parts) + " here); every other number below follows from the physical "
-            "parameters in the arms file.")
+            "arm, the share of the ideal McKibben force, is fitted to its stated curvature")
+    text += f" ({_join(fitted)} here). " if fitted else ". "
     if missed:
-        text += (f" The fit no longer holds for {_join([display_name(n) for n in missed])}: "
-                 "refit with `python -m plants.arm.calibration ARMS_FILE ARM --curvature-deg "
-                 "DEG`.")
-    return text
+        text += (f"The fit no longer holds for {_join([display_name(n) for n in missed])}: "
+                 "refit it with `python -m plants.arm.calibration`. ")
+    if free:
+        text += (_join(free) + "; the dissertation states no curvature for "
+                 + ("it" if len(free) == 1 else "them")
+                 + " (fit one with `python -m plants.arm.calibration`). ")
+    return text + ("Every other number below follows from the physical parameters in the arms "
+                   "file.")
 
 
 def _static_map(values, arms) -> str:
