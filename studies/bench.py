@@ -242,7 +242,7 @@ def _chain_data(samples: int, states: int, inputs: int, seed: int = 0):
 @bench_entry("koopman_fit")
 def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
     from controllers.koopman import Episode, Observables, fit_hdmdc, peers
-    from studies.arm_koopman.study import model_pipeline
+    from controllers.koopman.pipeline import model_pipeline
 
     samples = params.koopman_samples // (6 if quick else 1)
     episodes = [Episode(*_chain_data(samples, params.koopman_states, 3))]

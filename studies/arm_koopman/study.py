@@ -13,7 +13,6 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
-from pydrake.systems.controllers import DiscreteTimeLinearQuadraticRegulator
 from tqdm import tqdm
 
 from controllers.koopman import (
@@ -34,6 +33,7 @@ from controllers.koopman import (
     static_data,
     step_normalized_rms,
 )
+from controllers.koopman.pipeline import model_pipeline
 from plants.arm.params import default_markers, display_name, load_arms, short_name
 from plants.arm.sensors import tip_tangent_angle_deg
 from studies import episode_cache
@@ -470,16 +470,6 @@ def _best_time(fn, repeats: int = 3):
         result = fn()
         best = min(best, time.perf_counter() - start)
     return best, result
-
-
-def model_pipeline(episodes, obs, dt):
-    """Model and controller from data: lift and fit, spectrum, static operator, LQR gain."""
-    model = _fit(episodes, obs, dt)
-    spectrum(model)
-    fit_static_operator(episodes, obs)
-    DiscreteTimeLinearQuadraticRegulator(model.A, model.B, np.eye(model.lifted_dim),
-                                         3.0 * np.eye(model.input_dim))
-    return model
 
 
 def _unit_circle(ax, dt, rays):

@@ -116,7 +116,7 @@ def _reduced(values, params) -> str:
     elif condition is not None:
         text += f"The mode matrix's condition number is only {condition:.2g}. "
     if lsq is not None:
-        text += (f"Lifting by least squares onto the same modes "
+        text += ("Lifting by least squares onto the same modes "
                  + (f"cuts the ratio to {lsq:.3g}. " if lsq < ratio else
                     f"does not help ({lsq:.3g}). "))
     return text + ("The dissertation reports no error for its reduced model, only that it held "
@@ -133,7 +133,7 @@ def _reconstruction(values, params, arm) -> str:
         text = (f"- **Reconstruction (Fig. A.2).** The multi-step rollouts follow the tip's "
                 f"swing (predicted over measured {swing:.2f} at {fastest:g} Hz)")
     else:
-        text = (f"- **Reconstruction (Fig. A.2).** The multi-step rollouts "
+        text = ("- **Reconstruction (Fig. A.2).** The multi-step rollouts "
                 + ("miss part of" if swing < 1 else "overshoot")
                 + f" the swing of the tip (predicted over measured swing {swing:.2f} at "
                 f"{fastest:g} Hz)")
@@ -161,7 +161,7 @@ def _timing(values, params, arm) -> str:
         return ""
     t = params.training
     samples = min(TIMED_SAMPLES, params.robot1_training_episodes * t.steps
-                  * int(round(t.hold_s * params.rate_hz)))
+                  * round(t.hold_s * params.rate_hz))
     markers = params.markers.get(params.arms[0]) or default_markers(arm, params.rate_hz)
     coords = 3 * markers.count * (len(arm.muscles) if markers.layout == "muscles" else 1)
     faster = fit < TEXT_FIT_S and pipe < TEXT_PIPELINE_S
@@ -182,15 +182,15 @@ def differences(values: dict, params) -> str:
     first = params.arms[0]
     noise = (params.markers.get(first) or default_markers(arms[first], params.rate_hz)).noise_mm
     parts = [
-        "- **Data.** Every sample comes from the Drake arm plants with "
-        f"{noise:g} mm marker noise, not from motion capture. "
-        f"{display_name(params.arms[-1])}'s validation run is the smooth Gaussian-sum regime of "
-        f"Sec. 4.2.5. {display_name(first)}'s error is measured on open-loop circle runs; "
-        "Fig. 4.13A measured it on closed-loop circles, which need the controller of the next "
-        "study.",
-        "- **Sec. 4.2.6 error.** It divides by the step the arm took. Where the arm barely "
-        f"moves, that step is noise, so samples that moved less than {params.step_floor_mm:g} mm "
-        "are left out (the text does not say how it handled them).",
+        ("- **Data.** Every sample comes from the Drake arm plants with "
+         f"{noise:g} mm marker noise, not from motion capture. "
+         f"{display_name(params.arms[-1])}'s validation run is the smooth Gaussian-sum regime of "
+         f"Sec. 4.2.5. {display_name(first)}'s error is measured on open-loop circle runs; "
+         "Fig. 4.13A measured it on closed-loop circles, which need the controller of the next "
+         "study."),
+        ("- **Sec. 4.2.6 error.** It divides by the step the arm took. Where the arm barely "
+         f"moves, that step is noise, so samples that moved less than {params.step_floor_mm:g} "
+         "mm are left out (the text does not say how it handled them)."),
         _delays_robot2(values, params),
         _delays_robot1(values, params, arms[first]),
         _minutes(values, params),

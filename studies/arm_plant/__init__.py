@@ -1,4 +1,4 @@
-"""Study ``arm-plant``: the two pneumatic soft arms in Drake (Haggerty 2023, Ch. 4)."""
+"""Study ``arm-plant``: the pneumatic soft arms in Drake, Robot 1, Robot 2 or your own (Ch. 4)."""
 
 import sys
 from pathlib import Path

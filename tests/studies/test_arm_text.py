@@ -1,0 +1,219 @@
+"""The four arm studies' "where we differ" prose follows the numbers it sits next to.
+
+Each test feeds metrics that contradict a claim the reports used to print
+whatever the numbers, and checks that the sentence changes with them.
+"""
+
+import dataclasses as dc
+
+import pytest
+
+from studies.arm_control.params import Params as ControlParams
+from studies.arm_control.text import differences as control_text
+from studies.arm_koopman.params import Params as KoopmanParams
+from studies.arm_koopman.text import differences as koopman_text
+from studies.arm_plant.params import Params as PlantParams
+from studies.arm_plant.text import differences as plant_text
+from studies.catch_throw.params import Params as CatchParams
+from studies.catch_throw.text import differences as catch_text
+
+PLANT = dict(r1_max_curvature_deg=109.5, r2_max_curvature_deg=180.2, r1_static_map_linear_r2=0.9,
+             r1_first_mode_hz=4.53, r2_first_mode_hz=1.24, r1_time_to_max_deflection_s=0.16,
+             r2_time_to_max_deflection_s=0.46, r1_peak_tip_accel_mps2=132.0)
+
+KOOPMAN = dict(
+    r2_erms_state_only=5.16, r2_erms_best_monomial=6.49, r2_erms_delay10=1.81,
+    erms_state_only_pct=6.03, erms_delay2_pct=10.9, erms_delay5_pct=8.33, erms_delay10_pct=10.7,
+    delay_error_monotone_to_5=False, monomial_best_gain_pct=-42.9, minutes_to_converge=1.0,
+    rom35_error_ratio=30.2, rom35_lsq_error_ratio=5.73, rom35_state_reconstruction_pct=183.0,
+    rom35_mode_matrix_condition=3.09e3, reconstruction_amplitude_ratio_fastest=0.84,
+    model_straight_tip_height_error_cm=22.8, fit_time_s=0.005, pipeline_time_s=0.007)
+
+CONTROL = dict(
+    circle_rms_pct_radius_max=40.0, improved_circle_rms_pct_radius_max=20.0,
+    peak_tip_speed_mps=1.6, peak_tip_accel_mps2=12.0, speed_to_length_per_s=3.6,
+    max_curvature_closed_loop_deg=72.0, lqr_share_rises_with_frequency=True,
+    pregain_steady_state_improvement=2.2, lqi_rms_ratio=1.5, linearization_lqr_stable=False,
+    zero_delays_stable=False, delays_needed=2, training_minutes_needed=5.0,
+    pointing_jitter_mm=1.3, zero_delays_jitter_mm=3.4, r2_circle_rms_pct_radius_max=80.0,
+    moving_target_contact_fraction=0.6, r2_moving_target_contact_fraction=0.3,
+    first_mode_hz=4.53, r2_first_mode_hz=1.24)
+
+CATCH = dict(
+    catch_success_rate_dir1=0.5, catch_success_rate_dir2=0.25, catch_time_median_dir1_s=1.2,
+    catch_tip_speed_median_dir1_mps=0.05, catch_tip_speed_median_dir2_mps=0.08,
+    throw_success_rate_bin1=1.0, throw_success_rate_bin2=0.5,
+    throw_landing_error_mm_median=30.0, throw_correction_iterations=1.5)
+
+
+def _with(base, **changes):
+    return {**base, **changes}
+
+
+# arm-plant ------------------------------------------------------------------
+
+def test_plant_curvature_follows_the_fit():
+    params = PlantParams()
+    assert "no longer holds" not in plant_text(PLANT, params)
+    text = plant_text(_with(PLANT, r1_max_curvature_deg=72.0), params)
+    assert "Robot 1 72 deg against the stated 110" in text and "no longer holds" in text
+
+
+def test_plant_modes_and_speed_follow_the_numbers():
+    params = PlantParams()
+    assert "both within the 1-5 Hz" in plant_text(PLANT, params)
+    text = plant_text(_with(PLANT, r1_first_mode_hz=8.0, r2_time_to_max_deflection_s=0.7,
+                            r1_peak_tip_accel_mps2=5.0), params)
+    assert "within the 1-5 Hz" not in text and "outside the 1-5 Hz" in text
+    assert "under the text's 0.5 s" not in text and "Robot 2 is slower" in text
+    assert "below the text's 11.6" in text and "uncontrolled full step" not in text
+
+
+def test_plant_static_map_sigmoid_only_when_the_fit_is_poor():
+    params = PlantParams()
+    assert "the sigmoid of Fig. 4.8C" in plant_text(PLANT, params)
+    text = plant_text(_with(PLANT, r1_static_map_linear_r2=0.99), params)
+    assert "flat at both ends" not in text and "nearly linear" in text
+
+
+def test_plant_names_a_third_arm(tmp_path):
+    arms = tmp_path / "arms.yaml"
+    arms.write_text("robot3:\n  name: robot3\n  segment_count: 4\n"
+                    "  muscles: [{angle_deg: 0.0}]\n")
+    values = dict(robot3_max_curvature_deg=60.0, robot3_first_mode_hz=3.0,
+                  robot3_time_to_max_deflection_s=0.1, robot3_peak_tip_accel_mps2=50.0)
+    text = plant_text(values, PlantParams(arms_file=str(arms), arms=["robot3"]))
+    assert "robot3 bends 60 deg" in text and "states no curvature" in text
+    assert "Robot 1" not in text.split("**Valves.**")[0]
+
+
+# arm-koopman ----------------------------------------------------------------
+
+def test_koopman_no_floor_claim_when_the_state_only_wins():
+    params = KoopmanParams()
+    text = koopman_text(KOOPMAN, params)
+    assert "2 delays already reach the floor" not in text
+    assert "delays do not help at all: the state only is best" in text
+
+
+def test_koopman_floor_claim_when_two_delays_are_best():
+    params = KoopmanParams()
+    text = koopman_text(_with(KOOPMAN, erms_state_only_pct=12.0, erms_delay2_pct=6.0,
+                              erms_delay5_pct=6.1, erms_delay10_pct=6.2), params)
+    assert "2 delays already reach the floor" in text
+    text = koopman_text(_with(KOOPMAN, erms_state_only_pct=12.0, erms_delay2_pct=9.0,
+                              erms_delay5_pct=6.0, delay_error_monotone_to_5=True), params)
+    assert "falls with every delay up to 5, as in the dissertation" in text
+
+
+def test_koopman_robot2_sweep_follows_the_numbers():
+    params = KoopmanParams()
+    assert "delays help and monomials do not, as in the dissertation" in koopman_text(
+        KOOPMAN, params)
+    text = koopman_text(_with(KOOPMAN, r2_erms_delay10=7.0), params)
+    assert "10 delays raise e_RMS" in text and "the dissertation found that delays help" in text
+
+
+def test_koopman_reconstruction_and_minutes_follow_the_numbers():
+    params = KoopmanParams()
+    text = koopman_text(KOOPMAN, params)
+    assert "22.8 cm too high" in text and "miss part of the swing" in text
+    assert "5-delay error settles" in text and "may still be falling" not in text
+    text = koopman_text(_with(KOOPMAN, model_straight_tip_height_error_cm=-5.0,
+                              reconstruction_amplitude_ratio_fastest=1.3,
+                              minutes_to_converge=10.0), params)
+    assert "5.0 cm too low" in text and "overshoot the swing" in text
+    assert "may still be falling" in text
+
+
+def test_koopman_reduced_model_reason_needs_an_ill_conditioned_v():
+    params = KoopmanParams()
+    assert "condition number is 3.1e+03" in koopman_text(KOOPMAN, params)
+    text = koopman_text(_with(KOOPMAN, rom35_mode_matrix_condition=50.0,
+                              rom35_lsq_error_ratio=40.0), params)
+    assert "still cancel" not in text and "only 50" in text and "does not help" in text
+
+
+def test_koopman_timing_counts_the_samples_it_used():
+    quick = dc.replace(KoopmanParams(), robot1_training_episodes=1,
+                       training=dc.replace(KoopmanParams().training, steps=8, hold_s=3.0))
+    assert "1,440 samples of 12 marker coordinates" in koopman_text(KOOPMAN, quick)
+    assert "18,000 samples" in koopman_text(KOOPMAN, KoopmanParams())
+
+
+# arm-control ----------------------------------------------------------------
+
+def test_control_jitter_words_follow_the_measured_jitter():
+    text = control_text(CONTROL, ControlParams())
+    assert "centimetres" not in text and "jitters by 1.3 mm" in text
+    assert "jitters by 3.4 mm" in text
+    text = control_text(_with(CONTROL, zero_delays_jitter_mm=25.0), ControlParams())
+    assert "jitters by centimetres (2.5 cm)" in text
+
+
+def test_control_no_jitter_claim_without_a_jitter():
+    values = {k: v for k, v in CONTROL.items() if "jitter" not in k}
+    assert "jitter" not in control_text(values, ControlParams())
+
+
+def test_control_deflection_is_compared_with_110_deg():
+    text = control_text(CONTROL, ControlParams())
+    assert "72 deg" in text and "more than here" in text
+    assert "as here" in control_text(_with(CONTROL, max_curvature_closed_loop_deg=141.0),
+                                     ControlParams())
+
+
+def test_control_improved_reference_and_robot2_follow_the_numbers():
+    params = ControlParams()
+    text = control_text(CONTROL, params)
+    assert "brings that down to 20 %" in text and "excites resonance" in text
+    text = control_text(_with(CONTROL, improved_circle_rms_pct_radius_max=60.0,
+                              r2_circle_rms_pct_radius_max=30.0), params)
+    assert "brings that down" not in text and "does worse here: 60 %" in text
+    assert "excites resonance" not in text and "no worse than Robot 1's" in text
+
+
+def test_control_diverged_worst_case_is_not_a_number():
+    text = control_text(_with(CONTROL, circle_rms_pct_radius_max=None), ControlParams())
+    assert "has no worst-case error" in text and "at worst" not in text
+
+
+def test_control_zero_delays_and_pregain_follow_the_numbers():
+    params = ControlParams()
+    assert "Zero delays do not hold the arm, as in" in control_text(CONTROL, params)
+    text = control_text(_with(CONTROL, zero_delays_stable=True,
+                              pregain_steady_state_improvement=0.9, lqi_rms_ratio=0.5), params)
+    assert "Zero delays hold the arm, unlike" in text and "holds it;" not in text
+    assert "the pregain does not lower it" in text and "better than the pregain" in text
+
+
+# catch-throw ----------------------------------------------------------------
+
+def test_catch_waits_only_when_something_was_caught_slowly():
+    params = CatchParams()
+    assert "waits there" in catch_text(CATCH, params)
+    nothing = _with(CATCH, catch_success_rate_dir1=0.0, catch_success_rate_dir2=0.0,
+                    catch_tip_speed_median_dir1_mps=None, catch_tip_speed_median_dir2_mps=None)
+    text = catch_text(nothing, params)
+    assert "waits there" not in text and "Nothing was caught" in text
+    assert "None of the 20 swings per direction is caught" in text
+    fast = catch_text(_with(CATCH, catch_tip_speed_median_dir1_mps=0.9), params)
+    assert "waits there" not in fast and "still moving" in fast
+
+
+def test_throw_follows_the_numbers():
+    params = CatchParams()
+    assert "after 1.5 corrections" in catch_text(CATCH, params)
+    text = catch_text(_with(CATCH, throw_success_rate_bin1=0.0, throw_success_rate_bin2=0.0,
+                            throw_correction_iterations=None), params)
+    assert "lands none within the bin radius (median miss 30 mm)" in text
+    assert "corrections on average" not in text
+
+
+@pytest.mark.parametrize("text, params", [(plant_text, PlantParams()),
+                                          (koopman_text, KoopmanParams()),
+                                          (control_text, ControlParams()),
+                                          (catch_text, CatchParams())])
+def test_empty_metrics_give_only_unconditional_bullets(text, params):
+    out = text({}, params)
+    assert "None" not in out and "nan" not in out
