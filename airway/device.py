@@ -25,8 +25,9 @@ import os
 import numpy as np
 from pydrake.common.yaml import yaml_load_typed
 
-from plants.common.units import CM, KPA
+from plants.common.units import CM
 from plants.common.validation import require_in_range, require_positive
+from plants.vine.body import EvertingBody, validate_body
 from plants.vine.plant_params import VinePlantParams, validate_plant_params
 
 PARAMS_DIR = os.path.join(os.path.dirname(__file__), "params")
@@ -49,31 +50,23 @@ class Pump:
 
 
 @dc.dataclass
-class EvertingBody:
-    """One everting body (YAML units in names).
+class DeviceBody(EvertingBody):
+    """One everting body of a device and its preformed shape (YAML units in names).
+
+    The body's membrane and tail are those of ``plants.vine.EvertingBody``;
+    its ``hold_tension_n`` is the drag of the internal tube and the tail.
 
     Attributes:
-        diameter_cm, length_cm: the body when grown.
+        length_cm: the body when grown.
         segment_length_cm: discretization of the Drake chain.
-        yield_pressure_kpa: Y of eq. 2.1 for this body's membrane.
-        tube_drag_n: holding tension C of the internal tube and tail (eq. 2.2).
-        capstan_mu: tail friction over the body's bends.
-        bending_stiffness_n_m2: EI toward the preformed shape.
-        extensibility_mm_per_s_kpa: phi of eq. 2.1.
         straight_cm: grown length before the preformed turn.
         turn_deg: signed preformed turn (positive to the left, i.e. toward
             the anterior for a body heading down the pharynx).
         turn_radius_cm: radius of the preformed turn.
     """
 
-    diameter_cm: float = 1.8
     length_cm: float = 20.0
     segment_length_cm: float = 1.5
-    yield_pressure_kpa: float = 4.0
-    tube_drag_n: float = 0.2
-    capstan_mu: float = 0.15
-    bending_stiffness_n_m2: float = 0.05
-    extensibility_mm_per_s_kpa: float = 60.0
     straight_cm: float = 5.0
     turn_deg: float = -90.0
     turn_radius_cm: float = 2.0
@@ -98,8 +91,8 @@ class Design1:
 
     mouthpiece_exit_cm: float = 1.5
     branch_lead_cm: float = 1.0
-    primary: EvertingBody = dc.field(default_factory=EvertingBody)
-    secondary: EvertingBody = dc.field(default_factory=EvertingBody)
+    primary: DeviceBody = dc.field(default_factory=DeviceBody)
+    secondary: DeviceBody = dc.field(default_factory=DeviceBody)
     branch_angle_deg: float = 70.0
     sizes: dict[str, float] = dc.field(default_factory=dict)
 
@@ -134,7 +127,7 @@ class Design2:
     lift_needed_deg: float = 25.0
     sheath_offset_cm: list[float] = dc.field(default_factory=lambda: [2.2, 1.2])
     sheath_angle_deg: float = 15.0
-    sheath: EvertingBody = dc.field(default_factory=EvertingBody)
+    sheath: DeviceBody = dc.field(default_factory=DeviceBody)
 
 
 @dc.dataclass
@@ -185,8 +178,8 @@ def validate_devices(d: DeviceSet) -> None:
     for name, body in (("design1.primary", d.design1.primary),
                        ("design1.secondary", d.design1.secondary),
                        ("design2.sheath", d.design2.sheath)):
-        for key in ("diameter_cm", "length_cm", "segment_length_cm", "yield_pressure_kpa",
-                    "bending_stiffness_n_m2", "extensibility_mm_per_s_kpa", "turn_radius_cm"):
+        validate_body(body, f"{name}.")
+        for key in ("length_cm", "segment_length_cm", "turn_radius_cm"):
             require_positive(f"{name}.{key}", getattr(body, key))
         if body.yield_pressure_kpa >= d.pump.limit_kpa:
             raise ValueError(f"{name}.yield_pressure_kpa = {body.yield_pressure_kpa:g} is not "
@@ -236,24 +229,15 @@ def check_reach(device: Device, itg_cm: float) -> None:
                          f"beyond the primary body's reach ({material:g} cm from the incisors)")
 
 
-def vine_params(body: EvertingBody, devices: DeviceSet, friction: float,
+def vine_params(body: DeviceBody, devices: DeviceSet, friction: float,
                 wrinkling_kpa: float = 15.0) -> VinePlantParams:
     """The body as a ``plants.vine`` robot."""
     count = int(np.ceil(body.length_cm / body.segment_length_cm - 1e-9))
+    membrane = {f.name: getattr(body, f.name) for f in dc.fields(EvertingBody)}
     params = VinePlantParams(
-        diameter_cm=body.diameter_cm, segment_count=count,
-        segment_length_cm=body.length_cm / count, segment_mass_g=devices.segment_mass_g,
-        yield_pressure_kpa=body.yield_pressure_kpa, hold_tension_n=body.tube_drag_n,
-        capstan_mu=body.capstan_mu, extensibility_mm_per_s_kpa=body.extensibility_mm_per_s_kpa,
-        bending_stiffness_n_m2=body.bending_stiffness_n_m2,
-        wrinkling_pressure_kpa=wrinkling_kpa, wall_friction=friction,
-        contact_stiffness_n_per_m=devices.contact_stiffness_n_per_m,
+        **membrane, segment_count=count, segment_length_cm=body.length_cm / count,
+        segment_mass_g=devices.segment_mass_g, wrinkling_pressure_kpa=wrinkling_kpa,
+        wall_friction=friction, contact_stiffness_n_per_m=devices.contact_stiffness_n_per_m,
         time_step_ms=devices.time_step_ms, reel="base")
     validate_plant_params(params)
     return params
-
-
-def threshold_pressure(body: EvertingBody) -> float:
-    """Pressure (Pa) to evert the body straight and free: Y + C / A (eqs. 2.1-2.2)."""
-    area = np.pi * (body.diameter_cm * CM / 2) ** 2
-    return body.yield_pressure_kpa * KPA + body.tube_drag_n / area

@@ -36,7 +36,7 @@ from airway.attempt import (
     epiglottis_lift,
     prepare_attempt,
 )
-from airway.device import Device, check_reach, vine_params
+from airway.device import Device, check_reach
 from airway.geometry import AirwayGeometry, epiglottis_hinge_stiffness
 from airway.tissue import Specimen
 from plants.common.units import CM, KPA
@@ -83,14 +83,8 @@ def load_fast_params(path: str | None = None) -> FastParams:
     return yaml_load_typed(schema=FastParams, filename=path)
 
 
-def _need(pressure_limit, yield_pa, force, area) -> bool:
-    """Whether Y + F / A stays within the limit (eqs. 2.1-2.2 with a load F)."""
-    return yield_pa + force / area <= pressure_limit
-
-
-def _tail(body) -> float:
-    """Tail and internal-tube tension (N) over about a quarter turn (capstan, eq. 2.2)."""
-    return body.tube_drag_n * np.exp(body.capstan_mu * np.pi / 2)
+# The tail and internal tube pass about a quarter turn of the body's bends.
+TAIL_WRAP = np.pi / 2
 
 
 def _corner_incidence(g: AirwayGeometry, body, base_x: float, base_heading: float,
@@ -143,10 +137,8 @@ def fast_attempt(specimen: Specimen, device: Device, who: Provider, where: Condi
     if device.design == "design1":
         check_reach(device, anatomy.itg_cm)
         d = device.params
-        body = vine_params(d.primary, device.devices, mu)
-        area, r = body.area, body.radius
-        y_p = d.primary.yield_pressure_kpa * KPA
-        tail = _tail(d.primary)
+        primary = d.primary
+        r = primary.radius
         base_x = (d.mouthpiece_exit_cm + placement.depth_error_cm) * CM
         incidence, free = _corner_incidence(g, d.primary, base_x,
                                             np.deg2rad(placement.angle_error_deg), r, fast)
@@ -157,25 +149,25 @@ def fast_attempt(specimen: Specimen, device: Device, who: Provider, where: Condi
             return done("stuck_pressure_limit", free, limit)
         opening = max(0.0, 2 * r - g.tongue_rest)
         f_open = (tissue.tongue_preload_n + tissue.tongue_stiffness_n_per_m * opening) * wedge
-        if not _need(limit, y_p, tail + f_open, area):
+        if primary.threshold_pressure(TAIL_WRAP, f_open) > limit:
             return done("stuck_pressure_limit", free, limit)
         # The epiglottis: pass behind its tip, or fold it down.
         clearance = g.b_hinge - g.epiglottis_length * np.sin(g.epiglottis_rest)
         if clearance < 2 * r:
             lever = g.epiglottis_length * max(np.sin(g.epiglottis_rest), 0.2)
             f_fold = k_e * max(g.epiglottis_fold - g.epiglottis_rest, 0.0) / lever
-            if _need(limit, y_p, tail + f_fold, area):
+            if primary.threshold_pressure(TAIL_WRAP, f_fold) <= limit:
                 return done("epiglottis_folded", free + g.a_hinge, limit, g.epiglottis_fold)
             return done("stuck_pressure_limit", free + g.a_hinge, limit)
         f_eso = tissue.larynx_stiffness_n_per_m * max(0.0, 2 * r - g.esophagus_open)
-        if not _need(limit, y_p, tail + f_eso * wedge, area):
+        if primary.threshold_pressure(TAIL_WRAP, f_eso * wedge) > limit:
             return done("stuck_pressure_limit", free + g.a_arytenoid, limit)
         # The branch: it leaves at the arc (size - lead) from the incisors.
         offset = (device.branch_arc + placement.depth_error_cm * CM
                   + fast.path_shortening_cm * CM - anatomy.itg_cm * CM)
         a_branch = g.a_glottis + offset
         sec = d.secondary
-        p_used = y_p + (tail + f_open) / area
+        p_used = primary.threshold_pressure(TAIL_WRAP, f_open)
         if a_branch < g.a_hinge + fast.window_low_cm * CM:
             return done("wrong_depth", d.primary.length_cm * CM, limit, offset=offset / CM)
         high = g.a_arytenoid - anatomy.arytenoid_height_cm * CM - fast.window_high_cm * CM
@@ -196,12 +188,10 @@ def fast_attempt(specimen: Specimen, device: Device, who: Provider, where: Condi
 
 def _cords(g, tissue, body, device, mu, limit, done, grown, p_used, offset, tilt=None):
     """The intubating body spreads the cords (a 45 deg funnel) within the pump's limit."""
-    params = vine_params(body, device.devices, mu)
-    y = body.yield_pressure_kpa * KPA
-    spread = tissue.cord_stiffness_n_per_m * max(0.0, 2 * params.radius - g.cord_gap)
-    force = _tail(body) + spread * np.tan(np.pi / 4 + np.arctan(mu))
+    spread = tissue.cord_stiffness_n_per_m * max(0.0, 2 * body.radius - g.cord_gap)
     tilt = g.epiglottis_rest if tilt is None else tilt
-    pressure = max(p_used, y + force / params.area)
+    pressure = max(p_used, body.threshold_pressure(
+        TAIL_WRAP, spread * np.tan(np.pi / 4 + np.arctan(mu))))
     if pressure > limit:
         return done("stuck_pressure_limit", grown + body.length_cm * CM / 2, limit, tilt, offset)
     return done("success", grown + body.length_cm * CM, pressure, tilt, offset)

@@ -20,7 +20,7 @@ devices:
       length_cm: 20.0
       segment_length_cm: 1.0
       yield_pressure_kpa: 4.0
-      tube_drag_n: 0.15
+      hold_tension_n: 0.15
       capstan_mu: 0.15
       bending_stiffness_n_m2: 0.05
       extensibility_mm_per_s_kpa: 60.0
@@ -32,7 +32,7 @@ devices:
       length_cm: 8.0
       segment_length_cm: 1.0
       yield_pressure_kpa: 6.0
-      tube_drag_n: 0.3
+      hold_tension_n: 0.3
       capstan_mu: 0.2
       bending_stiffness_n_m2: 0.02
       extensibility_mm_per_s_kpa: 60.0
@@ -58,7 +58,7 @@ devices:
       length_cm: 8.0
       segment_length_cm: 1.0
       yield_pressure_kpa: 6.0
-      tube_drag_n: 0.3
+      hold_tension_n: 0.3
       capstan_mu: 0.2
       bending_stiffness_n_m2: 0.02
       extensibility_mm_per_s_kpa: 60.0

@@ -46,7 +46,9 @@ from plants.common.validation import (
     require_nonnegative,
     require_positive,
 )
+from plants.vine.body import EvertingBody, validate_body
 from plants.vine.buckling import critical_pressure, incidence_threshold
+from plants.vine.eversion import threshold_pressure
 
 TAIL_MODELS = ("loose", "base_reel", "tip_store")
 CAPSTAN_MODELS = ("compound", "per_bend")
@@ -84,13 +86,10 @@ class PathSpec:
 
 @dc.dataclass(frozen=True)
 class VineProperties:
-    """Everything eq. 2.10 needs about the robot, in SI units.
+    """Everything eq. 2.10 needs about the robot: its body and how it meets a path.
 
     Attributes:
-        radius: robot radius R (m).
-        yield_pressure: Y (Pa).
-        hold_tension: capstan holding tension C (N).
-        capstan_mu: tail capstan friction mu_c.
+        body: the everting body (radius, Y, C, mu_c).
         wall_mu: friction between the robot and walls, for eq. 2.6.
         axial_stiffness: membrane E t (N/m), for eq. 2.9.
         shear_stiffness: membrane G t (N/m), for eq. 2.9.
@@ -103,10 +102,7 @@ class VineProperties:
         capstan_model: ``compound`` or ``per_bend``.
     """
 
-    radius: float
-    yield_pressure: float
-    hold_tension: float
-    capstan_mu: float
+    body: EvertingBody
     wall_mu: float
     axial_stiffness: float
     shear_stiffness: float
@@ -117,10 +113,7 @@ class VineProperties:
     capstan_model: str = "compound"
 
     def __post_init__(self):
-        require_positive("radius", self.radius)
-        require_positive("yield_pressure", self.yield_pressure)
-        require_nonnegative("hold_tension", self.hold_tension)
-        require_friction("capstan_mu", self.capstan_mu)
+        validate_body(self.body, "body.")
         require_friction("wall_mu", self.wall_mu)
         require_positive("axial_stiffness", self.axial_stiffness)
         require_positive("shear_stiffness", self.shear_stiffness)
@@ -133,10 +126,6 @@ class VineProperties:
             raise ValueError(
                 f"capstan_model must be one of {CAPSTAN_MODELS}, got {self.capstan_model!r}"
             )
-
-    @property
-    def area(self) -> float:
-        return np.pi * self.radius**2
 
 
 @dc.dataclass(frozen=True)
@@ -257,14 +246,14 @@ def tail_tension(positions, geometry: PathGeometry, vine: VineProperties) -> np.
     start, end = tail_window(positions, vine)
     wraps = _wrap_in_window(geometry, start, end)
     if vine.capstan_model == "compound":
-        return vine.hold_tension * np.exp(vine.capstan_mu * wraps.sum(axis=1))
+        return vine.body.tail_tension(wraps.sum(axis=1))
     covered = wraps > 0
-    return vine.hold_tension * (np.exp(vine.capstan_mu * wraps) * covered).sum(axis=1)
+    return (vine.body.tail_tension(wraps) * covered).sum(axis=1)
 
 
 def contact_theta_min(geometry: PathGeometry, vine: VineProperties) -> np.ndarray:
     """theta_min (rad) of eq. 2.6 at each contact; pi/2 where none exists."""
-    angle = incidence_threshold(vine.radius, geometry.contact_free_length, vine.wall_mu)
+    angle = incidence_threshold(vine.body.radius, geometry.contact_free_length, vine.wall_mu)
     return np.minimum(angle, np.pi / 2)
 
 
@@ -278,7 +267,7 @@ def contact_critical_pressure(geometry: PathGeometry, vine: VineProperties) -> n
     if geometry.contact_position.size == 0:
         return np.zeros(0)
     return critical_pressure(
-        vine.radius, geometry.contact_free_length, vine.axial_stiffness, vine.shear_stiffness
+        vine.body.radius, geometry.contact_free_length, vine.axial_stiffness, vine.shear_stiffness
     )
 
 
@@ -290,7 +279,8 @@ def required_pressure(positions, geometry: PathGeometry, vine: VineProperties) -
     """
     positions = require_in_range("positions", positions, 0.0, geometry.length, closed_high=True)
     positions = np.atleast_1d(positions)
-    base = vine.yield_pressure + tail_tension(positions, geometry, vine) / vine.area
+    base = threshold_pressure(vine.body.yield_pressure, vine.body.radius,
+                              tail_tension(positions, geometry, vine))
     if vine.tail == "tip_store":
         base = base + vine.tip_store_extra_pressure
     axial = axial_contacts(geometry, vine)

@@ -138,8 +138,7 @@ class VineActuation(LeafSystem):
         return float(angles.sum())
 
     def tail_tension(self, q, tip: int, srm_front: float) -> float:
-        return self._p.hold_tension_n * np.exp(self._p.capstan_mu *
-                                               self.tail_wrap(q, tip, srm_front))
+        return self._p.tail_tension(self.tail_wrap(q, tip, srm_front))
 
     def net_growth_force(self, pressure: float, q, tip: int, srm_front: float) -> float:
         """P A - Y A - T_tail (N): positive when the tip can evert."""

@@ -5,13 +5,14 @@ from typing import Optional
 
 import numpy as np
 
-from plants.common.units import CM, KPA, MM
+from plants.common.units import CM, KPA
 from plants.common.validation import (
     require_friction,
     require_in_range,
     require_nonnegative,
     require_positive,
 )
+from plants.vine.body import EvertingBody, validate_body
 from plants.vine.path import PathSpec, compile_path
 
 REEL_PLACEMENTS = ("base", "srm")
@@ -51,23 +52,18 @@ class SrmParams:
 
 
 @dc.dataclass
-class VinePlantParams:
-    """The planar vine robot.
+class VinePlantParams(EvertingBody):
+    """The planar vine robot: an everting body cut into Drake segments.
+
+    The body's own numbers (diameter, Y, C, mu_c, phi, EI) are those of
+    ``EvertingBody``; the fields here are the plant's.
 
     Attributes:
-        diameter_cm: body diameter.
         segment_count: pre-allocated segments (> 0).
         segment_length_cm: length of each segment when full.
         segment_mass_g: mass per segment. The skin and air weigh far less;
             the mass is raised so that the 1 ms discrete step is stable. The
             growth is quasi-static, so it sets transients only.
-        yield_pressure_kpa: Y of eqs. 2.1-2.2.
-        hold_tension_n: capstan holding tension C.
-        capstan_mu: capstan friction mu_c.
-        extensibility_mm_per_s_kpa: phi of eq. 2.1 (n = 1): growth speed per
-            kPa above the threshold.
-        bending_stiffness_n_m2: EI of the inflated body, sets the bend
-            joints' stiffness EI / segment length below the wrinkling cap.
         bend_damping_ratio: damping of each bend joint relative to critical
             for the inertia of the full chain beyond it.
         wrinkling_pressure_kpa: pressure of the wrinkling-moment cap pi P r^3
@@ -87,15 +83,9 @@ class VinePlantParams:
         srm: the SRM, used when ``reel`` is ``srm``.
     """
 
-    diameter_cm: float = 2.4
     segment_count: int = 30
     segment_length_cm: float = 2.0
     segment_mass_g: float = 0.5
-    yield_pressure_kpa: float = 3.21
-    hold_tension_n: float = 0.0733
-    capstan_mu: float = 0.171
-    extensibility_mm_per_s_kpa: float = 311.0
-    bending_stiffness_n_m2: float = 0.136
     bend_damping_ratio: float = 1.0
     wrinkling_pressure_kpa: float = 10.0
     wall_friction: float = 0.3
@@ -109,25 +99,8 @@ class VinePlantParams:
 
     # SI views -----------------------------------------------------------
     @property
-    def radius(self) -> float:
-        return self.diameter_cm * CM / 2
-
-    @property
-    def area(self) -> float:
-        return np.pi * self.radius**2
-
-    @property
     def segment_length(self) -> float:
         return self.segment_length_cm * CM
-
-    @property
-    def yield_pressure(self) -> float:
-        return self.yield_pressure_kpa * KPA
-
-    @property
-    def extensibility(self) -> float:
-        """phi in m / (s Pa)."""
-        return self.extensibility_mm_per_s_kpa * MM / KPA
 
     @property
     def wrinkling_moment(self) -> float:
@@ -218,12 +191,10 @@ def validate_plant_params(p: VinePlantParams) -> None:
     """Raises ValueError naming the field for any bad plant parameter."""
     if int(p.segment_count) != p.segment_count or p.segment_count < 1:
         raise ValueError(f"segment_count must be a positive integer, got {p.segment_count!r}")
-    for key in ("diameter_cm", "segment_length_cm", "segment_mass_g", "yield_pressure_kpa",
-                "extensibility_mm_per_s_kpa", "bending_stiffness_n_m2", "wrinkling_pressure_kpa",
-                "time_step_ms", "base_pull_n", "contact_stiffness_n_per_m"):
+    validate_body(p)
+    for key in ("segment_length_cm", "segment_mass_g", "wrinkling_pressure_kpa", "time_step_ms",
+                "base_pull_n", "contact_stiffness_n_per_m"):
         require_positive(key, getattr(p, key))
-    require_nonnegative("hold_tension_n", p.hold_tension_n)
-    require_friction("capstan_mu", p.capstan_mu)
     require_friction("wall_friction", p.wall_friction)
     require_positive("bend_damping_ratio", p.bend_damping_ratio)
     require_in_range("retraction_margin", p.retraction_margin, 1.0, 10.0)

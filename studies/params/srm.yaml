@@ -36,12 +36,11 @@ peg_course:                      # Sec. 3.6.1 and Fig. 3.6
   # Chosen: tail between the SRM's reel and the tip while it grows (the SRM's
   # 215 mm length is the scale).
   srm_tip_gap_cm: 20.0
-  # null: take mu_c, C and the yield force from the Ch. 2 wrap-test fit and
-  # yield data (vine-environment defaults); the Ch. 3 robots' own values are
-  # not given. Set numbers here to override.
-  capstan_mu: null
-  hold_tension_n: null
-  yield_force_n: null
+
+# The Ch. 3 robots' yield and tail constants are not given: the peg course
+# uses the calibrated tail of plants/vine/tail.yaml (the Ch. 2 wrap-test fit
+# and yield force). A `tail:` section here or in --params overrides it, e.g.
+# tail: {capstan_mu: 0.2, hold_tension_n: 0.1, yield_force_n: 1.5}
 
 workspace:                       # Sec. 3.4.3, Figs. 3.4-3.5 and 3.10; lengths are fractions of L_max
   total_length: 1.0

@@ -1,8 +1,10 @@
 # Parameters of the `vine-sim` study: the Drake vine robot checked against the
 # closed forms of Ch. 2-3. Units are in the key names.
 
-# true: take the capstan mu_c and C, and the yield force, from the Ch. 2 fits
-# (vine-environment defaults), overriding the robots' values below.
+# true: give both robots the calibrated tail (mu_c, C and the yield force
+# F_y, as Y = F_y / A), overriding their values below. The tail defaults to
+# plants/vine/tail.yaml (the Ch. 2 wrap-test fit); a `tail:` section with
+# capstan_mu, hold_tension_n and yield_force_n overrides it.
 tail_constants_from_chapter2: true
 
 # The Fig. 3.2 operating sequence (a Scenario YAML), relative to studies/params/.

@@ -1,16 +1,11 @@
 """Parameters of the ``srm`` study, as loaded from YAML (units in the names)."""
 
 import dataclasses as dc
-from typing import Optional
-
 import numpy as np
 
-from plants.common.validation import (
-    require_friction,
-    require_in_range,
-    require_nonnegative,
-    require_positive,
-)
+from plants.common.validation import require_in_range, require_nonnegative, require_positive
+from plants.vine.body import CalibratedTail, load_calibrated_tail, validate_tail
+from plants.vine.scenes import PegCourse, validate_peg_course
 
 
 @dc.dataclass
@@ -39,19 +34,6 @@ class SrmContactData:
 
 
 @dc.dataclass
-class PegCourse:
-    row_gap_cm: float = 30.0
-    peg_spacing_cm: float = 28.0
-    max_pegs: int = 4
-    peg_diameter_cm: float = 5.0
-    lead_cm: float = 30.0
-    srm_tip_gap_cm: float = 20.0
-    capstan_mu: Optional[float] = None
-    hold_tension_n: Optional[float] = None
-    yield_force_n: Optional[float] = None
-
-
-@dc.dataclass
 class Workspace:
     total_length: float = 1.0
     device_limits_deg: list[float] = dc.field(default_factory=lambda: [-105.0, 120.0])
@@ -76,6 +58,7 @@ class Params:
     design: Design = dc.field(default_factory=Design)
     srm_contact: SrmContactData = dc.field(default_factory=SrmContactData)
     peg_course: PegCourse = dc.field(default_factory=PegCourse)
+    tail: CalibratedTail = dc.field(default_factory=load_calibrated_tail)
     workspace: Workspace = dc.field(default_factory=Workspace)
 
 
@@ -111,18 +94,8 @@ def validate(params: Params) -> None:
     if c.monte_carlo_samples < 100:
         raise ValueError(
             f"srm_contact.monte_carlo_samples must be >= 100, got {c.monte_carlo_samples}")
-    p = params.peg_course
-    for key in ("row_gap_cm", "peg_spacing_cm", "peg_diameter_cm", "lead_cm"):
-        require_positive(f"peg_course.{key}", getattr(p, key))
-    require_nonnegative("peg_course.srm_tip_gap_cm", p.srm_tip_gap_cm)
-    if p.max_pegs < 1:
-        raise ValueError(f"peg_course.max_pegs must be >= 1, got {p.max_pegs}")
-    if p.capstan_mu is not None:
-        require_friction("peg_course.capstan_mu", p.capstan_mu)
-    if p.hold_tension_n is not None:
-        require_nonnegative("peg_course.hold_tension_n", p.hold_tension_n)
-    if p.yield_force_n is not None:
-        require_positive("peg_course.yield_force_n", p.yield_force_n)
+    validate_peg_course(params.peg_course)
+    validate_tail(params.tail)
     w = params.workspace
     require_positive("workspace.total_length", w.total_length)
     _pair("workspace.device_limits_deg", w.device_limits_deg, -180.0, 180.0)

@@ -21,13 +21,8 @@ from plants.vine.kinematics import (
     orientation_range,
     sample_configurations,
 )
-from plants.vine.path import (
-    VineProperties,
-    body_curvature,
-    compile_path,
-    required_pressure,
-    serpentine_peg_path,
-)
+from plants.vine.body import EvertingBody
+from plants.vine.path import VineProperties, body_curvature, compile_path, required_pressure
 from plants.vine.srm import (
     SrmContact,
     SrmRegime,
@@ -42,8 +37,8 @@ from plants.vine.srm import (
 )
 from studies.plotting import new_figure, save
 from studies.report import ResultCollector, StudyResult, attach_paper_values
+from studies.srm import text
 from studies.srm.params import Params
-from studies.vine_environment.constants import tail_constants
 
 NAME = "srm"
 TITLE = "Vine robot with a steering-reeling mechanism: closed-form models (Ch. 3)"
@@ -208,19 +203,11 @@ class _Run(ResultCollector):
 
     # ------------------------------------------------------------ peg course
     def peg_course(self):
-        pc, d = self.p.peg_course, self.p.design
-        mu, hold, yield_force = tail_constants()
-        mu = mu if pc.capstan_mu is None else pc.capstan_mu
-        hold = hold if pc.hold_tension_n is None else pc.hold_tension_n
-        yield_force = yield_force if pc.yield_force_n is None else pc.yield_force_n
-        radius = d.skin_diameter_mm * MM / 2
-        wrap = pc.peg_diameter_cm / 2 + radius / CM
-        spec = serpentine_peg_path(pc.max_pegs, pc.row_gap_cm, pc.peg_spacing_cm, wrap,
-                                   pc.lead_cm)
-        geometry = compile_path(spec)
-        common = dict(radius=radius, yield_pressure=yield_force / (np.pi * radius**2),
-                      hold_tension=hold, capstan_mu=mu, wall_mu=0.3, axial_stiffness=1.0,
-                      shear_stiffness=1.0, material_length=10 * geometry.length)
+        pc, d, tail = self.p.peg_course, self.p.design, self.p.tail
+        body = tail.apply(EvertingBody(diameter_cm=d.skin_diameter_mm * MM / CM))
+        geometry = compile_path(pc.path(pc.max_pegs, body.diameter_cm))
+        common = dict(body=body, wall_mu=0.3, axial_stiffness=1.0, shear_stiffness=1.0,
+                      material_length=10 * geometry.length)
         robots = {"base reel": VineProperties(tail="base_reel", **common),
                   "SRM (tip reel)": VineProperties(tail="tip_store",
                                                    tip_tail_length=pc.srm_tip_gap_cm * CM,
@@ -234,8 +221,8 @@ class _Run(ResultCollector):
                 required_pressure(np.linspace(a, b, 20 if self.quick else 100), geometry,
                                   vine).max() for a, b in zip(starts, ends)])
         base, srm = peaks["base reel"], peaks["SRM (tip reel)"]
-        note = (f"mu_c = {mu:.3f}, C = {hold:.3f} N, yield force {yield_force:.2f} N from the "
-                f"Ch. 2 fits (the Ch. 3 robots' are not given); {pc.max_pegs} pegs")
+        note = (f"mu_c = {tail.capstan_mu:.3f}, C = {tail.hold_tension_n:.3f} N, yield force "
+                f"{tail.yield_force_n:.2f} N from {text.tail_source(tail)}; {pc.max_pegs} pegs")
         self.metric("peg_pressure_ratio_base_630deg", float(base[-1] / base[0]), "",
                     f"base-reel pressure at {angles[-1]:.0f} deg / at 0 deg", note)
         self.metric("peg_pressure_ratio_srm_630deg", float(srm[-1] / srm[0]), "",
@@ -245,15 +232,8 @@ class _Run(ResultCollector):
                     bool(srm.max() < self.metrics["srm_advance_threshold_kpa"].value * KPA), "",
                     "SRM robot grows below its advance threshold",
                     "needed so that the SRM holds while it unreels")
-        fig, axes = new_figure()
-        ax = axes[0, 0]
-        for name, values in peaks.items():
-            ax.plot(angles, values / KPA, "o-", label=name)
-        ax.set_xlabel("path angle (deg)")
-        ax.set_ylabel("pressure to grow (kPa)")
-        ax.set_title(f"Serpentine peg course, D = {d.skin_diameter_mm:g} mm")
-        ax.legend()
-        self.figures.append(save(fig, self.out_dir, "peg_course.png",
+        self.figures.append(save(peg_course_figure(angles, peaks, d.skin_diameter_mm),
+                                 self.out_dir, "peg_course.png",
                                  "Fig. 3.6 analogue: base reel vs SRM on the peg course"))
 
     # ------------------------------------------------------------- workspace
@@ -367,57 +347,19 @@ class _Run(ResultCollector):
 
 def _differences(state: "_Run") -> str:
     """Report text explaining where and why our numbers differ from the text's."""
-    v = {k: m.value for k, m in state.metrics.items()}
-    paper = {k: m.paper for k, m in state.metrics.items()}
-    d, c = state.p.design, state.p.srm_contact
-    forces = c.friction_force_mean_n + c.inversion_force_mean_n
-    torque_gap = max(abs(v[k] / paper[k] - 1) for k in ("reel_torque_nm", "steer_torque_nm"))
-    lines = [
-        f"- **Spool.** With the exact arc length of eq. 3.3 and the measured packing, the "
-        f"text's {d.design_spool_diameter_mm:g} mm spool holds {v['spool_length_m_42mm']:.2f} m, "
-        f"in line with its 'reel of up to 3 m', and {d.target_length_m:g} m needs "
-        f"{v['spool_diameter_mm_for_2p4m']:.1f} mm (text: {paper['spool_diameter_mm_for_2p4m']} "
-        f"mm, a margin of about {100 * (v['spool_length_m_42mm'] / d.target_length_m - 1):.0f} "
-        f"% in length). Eq. 3.4 as printed gives {v['spool_length_eq34_as_printed_m']:.0f} m for "
-        "the same spool, which is why it is not used.",
-        f"- **Torques.** P_max is not stated; at the chosen {d.max_operating_pressure_kpa:g} kPa "
-        f"the reel and steering torques are {v['reel_torque_nm']:.3f} and "
-        f"{v['steer_torque_nm']:.3f} N m (text: {paper['reel_torque_nm']} and "
-        f"{paper['steer_torque_nm']}), so one pressure explains both of the text's "
-        f"specifications within {100 * torque_gap:.0f} %. The reel torque grows more slowly "
-        "than r^3 at small scale because F_I and F_fric do not scale.",
-        f"- **Advance threshold.** 2 (F_fric + F_I) / A with the {d.skin_diameter_mm:g} mm skin "
-        f"gives {v['srm_advance_threshold_kpa']:.3f} kPa; the text predicts "
-        f"{paper['srm_advance_threshold_kpa']} kPa, which the same forces give at a "
-        f"{2e3 * np.sqrt(2 * forces / (np.pi * paper['srm_advance_threshold_kpa'] * KPA)):.1f} mm "
-        "diameter, and measured 0.39 +/- 0.04 kPa. The force SDs alone spread the threshold by "
-        f"{v['srm_advance_threshold_sd_kpa']:.3f} kPa (measured SD: "
-        f"{paper['srm_advance_threshold_sd_kpa']} kPa).",
-        f"- **Peg course.** The Ch. 3 robots' yield and tail constants are not given, so the "
-        f"Ch. 2 fits are used: the base-reel pressure grows by "
-        f"{v['peg_pressure_ratio_base_630deg']:.2f}x over 630 deg, the SRM's by "
-        f"{v['peg_pressure_ratio_srm_630deg']:.2f}x. The base-reel growth follows exp(mu_c "
-        "theta) but its size rests on C against the yield force, both from a different (LDPE) "
-        "robot.",
-        f"- **Orientation ranges.** With symmetric +/-105 deg limits, one obstacle and the "
-        f"SRM's rigid distal segment as the shortest last link, the largest range is "
-        f"{v['orientation_range_max_deg']:.0f} deg (text: about "
-        f"{paper['orientation_range_max_deg']}): our map takes the union of configurations "
-        "that use the obstacle and those that do "
-        f"not; without the obstacle it is at most "
-        f"{state.metrics['orientation_range_max_free_deg'].value:.0f} deg with the device "
-        f"limits. At the targets chosen in the YAML (the figure's are not given) we find "
-        f"{v['orientation_range_near_obstacle_deg']:.0f} deg near the obstacle (text: "
-        f"{paper['orientation_range_near_obstacle_deg']}), "
-        f"{v['orientation_range_away_deg']:.0f} deg away from it (text: "
-        f"{paper['orientation_range_away_deg']}) and "
-        f"{v['orientation_range_extent_deg']:.0f} deg near the extent (text: little).",
-        f"- **Constant curvature.** One orientation per point without obstacles, as in the text. "
-        f"Our obstacle model (the body held straight to the obstacle, then one arc) gives a "
-        f"second orientation over a wide region, not only near the obstacle: "
-        f"{state.metrics['constant_curvature_max_orientations'].note}.",
-    ]
-    return "\n".join(lines)
+    return text.differences({k: m.value for k, m in state.metrics.items()}, state.p)
+
+
+def peg_course_figure(angles, peaks: dict, skin_diameter_mm: float):
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    for name, values in peaks.items():
+        ax.plot(angles, values / KPA, "o-", label=name)
+    ax.set_xlabel("path angle (deg)")
+    ax.set_ylabel("pressure to grow (kPa)")
+    ax.set_title(f"Serpentine peg course, D = {skin_diameter_mm:g} mm")
+    ax.legend()
+    return fig
 
 
 def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:

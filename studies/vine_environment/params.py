@@ -11,7 +11,9 @@ from plants.common.validation import (
     require_nonnegative,
     require_positive,
 )
+from plants.vine.body import EvertingBody, validate_body
 from plants.vine.path import PathSpec, compile_path
+from plants.vine.scenes import TransverseTest, validate_transverse_test
 
 
 @dc.dataclass
@@ -33,11 +35,11 @@ class WrapTestData:
 
 
 @dc.dataclass
-class TransverseTest:
+class ClosedFormTransverse(TransverseTest):
+    """The Fig. 2.5 grid for eq. 2.6, with the tested robot's diameter and wall friction."""
+
     diameter_cm: float = 2.4
     wall_mu: float = 0.3
-    free_length_cm: list[float] = dc.field(default_factory=list)
-    incidence_deg: list[float] = dc.field(default_factory=list)
 
 
 @dc.dataclass
@@ -48,13 +50,6 @@ class AxialTest:
     buckle_length_cm: list[float] = dc.field(default_factory=list)
     measured_kpa: list[float] = dc.field(default_factory=list)
     printed_predicted_kpa: list[float] = dc.field(default_factory=list)
-
-
-@dc.dataclass
-class Robot:
-    diameter_cm: float = 2.4
-    tensile_strength_mpa: float = 10.0
-    wall_thickness_um: Optional[float] = None
 
 
 @dc.dataclass
@@ -95,9 +90,9 @@ class ComplianceStudy:
 class Params:
     yield_pressure: YieldStats = dc.field(default_factory=YieldStats)
     wrap_test: WrapTestData = dc.field(default_factory=WrapTestData)
-    transverse: TransverseTest = dc.field(default_factory=TransverseTest)
+    transverse: ClosedFormTransverse = dc.field(default_factory=ClosedFormTransverse)
     axial: AxialTest = dc.field(default_factory=AxialTest)
-    robot: Robot = dc.field(default_factory=Robot)
+    robot: EvertingBody = dc.field(default_factory=EvertingBody)
     tortuous_path: PathCase = dc.field(default_factory=PathCase)
     all_axial_path: PathCase = dc.field(default_factory=PathCase)
     scale: ScaleStudy = dc.field(default_factory=ScaleStudy)
@@ -130,8 +125,7 @@ def validate(params: Params) -> None:
     t = params.transverse
     require_positive("transverse.diameter_cm", t.diameter_cm)
     require_friction("transverse.wall_mu", t.wall_mu)
-    require_positive("transverse.free_length_cm", t.free_length_cm)
-    require_in_range("transverse.incidence_deg", t.incidence_deg, 0.0, 90.0)
+    validate_transverse_test(t)
     a = params.axial
     for key in ("diameter_cm", "youngs_modulus_mpa", "shear_modulus_mpa"):
         require_positive(f"axial.{key}", getattr(a, key))
@@ -141,11 +135,7 @@ def validate(params: Params) -> None:
         if len(values) != len(a.buckle_length_cm) or len(values) < 2:
             raise ValueError(f"axial.{key} needs one value per buckle length (>= 2), "
                              f"got {len(values)}")
-    r = params.robot
-    require_positive("robot.diameter_cm", r.diameter_cm)
-    require_positive("robot.tensile_strength_mpa", r.tensile_strength_mpa)
-    if r.wall_thickness_um is not None:
-        require_positive("robot.wall_thickness_um", r.wall_thickness_um)
+    validate_body(params.robot, "robot.")
     for name in ("tortuous_path", "all_axial_path"):
         case = getattr(params, name)
         require_positive(f"{name}.material_length_cm", case.material_length_cm)

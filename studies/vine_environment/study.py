@@ -25,7 +25,9 @@ from plants.vine.calibration import (
     fit_wall_thickness,
     wrap_test_pressure,
 )
-from plants.vine.membrane import burst_pressure, off_axis_stiffness
+from plants.vine.body import CalibratedTail, EvertingBody, load_calibrated_tail
+from plants.vine.eversion import threshold_pressure
+from plants.vine.membrane import off_axis_stiffness
 from plants.vine.path import (
     PathGeometry,
     VineProperties,
@@ -43,9 +45,9 @@ from studies.report import (
     ResultCollector,
     StudyResult,
     attach_paper_values,
-    format_value,
     load_dissertation_numbers,
 )
+from studies.vine_environment import text
 from studies.vine_environment.params import Params
 
 NAME = "vine-environment"
@@ -60,6 +62,19 @@ class Calibration:
     axial: AxialFit
     yield_pressure: float
     wall_thickness: float
+
+
+def tail_from_fit(fit: WrapTestFit, yield_pressure: float, robot: EvertingBody) -> CalibratedTail:
+    """The calibrated tail (``plants/vine/tail.yaml``) that this study's wrap fit gives.
+
+    Args:
+        fit: the wrap-test fit.
+        yield_pressure: the mean measured Y (Pa) at the robot's diameter.
+        robot: the robot whose yield force F_y = Y A carries over.
+    """
+    return CalibratedTail(capstan_mu=fit.mu_mean, hold_tension_n=fit.hold_tension,
+                          yield_force_n=yield_pressure * robot.area,
+                          source="Ch. 2 wrap-test fit and mean yield (vine-environment defaults)")
 
 
 class _Run(ResultCollector):
@@ -91,8 +106,15 @@ class _Run(ResultCollector):
         scan_d = np.linspace(0.8, 2.6, 10 if self.quick else 37)
         scan = [calibrate_wrap_test(angles, loaded, tensions, unloaded, y, radius=d * CM / 2)
                 for d in scan_d]
-        self.diag["wrap_scan"] = (scan_d, np.array([f.mu_mean for f in scan]),
-                                  np.array([f.rmse for f in scan]) / KPA)
+        self.diag["wrap_scan_diameter_cm"] = scan_d.tolist()
+        self.diag["wrap_scan_mu"] = [f.mu_mean for f in scan]
+        self.diag["wrap_scan_rmse_kpa"] = [f.rmse / KPA for f in scan]
+        tail = tail_from_fit(fit, y, self.p.robot)
+        packaged = load_calibrated_tail()
+        self.diag["tail_file_matches_fit"] = bool(np.allclose(
+            [tail.capstan_mu, tail.hold_tension_n, tail.yield_force_n],
+            [packaged.capstan_mu, packaged.hold_tension_n, packaged.yield_force_n],
+            rtol=1e-9, atol=0.0))
         masses = list(w.loaded_mass_g)
         for mass, mu in zip(masses, fit.mu_loaded):
             key = f"capstan_mu_{mass:g}g"
@@ -124,11 +146,11 @@ class _Run(ResultCollector):
         ax.set_title(f"Wrap test, Table 2.1 (D = {2 * fit.radius / CM:.2f} cm)")
         ax.legend()
         ax = axes[0, 1]
-        ax.plot(scan_d, self.diag["wrap_scan"][1], "b-", label="mean mu_c")
+        ax.plot(scan_d, self.diag["wrap_scan_mu"], "b-", label="mean mu_c")
         ax.set_xlabel("assumed wrap-test robot diameter (cm)")
         ax.set_ylabel("mean mu_c", color="b")
         twin = ax.twinx()
-        twin.plot(scan_d, self.diag["wrap_scan"][2], "r--", label="12-point RMSE")
+        twin.plot(scan_d, self.diag["wrap_scan_rmse_kpa"], "r--", label="12-point RMSE")
         twin.set_ylabel("12-point RMSE (kPa)", color="r")
         ax.axvline(2 * fit.radius / CM, color="k", lw=0.8)
         ax.set_title("the fit depends on the unstated diameter")
@@ -195,16 +217,9 @@ class _Run(ResultCollector):
         ax.legend()
         self.figures.append(save(fig, self.out_dir, "axial_buckling.png",
                                  "Fig. 2.6 analogue: eq. 2.9 calibrated to Table 2.2"))
-        self.sections.append(("Axial buckling: the printed prediction row", (
-            "Eq. 2.9 with E = 303 MPa and G = 206 MPa has G pi R t >> E I pi^2 / L^2 for any "
-            "plausible wall, so P_cr falls as L^-2. The measured row falls as "
-            f"L^{slope(measured):.2f} and the printed 'predicted' row as L^{slope(printed):.2f}; "
-            f"no single thickness reproduces the printed row (best MAPE {printed_one.mape:.1f} %). "
-            "We therefore fit eq. 2.9 to the measured row through the two membrane stiffnesses "
-            f"E t and G t; the fitted G t is {two.shear_stiffness:.0f} N/m, about "
-            f"{two.shear_stiffness / (g * one.thickness) * 100:.1f} % of the literature G times "
-            "the fitted thickness, which we read as the low shear stiffness of a thin film that "
-            "wrinkles before it shears.")))
+        values = {k: m.value for k, m in self.metrics.items()}
+        self.sections.append(("Axial buckling: the printed prediction row", text.axial_section(
+            values, slope(printed), two.shear_stiffness / (g * one.thickness) * 100)))
         return two, one
 
     # ------------------------------------------------------------ buckling
@@ -243,16 +258,19 @@ class _Run(ResultCollector):
         ratio = self.p.robot.diameter_cm / diameter_cm
         return self.cal.yield_pressure * ratio**self.p.scale.yield_scaling_exponent
 
+    def body_at(self, diameter_cm: float) -> EvertingBody:
+        """The robot at ``diameter_cm`` with the fitted tail and the scaled yield."""
+        return dc.replace(self.p.robot, diameter_cm=diameter_cm,
+                          yield_pressure_kpa=self.yield_at(diameter_cm) / KPA,
+                          hold_tension_n=self.cal.wrap.hold_tension,
+                          capstan_mu=self.cal.wrap.mu_mean)
+
     def burst_at(self, diameter_cm: float) -> float:
-        return burst_pressure(diameter_cm * CM / 2, self.cal.wall_thickness,
-                              self.p.robot.tensile_strength_mpa * MPA)
+        return self.body_at(diameter_cm).burst_pressure(self.cal.wall_thickness)
 
     def vine(self, diameter_cm: float, material_length: float, **overrides) -> VineProperties:
         values = dict(
-            radius=diameter_cm * CM / 2,
-            yield_pressure=self.yield_at(diameter_cm),
-            hold_tension=self.cal.wrap.hold_tension,
-            capstan_mu=self.cal.wrap.mu_mean,
+            body=self.body_at(diameter_cm),
             wall_mu=self.p.transverse.wall_mu,
             axial_stiffness=self.cal.axial.axial_stiffness,
             shear_stiffness=self.cal.axial.shear_stiffness,
@@ -272,8 +290,8 @@ class _Run(ResultCollector):
         band = {}
         for name, value in (("sd_low", y.mean_kpa - y.sd_kpa), ("sd_high", y.mean_kpa + y.sd_kpa),
                             ("min", y.min_kpa), ("max", y.max_kpa)):
-            band[name] = required_pressure(s, geometry,
-                                           dc.replace(vine, yield_pressure=value * KPA))
+            body = dc.replace(vine.body, yield_pressure_kpa=value)
+            band[name] = required_pressure(s, geometry, dc.replace(vine, body=body))
         axial = axial_contacts(geometry, vine)
         per_bend = required_pressure(s, geometry, dc.replace(vine, capstan_model="per_bend"))
         self.metric("tortuous_peak_pressure_kpa", float(pressure.max() / KPA), "kPa",
@@ -319,7 +337,7 @@ class _Run(ResultCollector):
         twin.set_ylabel("accumulated curvature (deg)")
         ax.legend(loc="upper left")
         twin.legend(loc="lower right")
-        ax.set_title(f"composite model, D = {2 * vine.radius / CM:g} cm")
+        ax.set_title(f"composite model, D = {vine.body.diameter_cm:g} cm")
         self.figures.append(save(fig, self.out_dir, "tortuous_path.png",
                                  "Fig. 2.7 analogue: pressure to grow along a tortuous path"))
 
@@ -352,7 +370,8 @@ class _Run(ResultCollector):
         ax.legend()
         self.figures.append(save(fig, self.out_dir, "scale.png",
                                  "Fig. 2.9 analogue: three diameters vs their burst pressures"))
-        self.diag["scale_rows"] = rows
+        self.diag["scale_rows"] = [{k: (bool(v) if isinstance(v, (bool, np.bool_)) else float(v))
+                                    for k, v in r.items()} for r in rows]
         done = [r for r in rows if r["completes"]]
         lowest = min(done, key=lambda r: r["peak"])["diameter"] if done else None
         self.metric("scale_lowest_pressure_diameter_cm", lowest, "cm",
@@ -403,15 +422,17 @@ class _Run(ResultCollector):
         burst_rev = out["inverted"][1]
         # What-if with the text's capstan friction, to separate its share of the difference.
         paper_mu = load_dissertation_numbers(NAME)["capstan_mu_mean"]["paper"]
-        self.diag["paper_mu"] = paper_mu
-        self.diag["burst_rev_paper_mu"] = self._burst_revolutions(inverted, paper_mu, burst)
+        burst_rev_paper_mu = self._burst_revolutions(inverted, paper_mu, burst)
+        self.diag["inverted_tail_burst_revolutions_paper_mu"] = burst_rev_paper_mu
         self.metric("inverted_tail_burst_revolutions", burst_rev, "rev",
                     "revolutions at which the inverted-tail robot bursts",
                     f"capstan with fitted mu_c = {self.cal.wrap.mu_mean:.3f}; burst "
                     f"{burst / KPA:.1f} kPa; with mu_c = {paper_mu} it would burst at "
-                    f"{self.diag['burst_rev_paper_mu']:.2f} rev")
+                    f"{burst_rev_paper_mu:.2f} rev")
         rolled_pressure, rolled_burst = out["rolled"]
         reached = rolled_burst if rolled_burst is not None else float(revs[-1])
+        self.diag["rolled_tail_pressure_kpa"] = [float(rolled_pressure.min() / KPA),
+                                                 float(rolled_pressure.max() / KPA)]
         self.metric("rolled_tail_max_revolutions", reached, "rev",
                     "revolutions the rolled-tail robot reaches",
                     f"pressure {rolled_pressure.min() / KPA:.2f}-{rolled_pressure.max() / KPA:.2f} "
@@ -419,7 +440,8 @@ class _Run(ResultCollector):
 
     def _burst_revolutions(self, vine: VineProperties, mu: float, burst: float) -> float:
         """Wrap (rev) at which Y + C exp(mu theta) / A reaches ``burst``."""
-        excess = (burst - vine.yield_pressure) * vine.area / vine.hold_tension
+        body = vine.body
+        excess = (burst - body.yield_pressure) * body.area / body.hold_tension_n
         return float(np.log(excess) / mu / (2 * np.pi))
 
     def compliance(self):
@@ -444,8 +466,9 @@ class _Run(ResultCollector):
         rigid_peak = base["rigid"][1].max()
         compliant_vine, compliant_pressure = base["compliant"]
         ratio = rigid_peak / compliant_pressure.max()
-        sideways = compliant_vine.yield_pressure + tail_tension(s, geometry, compliant_vine) / (
-            compliant_vine.area)
+        body = compliant_vine.body
+        sideways = threshold_pressure(body.yield_pressure, body.radius,
+                                      tail_tension(s, geometry, compliant_vine))
         sweep = np.asarray(c.shear_ratio_sweep[::2] if self.quick else c.shear_ratio_sweep)
         ratios = []
         for r in sweep:
@@ -479,74 +502,9 @@ class _Run(ResultCollector):
 
     def differences(self) -> str:
         """Report text explaining where and why our numbers differ from the text's."""
-        m = self.metrics
-        v = {k: metric.value for k, metric in m.items()}
-        paper = {k: metric.paper for k, metric in m.items()}
-        return "\n".join([
-            self._capstan_difference(v, paper),
-            f"- **Axial buckling.** See the section above: the printed prediction row is not "
-            f"eq. 2.9 with one thickness; the measured row is fitted through E t and G t to "
-            f"{v['axial_pcr_mape_measured']:.1f} % MAPE.",
-            self._scale_difference(),
-            self._tail_difference(v),
-            f"- **Compliance.** Rotating an orthotropic fabric from 0 to 45 deg and using eq. 2.9 "
-            f"gives a peak ratio of {v['compliance_peak_pressure_ratio']:.1f} (text: "
-            f"{format_value(paper['compliance_peak_pressure_ratio'])}). The text attributes part "
-            f"of the gain to bending that turns axial buckles into transverse ones; with every "
-            f"wall turned into a transverse buckle the ratio is the bound in that row's note. The "
-            f"fabric's shear stiffness is not measured; the figure's second panel shows how the "
-            f"ratio depends on it.",
-        ])
+        return text.differences({**{k: m.value for k, m in self.metrics.items()}, **self.diag},
+                                self.p)
 
-    def _capstan_difference(self, v, paper) -> str:
-        scan_d, scan_mu, scan_rmse = self.diag["wrap_scan"]
-        target = paper.get("capstan_mu_mean")
-        if target is not None and scan_mu.min() <= target <= scan_mu.max():
-            d_paper = float(np.interp(target, scan_mu, scan_d))
-            at_paper = (f"The printed mean {target} is reached at D = {d_paper:.2f} cm, where the "
-                        f"12-point RMSE is {np.interp(d_paper, scan_d, scan_rmse):.2f} kPa "
-                        f"instead of {v['wrap_rmse_kpa']:.2f} kPa.")
-        else:
-            at_paper = "No diameter in the scan reproduces the printed mean."
-        keys = [k for k in v if k.startswith("capstan_mu_") and k.endswith("g")]
-        ours = " / ".join(f"{v[k]:.3f}" for k in keys)
-        printed = " / ".join(format_value(paper.get(k)) for k in keys)
-        return (f"- **Capstan fit.** The wrap-test robot's diameter is not stated. Fitting it as "
-                f"the diameter for which the Sec. 2.4.1 procedure fits all 12 points best gives "
-                f"{v['wrap_test_diameter_cm']:.2f} cm and mu_c = {ours} for the loaded rows, "
-                f"against the printed {printed}. {at_paper} The first figure's right panel "
-                f"shows mu_c and the RMSE against the assumed diameter.")
-
-    def _scale_difference(self) -> str:
-        rows = self.diag["scale_rows"]
-        peaks = "; ".join(
-            f"{r['diameter']:g} cm: peak {r['peak'] / KPA:.1f} kPa, burst {r['burst'] / KPA:.1f} "
-            f"kPa ({'completes' if r['completes'] else 'bursts'})" for r in rows)
-        text = (f"- **Scale.** With a constant yield force (Y ~ 1/D^2), the calibrated eq. 2.9 "
-                f"and burst ~ 1/D: {peaks}. The text reports that the 4.86 cm robot burst at the "
-                f"first buckle, that the 2.4 cm robot traversed at the lowest pressure, and that "
-                f"the two smaller robots finished at about 65 % of burst each.")
-        done = [r for r in rows if r["completes"]]
-        if len(done) >= 2:
-            a, b = done[0], done[1]
-            text += (f" The burst strength is chosen ({self.p.robot.tensile_strength_mpa:g} MPa), "
-                     f"but the ratio of two robots' burst fractions does not depend on it: equal "
-                     f"fractions for {a['diameter']:g} and {b['diameter']:g} cm need a peak ratio "
-                     f"of {b['diameter'] / a['diameter']:.2f}, while our models give "
-                     f"{a['peak'] / b['peak']:.2f}. The yields of the three robots are not "
-                     f"given; a smaller robot with a higher yield than Y ~ 1/D^2 would close it.")
-        return text
-
-    def _tail_difference(self, v) -> str:
-        burst = v["inverted_tail_burst_revolutions"]
-        bursts = (f"bursts after {burst:.2f} revolutions" if burst is not None
-                  else "does not burst within the path")
-        return (f"- **Rolled tail.** The inverted-tail robot {bursts} (text: after 3); with the "
-                f"text's mu_c of {self.diag['paper_mu']} it would burst after "
-                f"{self.diag['burst_rev_paper_mu']:.2f}. "
-                f"The rest of the gap rests on the unstated diameter and burst strength. The "
-                f"rolled-tail robot reaches {v['rolled_tail_max_revolutions']:.1f} revolutions at "
-                f"near-constant pressure.")
 
 def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
     """Computes every metric and figure of the study into ``out_dir``."""

@@ -3,7 +3,14 @@
 import dataclasses as dc
 
 from plants.common.validation import require_in_range, require_nonnegative, require_positive
+from plants.vine.body import CalibratedTail, load_calibrated_tail, validate_tail
 from plants.vine.plant_params import VinePlantParams, validate_plant_params
+from plants.vine.scenes import (
+    PegCourse,
+    TransverseTest,
+    validate_peg_course,
+    validate_transverse_test,
+)
 
 
 @dc.dataclass
@@ -15,27 +22,19 @@ class WrapTest:
 
 
 @dc.dataclass
-class TransverseTest:
+class TransverseRun(TransverseTest):
+    """The Fig. 2.5 grid run in Drake at one pressure for ``duration_s``."""
+
     pressure_kpa: float = 15.0
-    free_length_cm: list[float] = dc.field(default_factory=list)
-    incidence_deg: list[float] = dc.field(default_factory=list)
     duration_s: float = 0.3
 
 
 @dc.dataclass
-class PegCourse:
-    row_gap_cm: float = 30.0
-    peg_spacing_cm: float = 28.0
-    peg_diameter_cm: float = 5.0
-    lead_cm: float = 30.0
-    max_pegs: int = 4
-    srm_tip_gap_cm: float = 20.0
+class PegCourseRun(PegCourse):
+    """The peg course with the onset bisection's settings (iterations of ``probe_s`` runs)."""
+
     iterations: int = 8
     probe_s: float = 0.2
-
-    def course(self) -> dict:
-        return dict(row_gap_cm=self.row_gap_cm, peg_spacing_cm=self.peg_spacing_cm,
-                    peg_diameter_cm=self.peg_diameter_cm, lead_cm=self.lead_cm)
 
 
 @dc.dataclass
@@ -87,12 +86,13 @@ class Recording:
 @dc.dataclass
 class Params:
     tail_constants_from_chapter2: bool = True
+    tail: CalibratedTail = dc.field(default_factory=load_calibrated_tail)
     sequence_scenario: str = "vine_scenarios/fig3_2_sequence.yaml"
     ldpe_robot: VinePlantParams = dc.field(default_factory=VinePlantParams)
     srm_robot: VinePlantParams = dc.field(default_factory=lambda: VinePlantParams(reel="srm"))
     wrap: WrapTest = dc.field(default_factory=WrapTest)
-    transverse: TransverseTest = dc.field(default_factory=TransverseTest)
-    peg_course: PegCourse = dc.field(default_factory=PegCourse)
+    transverse: TransverseRun = dc.field(default_factory=TransverseRun)
+    peg_course: PegCourseRun = dc.field(default_factory=PegCourseRun)
     srm_threshold: SrmThreshold = dc.field(default_factory=SrmThreshold)
     retraction: Retraction = dc.field(default_factory=Retraction)
     workspace: Workspace = dc.field(default_factory=Workspace)
@@ -103,6 +103,7 @@ class Params:
 
 def validate(params: Params) -> None:
     """Checks every parameter up front; errors name the YAML key, value and domain."""
+    validate_tail(params.tail)
     for name in ("ldpe_robot", "srm_robot"):
         try:
             validate_plant_params(getattr(params, name))
@@ -119,15 +120,10 @@ def validate(params: Params) -> None:
     if t.pressure_kpa <= params.ldpe_robot.yield_pressure_kpa:
         raise ValueError(f"transverse.pressure_kpa ({t.pressure_kpa}) must exceed the yield "
                          f"pressure ({params.ldpe_robot.yield_pressure_kpa} kPa)")
-    require_positive("transverse.free_length_cm", t.free_length_cm)
-    require_in_range("transverse.incidence_deg", t.incidence_deg, 0.0, 90.0)
+    validate_transverse_test(t)
     require_positive("transverse.duration_s", t.duration_s)
-    pc = params.peg_course
-    for key in ("row_gap_cm", "peg_spacing_cm", "peg_diameter_cm", "lead_cm", "probe_s"):
-        require_positive(f"peg_course.{key}", getattr(pc, key))
-    require_nonnegative("peg_course.srm_tip_gap_cm", pc.srm_tip_gap_cm)
-    if pc.max_pegs < 1:
-        raise ValueError(f"peg_course.max_pegs must be >= 1, got {pc.max_pegs}")
+    validate_peg_course(params.peg_course)
+    require_positive("peg_course.probe_s", params.peg_course.probe_s)
     for name in ("wrap", "peg_course"):
         if getattr(params, name).iterations < 1:
             raise ValueError(f"{name}.iterations must be >= 1")

@@ -5,6 +5,8 @@ buckling on the Fig. 2.5 grid, the serpentine peg course with a base reel and
 with an SRM (Fig. 3.6), the SRM's advance threshold (eq. 3.9), retraction
 with an SRM and with a base reel, and tip poses against the PRP kinematics
 (eq. 3.10). It also saves a Meshcat replay of the peg course and the diagram.
+The experiments are ``plants.vine.experiments``; each part here turns their
+numbers into metrics and hands them to a figure function of its own.
 """
 
 import dataclasses as dc
@@ -17,13 +19,15 @@ from pydrake.common.yaml import yaml_load_typed
 from tqdm import tqdm
 
 from plants.common.units import CM, KPA
+from plants.vine import experiments as ex
 from plants.vine.buckling import theta_min
 from plants.vine.plant_params import Scenario, VinePlantParams
+from plants.vine.scenes import peg_scenario
 from plants.vine.simulation import VineSimulation
+from plants.vine.visualization import frame_scene
 from studies.plotting import new_figure, save, write_diagram
 from studies.report import ResultCollector, StudyResult
-from studies.vine_environment.constants import tail_constants
-from studies.vine_sim import experiments as ex
+from studies.vine_sim import text
 from studies.vine_sim.params import Params
 
 PARAMS_DIR = Path(__file__).parents[1] / "params"
@@ -32,15 +36,23 @@ TITLE = "Drake vine robot with SRM against the closed forms (Ch. 2-3)"
 
 
 def robots(params: Params) -> tuple[VinePlantParams, VinePlantParams]:
-    """The two robots, with the Ch. 2 tail constants when asked for."""
+    """The two robots, with the calibrated tail (``params.tail``) when asked for."""
     ldpe, srm = params.ldpe_robot, params.srm_robot
     if params.tail_constants_from_chapter2:
-        mu, hold, yield_force = tail_constants()
-        ldpe = dc.replace(ldpe, capstan_mu=mu, hold_tension_n=hold,
-                          yield_pressure_kpa=yield_force / ldpe.area / KPA)
-        srm = dc.replace(srm, capstan_mu=mu, hold_tension_n=hold,
-                         yield_pressure_kpa=yield_force / srm.area / KPA)
+        ldpe, srm = params.tail.apply(ldpe), params.tail.apply(srm)
     return ldpe, srm
+
+
+def sequence_scenario(params: Params, quick: bool) -> Scenario:
+    """The Fig. 3.2 operating sequence from its YAML (a quarter of each step when quick)."""
+    path = Path(params.sequence_scenario)
+    if not path.is_absolute():
+        path = PARAMS_DIR / path
+    scenario = yaml_load_typed(schema=Scenario, filename=str(path))
+    if quick:
+        scenario = dc.replace(scenario, commands=[
+            dc.replace(c, duration_s=c.duration_s / 4) for c in scenario.commands])
+    return scenario
 
 
 class _Run(ResultCollector):
@@ -52,6 +64,9 @@ class _Run(ResultCollector):
         self.quick = quick
         self.ldpe, self.srm = robots(params)
         self.base = dc.replace(self.srm, reel="base")
+
+    def figure(self, fig, name: str, caption: str) -> None:
+        self.figures.append(save(fig, self.out_dir, name, caption))
 
     def wrap(self):
         w = self.p.wrap
@@ -66,22 +81,12 @@ class _Run(ResultCollector):
         self.metric("growth_onset_sim_kpa", [r["sim_kpa"] for r in rows], "kPa",
                     "simulated onset per wrap", "the closed form: "
                     + ", ".join(f"{r['closed_kpa']:.3f}" for r in rows))
-        fig, axes = new_figure()
-        ax = axes[0, 0]
-        theta = np.array([r["wrap"] for r in rows]) / np.pi
-        ax.plot(theta, [r["closed_kpa"] for r in rows], "b-", label="eq. 2.2 + capstan")
-        ax.plot(theta, [r["sim_kpa"] for r in rows], "ro", label="Drake simulation")
-        ax.set_xlabel("wrap angle (pi rad)")
-        ax.set_ylabel("growth-onset pressure (kPa)")
-        ax.set_title(f"Wrapped around a {w.cylinder_diameter_cm:g} cm cylinder")
-        ax.legend()
-        self.figures.append(save(fig, self.out_dir, "growth_onset.png",
-                                 "Growth onset while wrapped (Table 2.1 setup)"))
+        self.figure(growth_onset_figure(rows, w.cylinder_diameter_cm), "growth_onset.png",
+                    "Growth onset while wrapped (Table 2.1 setup)")
 
     def transverse(self):
         t = self.p.transverse
-        rows = ex.transverse_grid(self.ldpe, t.pressure_kpa, t.free_length_cm, t.incidence_deg,
-                                  t.duration_s)
+        rows = ex.transverse_grid(self.ldpe, t.pressure_kpa, t, t.duration_s)
         agree = sum(r["sim_buckles"] == r["eq26_buckles"] for r in rows)
         corrected = sum(r["sim_buckles"] == r["thrust_corrected_buckles"] for r in rows)
         self.metric("transverse_agreement", agree, f"of {len(rows)}",
@@ -89,26 +94,15 @@ class _Run(ResultCollector):
                     f"{t.pressure_kpa:g} kPa; a buckle is a tip sliding more than a diameter "
                     f"along the wall; with eq. 2.5 re-balanced for the net eversion thrust "
                     f"{corrected} agree")
-        fig, axes = new_figure()
-        ax = axes[0, 0]
-        lengths = np.linspace(min(t.free_length_cm) * 0.8, max(t.free_length_cm) * 1.1, 100)
-        ax.plot(lengths, np.rad2deg(theta_min(self.ldpe.radius, lengths * CM,
-                                              self.ldpe.wall_friction)), "b-", label="eq. 2.6")
-        for r in rows:
-            marker = "go" if r["sim_buckles"] else "rx"
-            ax.plot(r["length_cm"], r["angle_deg"], marker, ms=9)
-        ax.plot([], [], "go", label="simulated buckle")
-        ax.plot([], [], "rx", label="simulated stall")
-        ax.set_xlabel("unsupported length (cm)")
-        ax.set_ylabel("angle of incidence (deg)")
-        ax.set_title("Transverse buckling in Drake (Fig. 2.5 grid)")
-        ax.legend()
-        self.figures.append(save(fig, self.out_dir, "transverse_sim.png",
-                                 "Fig. 2.5 analogue: simulated buckles vs eq. 2.6"))
+        self.metric("transverse_agreement_thrust_corrected", corrected, f"of {len(rows)}",
+                    "grid cases where simulation and the thrust-corrected eq. 2.6 agree",
+                    "eq. 2.5 balanced with the net eversion force P A - Y A - C as the thrust")
+        self.figure(transverse_figure(rows, self.ldpe, t.free_length_cm), "transverse_sim.png",
+                    "Fig. 2.5 analogue: simulated buckles vs eq. 2.6")
 
     def peg_course(self):
         pc = self.p.peg_course
-        rows = ex.peg_course(self.base, self.srm, pc.course(), pc.max_pegs, pc.srm_tip_gap_cm,
+        rows = ex.peg_course(self.base, self.srm, pc,
                              max(3, pc.iterations - 3) if self.quick else pc.iterations,
                              pc.probe_s)
         angles = np.array([r["path_angle"] for r in rows])
@@ -130,31 +124,22 @@ class _Run(ResultCollector):
         self.metric("peg_pressure_ratio_srm_630deg_sim", float(srm[-1] / srm[0]), "",
                     f"SRM, {np.rad2deg(angles[-1]):.0f} deg / 0 deg (simulated)",
                     f"closed form: {rows[-1]['srm_closed_kpa'] / rows[0]['srm_closed_kpa']:.3f}")
-        fig, axes = new_figure()
-        ax = axes[0, 0]
-        deg = np.rad2deg(angles)
-        ax.plot(deg, [r["base_closed_kpa"] for r in rows], "b-", label="base reel, closed form")
-        ax.plot(deg, base, "bo", label="base reel, Drake")
-        ax.plot(deg, [r["srm_closed_kpa"] for r in rows], "g-", label="SRM, closed form")
-        ax.plot(deg, srm, "gs", label="SRM, Drake")
-        ax.set_xlabel("path angle (deg)")
-        ax.set_ylabel("pressure to sustain growth (kPa)")
-        ax.set_title(f"Serpentine peg course, D = {self.srm.diameter_cm:g} cm")
-        ax.legend()
-        self.figures.append(save(fig, self.out_dir, "peg_course_sim.png",
-                                 "Fig. 3.6 analogue in Drake: base reel vs SRM"))
+        self.figure(peg_course_figure(rows, self.srm.diameter_cm), "peg_course_sim.png",
+                    "Fig. 3.6 analogue in Drake: base reel vs SRM")
 
     def srm_threshold(self):
         s = self.p.srm_threshold
         result = ex.srm_threshold(self.srm, s.body_length_cm, s.ramp_kpa_per_s, s.max_kpa)
+        moved = ("" if result["moved"] else
+                 f"; the SRM never moved up to {s.max_kpa:g} kPa, so this is the ramp's end")
         self.metric("srm_threshold_sim_kpa", result["sim_kpa"], "kPa",
                     "pressure at which the simulated SRM starts to move (reel locked)",
                     f"eq. 3.9 gives {result['closed_kpa']:.3f} kPa; ramp "
-                    f"{s.ramp_kpa_per_s:g} kPa/s sampled every 10 ms")
+                    f"{s.ramp_kpa_per_s:g} kPa/s sampled every 10 ms{moved}")
 
     def retraction(self):
         r = self.p.retraction
-        course = self.p.peg_course.course()
+        course = self.p.peg_course
         srm = ex.retraction(self.srm, course, r.pressure_kpa, r.duration_s, r.pull_margin, r.pegs)
         base = ex.retraction(self.base, course, r.pressure_kpa, r.duration_s, r.pull_margin,
                              r.pegs)
@@ -163,31 +148,21 @@ class _Run(ResultCollector):
         self.metric("retraction_srm_full_length", bool(srm["retracted_share"] >= 0.95), "",
                     "SRM at the tip retracts the whole body",
                     f"{100 * srm['retracted_share']:.1f} % of {srm['start_m']:.2f} m in "
-                    f"{srm['time_s']:.1f} s, no buckle behind the SRM")
+                    f"{srm['time_s']:.1f} s, "
+                    + ("stopped by a buckle behind the SRM" if srm["buckled"]
+                       else "no buckle behind the SRM"))
         self.metric("retraction_base_reel_buckles", bool(base["buckled"]), "",
                     "a base reel buckles the bent body while retracting",
-                    f"buckled after {base['time_s']:.2f} s having retracted "
-                    f"{100 * base['retracted_share']:.1f} %; on a straight body the base reel "
-                    f"retracts {100 * straight['retracted_share']:.0f} % "
+                    (f"buckled after {base['time_s']:.2f} s" if base["buckled"]
+                     else f"no buckle in {base['time_s']:.2f} s")
+                    + f" having retracted {100 * base['retracted_share']:.1f} %; on a straight "
+                    f"body the base reel retracts {100 * straight['retracted_share']:.0f} % "
                     f"({'with' if straight['buckled'] else 'without'} a buckle)")
-        fig, axes = new_figure(ncols=2)
-        ax = axes[0, 0]
-        for name, run in (("SRM at the tip", srm), ("base reel", base),
-                          ("base reel, straight body", straight)):
-            ax.plot(run["time"], run["length"], label=name)
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel("everted length (m)")
-        ax.set_title(f"Retraction at {r.pressure_kpa:g} kPa")
-        ax.legend()
-        ax = axes[0, 1]
-        for name, run in (("SRM, end", srm), ("base reel, at buckle", base)):
-            ax.plot(run["shape"][:, 0], run["shape"][:, 1], ".-", label=name)
-        ax.set_aspect("equal")
-        ax.set_xlabel("x (m)")
-        ax.set_ylabel("y (m)")
-        ax.legend()
-        self.figures.append(save(fig, self.out_dir, "retraction.png",
-                                 "Retraction with the SRM at the tip vs with a base reel"))
+        self.metric("retraction_straight_base_share", float(straight["retracted_share"]), "",
+                    "share of a straight body a base reel retracts",
+                    "same length as the bent body, no pegs")
+        self.figure(retraction_figure(srm, base, straight, r.pressure_kpa), "retraction.png",
+                    "Retraction with the SRM at the tip vs with a base reel")
 
     def workspace(self):
         w = self.p.workspace
@@ -208,74 +183,29 @@ class _Run(ResultCollector):
         self.metric("prp_tip_heading_error_deg_max",
                     max(abs(np.rad2deg(r["sim"][2] - r["prp"][2])) for r in rows), "deg",
                     "largest tip-heading difference", "")
-        fig, axes = new_figure()
-        ax = axes[0, 0]
-        for r in rows:
-            line = ax.plot(r["shape"][:, 0], r["shape"][:, 1], ".-", ms=3,
-                           label=f"L1 {100 * r['l1_m']:.0f} cm, {r['hinge_deg']:g} deg")
-            ax.plot(*r["prp"][:2], "o", mfc="none", ms=12, color=line[0].get_color())
-        line = ax.plot(anchored["shape"][:, 0], anchored["shape"][:, 1], ".-", ms=3,
-                       label="anchored on a peg")
-        ax.plot(*anchored["eq311"][:2], "s", mfc="none", ms=12, color=line[0].get_color())
-        ax.add_patch(Circle(anchored["peg"], a.peg_radius_cm * CM, color="gray"))
-        ax.set_aspect("equal")
-        ax.set_xlabel("x (m)")
-        ax.set_ylabel("y (m)")
-        ax.set_title("Drake bodies; circles: eq. 3.10 tips, square: eq. 3.11")
-        ax.legend(fontsize=8)
-        self.figures.append(save(fig, self.out_dir, "workspace_sim.png",
-                                 "Simulated PRP poses vs eq. 3.10"))
+        self.figure(workspace_figure(rows, anchored, a.peg_radius_cm), "workspace_sim.png",
+                    "Simulated PRP poses vs eq. 3.10")
 
     def sequence(self):
-        path = Path(self.p.sequence_scenario)
-        if not path.is_absolute():
-            path = PARAMS_DIR / path
-        scenario = yaml_load_typed(schema=Scenario, filename=str(path))
-        if self.quick:
-            scenario = dc.replace(scenario, commands=[
-                dc.replace(c, duration_s=c.duration_s / 4) for c in scenario.commands])
+        scenario = sequence_scenario(self.p, self.quick)
         sim = VineSimulation(self.srm, scenario, chunk_s=0.01)
         log = sim.run().arrays()
         ends = np.cumsum([c.duration_s for c in scenario.commands])
         index = [int(np.searchsorted(log["time"], t - 1e-9)) for t in ends]
+        travel = 100 * float(log["srm_front"][index[1]] - log["srm_front"][index[0]])
         self.metric("sequence_lengths_cm", [100 * log["length"][i] for i in index], "cm",
                     "everted length at the end of each command (Fig. 3.2 sequence)",
                     "grow, advance the SRM, bend, grow past the peg, retract")
-        self.metric("sequence_srm_travel_cm",
-                    100 * float(log["srm_front"][index[1]] - log["srm_front"][index[0]]), "cm",
+        self.metric("sequence_srm_travel_cm", travel, "cm",
                     "SRM travel while the reel is locked at high pressure",
-                    "eq. 3.9: pulled toward the tip")
-        fig, axes = new_figure(ncols=2)
-        ax = axes[0, 0]
-        ax.plot(log["time"], 100 * log["length"], label="everted length")
-        ax.plot(log["time"], 100 * log["srm_front"], label="SRM front")
-        for t in ends[:-1]:
-            ax.axvline(t, color="gray", lw=0.5)
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel("arc length (cm)")
-        twin = ax.twinx()
-        twin.plot(log["time"], log["pressure"] / KPA, "k:", label="pressure")
-        twin.set_ylabel("pressure (kPa)")
-        ax.legend(loc="upper left")
-        ax.set_title("Operating sequence of Fig. 3.2")
-        ax = axes[0, 1]
-        tip = np.asarray(log["tip_xy"])
-        ax.plot(tip[:, 0], tip[:, 1], "-", label="tip path")
-        for obstacle in scenario.obstacles:
-            ax.add_patch(Circle((obstacle.x_cm * CM, obstacle.y_cm * CM),
-                                obstacle.radius_cm * CM, color="gray"))
-        ax.set_aspect("equal")
-        ax.set_xlabel("x (m)")
-        ax.set_ylabel("y (m)")
-        ax.legend()
-        self.figures.append(save(fig, self.out_dir, "sequence.png",
-                                 "Fig. 3.2 operating sequence run from its YAML"))
+                    text.srm_travel_note(travel, scenario.commands[1].pressure_kpa, self.srm))
+        self.figure(sequence_figure(log, ends, scenario), "sequence.png",
+                    "Fig. 3.2 operating sequence run from its YAML")
 
     def speed(self):
         sp = self.p.speed
-        course = self.p.peg_course.course()
         for count in sp.segments:
-            rtf = ex.real_time_factor(self.ldpe, count, course, sp.pressure_kpa,
+            rtf = ex.real_time_factor(self.ldpe, count, self.p.peg_course, sp.pressure_kpa,
                                       sp.duration_s / (4 if self.quick else 1))
             self.metric(f"rtf_{count}_segments", rtf, "x real time",
                         f"real-time factor, {count} segments, three pegs",
@@ -286,9 +216,10 @@ class _Run(ResultCollector):
 
         rec = self.p.recording
         meshcat = Meshcat()
-        scenario = ex.peg_scenario(self.srm, rec.pegs, self.p.peg_course.course(),
-                                   self.p.peg_course.srm_tip_gap_cm)
+        scenario = peg_scenario(self.srm.diameter_cm, rec.pegs, self.p.peg_course,
+                                self.p.peg_course.srm_tip_gap_cm)
         sim = VineSimulation(self.srm, scenario, meshcat=meshcat, chunk_s=0.01)
+        frame_scene(meshcat, scenario)
         sim.visualizer.StartRecording()
         sim.set_pressure(rec.pressure_kpa)
         sim.set_reel("out")
@@ -299,8 +230,128 @@ class _Run(ResultCollector):
         svg = write_diagram(sim.diagram, self.out_dir)
         self.sections.append(("Replay and diagram", (
             f"- Meshcat replay of the SRM robot on {rec.pegs} pegs: "
-            "[peg_course_replay.html](peg_course_replay.html) (self-contained page).\n"
+            "[peg_course_replay.html](peg_course_replay.html) (self-contained page; the blue "
+            "line is the course the body was laid along).\n"
             f"- Drake system diagram: {svg}; Graphviz source [diagram.dot](diagram.dot).")))
+
+
+def _differences(state: _Run) -> str:
+    """Report text explaining where the Drake robot departs from the closed forms."""
+    return text.differences({k: m.value for k, m in state.metrics.items()}, state.p)
+
+
+# ----------------------------------------------------------------- figures
+def growth_onset_figure(rows: list[dict], cylinder_diameter_cm: float):
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    theta = np.array([r["wrap"] for r in rows]) / np.pi
+    ax.plot(theta, [r["closed_kpa"] for r in rows], "b-", label="eq. 2.2 + capstan")
+    ax.plot(theta, [r["sim_kpa"] for r in rows], "ro", label="Drake simulation")
+    ax.set_xlabel("wrap angle (pi rad)")
+    ax.set_ylabel("growth-onset pressure (kPa)")
+    ax.set_title(f"Wrapped around a {cylinder_diameter_cm:g} cm cylinder")
+    ax.legend()
+    return fig
+
+
+def transverse_figure(rows: list[dict], robot: VinePlantParams, free_length_cm):
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    lengths = np.linspace(min(free_length_cm) * 0.8, max(free_length_cm) * 1.1, 100)
+    ax.plot(lengths, np.rad2deg(theta_min(robot.radius, lengths * CM, robot.wall_friction)),
+            "b-", label="eq. 2.6")
+    for r in rows:
+        marker = "go" if r["sim_buckles"] else "rx"
+        ax.plot(r["length_cm"], r["angle_deg"], marker, ms=9)
+    ax.plot([], [], "go", label="simulated buckle")
+    ax.plot([], [], "rx", label="simulated stall")
+    ax.set_xlabel("unsupported length (cm)")
+    ax.set_ylabel("angle of incidence (deg)")
+    ax.set_title("Transverse buckling in Drake (Fig. 2.5 grid)")
+    ax.legend()
+    return fig
+
+
+def peg_course_figure(rows: list[dict], diameter_cm: float):
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    deg = np.rad2deg([r["path_angle"] for r in rows])
+    ax.plot(deg, [r["base_closed_kpa"] for r in rows], "b-", label="base reel, closed form")
+    ax.plot(deg, [r["base_sim_kpa"] for r in rows], "bo", label="base reel, Drake")
+    ax.plot(deg, [r["srm_closed_kpa"] for r in rows], "g-", label="SRM, closed form")
+    ax.plot(deg, [r["srm_sim_kpa"] for r in rows], "gs", label="SRM, Drake")
+    ax.set_xlabel("path angle (deg)")
+    ax.set_ylabel("pressure to sustain growth (kPa)")
+    ax.set_title(f"Serpentine peg course, D = {diameter_cm:g} cm")
+    ax.legend()
+    return fig
+
+
+def retraction_figure(srm: dict, base: dict, straight: dict, pressure_kpa: float):
+    fig, axes = new_figure(ncols=2)
+    ax = axes[0, 0]
+    for name, run in (("SRM at the tip", srm), ("base reel", base),
+                      ("base reel, straight body", straight)):
+        ax.plot(run["time"], run["length"], label=name)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("everted length (m)")
+    ax.set_title(f"Retraction at {pressure_kpa:g} kPa")
+    ax.legend()
+    ax = axes[0, 1]
+    for name, run in (("SRM, end", srm),
+                      ("base reel, at buckle" if base["buckled"] else "base reel, end", base)):
+        ax.plot(run["shape"][:, 0], run["shape"][:, 1], ".-", label=name)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.legend()
+    return fig
+
+
+def workspace_figure(rows: list[dict], anchored: dict, peg_radius_cm: float):
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    for r in rows:
+        line = ax.plot(r["shape"][:, 0], r["shape"][:, 1], ".-", ms=3,
+                       label=f"L1 {100 * r['l1_m']:.0f} cm, {r['hinge_deg']:g} deg")
+        ax.plot(*r["prp"][:2], "o", mfc="none", ms=12, color=line[0].get_color())
+    line = ax.plot(anchored["shape"][:, 0], anchored["shape"][:, 1], ".-", ms=3,
+                   label="anchored on a peg")
+    ax.plot(*anchored["eq311"][:2], "s", mfc="none", ms=12, color=line[0].get_color())
+    ax.add_patch(Circle(anchored["peg"], peg_radius_cm * CM, color="gray"))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title("Drake bodies; circles: eq. 3.10 tips, square: eq. 3.11")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def sequence_figure(log: dict, ends, scenario: Scenario):
+    fig, axes = new_figure(ncols=2)
+    ax = axes[0, 0]
+    ax.plot(log["time"], 100 * log["length"], label="everted length")
+    ax.plot(log["time"], 100 * log["srm_front"], label="SRM front")
+    for t in ends[:-1]:
+        ax.axvline(t, color="gray", lw=0.5)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("arc length (cm)")
+    twin = ax.twinx()
+    twin.plot(log["time"], log["pressure"] / KPA, "k:", label="pressure")
+    twin.set_ylabel("pressure (kPa)")
+    ax.legend(loc="upper left")
+    ax.set_title("Operating sequence of Fig. 3.2")
+    ax = axes[0, 1]
+    tip = np.asarray(log["tip_xy"])
+    ax.plot(tip[:, 0], tip[:, 1], "-", label="tip path")
+    for obstacle in scenario.obstacles:
+        ax.add_patch(Circle((obstacle.x_cm * CM, obstacle.y_cm * CM),
+                            obstacle.radius_cm * CM, color="gray"))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.legend()
+    return fig
 
 
 def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:

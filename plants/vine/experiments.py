@@ -1,32 +1,32 @@
 """Experiments run on the Drake vine robot, each beside its closed-form prediction.
 
-Every function builds its scenarios, runs ``VineSimulation`` and returns
-plain numbers; the study turns them into metrics and figures.
+Every function builds its scene (``plants.vine.scenes``), runs
+``VineSimulation`` and returns plain numbers, so a study only turns them
+into metrics and figures.
 """
 
 import dataclasses as dc
+import time
 
 import numpy as np
 
 from plants.common.units import CM, KPA
 from plants.vine.buckling import theta_min
 from plants.vine.kinematics import chain_tip
-from plants.vine.path import (
-    PathSection,
-    PathSpec,
-    compile_path,
-    serpentine_peg_path,
-    turn_centres,
+from plants.vine.path import compile_path
+from plants.vine.plant_params import Scenario, VinePlantParams
+from plants.vine.scenes import (
+    PegCourse,
+    TransverseTest,
+    anchored_scenario,
+    peg_scenario,
+    straight_scenario,
+    three_peg_scenario,
+    wall_scenario,
+    wrap_scenario,
 )
-from plants.vine.plant_params import Obstacle, Scenario, VinePlantParams
 from plants.vine.simulation import VineSimulation
-
-
-def closed_form_onset(robot: VinePlantParams, wrap: float, tail_wrap=None) -> float:
-    """Eq. 2.2 with the capstan tail: Y + C exp(mu_c theta) / A (Pa)."""
-    theta = wrap if tail_wrap is None else tail_wrap
-    tension = robot.hold_tension_n * np.exp(robot.capstan_mu * theta)
-    return robot.yield_pressure + tension / robot.area
+from plants.vine.srm import SrmContact
 
 
 def grows(robot: VinePlantParams, scenario: Scenario, pressure_kpa: float, probe_s: float,
@@ -56,50 +56,22 @@ def onset_pressure(robot, scenario, low_kpa, high_kpa, iterations, probe_s,
     return high_kpa
 
 
-def _wrapped_path(lead_cm, wrap_rad, radius_cm, tail_cm) -> PathSpec:
-    return PathSpec(name="wrap", sections=[
-        PathSection(length_cm=lead_cm, turn_deg=float(np.rad2deg(wrap_rad)),
-                    turn_radius_cm=radius_cm),
-        PathSection(length_cm=tail_cm)])
-
-
-def _pegs_for(spec: PathSpec, peg_radius_cm: float) -> list[Obstacle]:
-    centres = turn_centres(compile_path(spec))
-    return [Obstacle(kind="peg", x_cm=float(x / CM), y_cm=float(y / CM), radius_cm=peg_radius_cm)
-            for x, y in centres]
-
-
 def wrap_onset(robot: VinePlantParams, cylinder_diameter_cm: float, wraps_pi, iterations: int,
                probe_s: float) -> list[dict]:
     """The Table 2.1 setup: growth onset with the body wrapped around a cylinder."""
     rows = []
     for k in wraps_pi:
         wrap = k * np.pi
-        spec = _wrapped_path(10.0, wrap, cylinder_diameter_cm / 2 + robot.diameter_cm / 2, 4.0)
-        obstacles = _pegs_for(spec, cylinder_diameter_cm / 2) if wrap > 0 else []
-        scenario = Scenario(initial_path=spec, obstacles=obstacles)
+        scenario = wrap_scenario(wrap, cylinder_diameter_cm, robot.diameter_cm)
         live = VineSimulation(robot, scenario).tail_wrap()
-        closed = closed_form_onset(robot, wrap)
+        closed = robot.threshold_pressure(wrap)
         sim = onset_pressure(robot, scenario, robot.yield_pressure_kpa,
                              1.5 * closed / KPA + 1.0, iterations, probe_s)
         rows.append(dict(wrap=wrap, live_wrap=live, closed_kpa=closed / KPA, sim_kpa=sim))
     return rows
 
 
-def wall_scenario(free_length_cm: float, incidence_deg: float, body_radius_cm: float,
-                  gap_cm: float = 0.05) -> Scenario:
-    """A straight body of ``free_length_cm`` whose tip faces a wall at ``incidence_deg``."""
-    angle = np.deg2rad(incidence_deg)
-    normal = np.array([-np.cos(angle), np.sin(angle)])
-    thickness = 2.0
-    centre = np.array([free_length_cm, 0.0]) - normal * (body_radius_cm + gap_cm + thickness / 2)
-    wall = Obstacle(kind="box", x_cm=float(centre[0]), y_cm=float(centre[1]),
-                    size_cm=[thickness, 4.0 * free_length_cm], angle_deg=-incidence_deg)
-    return Scenario(initial_path=PathSpec(sections=[PathSection(length_cm=free_length_cm)]),
-                    hold_initial_shape=False, obstacles=[wall])
-
-
-def transverse_grid(robot: VinePlantParams, pressure_kpa: float, lengths_cm, angles_deg,
+def transverse_grid(robot: VinePlantParams, pressure_kpa: float, test: TransverseTest,
                     duration_s: float) -> list[dict]:
     """Fig. 2.5 grid: does the tip slide along the wall (buckle) or stall?
 
@@ -109,8 +81,8 @@ def transverse_grid(robot: VinePlantParams, pressure_kpa: float, lengths_cm, ang
     robot = dc.replace(robot, wrinkling_pressure_kpa=pressure_kpa)
     thrust = (pressure_kpa * KPA - robot.yield_pressure) * robot.area - robot.hold_tension_n
     rows = []
-    for length in lengths_cm:
-        for angle in angles_deg:
+    for length in test.free_length_cm:
+        for angle in test.incidence_deg:
             sim = VineSimulation(robot, wall_scenario(length, angle, robot.diameter_cm / 2),
                                  chunk_s=0.01)
             x0, y0, _ = sim.tip_pose()
@@ -131,42 +103,36 @@ def transverse_grid(robot: VinePlantParams, pressure_kpa: float, lengths_cm, ang
     return rows
 
 
-def peg_scenario(robot: VinePlantParams, pegs: int, course: dict, srm_gap_cm=None) -> Scenario:
-    """The serpentine course with the body laid around ``pegs`` pegs."""
-    spec = serpentine_peg_path(pegs, course["row_gap_cm"], course["peg_spacing_cm"],
-                               course["peg_diameter_cm"] / 2 + robot.diameter_cm / 2,
-                               course["lead_cm"])
-    length = compile_path(spec).length / CM
-    srm = None if srm_gap_cm is None else max(length - srm_gap_cm, 0.0)
-    return Scenario(initial_path=spec, obstacles=_pegs_for(spec, course["peg_diameter_cm"] / 2),
-                    srm_position_cm=srm)
-
-
-def peg_course(base_robot, srm_robot, course: dict, max_pegs: int, srm_gap_cm: float,
+def peg_course(base_robot: VinePlantParams, srm_robot: VinePlantParams, course: PegCourse,
                iterations: int, probe_s: float) -> list[dict]:
     """Minimum pressure to sustain growth vs path angle, base reel vs SRM (Fig. 3.6)."""
     rows = []
-    for pegs in range(max_pegs + 1):
+    for pegs in range(course.max_pegs + 1):
         angle = 0.0 if pegs == 0 else np.pi / 2 + np.pi * (pegs - 1)
         row = dict(pegs=pegs, path_angle=angle)
-        for name, robot, gap in (("base", base_robot, None), ("srm", srm_robot, srm_gap_cm)):
-            scenario = peg_scenario(robot, pegs, course, gap)
+        for name, robot, gap in (("base", base_robot, None),
+                                 ("srm", srm_robot, course.srm_tip_gap_cm)):
+            scenario = peg_scenario(robot.diameter_cm, pegs, course, gap)
             sim = VineSimulation(robot, scenario)
             row[f"{name}_live_wrap"] = sim.tail_wrap()
-            row[f"{name}_closed_kpa"] = closed_form_onset(robot, 0.0, sim.tail_wrap()) / KPA
+            row[f"{name}_closed_kpa"] = robot.threshold_pressure(sim.tail_wrap()) / KPA
             row[f"{name}_sim_kpa"] = onset_pressure(
                 robot, scenario, robot.yield_pressure_kpa,
-                2.0 * closed_form_onset(robot, angle) / KPA, iterations, probe_s)
+                2.0 * robot.threshold_pressure(angle) / KPA, iterations, probe_s)
         rows.append(row)
     return rows
+
+
+def srm_contact(robot: VinePlantParams) -> SrmContact:
+    """The SRM-skin forces of ``robot``'s SRM, for eq. 3.9."""
+    return SrmContact(robot.srm.friction_force_n, robot.srm.inversion_force_n)
 
 
 def srm_threshold(robot: VinePlantParams, length_cm: float, ramp_kpa_per_s: float,
                   max_kpa: float) -> dict:
     """Raise the pressure with the reel locked until the SRM starts to move."""
-    scenario = Scenario(initial_path=PathSpec(sections=[PathSection(length_cm=length_cm)]),
-                        hold_initial_shape=False, srm_position_cm=length_cm / 2)
-    sim = VineSimulation(robot, scenario, chunk_s=0.01)
+    sim = VineSimulation(robot, straight_scenario(length_cm, srm_position_cm=length_cm / 2),
+                         chunk_s=0.01)
     sim.set_reel("lock")
     start = sim.srm_front
     pressure = 0.0
@@ -176,12 +142,11 @@ def srm_threshold(robot: VinePlantParams, length_cm: float, ramp_kpa_per_s: floa
         sim.advance(sim.chunk_s)
         if sim.srm_front > start + 1e-6:
             break
-    s = robot.srm
-    closed = 2.0 * (s.friction_force_n + s.inversion_force_n) / robot.area
+    closed = srm_contact(robot).advance_pressure(robot.area)
     return dict(sim_kpa=pressure, closed_kpa=closed / KPA, moved=sim.srm_front > start)
 
 
-def retraction(robot: VinePlantParams, course: dict, pressure_kpa: float, duration_s: float,
+def retraction(robot: VinePlantParams, course: PegCourse, pressure_kpa: float, duration_s: float,
                pull_margin: float, pegs: int = 2, straight: bool = False) -> dict:
     """Retract a body laid around ``pegs`` pegs; returns the share retracted and buckling.
 
@@ -189,16 +154,9 @@ def retraction(robot: VinePlantParams, course: dict, pressure_kpa: float, durati
     A buckle is a bend behind the SRM (anywhere, for a base reel) that changes
     by more than 30 deg.
     """
-    spec = serpentine_peg_path(pegs, course["row_gap_cm"], course["peg_spacing_cm"],
-                               course["peg_diameter_cm"] / 2 + robot.diameter_cm / 2,
-                               course["lead_cm"])
+    scenario = peg_scenario(robot.diameter_cm, pegs, course)
     if straight:
-        length = compile_path(spec).length / CM
-        scenario = Scenario(initial_path=PathSpec(sections=[PathSection(length_cm=length)]),
-                            hold_initial_shape=False)
-    else:
-        scenario = Scenario(initial_path=spec,
-                            obstacles=_pegs_for(spec, course["peg_diameter_cm"] / 2))
+        scenario = straight_scenario(compile_path(scenario.initial_path).length / CM)
     robot = dc.replace(robot, wrinkling_pressure_kpa=pressure_kpa, retraction_margin=pull_margin)
     sim = VineSimulation(robot, scenario, chunk_s=0.01)
     start_length = sim.length()
@@ -242,16 +200,12 @@ def prp_workspace(robot: VinePlantParams, samples, grow_kpa: float, settle_s: fl
     distal = robot.srm.distal_cm
     rows = []
     for l1_cm, hinge_deg in samples:
-        length = l1_cm + distal
-        scenario = Scenario(initial_path=PathSpec(sections=[PathSection(length_cm=length)]),
-                            hold_initial_shape=False)
-        sim = VineSimulation(robot, scenario, chunk_s=0.01)
+        sim = VineSimulation(robot, straight_scenario(l1_cm + distal), chunk_s=0.01)
         _bend_then_grow(sim, hinge_deg, grow_kpa, settle_s, grow_s)
         x, y, phi = sim.tip_pose()
         shape = sim.segment_positions()
-        hinge_s = sim.srm_front - distal * CM
-        l1 = hinge_s
-        l2 = sim.length() - hinge_s
+        l1 = sim.srm_front - distal * CM
+        l2 = sim.length() - l1
         px, py, pphi = chain_tip([l1, l2], [0.0, np.deg2rad(hinge_deg)])
         rows.append(dict(l1_m=l1, l2_m=l2, hinge_deg=hinge_deg, sim=(x, y, phi), shape=shape,
                          prp=(float(px), float(py), float(pphi)),
@@ -259,24 +213,11 @@ def prp_workspace(robot: VinePlantParams, samples, grow_kpa: float, settle_s: fl
     return rows
 
 
-def three_peg_scenario(robot: VinePlantParams, course: dict) -> Scenario:
-    """A straight start among three pegs, for speed measurements and recordings."""
-    spacing = course["peg_spacing_cm"]
-    offset = course["peg_diameter_cm"] / 2 + robot.diameter_cm / 2 + 1.0
-    pegs = [Obstacle(kind="peg", x_cm=course["lead_cm"] + k * spacing,
-                     y_cm=offset * (-1) ** k, radius_cm=course["peg_diameter_cm"] / 2)
-            for k in range(3)]
-    return Scenario(initial_path=PathSpec(sections=[PathSection(length_cm=5.0)]),
-                    hold_initial_shape=False, obstacles=pegs)
-
-
-def real_time_factor(robot: VinePlantParams, segments: int, course: dict, pressure_kpa: float,
-                     duration_s: float) -> float:
+def real_time_factor(robot: VinePlantParams, segments: int, course: PegCourse,
+                     pressure_kpa: float, duration_s: float) -> float:
     """Simulated seconds per wall-clock second, growing among three pegs."""
-    import time
-
     robot = dc.replace(robot, segment_count=segments)
-    sim = VineSimulation(robot, three_peg_scenario(robot, course), chunk_s=0.01)
+    sim = VineSimulation(robot, three_peg_scenario(robot.diameter_cm, course), chunk_s=0.01)
     sim.set_pressure(pressure_kpa)
     sim.set_reel("out")
     start = time.perf_counter()
@@ -290,24 +231,17 @@ def anchored_workspace(robot: VinePlantParams, supported_cm: float, support_deg:
     """Eq. 3.11 with one obstacle: a peg outside a bend holds it while the SRM works beyond.
 
     The body is laid straight for ``supported_cm`` and bent by
-    ``support_deg``; a peg touches the outer side of the body one segment
-    past the bend. The body then runs straight for ``free_cm`` plus the SRM's
-    distal part. The laid shape is the body's rest shape: in this planar
-    model nothing else (no floor friction) stops a straight-rest body from
-    swinging about its base, whose joints carry at most pi P r^3. The hinge
-    then turns and the body grows on; the bend at the peg must survive it.
+    ``support_deg`` against a peg (``scenes.anchored_scenario``), then runs
+    straight for ``free_cm`` plus the SRM's distal part. The laid shape is
+    the body's rest shape: in this planar model nothing else (no floor
+    friction) stops a straight-rest body from swinging about its base, whose
+    joints carry at most pi P r^3. The hinge then turns and the body grows
+    on; the bend at the peg must survive it.
     """
     distal = robot.srm.distal_cm
-    spec = PathSpec(sections=[PathSection(length_cm=supported_cm, turn_deg=support_deg),
-                              PathSection(length_cm=free_cm + distal)])
-    angle = np.deg2rad(support_deg)
-    along = np.array([np.cos(angle), np.sin(angle)])
-    outward = np.array([np.sin(angle), -np.cos(angle)]) * np.sign(support_deg)
-    centre = (np.array([supported_cm, 0.0]) + robot.segment_length_cm * along
-              + outward * (peg_radius_cm + robot.diameter_cm / 2))
-    peg = Obstacle(kind="peg", x_cm=float(centre[0]), y_cm=float(centre[1]),
-                   radius_cm=peg_radius_cm)
-    scenario = Scenario(initial_path=spec, hold_initial_shape=True, obstacles=[peg])
+    scenario, centre = anchored_scenario(supported_cm, support_deg, free_cm + distal,
+                                         peg_radius_cm, robot.diameter_cm,
+                                         robot.segment_length_cm)
     sim = VineSimulation(robot, scenario, chunk_s=0.01)
     support_joint = int(np.argmax(np.abs(sim.bend_angles())))
     _bend_then_grow(sim, hinge_deg, grow_kpa, settle_s, grow_s)
