@@ -18,7 +18,7 @@ from typing import Callable
 import numpy as np
 from tqdm import tqdm
 
-from plants.common.units import CM, KPA
+from plants.vine.body import EvertingBody
 from plants.vine.kinematics import JointLimits, ObstacleSupport, orientation_feasibility
 from plants.vine.path import (
     PathSection,
@@ -115,9 +115,10 @@ def _bench_path(sections: int) -> PathSpec:
 @bench_entry("composite_path")
 def _composite_path(params: Params, quick: bool) -> dict[str, Metric]:
     geometry = compile_path(_bench_path(params.composite_sections))
-    vine = VineProperties(radius=1.2 * CM, yield_pressure=3.21 * KPA, hold_tension=0.08,
-                          capstan_mu=0.2, wall_mu=0.3, axial_stiffness=2.5e4,
-                          shear_stiffness=5e2, material_length=2 * geometry.length)
+    body = EvertingBody(diameter_cm=2.4, yield_pressure_kpa=3.21, hold_tension_n=0.08,
+                        capstan_mu=0.2)
+    vine = VineProperties(body=body, wall_mu=0.3, axial_stiffness=2.5e4, shear_stiffness=5e2,
+                          material_length=2 * geometry.length)
     batch = params.composite_batch // (10 if quick else 1)
     positions = np.linspace(0.0, geometry.length, batch)
     loop_positions = positions[:: max(1, batch // 200)]
@@ -159,20 +160,22 @@ def _orientation_heatmap(params: Params, quick: bool) -> dict[str, Metric]:
     }
 
 
+# The growth pressure of the vine plant's timing run, as in vine-sim's speed test.
+VINE_GROW_KPA = 4.0
+
+
 @bench_entry("vine_plant")
 def _vine_plant(params: Params, quick: bool) -> dict[str, Metric]:
-    from pydrake.common.yaml import yaml_load_typed
+    from plants.vine.body import load_calibrated_tail
+    from plants.vine.experiments import real_time_factor
+    from plants.vine.plant_params import load_vine_robot
+    from plants.vine.scenes import PegCourse
 
-    from studies import vine_sim
-    from studies.vine_sim.experiments import real_time_factor
-
-    sim_params = yaml_load_typed(schema=vine_sim.Params, filename=str(vine_sim.DEFAULT_PARAMS))
-    robot, _ = vine_sim.study.robots(sim_params)
-    course = sim_params.peg_course.course()
+    robot = load_calibrated_tail().apply(load_vine_robot("ldpe"))
     duration = params.vine_sim_s / (4 if quick else 1)
     out = {}
     for count in params.vine_segments:
-        rtf = real_time_factor(robot, count, course, sim_params.speed.pressure_kpa, duration)
+        rtf = real_time_factor(robot, count, PegCourse(), VINE_GROW_KPA, duration)
         out[f"vine_rtf_{count}_segments"] = Metric(
             rtf, "x real time", f"Drake vine plant, {count} segments, three pegs",
             f"{duration:g} s simulated, {robot.time_step_ms:g} ms SAP steps; the prototype in "

@@ -19,7 +19,7 @@ from pydrake.common.yaml import yaml_load_typed
 
 from plants.common.units import CM, KPA, MM, MPA, UM
 from plants.common.validation import require_friction, require_nonnegative, require_positive
-from plants.vine.eversion import capstan_tension, threshold_pressure
+from plants.vine.eversion import threshold_pressure
 from plants.vine.membrane import burst_pressure
 
 TAIL_FILE = Path(__file__).parent / "tail.yaml"
@@ -77,8 +77,12 @@ class EvertingBody:
         return self.extensibility_mm_per_s_kpa * MM / KPA
 
     def tail_tension(self, wrap=0.0):
-        """Tail tension (N) at the tip after the tail passes ``wrap`` rad: C exp(mu_c theta)."""
-        return capstan_tension(self.hold_tension_n, self.capstan_mu, wrap)
+        """Tail tension (N) at the tip after the tail passes ``wrap`` rad: C exp(mu_c theta).
+
+        Eq. 2.3 without ``capstan_tension``'s argument checks: the plant calls
+        this every step, and ``validate_body`` has checked C and mu_c.
+        """
+        return self.hold_tension_n * np.exp(self.capstan_mu * np.asarray(wrap, dtype=float))
 
     def threshold_pressure(self, wrap=0.0, load=0.0):
         """Pressure (Pa) below which the body does not grow (eq. 2.2 with the capstan tail).

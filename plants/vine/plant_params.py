@@ -1,9 +1,11 @@
 """Parameters of the Drake vine-robot plant and of a scenario it runs (YAML units in names)."""
 
 import dataclasses as dc
+from pathlib import Path
 from typing import Optional
 
 import numpy as np
+from pydrake.common.yaml import yaml_load, yaml_load_typed
 
 from plants.common.units import CM, KPA
 from plants.common.validation import (
@@ -15,6 +17,7 @@ from plants.common.validation import (
 from plants.vine.body import EvertingBody, validate_body
 from plants.vine.path import PathSpec, compile_path
 
+ROBOTS_FILE = Path(__file__).parent / "robots.yaml"
 REEL_PLACEMENTS = ("base", "srm")
 REEL_MODES = ("out", "lock", "in")
 OBSTACLE_KINDS = ("peg", "box")
@@ -105,6 +108,19 @@ class VinePlantParams(EvertingBody):
     @property
     def wrinkling_moment(self) -> float:
         return np.pi * self.wrinkling_pressure_kpa * KPA * self.radius**3
+
+
+def load_vine_robot(name: str, filename: str | Path | None = None) -> VinePlantParams:
+    """The named robot of ``filename`` (default: the package's ``robots.yaml``).
+
+    Raises:
+        ValueError: ``name`` is not in the file; the message lists the names.
+    """
+    filename = str(filename or ROBOTS_FILE)
+    names = sorted(yaml_load(filename=filename))
+    if name not in names:
+        raise ValueError(f"robot {name!r} is not in {filename}; it has {names}")
+    return yaml_load_typed(schema=VinePlantParams, filename=filename, child_name=name)
 
 
 @dc.dataclass

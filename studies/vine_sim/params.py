@@ -4,7 +4,7 @@ import dataclasses as dc
 
 from plants.common.validation import require_in_range, require_nonnegative, require_positive
 from plants.vine.body import CalibratedTail, load_calibrated_tail, validate_tail
-from plants.vine.plant_params import VinePlantParams, validate_plant_params
+from plants.vine.plant_params import VinePlantParams, load_vine_robot, validate_plant_params
 from plants.vine.scenes import (
     PegCourse,
     TransverseTest,
@@ -88,8 +88,8 @@ class Params:
     tail_constants_from_chapter2: bool = True
     tail: CalibratedTail = dc.field(default_factory=load_calibrated_tail)
     sequence_scenario: str = "vine_scenarios/fig3_2_sequence.yaml"
-    ldpe_robot: VinePlantParams = dc.field(default_factory=VinePlantParams)
-    srm_robot: VinePlantParams = dc.field(default_factory=lambda: VinePlantParams(reel="srm"))
+    ldpe_robot: VinePlantParams = dc.field(default_factory=lambda: load_vine_robot("ldpe"))
+    srm_robot: VinePlantParams = dc.field(default_factory=lambda: load_vine_robot("srm"))
     wrap: WrapTest = dc.field(default_factory=WrapTest)
     transverse: TransverseRun = dc.field(default_factory=TransverseRun)
     peg_course: PegCourseRun = dc.field(default_factory=PegCourseRun)

@@ -42,3 +42,46 @@ def test_bad_limits_are_rejected(tmp_path, capsys):
     assert srm.main(["--quick", "--out", str(tmp_path / "o"), "--params", str(params)]) == 2
     assert "workspace.model_limits_deg" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
+
+
+def test_tail_override_reaches_the_peg_course(quick_run, tmp_path):
+    _, summary = quick_run
+    params = tmp_path / "p.yaml"
+    params.write_text("tail:\n  capstan_mu: 0.4\n")
+    out = tmp_path / "o"
+    assert srm.main(["--quick", "--out", str(out), "--params", str(params)]) == 0
+    changed = json.loads((out / "summary.json").read_text())["metrics"]
+    before = summary["metrics"]["peg_pressure_ratio_base_630deg"]["value"]
+    assert changed["peg_pressure_ratio_base_630deg"]["value"] > before
+    report = (out / "report.md").read_text()
+    assert "the tail set in the parameters" in report
+    assert "the calibrated tail" in (quick_run[0] / "report.md").read_text()
+
+
+def _srm_values(quick_run):
+    _, summary = quick_run
+    return {k: v["value"] for k, v in summary["metrics"].items()}
+
+
+@pytest.mark.parametrize("change, before, after", [
+    (dict(spool_length_m_42mm=3.5), "in line with its 'reel of up to 3 m'",
+     "more than its 'reel of up to 3 m'"),
+    (dict(reel_torque_nm=0.6), "so one pressure explains both", "so no single pressure"),
+    (dict(reel_torque_scaling_exponent=3.2), "more slowly than r^3", "at least as fast as r^3"),
+    (dict(peg_pressure_ratio_srm_630deg=9.0), "keeps the pressure nearly flat",
+     "does not flatten the pressure"),
+    (dict(peg_srm_growth_below_advance_threshold=False), "so the SRM can hold",
+     "so the SRM would be pulled along"),
+    (dict(constant_curvature_orientations_per_point=2), "One orientation per point",
+     "2 orientations per point"),
+    (dict(constant_curvature_max_orientations=1), "a point has up to 2 orientations",
+     "no point gains a second orientation"),
+])
+def test_differences_follow_the_numbers(quick_run, change, before, after):
+    from studies.srm.text import differences
+
+    params = srm.Params()
+    text = differences(_srm_values(quick_run), params)
+    assert before in text and after not in text
+    changed = differences({**_srm_values(quick_run), **change}, params)
+    assert after in changed and before not in changed

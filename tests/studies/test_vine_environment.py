@@ -77,3 +77,79 @@ def test_params_override_changes_the_result(tmp_path):
     m = json.loads((out / "summary.json").read_text())["metrics"]
     assert m["wrap_test_diameter_cm"]["value"] == 2.4
     assert m["theta_min_deg_15cm_mu"]["value"] == pytest.approx(np.rad2deg(np.arctan(1.2 / 15.24)))
+
+
+def test_packaged_tail_is_this_studys_fit(quick_run):
+    from pydrake.common.yaml import yaml_load_typed
+
+    from plants.common.units import CM, GRAM, KPA, STANDARD_GRAVITY
+    from plants.vine.body import load_calibrated_tail
+    from plants.vine.calibration import calibrate_wrap_test
+    from studies.vine_environment.study import tail_from_fit
+
+    params = yaml_load_typed(schema=vine_environment.Params,
+                             filename=str(vine_environment.DEFAULT_PARAMS))
+    w = params.wrap_test
+    y = params.yield_pressure.mean_kpa * KPA
+    fit = calibrate_wrap_test(
+        np.asarray(w.wrap_angle_pi) * np.pi, np.asarray(w.loaded_pressure_kpa) * KPA,
+        np.asarray(w.loaded_mass_g) * GRAM * STANDARD_GRAVITY,
+        np.asarray(w.unloaded_pressure_kpa) * KPA, y,
+        radius=None if w.diameter_cm is None else w.diameter_cm * CM / 2)
+    fitted, packaged = tail_from_fit(fit, y, params.robot), load_calibrated_tail()
+    assert fitted == packaged
+    out, _ = quick_run
+    assert "(plants/vine/tail.yaml) is this fit." in (out / "report.md").read_text()
+
+
+def _text_values():
+    rows = [dict(diameter=1.62, peak=25e3, burst=79e3, completes=True, bursts_first=False,
+                 fraction=0.3),
+            dict(diameter=2.4, peak=26e3, burst=53e3, completes=True, bursts_first=False,
+                 fraction=0.5),
+            dict(diameter=4.86, peak=30e3, burst=26e3, completes=False, bursts_first=True,
+                 fraction=1.1)]
+    return {
+        "capstan_mu_15g": 0.157, "capstan_mu_20g": 0.184, "wrap_rmse_kpa": 0.74,
+        "wrap_test_diameter_cm": 1.2, "axial_printed_row_one_thickness_mape": 15.8,
+        "axial_pcr_mape_measured": 2.9, "scale_lowest_pressure_diameter_cm": 1.62,
+        "scale_4p86_bursts_at_first_buckle": True, "inverted_tail_burst_revolutions": 5.35,
+        "rolled_tail_max_revolutions": 6.0, "compliance_peak_pressure_ratio": 4.4,
+        "wrap_scan_diameter_cm": [0.8, 1.7, 2.6], "wrap_scan_mu": [0.1, 0.23, 0.3],
+        "wrap_scan_rmse_kpa": [1.0, 1.2, 2.0], "scale_rows": rows,
+        "inverted_tail_burst_revolutions_paper_mu": 3.9,
+        "rolled_tail_pressure_kpa": [4.37, 4.42], "tail_file_matches_fit": True,
+    }
+
+
+@pytest.mark.parametrize("change, before, after", [
+    (dict(axial_printed_row_one_thickness_mape=1.0), "is not eq. 2.9 with one thickness",
+     "is eq. 2.9 with one thickness"),
+    (dict(scale_4p86_bursts_at_first_buckle=False), "4.86 cm robot bursts at its first buckle",
+     "4.86 cm robot does not burst at its first buckle"),
+    (dict(scale_lowest_pressure_diameter_cm=2.4), "the 1.62 cm robot completes at the lowest",
+     "the 2.4 cm robot completes at the lowest"),
+    (dict(rolled_tail_pressure_kpa=[2.0, 9.0]), "at near-constant pressure",
+     "with a pressure that still rises"),
+    (dict(inverted_tail_burst_revolutions=None), "bursts after 5.35 revolutions",
+     "does not burst within the path"),
+    (dict(compliance_peak_pressure_ratio=9.0), "below the text's", "above the text's"),
+    (dict(tail_file_matches_fit=False), "is this fit.", "is not this run's fit"),
+])
+def test_differences_follow_the_numbers(change, before, after):
+    from studies.vine_environment.text import differences
+
+    params = vine_environment.Params()
+    text = differences(_text_values(), params)
+    assert before in text and after not in text.replace(before, "")
+    changed = differences({**_text_values(), **change}, params)
+    assert after in changed and before not in changed
+
+
+def test_differences_need_the_derived_numbers():
+    from studies.vine_environment.text import differences
+
+    values = _text_values()
+    del values["scale_rows"]
+    with pytest.raises(ValueError, match="scale_rows"):
+        differences(values, vine_environment.Params())

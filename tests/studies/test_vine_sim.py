@@ -47,3 +47,56 @@ def test_bad_workspace_sample(tmp_path, capsys):
     params.write_text("workspace:\n  samples: [[50.0, 150.0]]\n")
     assert vine_sim.main(["--quick", "--out", str(tmp_path / "o"), "--params", str(params)]) == 2
     assert "workspace.samples[0] hinge_deg" in capsys.readouterr().err
+
+
+def test_replay_opens_on_the_scene(quick_run):
+    import base64
+    import re
+
+    out, _ = quick_run
+    html = (out / "peg_course_replay.html").read_text()
+    messages = b"".join(base64.b64decode(chunk)
+                        for chunk in re.findall(r"base64,([A-Za-z0-9+/=]+)", html))
+    for name in (b"/Cameras/default", b"laid_path", b"obstacle_0_peg"):
+        assert name in messages, name
+
+
+def _values(quick_run):
+    _, summary = quick_run
+    return {k: v["value"] for k, v in summary["metrics"].items()}
+
+
+@pytest.mark.parametrize("change, before, after", [
+    (dict(growth_onset_error_pct_max=12.0), "starts to grow within", "departs from eq. 2.2"),
+    (dict(transverse_agreement=10, transverse_agreement_thrust_corrected=8),
+     "in 16 of 16 grid cases.", "lowers it to 8"),
+    (dict(peg_pressure_ratio_srm_630deg_sim=5.0), "keeps the tail off the bends",
+     "does not lower the pressure's growth"),
+    (dict(peg_base_exp_fit_r2=0.5), "ln(P - Y) is linear", "is not a clean line"),
+    (dict(retraction_srm_full_length=False), "the SRM at the tip retracts the whole body",
+     "does not retract the whole body"),
+    (dict(retraction_base_reel_buckles=False), "a base reel buckles the bent body",
+     "without a buckle"),
+    (dict(srm_threshold_sim_kpa=0.6), "within", "above eq. 3.9's"),
+    (dict(prp_tip_error_mm_max=40.0), "tip poses match", "tip poses differ from"),
+])
+def test_differences_follow_the_numbers(quick_run, change, before, after):
+    from studies.vine_sim.text import differences
+
+    params = vine_sim.Params()
+    values = {**_values(quick_run), "transverse_agreement": 16,
+              "transverse_agreement_thrust_corrected": 16, "srm_threshold_sim_kpa": 0.431}
+    text = differences(values, params)
+    assert before in text and after not in text
+    changed = differences({**values, **change}, params)
+    assert after in changed and before not in changed
+
+
+def test_srm_travel_note_follows_eq_3_9():
+    from studies.vine_sim.text import srm_travel_note
+
+    robot = vine_sim.Params().srm_robot
+    assert srm_travel_note(3.0, 0.8, robot).startswith("pulled toward the tip")
+    assert srm_travel_note(0.0, 0.8, robot).startswith("did not move")
+    assert srm_travel_note(3.0, 0.1, robot).startswith("moved although")
+    assert srm_travel_note(0.0, 0.1, robot).startswith("held")

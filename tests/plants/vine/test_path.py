@@ -5,6 +5,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from plants.common.units import CM, KPA
+from plants.vine.body import EvertingBody
 from plants.vine.buckling import critical_pressure, theta_min
 from plants.vine.path import (
     PathSection,
@@ -25,8 +27,15 @@ R = 0.012
 AREA = np.pi * R**2
 
 
+BODY_KEYS = {"diameter_cm", "yield_pressure_kpa", "hold_tension_n", "capstan_mu"}
+
+
 def vine(**kw):
-    values = dict(radius=R, yield_pressure=Y, hold_tension=C, capstan_mu=MU, wall_mu=0.3,
+    body = EvertingBody(diameter_cm=2 * R / CM, yield_pressure_kpa=Y / KPA, hold_tension_n=C,
+                        capstan_mu=MU)
+    body = dc.replace(body, **{k: v for k, v in kw.items() if k in BODY_KEYS})
+    kw = {k: v for k, v in kw.items() if k not in BODY_KEYS}
+    values = dict(body=body, wall_mu=0.3,
                   axial_stiffness=2.5e4, shear_stiffness=5e2, material_length=10.0)
     values.update(kw)
     return VineProperties(**values)
@@ -174,8 +183,8 @@ def test_empty_path():
 @pytest.mark.parametrize(
     "kw, name",
     [
-        (dict(radius=0.0), "radius"),
-        (dict(capstan_mu=2.5), "capstan_mu"),
+        (dict(diameter_cm=0.0), "body.diameter_cm"),
+        (dict(capstan_mu=2.5), "body.capstan_mu"),
         (dict(wall_mu=-0.1), "wall_mu"),
         (dict(tail="folded"), "tail"),
         (dict(capstan_model="sum"), "capstan_model"),
@@ -230,5 +239,5 @@ def test_path_invariants(sections, material, tail):
 def test_lower_yield_lowers_every_pressure():
     g = two_bends()
     s = evaluation_positions(g, 0.01)
-    low = required_pressure(s, g, dc.replace(vine(), yield_pressure=2000.0))
+    low = required_pressure(s, g, vine(yield_pressure_kpa=2.0))
     np.testing.assert_allclose(required_pressure(s, g, vine()) - low, 1000.0)
