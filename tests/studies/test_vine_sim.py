@@ -77,7 +77,7 @@ def _values(quick_run):
      "does not retract the whole body"),
     (dict(retraction_base_reel_buckles=False), "a base reel buckles the bent body",
      "without a buckle"),
-    (dict(srm_threshold_sim_kpa=0.6), "within", "above eq. 3.9's"),
+    (dict(srm_threshold_sim_kpa=0.6), "kPa, within", "above eq. 3.9's"),
     (dict(prp_tip_error_mm_max=40.0), "tip poses match", "tip poses differ from"),
 ])
 def test_differences_follow_the_numbers(quick_run, change, before, after):
