@@ -1,1 +1,8 @@
-"""Small pieces shared by every plant: unit factors and argument checks."""
+"""Small pieces shared by every plant.
+
+* ``units``: unit factors (``KPA``, ``CM``, ...): multiply to get SI, divide to go back.
+* ``validation``: argument checks (``require_positive``, ``require_in_range``, ...)
+  that raise ``ValueError`` naming the parameter, its value and what is allowed.
+"""
+
+__all__ = ["units", "validation"]

@@ -1,6 +1,7 @@
 """Parameters of the ``srm`` study, as loaded from YAML (units in the names)."""
 
 import dataclasses as dc
+
 import numpy as np
 
 from plants.common.validation import require_in_range, require_nonnegative, require_positive

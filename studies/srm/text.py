@@ -69,8 +69,8 @@ def _pegs(v, params) -> str:
     base, srm = v["peg_pressure_ratio_base_630deg"], v["peg_pressure_ratio_srm_630deg"]
     pegs = params.peg_course.max_pegs
     angle = 90 + 180 * (pegs - 1)
-    compare = ("The tip reel keeps the pressure nearly flat, as in Fig. 3.6"
-               if srm < base else "Here the tip reel does not flatten the pressure, unlike Fig. 3.6")
+    compare = ("The tip reel keeps the pressure nearly flat, as in Fig. 3.6" if srm < base
+               else "Here the tip reel does not flatten the pressure, unlike Fig. 3.6")
     below = ("; it grows below its own advance threshold, so the SRM can hold while it unreels"
              if v["peg_srm_growth_below_advance_threshold"]
              else "; it needs more than its own advance threshold to grow, so the SRM would be "

@@ -16,6 +16,7 @@ import numpy as np
 from tqdm import tqdm
 
 from plants.common.units import CM, GRAM, KPA, MPA, STANDARD_GRAVITY, UM
+from plants.vine.body import CalibratedTail, EvertingBody, load_calibrated_tail
 from plants.vine.buckling import critical_pressure, critical_pressure_root, theta_min
 from plants.vine.calibration import (
     AxialFit,
@@ -25,7 +26,6 @@ from plants.vine.calibration import (
     fit_wall_thickness,
     wrap_test_pressure,
 )
-from plants.vine.body import CalibratedTail, EvertingBody, load_calibrated_tail
 from plants.vine.eversion import threshold_pressure
 from plants.vine.membrane import off_axis_stiffness
 from plants.vine.path import (
@@ -132,28 +132,8 @@ class _Run(ResultCollector):
                     "wrap-test robot diameter",
                     "fitted: minimises the 12-point RMSE of the whole procedure"
                     if fit.radius_fitted else "chosen in the parameter file")
-        fig, axes = new_figure(ncols=2)
-        ax = axes[0, 0]
-        fine = np.linspace(angles.min() * 0.8, angles.max() * 1.05, 200)
-        rows = [*zip(masses, loaded, tensions, fit.mu_loaded),
-                (0.0, unloaded, fit.hold_tension, fit.mu_mean)]
-        for mass, data, tension, mu in rows:
-            line = ax.plot(fine / np.pi, wrap_test_pressure(fine, tension, mu, y, fit.radius) / KPA,
-                           label=f"{mass:g} g model (mu_c={mu:.3f})")
-            ax.plot(angles / np.pi, data / KPA, "o", color=line[0].get_color())
-        ax.set_xlabel("wrap angle (pi rad)")
-        ax.set_ylabel("growth pressure (kPa)")
-        ax.set_title(f"Wrap test, Table 2.1 (D = {2 * fit.radius / CM:.2f} cm)")
-        ax.legend()
-        ax = axes[0, 1]
-        ax.plot(scan_d, self.diag["wrap_scan_mu"], "b-", label="mean mu_c")
-        ax.set_xlabel("assumed wrap-test robot diameter (cm)")
-        ax.set_ylabel("mean mu_c", color="b")
-        twin = ax.twinx()
-        twin.plot(scan_d, self.diag["wrap_scan_rmse_kpa"], "r--", label="12-point RMSE")
-        twin.set_ylabel("12-point RMSE (kPa)", color="r")
-        ax.axvline(2 * fit.radius / CM, color="k", lw=0.8)
-        ax.set_title("the fit depends on the unstated diameter")
+        fig = wrap_test_figure(angles, loaded, tensions, unloaded, y, fit, masses, scan_d,
+                               self.diag["wrap_scan_mu"], self.diag["wrap_scan_rmse_kpa"])
         self.figures.append(save(fig, self.out_dir, "wrap_test.png",
                                  "Fig. 2.4 analogue: Table 2.1 (dots) and the capstan fits"))
         return fit
@@ -200,22 +180,9 @@ class _Run(ResultCollector):
         self.metric("axial_eq29_vs_root_max_rel_error", float(root_error), "",
                     "eq. 2.9 closed form vs direct root of eq. 2.8", "brentq on eq. 2.8")
 
-        fig, axes = new_figure()
-        ax = axes[0, 0]
-        fine = np.linspace(lengths.min() * 0.8, lengths.max() * 1.1, 200)
-        ax.plot(lengths / CM, measured / KPA, "ko", label="measured (Table 2.2)")
-        ax.plot(lengths / CM, printed / KPA, "rs", mfc="none", label="printed prediction")
-        ax.plot(fine / CM, critical_pressure(radius, fine, two.axial_stiffness,
-                                             two.shear_stiffness) / KPA,
-                label=f"eq. 2.9, fitted E t, G t (MAPE {two.mape:.1f} %)")
-        ax.plot(fine / CM, critical_pressure(radius, fine, one.axial_stiffness,
-                                             one.shear_stiffness) / KPA, "--",
-                label=f"eq. 2.9, t = {one.thickness / UM:.0f} um (MAPE {one.mape:.1f} %)")
-        ax.set_xlabel("free length (cm)")
-        ax.set_ylabel("critical pressure P_cr (kPa)")
-        ax.set_title(f"Axial self-buckling, D = {a.diameter_cm:g} cm")
-        ax.legend()
-        self.figures.append(save(fig, self.out_dir, "axial_buckling.png",
+        self.figures.append(save(axial_figure(radius, lengths, measured, printed, two, one,
+                                              a.diameter_cm),
+                                 self.out_dir, "axial_buckling.png",
                                  "Fig. 2.6 analogue: eq. 2.9 calibrated to Table 2.2"))
         values = {k: m.value for k, m in self.metrics.items()}
         self.sections.append(("Axial buckling: the printed prediction row", text.axial_section(
@@ -236,19 +203,8 @@ class _Run(ResultCollector):
         self.metric("transverse_grid_buckles", grid.astype(int).tolist(), "",
                     "predicted buckle (1) per free length (rows) and angle (columns)",
                     f"angles {t.incidence_deg} deg are chosen; the tested ones are only drawn")
-        fig, axes = new_figure()
-        ax = axes[0, 0]
-        fine = np.linspace(lengths.min() * 0.5, lengths.max() * 1.2, 60 if self.quick else 300)
-        for mu in sorted({0.0, t.wall_mu, 2 * t.wall_mu}):
-            ax.plot(fine / CM, np.rad2deg(theta_min(radius, fine, mu)),
-                    label=f"theta_min, mu={mu:g}")
-        L, S = np.meshgrid(lengths, incidences, indexing="ij")
-        ax.plot(L[grid] / CM, np.rad2deg(S[grid]), "go", label="predicted buckle")
-        ax.plot(L[~grid] / CM, np.rad2deg(S[~grid]), "rx", label="predicted no buckle")
-        ax.set_xlabel("unsupported length L (cm)")
-        ax.set_ylabel("angle of incidence (deg)")
-        ax.set_title(f"Transverse buckling, D = {t.diameter_cm:g} cm")
-        ax.legend()
+        fig = transverse_figure(radius, lengths, incidences, grid, t.wall_mu, t.diameter_cm,
+                                60 if self.quick else 300)
         self.figures.append(save(fig, self.out_dir, "transverse_buckling.png",
                                  "Fig. 2.5 analogue: theta_min (eq. 2.6) and the test grid"))
 
@@ -304,41 +260,8 @@ class _Run(ResultCollector):
                     f"by at most {np.max(np.abs(per_bend - pressure)) / KPA:.3f} kPa on this path")
         self.metric("tortuous_axial_buckles", int(axial.sum()), "", "axial buckles on the path",
                     f"of {axial.size} wall contacts; the rest buckle sideways")
-        self._plot_path(geometry, vine, s, pressure, band)
-
-    def _plot_path(self, geometry: PathGeometry, vine: VineProperties, s, pressure, band):
-        fig, axes = new_figure(ncols=2)
-        xy = centerline(geometry)
-        ax = axes[0, 0]
-        ax.plot(xy[:, 0] / CM, xy[:, 1] / CM, "k-", lw=3, alpha=0.4)
-        axial = axial_contacts(geometry, vine)
-        idx = np.clip(np.searchsorted(np.linspace(0, geometry.length, len(xy)),
-                                      geometry.contact_position), 0, len(xy) - 1)
-        for i, label in enumerate(geometry.labels):
-            marker = "rs" if axial[i] else "g^"
-            ax.plot(xy[idx[i], 0] / CM, xy[idx[i], 1] / CM, marker)
-            ax.annotate(label, xy[idx[i]] / CM, textcoords="offset points", xytext=(4, 4),
-                        fontsize=8)
-        ax.set_aspect("equal")
-        ax.set_xlabel("x (cm)")
-        ax.set_ylabel("y (cm)")
-        ax.set_title("path (red: axial buckle, green: transverse)")
-        ax = axes[0, 1]
-        ax.fill_between(s / CM, band["min"] / KPA, band["max"] / KPA, alpha=0.15,
-                        label="yield min-max")
-        ax.fill_between(s / CM, band["sd_low"] / KPA, band["sd_high"] / KPA, alpha=0.3,
-                        label="yield +/- 1 SD")
-        ax.plot(s / CM, pressure / KPA, "b-", label="eq. 2.10, mean yield")
-        ax.set_xlabel("tip position along the path (cm)")
-        ax.set_ylabel("required pressure (kPa)")
-        twin = ax.twinx()
-        twin.plot(s / CM, np.rad2deg(body_curvature(s, geometry)), "k:",
-                  label="accumulated curvature")
-        twin.set_ylabel("accumulated curvature (deg)")
-        ax.legend(loc="upper left")
-        twin.legend(loc="lower right")
-        ax.set_title(f"composite model, D = {vine.body.diameter_cm:g} cm")
-        self.figures.append(save(fig, self.out_dir, "tortuous_path.png",
+        self.figures.append(save(path_figure(geometry, vine, s, pressure, band), self.out_dir,
+                                 "tortuous_path.png",
                                  "Fig. 2.7 analogue: pressure to grow along a tortuous path"))
 
     # ------------------------------------------------------------ design
@@ -346,9 +269,7 @@ class _Run(ResultCollector):
         case = self.p.all_axial_path
         geometry = compile_path(case.path)
         s = evaluation_positions(geometry, self.step(case.step_cm))
-        rows = []
-        fig, axes = new_figure()
-        ax = axes[0, 0]
+        rows, curves = [], []
         for d in self.p.scale.diameters_cm:
             vine = self.vine(d, case.material_length_cm * CM)
             pressure = required_pressure(s, geometry, vine)
@@ -361,14 +282,8 @@ class _Run(ResultCollector):
                              bursts_first=bool(np.any(at_first >= burst)),
                              fraction=pressure.max() / burst))
             shown = s <= reach
-            line = ax.plot(s[shown] / CM, pressure[shown] / KPA,
-                           label=f"D = {d:g} cm" + ("" if not over.size else " (bursts)"))
-            ax.axhline(burst / KPA, color=line[0].get_color(), ls="--", lw=0.8)
-        ax.set_xlabel("tip position along the path (cm)")
-        ax.set_ylabel("required pressure (kPa); dashed: burst")
-        ax.set_title("scale on an all-axial-buckle path")
-        ax.legend()
-        self.figures.append(save(fig, self.out_dir, "scale.png",
+            curves.append((s[shown], pressure[shown]))
+        self.figures.append(save(scale_figure(rows, curves), self.out_dir, "scale.png",
                                  "Fig. 2.9 analogue: three diameters vs their burst pressures"))
         self.diag["scale_rows"] = [{k: (bool(v) if isinstance(v, (bool, np.bool_)) else float(v))
                                     for k, v in r.items()} for r in rows]
@@ -402,22 +317,14 @@ class _Run(ResultCollector):
                            tip_tail_length=t.rolled_inverted_length_cm * CM,
                            tip_store_extra_pressure=t.rolled_extra_pressure_kpa * KPA)
         revs = s / turn_length
-        out = {}
-        fig, axes = new_figure()
-        ax = axes[0, 0]
+        out, curves = {}, {}
         for name, vine in (("inverted", inverted), ("rolled", rolled)):
             pressure = required_pressure(s, geometry, vine)
             over = np.nonzero(pressure >= burst)[0]
             out[name] = (pressure, float(revs[over[0]]) if over.size else None)
             shown = revs <= (revs[over[0]] if over.size else revs[-1])
-            ax.plot(revs[shown], pressure[shown] / KPA, label=f"{name} tail")
-        ax.axhline(burst / KPA, color="k", ls="--", label="burst")
-        ax.set_xlabel("revolutions between the cylinders")
-        ax.set_ylabel("required pressure (kPa)")
-        ax.set_yscale("log")
-        ax.set_title(f"rolled vs inverted tail, D = {d:g} cm")
-        ax.legend()
-        self.figures.append(save(fig, self.out_dir, "tail.png",
+            curves[name] = (revs[shown], pressure[shown])
+        self.figures.append(save(tail_figure(curves, burst, d), self.out_dir, "tail.png",
                                  "Fig. 2.11 analogue: concentric-cylinder wrap"))
         burst_rev = out["inverted"][1]
         # What-if with the text's capstan friction, to separate its share of the difference.
@@ -483,27 +390,166 @@ class _Run(ResultCollector):
                     "peak ratio for G_12 / E_1 in the sweep",
                     f"G_12 / E_1 = {sweep.tolist()}; chosen fabric at "
                     f"{c.weave_shear_stiffness_n_per_m / c.thread_stiffness_n_per_m:g}")
-        fig, axes = new_figure(ncols=2)
-        ax = axes[0, 0]
-        for name, (vine, pressure) in base.items():
-            ax.plot(s / CM, pressure / KPA, label=f"{name} (E t = {vine.axial_stiffness:.0f}, "
-                                                  f"G t = {vine.shear_stiffness:.0f} N/m)")
-        ax.set_xlabel("tip position along the path (cm)")
-        ax.set_ylabel("required pressure (kPa)")
-        ax.set_title("membrane compliance on an all-axial path")
-        ax.legend(fontsize=8)
-        ax = axes[0, 1]
-        ax.semilogx(sweep, ratios, "o-")
-        ax.set_xlabel("weave shear / thread stiffness, G_12 / E_1")
-        ax.set_ylabel("peak pressure ratio, rigid / compliant")
-        ax.set_title("sensitivity to the unmeasured fabric shear")
-        self.figures.append(save(fig, self.out_dir, "compliance.png",
+        self.figures.append(save(compliance_figure(s, base, sweep, ratios), self.out_dir,
+                                 "compliance.png",
                                  "Fig. 2.8 analogue: rigid vs bias-cut compliant fabric"))
 
     def differences(self) -> str:
         """Report text explaining where and why our numbers differ from the text's."""
         return text.differences({**{k: m.value for k, m in self.metrics.items()}, **self.diag},
                                 self.p)
+
+
+# ----------------------------------------------------------------- figures
+def wrap_test_figure(angles, loaded, tensions, unloaded, y, fit: WrapTestFit, masses, scan_d,
+                     scan_mu, scan_rmse):
+    """Table 2.1 with the capstan fits, and the fit against the assumed diameter."""
+    fig, axes = new_figure(ncols=2)
+    ax = axes[0, 0]
+    fine = np.linspace(angles.min() * 0.8, angles.max() * 1.05, 200)
+    rows = [*zip(masses, loaded, tensions, fit.mu_loaded),
+            (0.0, unloaded, fit.hold_tension, fit.mu_mean)]
+    for mass, data, tension, mu in rows:
+        line = ax.plot(fine / np.pi, wrap_test_pressure(fine, tension, mu, y, fit.radius) / KPA,
+                       label=f"{mass:g} g model (mu_c={mu:.3f})")
+        ax.plot(angles / np.pi, data / KPA, "o", color=line[0].get_color())
+    ax.set_xlabel("wrap angle (pi rad)")
+    ax.set_ylabel("growth pressure (kPa)")
+    ax.set_title(f"Wrap test, Table 2.1 (D = {2 * fit.radius / CM:.2f} cm)")
+    ax.legend()
+    ax = axes[0, 1]
+    ax.plot(scan_d, scan_mu, "b-", label="mean mu_c")
+    ax.set_xlabel("assumed wrap-test robot diameter (cm)")
+    ax.set_ylabel("mean mu_c", color="b")
+    twin = ax.twinx()
+    twin.plot(scan_d, scan_rmse, "r--", label="12-point RMSE")
+    twin.set_ylabel("12-point RMSE (kPa)", color="r")
+    ax.axvline(2 * fit.radius / CM, color="k", lw=0.8)
+    ax.set_title("the fit depends on the unstated diameter")
+    return fig
+
+
+def axial_figure(radius, lengths, measured, printed, two, one: AxialFit, diameter_cm):
+    """Table 2.2 with eq. 2.9 fitted two ways."""
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    fine = np.linspace(lengths.min() * 0.8, lengths.max() * 1.1, 200)
+    ax.plot(lengths / CM, measured / KPA, "ko", label="measured (Table 2.2)")
+    ax.plot(lengths / CM, printed / KPA, "rs", mfc="none", label="printed prediction")
+    ax.plot(fine / CM, critical_pressure(radius, fine, two.axial_stiffness,
+                                         two.shear_stiffness) / KPA,
+            label=f"eq. 2.9, fitted E t, G t (MAPE {two.mape:.1f} %)")
+    ax.plot(fine / CM, critical_pressure(radius, fine, one.axial_stiffness,
+                                         one.shear_stiffness) / KPA, "--",
+            label=f"eq. 2.9, t = {one.thickness / UM:.0f} um (MAPE {one.mape:.1f} %)")
+    ax.set_xlabel("free length (cm)")
+    ax.set_ylabel("critical pressure P_cr (kPa)")
+    ax.set_title(f"Axial self-buckling, D = {diameter_cm:g} cm")
+    ax.legend()
+    return fig
+
+
+def transverse_figure(radius, lengths, incidences, grid, wall_mu, diameter_cm, samples):
+    """theta_min (eq. 2.6) for three frictions and the predicted grid."""
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    fine = np.linspace(lengths.min() * 0.5, lengths.max() * 1.2, samples)
+    for mu in sorted({0.0, wall_mu, 2 * wall_mu}):
+        ax.plot(fine / CM, np.rad2deg(theta_min(radius, fine, mu)),
+                label=f"theta_min, mu={mu:g}")
+    L, S = np.meshgrid(lengths, incidences, indexing="ij")
+    ax.plot(L[grid] / CM, np.rad2deg(S[grid]), "go", label="predicted buckle")
+    ax.plot(L[~grid] / CM, np.rad2deg(S[~grid]), "rx", label="predicted no buckle")
+    ax.set_xlabel("unsupported length L (cm)")
+    ax.set_ylabel("angle of incidence (deg)")
+    ax.set_title(f"Transverse buckling, D = {diameter_cm:g} cm")
+    ax.legend()
+    return fig
+
+
+def path_figure(geometry: PathGeometry, vine: VineProperties, s, pressure, band):
+    """The tortuous path with its contacts, and the pressure along it with the yield band."""
+    fig, axes = new_figure(ncols=2)
+    xy = centerline(geometry)
+    ax = axes[0, 0]
+    ax.plot(xy[:, 0] / CM, xy[:, 1] / CM, "k-", lw=3, alpha=0.4)
+    axial = axial_contacts(geometry, vine)
+    idx = np.clip(np.searchsorted(np.linspace(0, geometry.length, len(xy)),
+                                  geometry.contact_position), 0, len(xy) - 1)
+    for i, label in enumerate(geometry.labels):
+        marker = "rs" if axial[i] else "g^"
+        ax.plot(xy[idx[i], 0] / CM, xy[idx[i], 1] / CM, marker)
+        ax.annotate(label, xy[idx[i]] / CM, textcoords="offset points", xytext=(4, 4),
+                    fontsize=8)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (cm)")
+    ax.set_ylabel("y (cm)")
+    ax.set_title("path (red: axial buckle, green: transverse)")
+    ax = axes[0, 1]
+    ax.fill_between(s / CM, band["min"] / KPA, band["max"] / KPA, alpha=0.15,
+                    label="yield min-max")
+    ax.fill_between(s / CM, band["sd_low"] / KPA, band["sd_high"] / KPA, alpha=0.3,
+                    label="yield +/- 1 SD")
+    ax.plot(s / CM, pressure / KPA, "b-", label="eq. 2.10, mean yield")
+    ax.set_xlabel("tip position along the path (cm)")
+    ax.set_ylabel("required pressure (kPa)")
+    twin = ax.twinx()
+    twin.plot(s / CM, np.rad2deg(body_curvature(s, geometry)), "k:",
+              label="accumulated curvature")
+    twin.set_ylabel("accumulated curvature (deg)")
+    ax.legend(loc="upper left")
+    twin.legend(loc="lower right")
+    ax.set_title(f"composite model, D = {vine.body.diameter_cm:g} cm")
+    return fig
+
+
+def scale_figure(rows: list[dict], curves: list[tuple]):
+    """Pressure along the all-axial path for each diameter, up to where it bursts."""
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    for row, (s, pressure) in zip(rows, curves):
+        line = ax.plot(s / CM, pressure / KPA, label=f"D = {row['diameter']:g} cm"
+                       + ("" if row["completes"] else " (bursts)"))
+        ax.axhline(row["burst"] / KPA, color=line[0].get_color(), ls="--", lw=0.8)
+    ax.set_xlabel("tip position along the path (cm)")
+    ax.set_ylabel("required pressure (kPa); dashed: burst")
+    ax.set_title("scale on an all-axial-buckle path")
+    ax.legend()
+    return fig
+
+
+def tail_figure(curves: dict, burst: float, d: float):
+    """Pressure against revolutions for the inverted and the rolled tail."""
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    for name, (revs, pressure) in curves.items():
+        ax.plot(revs, pressure / KPA, label=f"{name} tail")
+    ax.axhline(burst / KPA, color="k", ls="--", label="burst")
+    ax.set_xlabel("revolutions between the cylinders")
+    ax.set_ylabel("required pressure (kPa)")
+    ax.set_yscale("log")
+    ax.set_title(f"rolled vs inverted tail, D = {d:g} cm")
+    ax.legend()
+    return fig
+
+
+def compliance_figure(positions, base: dict, sweep, ratios):
+    """Rigid vs compliant fabric along the path, and the ratio against the fabric shear."""
+    fig, axes = new_figure(ncols=2)
+    ax = axes[0, 0]
+    for name, (vine, pressure) in base.items():
+        ax.plot(positions / CM, pressure / KPA, label=f"{name} (E t = {vine.axial_stiffness:.0f}, "
+                                              f"G t = {vine.shear_stiffness:.0f} N/m)")
+    ax.set_xlabel("tip position along the path (cm)")
+    ax.set_ylabel("required pressure (kPa)")
+    ax.set_title("membrane compliance on an all-axial path")
+    ax.legend(fontsize=8)
+    ax = axes[0, 1]
+    ax.semilogx(sweep, ratios, "o-")
+    ax.set_xlabel("weave shear / thread stiffness, G_12 / E_1")
+    ax.set_ylabel("peak pressure ratio, rigid / compliant")
+    ax.set_title("sensitivity to the unmeasured fabric shear")
+    return fig
 
 
 def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:

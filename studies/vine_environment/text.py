@@ -128,7 +128,8 @@ def _tail(v, paper) -> str:
 
 
 def _compliance(v, paper) -> str:
-    ratio, printed = v["compliance_peak_pressure_ratio"], paper.get("compliance_peak_pressure_ratio")
+    ratio = v["compliance_peak_pressure_ratio"]
+    printed = paper.get("compliance_peak_pressure_ratio")
     side = "" if printed is None else (" below" if ratio < printed else " above")
     return (f"- **Compliance.** Rotating an orthotropic fabric from 0 to 45 deg and using eq. 2.9 "
             f"gives a peak ratio of {ratio:.1f},{side} the text's {format_value(printed)}. The "
