@@ -22,7 +22,7 @@ from scipy.optimize import least_squares, minimize_scalar
 
 from plants.common.validation import require_positive
 from plants.vine.buckling import critical_pressure
-from plants.vine.eversion import cross_section_area
+from plants.vine.eversion import cross_section_area, threshold_pressure
 
 
 def _rmse(residual) -> float:
@@ -30,10 +30,13 @@ def _rmse(residual) -> float:
 
 
 def wrap_test_pressure(wrap_angle, hold_tension, mu, yield_pressure, radius):
-    """Growth pressure (Pa) in the wrap test: Y + T_hold exp(mu theta) / A."""
-    return yield_pressure + hold_tension * np.exp(mu * np.asarray(wrap_angle)) / cross_section_area(
-        radius
-    )
+    """Growth pressure (Pa) in the wrap test: eq. 2.2 with the capstan tail.
+
+    P = Y + T_hold exp(mu theta) / A. ``mu`` is not range-checked: the
+    least-squares fits probe it freely.
+    """
+    tension = hold_tension * np.exp(mu * np.asarray(wrap_angle))
+    return threshold_pressure(yield_pressure, radius, tension)
 
 
 def fit_capstan_mu(wrap_angle, pressure, hold_tension, yield_pressure, radius) -> float:

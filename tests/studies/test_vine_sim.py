@@ -81,9 +81,11 @@ def _values(quick_run):
     (dict(prp_tip_error_mm_max=40.0), "tip poses match", "tip poses differ from"),
 ])
 def test_differences_follow_the_numbers(quick_run, change, before, after):
+    from pydrake.common.yaml import yaml_load_typed
+
     from studies.vine_sim.text import differences
 
-    params = vine_sim.Params()
+    params = yaml_load_typed(schema=vine_sim.Params, filename=str(vine_sim.DEFAULT_PARAMS))
     values = {**_values(quick_run), "transverse_agreement": 16,
               "transverse_agreement_thrust_corrected": 16, "srm_threshold_sim_kpa": 0.431}
     text = differences(values, params)
