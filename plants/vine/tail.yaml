@@ -8,4 +8,4 @@
 capstan_mu: 0.1708394589641002
 hold_tension_n: 0.07326796980574285
 yield_force_n: 1.452169788195346
-source: Ch. 2 wrap-test fit and mean yield (vine-environment defaults)
+source: Ch. 2 wrap-test fit and mean yield of vine-environment's defaults

@@ -18,7 +18,7 @@ TORQUE_TOLERANCE = 0.10
 def tail_source(tail: CalibratedTail) -> str:
     """Where the peg course's tail constants come from, as a phrase."""
     if tail == load_calibrated_tail():
-        return f"the calibrated tail ({tail.source}; the Ch. 3 robots' are not given)"
+        return f"the calibrated tail of plants/vine/tail.yaml, the {tail.source}"
     return "the tail set in the parameters"
 
 
@@ -75,7 +75,8 @@ def _pegs(v, params) -> str:
              if v["peg_srm_growth_below_advance_threshold"]
              else "; it needs more than its own advance threshold to grow, so the SRM would be "
                   "pulled along while it unreels")
-    return (f"- **Peg course.** The tail constants are {tail_source(params.tail)}: the base-reel "
+    return (f"- **Peg course.** The Ch. 3 robots' yield and tail constants are not given; these "
+            f"are {tail_source(params.tail)}. The base-reel "
             f"pressure grows by {base:.2f}x over {angle} deg ({pegs} pegs), the SRM's by "
             f"{srm:.2f}x. {compare}{below}. The base-reel growth is exp(mu_c theta) by "
             "construction; its size rests on C against the yield force.")

@@ -64,6 +64,9 @@ class Calibration:
     wall_thickness: float
 
 
+TAIL_SOURCE = "Ch. 2 wrap-test fit and mean yield of vine-environment's defaults"
+
+
 def tail_from_fit(fit: WrapTestFit, yield_pressure: float, robot: EvertingBody) -> CalibratedTail:
     """The calibrated tail (``plants/vine/tail.yaml``) that this study's wrap fit gives.
 
@@ -74,7 +77,7 @@ def tail_from_fit(fit: WrapTestFit, yield_pressure: float, robot: EvertingBody) 
     """
     return CalibratedTail(capstan_mu=fit.mu_mean, hold_tension_n=fit.hold_tension,
                           yield_force_n=yield_pressure * robot.area,
-                          source="Ch. 2 wrap-test fit and mean yield (vine-environment defaults)")
+                          source=TAIL_SOURCE)
 
 
 class _Run(ResultCollector):
