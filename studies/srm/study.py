@@ -80,7 +80,8 @@ class _Run(ResultCollector):
                     "adds 1 to a squared length: not dimensionally consistent")
         self.metric("spool_diameter_mm_for_2p4m", 2 * needed_r / MM, "mm",
                     f"spool diameter for {d.target_length_m:g} m", "exact arc length, measured "
-                    "packing; the text's 42 mm holds the length above, about the 'up to 3 m'")
+                    f"packing; the text's {d.design_spool_diameter_mm:g} mm spool holds "
+                    f"{spool_length(design_r, pitch, bar):.2f} m")
         robot_d = 2 * needed_r / MM + d.frame_allowance_mm
         self.metric("min_robot_diameter_mm", robot_d, "mm", "minimum robot diameter",
                     f"our spool plus the {d.frame_allowance_mm:g} mm frame allowance (chosen)")
