@@ -39,8 +39,8 @@ axial:                     # Sec. 2.4.2, Table 2.2 and Fig. 2.6; LDPE, 4 repeats
   measured_kpa: [27.689, 15.763, 9.993, 6.170, 4.654]
   printed_predicted_kpa: [29.418, 14.738, 9.472, 7.011, 5.668]
 
-robot:                     # the LDPE robot of the path and design studies
-  diameter_cm: 2.4
+robot:                     # the LDPE robot of the path and design studies (an EvertingBody;
+  diameter_cm: 2.4         # its yield, C and mu_c are replaced by the fits above)
   # Chosen: lower end of LDPE film tensile strength (8-30 MPa); the text gives
   # no burst data. Burst uses the wall thickness fitted to Table 2.2 with the
   # literature moduli unless wall_thickness_um is set.
