@@ -361,4 +361,6 @@ def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult
              state.retraction, state.workspace, state.sequence, state.speed, state.recording]
     for part in tqdm(parts, desc=NAME, file=sys.stderr, leave=False, disable=None):
         part()
+    state.sections.append(("Where the Drake robot departs from the closed forms",
+                           _differences(state)))
     return state.result(NAME, TITLE, quick, seed, params)

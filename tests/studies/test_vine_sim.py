@@ -102,3 +102,10 @@ def test_srm_travel_note_follows_eq_3_9():
     assert srm_travel_note(0.0, 0.8, robot).startswith("did not move")
     assert srm_travel_note(3.0, 0.1, robot).startswith("moved although")
     assert srm_travel_note(0.0, 0.1, robot).startswith("held")
+
+
+def test_report_has_the_generated_differences(quick_run):
+    out, _ = quick_run
+    report = (out / "report.md").read_text()
+    assert "Where the Drake robot departs from the closed forms" in report
+    assert "- **Peg course.**" in report
