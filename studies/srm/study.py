@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from plants.common.units import CM, KPA, MM, UM
+from plants.vine.body import EvertingBody
 from plants.vine.kinematics import (
     JointLimits,
     ObstacleSupport,
@@ -20,13 +21,7 @@ from plants.vine.kinematics import (
     orientation_range,
     sample_configurations,
 )
-from plants.vine.path import (
-    VineProperties,
-    body_curvature,
-    compile_path,
-    required_pressure,
-    serpentine_peg_path,
-)
+from plants.vine.path import VineProperties, body_curvature, compile_path, required_pressure
 from plants.vine.srm import (
     SrmContact,
     SrmRegime,
@@ -41,8 +36,8 @@ from plants.vine.srm import (
 )
 from studies.framework import Study, register
 from studies.plotting import new_figure, save
+from studies.srm import text
 from studies.srm.params import Params, validate
-from studies.vine_environment.constants import tail_constants
 
 NAME = "srm"
 
@@ -100,7 +95,8 @@ class _Run(Study):
                     "adds 1 to a squared length: not dimensionally consistent")
         self.metric("spool_diameter_mm_for_2p4m", 2 * needed_r / MM, "mm",
                     f"spool diameter for {d.target_length_m:g} m", "exact arc length, measured "
-                    "packing; the text's 42 mm holds the length above, about the 'up to 3 m'")
+                    f"packing; the text's {d.design_spool_diameter_mm:g} mm spool holds "
+                    f"{spool_length(design_r, pitch, bar):.2f} m")
         robot_d = 2 * needed_r / MM + d.frame_allowance_mm
         self.metric("min_robot_diameter_mm", robot_d, "mm", "minimum robot diameter",
                     f"our spool plus the {d.frame_allowance_mm:g} mm frame allowance (chosen)")
@@ -108,17 +104,8 @@ class _Run(Study):
         self.metric("spool_length_scaling_exponent",
                     _slope(radii[2:], spool_length(radii[2:], pitch, bar)), "",
                     "log-log slope of length vs spool radius", "10-40 mm spools")
-        fig, axes = new_figure()
-        ax = axes[0, 0]
-        ax.plot(radii / MM, spool_length(radii, ideal, bar), "m--", label="perfect packing")
-        ax.plot(radii / MM, spool_length(radii, pitch, bar), "b-",
-                label=f"measured packing ({100 * d.packing_fraction:.1f} %)")
-        ax.axhline(d.target_length_m, color="k", lw=0.8, label=f"{d.target_length_m:g} m target")
-        ax.axvline(design_r / MM, color="gray", ls=":", label="the text's 42 mm spool")
-        ax.set_xlabel("spool outer radius (mm)")
-        ax.set_ylabel("tail length on the spool (m)")
-        ax.set_title("Spool capacity, exact Archimedes arc length")
-        ax.legend()
+        fig = spool_figure(radii, spool_length(radii, ideal, bar), spool_length(radii, pitch, bar),
+                           d, design_r)
         self.figures.append(save(fig, self.out_dir, "spool.png",
                                  "Fig. 3.8 analogue: spool length vs radius"))
 
@@ -196,46 +183,17 @@ class _Run(Study):
         self.metric("srm_regimes_check", list(regimes.values()), "",
                     "regime at half the hold, mid-band and 1.5x advance pressure",
                     "expected: holds, creeps, advances")
-        fig, axes = new_figure(ncols=2)
-        ax = axes[0, 0]
-        pressure = np.linspace(0, 2 * advance, 200)
-        ax.plot(pressure / KPA, pressure * area / 2, "k-", label="P A / 2")
-        ax.axhspan(0, c.friction_force_mean_n - c.inversion_force_mean_n, color="g", alpha=0.2,
-                   label=SrmRegime.HOLDS.value)
-        ax.axhspan(c.friction_force_mean_n - c.inversion_force_mean_n,
-                   c.friction_force_mean_n + c.inversion_force_mean_n, color="y", alpha=0.2,
-                   label=SrmRegime.CREEPS.value)
-        ax.axhspan(c.friction_force_mean_n + c.inversion_force_mean_n,
-                   pressure[-1] * area / 2, color="r", alpha=0.15, label=SrmRegime.ADVANCES.value)
-        ax.set_xlabel("body pressure (kPa)")
-        ax.set_ylabel("force (N)")
-        ax.set_title(f"SRM movement regimes (eq. 3.9), D = {d.skin_diameter_mm:g} mm")
-        ax.legend()
-        ax = axes[0, 1]
-        ax.hist(samples / KPA, bins=40, color="gray")
-        ax.axvline(advance / KPA, color="r", label="nominal threshold")
-        ax.set_xlabel("advance threshold (kPa)")
-        ax.set_ylabel("Monte Carlo samples")
-        ax.set_title("threshold from F_fric, F_I uncertainty")
-        ax.legend()
-        self.figures.append(save(fig, self.out_dir, "srm_movement.png",
+        self.figures.append(save(movement_figure(advance, area, samples, c, d.skin_diameter_mm),
+                                 self.out_dir, "srm_movement.png",
                                  "SRM movement condition and its uncertainty"))
 
     # ------------------------------------------------------------ peg course
     def peg_course(self):
-        pc, d = self.p.peg_course, self.p.design
-        mu, hold, yield_force = tail_constants()
-        mu = mu if pc.capstan_mu is None else pc.capstan_mu
-        hold = hold if pc.hold_tension_n is None else pc.hold_tension_n
-        yield_force = yield_force if pc.yield_force_n is None else pc.yield_force_n
-        radius = d.skin_diameter_mm * MM / 2
-        wrap = pc.peg_diameter_cm / 2 + radius / CM
-        spec = serpentine_peg_path(pc.max_pegs, pc.row_gap_cm, pc.peg_spacing_cm, wrap,
-                                   pc.lead_cm)
-        geometry = compile_path(spec)
-        common = dict(radius=radius, yield_pressure=yield_force / (np.pi * radius**2),
-                      hold_tension=hold, capstan_mu=mu, wall_mu=0.3, axial_stiffness=1.0,
-                      shear_stiffness=1.0, material_length=10 * geometry.length)
+        pc, d, tail = self.p.peg_course, self.p.design, self.p.tail
+        body = tail.apply(EvertingBody(diameter_cm=d.skin_diameter_mm * MM / CM))
+        geometry = compile_path(pc.path(pc.max_pegs, body.diameter_cm))
+        common = dict(body=body, wall_mu=0.3, axial_stiffness=1.0, shear_stiffness=1.0,
+                      material_length=10 * geometry.length)
         robots = {"base reel": VineProperties(tail="base_reel", **common),
                   "SRM (tip reel)": VineProperties(tail="tip_store",
                                                    tip_tail_length=pc.srm_tip_gap_cm * CM,
@@ -249,8 +207,8 @@ class _Run(Study):
                 required_pressure(np.linspace(a, b, 20 if self.quick else 100), geometry,
                                   vine).max() for a, b in zip(starts, ends)])
         base, srm = peaks["base reel"], peaks["SRM (tip reel)"]
-        note = (f"mu_c = {mu:.3f}, C = {hold:.3f} N, yield force {yield_force:.2f} N from the "
-                f"Ch. 2 fits (the Ch. 3 robots' are not given); {pc.max_pegs} pegs")
+        note = (f"mu_c = {tail.capstan_mu:.3f}, C = {tail.hold_tension_n:.3f} N, yield force "
+                f"{tail.yield_force_n:.2f} N from {text.tail_source(tail)}; {pc.max_pegs} pegs")
         self.metric("peg_pressure_ratio_base_630deg", float(base[-1] / base[0]), "",
                     f"base-reel pressure at {angles[-1]:.0f} deg / at 0 deg", note)
         self.metric("peg_pressure_ratio_srm_630deg", float(srm[-1] / srm[0]), "",
@@ -260,15 +218,8 @@ class _Run(Study):
                     bool(srm.max() < self.metrics["srm_advance_threshold_kpa"].value * KPA), "",
                     "SRM robot grows below its advance threshold",
                     "needed so that the SRM holds while it unreels")
-        fig, axes = new_figure()
-        ax = axes[0, 0]
-        for name, values in peaks.items():
-            ax.plot(angles, values / KPA, "o-", label=name)
-        ax.set_xlabel("path angle (deg)")
-        ax.set_ylabel("pressure to grow (kPa)")
-        ax.set_title(f"Serpentine peg course, D = {d.skin_diameter_mm:g} mm")
-        ax.legend()
-        self.figures.append(save(fig, self.out_dir, "peg_course.png",
+        self.figures.append(save(peg_course_figure(angles, peaks, d.skin_diameter_mm),
+                                 self.out_dir, "peg_course.png",
                                  "Fig. 3.6 analogue: base reel vs SRM on the peg course"))
 
     # ------------------------------------------------------------- workspace
@@ -324,112 +275,123 @@ class _Run(Study):
                     "most orientations at a point, constant curvature with the obstacle",
                     f"{100 * np.mean(count_obstacle[count_obstacle > 0] == 2):.0f} % of its "
                     "reachable points have two")
-        self._workspace_figure(total, model, obstacle)
-        self._heatmap_figure(xs, ys, with_obstacle, count_obstacle, obstacle)
-
-    def _workspace_figure(self, total, limits, obstacle):
-        w = self.p.workspace
-        fig, axes = new_figure(ncols=2, width=5.5, height=5.0)
-        ax = axes[0, 0]
-        theta = np.linspace(limits.lower, limits.upper, 60)
-        for fraction in w.l1_fractions:
-            l1 = fraction * total
-            l2 = np.linspace(w.min_last_length, (total - l1) / 2, 25)
-            if l2[-1] < w.min_last_length:
-                continue
-            L2, TH = np.meshgrid(l2, theta)
-            ax.plot((l1 + L2 * np.cos(TH)).ravel(), (L2 * np.sin(TH)).ravel(), ".", ms=3,
-                    label=f"L1 = {100 * fraction:.0f} %")
-        ax.set_title("(A) no obstacle")
-        ax = axes[0, 1]
-        samples = self.p.workspace.samples
-        free = sample_configurations(self.rng, samples, total, limits)["tip"]
-        held = sample_configurations(self.rng, samples, total, limits, obstacle)["tip"]
-        ax.plot(free[:, 0], free[:, 1], ".", ms=3, color="gray", label="W_o")
-        ax.plot(held[:, 0], held[:, 1], ".", ms=3, color="tab:orange", label="W_1 (obstacle)")
-        ax.plot([obstacle.distance], [0.0], "ks", ms=6, label="obstacle")
-        ax.set_title("(B) with one obstacle")
-        for ax in axes[0]:
-            ax.set_aspect("equal")
-            ax.set_xlabel("x (fraction of L_max)")
-            ax.set_ylabel("y (fraction of L_max)")
-            ax.legend(fontsize=8)
-        self.figures.append(save(fig, self.out_dir, "workspace.png",
+        samples = w.samples
+        free_tips = sample_configurations(self.rng, samples, total, model)["tip"]
+        held_tips = sample_configurations(self.rng, samples, total, model, obstacle)["tip"]
+        self.figures.append(save(workspace_figure(w, total, model, obstacle, free_tips, held_tips),
+                                 self.out_dir, "workspace.png",
                                  "Fig. 3.4 analogue: reachable workspace"))
-
-    def _heatmap_figure(self, xs, ys, ranges, cc_counts, obstacle):
-        w = self.p.workspace
-        fig, axes = new_figure(ncols=2, width=5.5, height=5.0)
-        extent = [xs[0], xs[-1], ys[0], ys[-1]]
-        image = axes[0, 0].imshow(ranges.reshape(len(ys), len(xs)), origin="lower",
-                                  extent=extent, cmap="viridis")
-        fig.colorbar(image, ax=axes[0, 0], label="tip-orientation range (deg)")
-        axes[0, 0].set_title("SRM, one obstacle")
-        image = axes[0, 1].imshow(cc_counts.reshape(len(ys), len(xs)), origin="lower",
-                                  extent=extent, cmap="magma", vmin=0, vmax=2)
-        fig.colorbar(image, ax=axes[0, 1], label="number of orientations")
-        axes[0, 1].set_title("constant curvature, one obstacle")
-        for ax in axes[0]:
-            ax.plot([obstacle.distance], [0.0], "ws", mec="k")
-            for point in (w.target_near, w.target_away, w.target_extent):
-                ax.plot(*point, "r+", ms=10)
-            ax.set_xlabel("x (fraction of L_max)")
-            ax.set_ylabel("y (fraction of L_max)")
-        self.figures.append(save(fig, self.out_dir, "orientation_heatmap.png",
+        self.figures.append(save(heatmap_figure(w, xs, ys, with_obstacle, count_obstacle, obstacle),
+                                 self.out_dir, "orientation_heatmap.png",
                                  "Fig. 3.5 analogue: orientation ranges, SRM vs constant "
                                  "curvature"))
 
 
 def _differences(state: "_Run") -> str:
     """Report text explaining where and why our numbers differ from the text's."""
-    v = {k: m.value for k, m in state.metrics.items()}
-    paper = {k: m.paper for k, m in state.metrics.items()}
-    d, c = state.p.design, state.p.srm_contact
-    forces = c.friction_force_mean_n + c.inversion_force_mean_n
-    torque_gap = max(abs(v[k] / paper[k] - 1) for k in ("reel_torque_nm", "steer_torque_nm"))
-    lines = [
-        f"- **Spool.** With the exact arc length of eq. 3.3 and the measured packing, the "
-        f"text's {d.design_spool_diameter_mm:g} mm spool holds {v['spool_length_m_42mm']:.2f} m, "
-        f"in line with its 'reel of up to 3 m', and {d.target_length_m:g} m needs "
-        f"{v['spool_diameter_mm_for_2p4m']:.1f} mm (text: {paper['spool_diameter_mm_for_2p4m']} "
-        f"mm, a margin of about {100 * (v['spool_length_m_42mm'] / d.target_length_m - 1):.0f} "
-        f"% in length). Eq. 3.4 as printed gives {v['spool_length_eq34_as_printed_m']:.0f} m for "
-        "the same spool, which is why it is not used.",
-        f"- **Torques.** P_max is not stated; at the chosen {d.max_operating_pressure_kpa:g} kPa "
-        f"the reel and steering torques are {v['reel_torque_nm']:.3f} and "
-        f"{v['steer_torque_nm']:.3f} N m (text: {paper['reel_torque_nm']} and "
-        f"{paper['steer_torque_nm']}), so one pressure explains both of the text's "
-        f"specifications within {100 * torque_gap:.0f} %. The reel torque grows more slowly "
-        "than r^3 at small scale because F_I and F_fric do not scale.",
-        f"- **Advance threshold.** 2 (F_fric + F_I) / A with the {d.skin_diameter_mm:g} mm skin "
-        f"gives {v['srm_advance_threshold_kpa']:.3f} kPa; the text predicts "
-        f"{paper['srm_advance_threshold_kpa']} kPa, which the same forces give at a "
-        f"{2e3 * np.sqrt(2 * forces / (np.pi * paper['srm_advance_threshold_kpa'] * KPA)):.1f} mm "
-        "diameter, and measured 0.39 +/- 0.04 kPa. The force SDs alone spread the threshold by "
-        f"{v['srm_advance_threshold_sd_kpa']:.3f} kPa (measured SD: "
-        f"{paper['srm_advance_threshold_sd_kpa']} kPa).",
-        f"- **Peg course.** The Ch. 3 robots' yield and tail constants are not given, so the "
-        f"Ch. 2 fits are used: the base-reel pressure grows by "
-        f"{v['peg_pressure_ratio_base_630deg']:.2f}x over 630 deg, the SRM's by "
-        f"{v['peg_pressure_ratio_srm_630deg']:.2f}x. The base-reel growth follows exp(mu_c "
-        "theta) but its size rests on C against the yield force, both from a different (LDPE) "
-        "robot.",
-        f"- **Orientation ranges.** With symmetric +/-105 deg limits, one obstacle and the "
-        f"SRM's rigid distal segment as the shortest last link, the largest range is "
-        f"{v['orientation_range_max_deg']:.0f} deg (text: about "
-        f"{paper['orientation_range_max_deg']}): our map takes the union of configurations "
-        "that use the obstacle and those that do "
-        f"not; without the obstacle it is at most "
-        f"{state.metrics['orientation_range_max_free_deg'].value:.0f} deg with the device "
-        f"limits. At the targets chosen in the YAML (the figure's are not given) we find "
-        f"{v['orientation_range_near_obstacle_deg']:.0f} deg near the obstacle (text: "
-        f"{paper['orientation_range_near_obstacle_deg']}), "
-        f"{v['orientation_range_away_deg']:.0f} deg away from it (text: "
-        f"{paper['orientation_range_away_deg']}) and "
-        f"{v['orientation_range_extent_deg']:.0f} deg near the extent (text: little).",
-        f"- **Constant curvature.** One orientation per point without obstacles, as in the text. "
-        f"Our obstacle model (the body held straight to the obstacle, then one arc) gives a "
-        f"second orientation over a wide region, not only near the obstacle: "
-        f"{state.metrics['constant_curvature_max_orientations'].note}.",
-    ]
-    return "\n".join(lines)
+    return text.differences({k: m.value for k, m in state.metrics.items()}, state.p)
+
+# ----------------------------------------------------------------- figures
+def spool_figure(radii, ideal_length, length, d, design_r):
+    """Tail length on the spool against its radius, perfect and measured packing."""
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    ax.plot(radii / MM, ideal_length, "m--", label="perfect packing")
+    ax.plot(radii / MM, length, "b-",
+            label=f"measured packing ({100 * d.packing_fraction:.1f} %)")
+    ax.axhline(d.target_length_m, color="k", lw=0.8, label=f"{d.target_length_m:g} m target")
+    ax.axvline(design_r / MM, color="gray", ls=":",
+               label=f"the text's {d.design_spool_diameter_mm:g} mm spool")
+    ax.set_xlabel("spool outer radius (mm)")
+    ax.set_ylabel("tail length on the spool (m)")
+    ax.set_title("Spool capacity, exact Archimedes arc length")
+    ax.legend()
+    return fig
+
+
+def movement_figure(advance, area, samples, c, skin_diameter_mm):
+    """The regimes of eq. 3.9 against pressure, and the Monte Carlo threshold spread."""
+    fig, axes = new_figure(ncols=2)
+    ax = axes[0, 0]
+    pressure = np.linspace(0, 2 * advance, 200)
+    ax.plot(pressure / KPA, pressure * area / 2, "k-", label="P A / 2")
+    ax.axhspan(0, c.friction_force_mean_n - c.inversion_force_mean_n, color="g", alpha=0.2,
+               label=SrmRegime.HOLDS.value)
+    ax.axhspan(c.friction_force_mean_n - c.inversion_force_mean_n,
+               c.friction_force_mean_n + c.inversion_force_mean_n, color="y", alpha=0.2,
+               label=SrmRegime.CREEPS.value)
+    ax.axhspan(c.friction_force_mean_n + c.inversion_force_mean_n,
+               pressure[-1] * area / 2, color="r", alpha=0.15, label=SrmRegime.ADVANCES.value)
+    ax.set_xlabel("body pressure (kPa)")
+    ax.set_ylabel("force (N)")
+    ax.set_title(f"SRM movement regimes (eq. 3.9), D = {skin_diameter_mm:g} mm")
+    ax.legend()
+    ax = axes[0, 1]
+    ax.hist(samples / KPA, bins=40, color="gray")
+    ax.axvline(advance / KPA, color="r", label="nominal threshold")
+    ax.set_xlabel("advance threshold (kPa)")
+    ax.set_ylabel("Monte Carlo samples")
+    ax.set_title("threshold from F_fric, F_I uncertainty")
+    ax.legend()
+    return fig
+
+
+def workspace_figure(w, total, limits, obstacle, free_tips, held_tips):
+    """Fig. 3.4: PRP tips for three SRM positions, and sampled workspaces with an obstacle."""
+    fig, axes = new_figure(ncols=2, width=5.5, height=5.0)
+    ax = axes[0, 0]
+    theta = np.linspace(limits.lower, limits.upper, 60)
+    for fraction in w.l1_fractions:
+        l1 = fraction * total
+        l2 = np.linspace(w.min_last_length, (total - l1) / 2, 25)
+        if l2[-1] < w.min_last_length:
+            continue
+        L2, TH = np.meshgrid(l2, theta)
+        ax.plot((l1 + L2 * np.cos(TH)).ravel(), (L2 * np.sin(TH)).ravel(), ".", ms=3,
+                label=f"L1 = {100 * fraction:.0f} %")
+    ax.set_title("(A) no obstacle")
+    ax = axes[0, 1]
+    ax.plot(free_tips[:, 0], free_tips[:, 1], ".", ms=3, color="gray", label="W_o")
+    ax.plot(held_tips[:, 0], held_tips[:, 1], ".", ms=3, color="tab:orange",
+            label="W_1 (obstacle)")
+    ax.plot([obstacle.distance], [0.0], "ks", ms=6, label="obstacle")
+    ax.set_title("(B) with one obstacle")
+    for ax in axes[0]:
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (fraction of L_max)")
+        ax.set_ylabel("y (fraction of L_max)")
+        ax.legend(fontsize=8)
+    return fig
+
+
+def heatmap_figure(w, xs, ys, ranges, cc_counts, obstacle):
+    """Fig. 3.5: orientation ranges of the SRM robot and of a constant-curvature one."""
+    fig, axes = new_figure(ncols=2, width=5.5, height=5.0)
+    extent = [xs[0], xs[-1], ys[0], ys[-1]]
+    image = axes[0, 0].imshow(ranges.reshape(len(ys), len(xs)), origin="lower",
+                              extent=extent, cmap="viridis")
+    fig.colorbar(image, ax=axes[0, 0], label="tip-orientation range (deg)")
+    axes[0, 0].set_title("SRM, one obstacle")
+    image = axes[0, 1].imshow(cc_counts.reshape(len(ys), len(xs)), origin="lower",
+                              extent=extent, cmap="magma", vmin=0, vmax=2)
+    fig.colorbar(image, ax=axes[0, 1], label="number of orientations")
+    axes[0, 1].set_title("constant curvature, one obstacle")
+    for ax in axes[0]:
+        ax.plot([obstacle.distance], [0.0], "ws", mec="k")
+        for point in (w.target_near, w.target_away, w.target_extent):
+            ax.plot(*point, "r+", ms=10)
+        ax.set_xlabel("x (fraction of L_max)")
+        ax.set_ylabel("y (fraction of L_max)")
+    return fig
+
+
+def peg_course_figure(angles, peaks: dict, skin_diameter_mm: float):
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    for name, values in peaks.items():
+        ax.plot(angles, values / KPA, "o-", label=name)
+    ax.set_xlabel("path angle (deg)")
+    ax.set_ylabel("pressure to grow (kPa)")
+    ax.set_title(f"Serpentine peg course, D = {skin_diameter_mm:g} mm")
+    ax.legend()
+    return fig

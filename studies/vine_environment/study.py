@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from plants.common.units import CM, GRAM, KPA, MPA, STANDARD_GRAVITY, UM
+from plants.vine.body import CalibratedTail, EvertingBody, load_calibrated_tail
 from plants.vine.buckling import critical_pressure, critical_pressure_root, theta_min
 from plants.vine.calibration import (
     AxialFit,
@@ -23,7 +24,8 @@ from plants.vine.calibration import (
     fit_wall_thickness,
     wrap_test_pressure,
 )
-from plants.vine.membrane import burst_pressure, off_axis_stiffness
+from plants.vine.eversion import threshold_pressure
+from plants.vine.membrane import off_axis_stiffness
 from plants.vine.path import (
     PathGeometry,
     VineProperties,
@@ -38,7 +40,8 @@ from plants.vine.path import (
 )
 from studies.framework import Study, register
 from studies.plotting import new_figure, save
-from studies.report import format_value, load_dissertation_numbers
+from studies.report import load_dissertation_numbers
+from studies.vine_environment import text
 from studies.vine_environment.params import Params, validate
 
 NAME = "vine-environment"
@@ -52,6 +55,22 @@ class Calibration:
     axial: AxialFit
     yield_pressure: float
     wall_thickness: float
+
+
+TAIL_SOURCE = "Ch. 2 wrap-test fit and mean yield of vine-environment's defaults"
+
+
+def tail_from_fit(fit: WrapTestFit, yield_pressure: float, robot: EvertingBody) -> CalibratedTail:
+    """The calibrated tail (``plants/vine/tail.yaml``) that this study's wrap fit gives.
+
+    Args:
+        fit: the wrap-test fit.
+        yield_pressure: the mean measured Y (Pa) at the robot's diameter.
+        robot: the robot whose yield force F_y = Y A carries over.
+    """
+    return CalibratedTail(capstan_mu=fit.mu_mean, hold_tension_n=fit.hold_tension,
+                          yield_force_n=yield_pressure * robot.area,
+                          source=TAIL_SOURCE)
 
 
 @register(NAME)
@@ -109,8 +128,15 @@ class _Run(Study):
         scan_d = np.linspace(0.8, 2.6, 10 if self.quick else 37)
         scan = [calibrate_wrap_test(angles, loaded, tensions, unloaded, y, radius=d * CM / 2)
                 for d in scan_d]
-        self.diag["wrap_scan"] = (scan_d, np.array([f.mu_mean for f in scan]),
-                                  np.array([f.rmse for f in scan]) / KPA)
+        self.diag["wrap_scan_diameter_cm"] = scan_d.tolist()
+        self.diag["wrap_scan_mu"] = [f.mu_mean for f in scan]
+        self.diag["wrap_scan_rmse_kpa"] = [f.rmse / KPA for f in scan]
+        tail = tail_from_fit(fit, y, self.p.robot)
+        packaged = load_calibrated_tail()
+        self.diag["tail_file_matches_fit"] = bool(np.allclose(
+            [tail.capstan_mu, tail.hold_tension_n, tail.yield_force_n],
+            [packaged.capstan_mu, packaged.hold_tension_n, packaged.yield_force_n],
+            rtol=1e-9, atol=0.0))
         masses = list(w.loaded_mass_g)
         for mass, mu in zip(masses, fit.mu_loaded):
             key = f"capstan_mu_{mass:g}g"
@@ -128,28 +154,8 @@ class _Run(Study):
                     "wrap-test robot diameter",
                     "fitted: minimises the 12-point RMSE of the whole procedure"
                     if fit.radius_fitted else "chosen in the parameter file")
-        fig, axes = new_figure(ncols=2)
-        ax = axes[0, 0]
-        fine = np.linspace(angles.min() * 0.8, angles.max() * 1.05, 200)
-        rows = [*zip(masses, loaded, tensions, fit.mu_loaded),
-                (0.0, unloaded, fit.hold_tension, fit.mu_mean)]
-        for mass, data, tension, mu in rows:
-            line = ax.plot(fine / np.pi, wrap_test_pressure(fine, tension, mu, y, fit.radius) / KPA,
-                           label=f"{mass:g} g model (mu_c={mu:.3f})")
-            ax.plot(angles / np.pi, data / KPA, "o", color=line[0].get_color())
-        ax.set_xlabel("wrap angle (pi rad)")
-        ax.set_ylabel("growth pressure (kPa)")
-        ax.set_title(f"Wrap test, Table 2.1 (D = {2 * fit.radius / CM:.2f} cm)")
-        ax.legend()
-        ax = axes[0, 1]
-        ax.plot(scan_d, self.diag["wrap_scan"][1], "b-", label="mean mu_c")
-        ax.set_xlabel("assumed wrap-test robot diameter (cm)")
-        ax.set_ylabel("mean mu_c", color="b")
-        twin = ax.twinx()
-        twin.plot(scan_d, self.diag["wrap_scan"][2], "r--", label="12-point RMSE")
-        twin.set_ylabel("12-point RMSE (kPa)", color="r")
-        ax.axvline(2 * fit.radius / CM, color="k", lw=0.8)
-        ax.set_title("the fit depends on the unstated diameter")
+        fig = wrap_test_figure(angles, loaded, tensions, unloaded, y, fit, masses, scan_d,
+                               self.diag["wrap_scan_mu"], self.diag["wrap_scan_rmse_kpa"])
         self.figures.append(save(fig, self.out_dir, "wrap_test.png",
                                  "Fig. 2.4 analogue: Table 2.1 (dots) and the capstan fits"))
         return fit
@@ -196,33 +202,13 @@ class _Run(Study):
         self.metric("axial_eq29_vs_root_max_rel_error", float(root_error), "",
                     "eq. 2.9 closed form vs direct root of eq. 2.8", "brentq on eq. 2.8")
 
-        fig, axes = new_figure()
-        ax = axes[0, 0]
-        fine = np.linspace(lengths.min() * 0.8, lengths.max() * 1.1, 200)
-        ax.plot(lengths / CM, measured / KPA, "ko", label="measured (Table 2.2)")
-        ax.plot(lengths / CM, printed / KPA, "rs", mfc="none", label="printed prediction")
-        ax.plot(fine / CM, critical_pressure(radius, fine, two.axial_stiffness,
-                                             two.shear_stiffness) / KPA,
-                label=f"eq. 2.9, fitted E t, G t (MAPE {two.mape:.1f} %)")
-        ax.plot(fine / CM, critical_pressure(radius, fine, one.axial_stiffness,
-                                             one.shear_stiffness) / KPA, "--",
-                label=f"eq. 2.9, t = {one.thickness / UM:.0f} um (MAPE {one.mape:.1f} %)")
-        ax.set_xlabel("free length (cm)")
-        ax.set_ylabel("critical pressure P_cr (kPa)")
-        ax.set_title(f"Axial self-buckling, D = {a.diameter_cm:g} cm")
-        ax.legend()
-        self.figures.append(save(fig, self.out_dir, "axial_buckling.png",
+        self.figures.append(save(axial_figure(radius, lengths, measured, printed, two, one,
+                                              a.diameter_cm),
+                                 self.out_dir, "axial_buckling.png",
                                  "Fig. 2.6 analogue: eq. 2.9 calibrated to Table 2.2"))
-        self.sections.append(("Axial buckling: the printed prediction row", (
-            "Eq. 2.9 with E = 303 MPa and G = 206 MPa has G pi R t >> E I pi^2 / L^2 for any "
-            "plausible wall, so P_cr falls as L^-2. The measured row falls as "
-            f"L^{slope(measured):.2f} and the printed 'predicted' row as L^{slope(printed):.2f}; "
-            f"no single thickness reproduces the printed row (best MAPE {printed_one.mape:.1f} %). "
-            "We therefore fit eq. 2.9 to the measured row through the two membrane stiffnesses "
-            f"E t and G t; the fitted G t is {two.shear_stiffness:.0f} N/m, about "
-            f"{two.shear_stiffness / (g * one.thickness) * 100:.1f} % of the literature G times "
-            "the fitted thickness, which we read as the low shear stiffness of a thin film that "
-            "wrinkles before it shears.")))
+        values = {k: m.value for k, m in self.metrics.items()}
+        self.sections.append(("Axial buckling: the printed prediction row", text.axial_section(
+            values, slope(printed), two.shear_stiffness / (g * one.thickness) * 100)))
         return two, one
 
     # ------------------------------------------------------------ buckling
@@ -239,19 +225,8 @@ class _Run(Study):
         self.metric("transverse_grid_buckles", grid.astype(int).tolist(), "",
                     "predicted buckle (1) per free length (rows) and angle (columns)",
                     f"angles {t.incidence_deg} deg are chosen; the tested ones are only drawn")
-        fig, axes = new_figure()
-        ax = axes[0, 0]
-        fine = np.linspace(lengths.min() * 0.5, lengths.max() * 1.2, 60 if self.quick else 300)
-        for mu in sorted({0.0, t.wall_mu, 2 * t.wall_mu}):
-            ax.plot(fine / CM, np.rad2deg(theta_min(radius, fine, mu)),
-                    label=f"theta_min, mu={mu:g}")
-        L, S = np.meshgrid(lengths, incidences, indexing="ij")
-        ax.plot(L[grid] / CM, np.rad2deg(S[grid]), "go", label="predicted buckle")
-        ax.plot(L[~grid] / CM, np.rad2deg(S[~grid]), "rx", label="predicted no buckle")
-        ax.set_xlabel("unsupported length L (cm)")
-        ax.set_ylabel("angle of incidence (deg)")
-        ax.set_title(f"Transverse buckling, D = {t.diameter_cm:g} cm")
-        ax.legend()
+        fig = transverse_figure(radius, lengths, incidences, grid, t.wall_mu, t.diameter_cm,
+                                60 if self.quick else 300)
         self.figures.append(save(fig, self.out_dir, "transverse_buckling.png",
                                  "Fig. 2.5 analogue: theta_min (eq. 2.6) and the test grid"))
 
@@ -261,16 +236,19 @@ class _Run(Study):
         ratio = self.p.robot.diameter_cm / diameter_cm
         return self.cal.yield_pressure * ratio**self.p.scale.yield_scaling_exponent
 
+    def body_at(self, diameter_cm: float) -> EvertingBody:
+        """The robot at ``diameter_cm`` with the fitted tail and the scaled yield."""
+        return dc.replace(self.p.robot, diameter_cm=diameter_cm,
+                          yield_pressure_kpa=self.yield_at(diameter_cm) / KPA,
+                          hold_tension_n=self.cal.wrap.hold_tension,
+                          capstan_mu=self.cal.wrap.mu_mean)
+
     def burst_at(self, diameter_cm: float) -> float:
-        return burst_pressure(diameter_cm * CM / 2, self.cal.wall_thickness,
-                              self.p.robot.tensile_strength_mpa * MPA)
+        return self.body_at(diameter_cm).burst_pressure(self.cal.wall_thickness)
 
     def vine(self, diameter_cm: float, material_length: float, **overrides) -> VineProperties:
         values = dict(
-            radius=diameter_cm * CM / 2,
-            yield_pressure=self.yield_at(diameter_cm),
-            hold_tension=self.cal.wrap.hold_tension,
-            capstan_mu=self.cal.wrap.mu_mean,
+            body=self.body_at(diameter_cm),
             wall_mu=self.p.transverse.wall_mu,
             axial_stiffness=self.cal.axial.axial_stiffness,
             shear_stiffness=self.cal.axial.shear_stiffness,
@@ -290,8 +268,8 @@ class _Run(Study):
         band = {}
         for name, value in (("sd_low", y.mean_kpa - y.sd_kpa), ("sd_high", y.mean_kpa + y.sd_kpa),
                             ("min", y.min_kpa), ("max", y.max_kpa)):
-            band[name] = required_pressure(s, geometry,
-                                           dc.replace(vine, yield_pressure=value * KPA))
+            body = dc.replace(vine.body, yield_pressure_kpa=value)
+            band[name] = required_pressure(s, geometry, dc.replace(vine, body=body))
         axial = axial_contacts(geometry, vine)
         per_bend = required_pressure(s, geometry, dc.replace(vine, capstan_model="per_bend"))
         self.metric("tortuous_peak_pressure_kpa", float(pressure.max() / KPA), "kPa",
@@ -304,41 +282,8 @@ class _Run(Study):
                     f"by at most {np.max(np.abs(per_bend - pressure)) / KPA:.3f} kPa on this path")
         self.metric("tortuous_axial_buckles", int(axial.sum()), "", "axial buckles on the path",
                     f"of {axial.size} wall contacts; the rest buckle sideways")
-        self._plot_path(geometry, vine, s, pressure, band)
-
-    def _plot_path(self, geometry: PathGeometry, vine: VineProperties, s, pressure, band):
-        fig, axes = new_figure(ncols=2)
-        xy = centerline(geometry)
-        ax = axes[0, 0]
-        ax.plot(xy[:, 0] / CM, xy[:, 1] / CM, "k-", lw=3, alpha=0.4)
-        axial = axial_contacts(geometry, vine)
-        idx = np.clip(np.searchsorted(np.linspace(0, geometry.length, len(xy)),
-                                      geometry.contact_position), 0, len(xy) - 1)
-        for i, label in enumerate(geometry.labels):
-            marker = "rs" if axial[i] else "g^"
-            ax.plot(xy[idx[i], 0] / CM, xy[idx[i], 1] / CM, marker)
-            ax.annotate(label, xy[idx[i]] / CM, textcoords="offset points", xytext=(4, 4),
-                        fontsize=8)
-        ax.set_aspect("equal")
-        ax.set_xlabel("x (cm)")
-        ax.set_ylabel("y (cm)")
-        ax.set_title("path (red: axial buckle, green: transverse)")
-        ax = axes[0, 1]
-        ax.fill_between(s / CM, band["min"] / KPA, band["max"] / KPA, alpha=0.15,
-                        label="yield min-max")
-        ax.fill_between(s / CM, band["sd_low"] / KPA, band["sd_high"] / KPA, alpha=0.3,
-                        label="yield +/- 1 SD")
-        ax.plot(s / CM, pressure / KPA, "b-", label="eq. 2.10, mean yield")
-        ax.set_xlabel("tip position along the path (cm)")
-        ax.set_ylabel("required pressure (kPa)")
-        twin = ax.twinx()
-        twin.plot(s / CM, np.rad2deg(body_curvature(s, geometry)), "k:",
-                  label="accumulated curvature")
-        twin.set_ylabel("accumulated curvature (deg)")
-        ax.legend(loc="upper left")
-        twin.legend(loc="lower right")
-        ax.set_title(f"composite model, D = {2 * vine.radius / CM:g} cm")
-        self.figures.append(save(fig, self.out_dir, "tortuous_path.png",
+        self.figures.append(save(path_figure(geometry, vine, s, pressure, band), self.out_dir,
+                                 "tortuous_path.png",
                                  "Fig. 2.7 analogue: pressure to grow along a tortuous path"))
 
     # ------------------------------------------------------------ design
@@ -346,9 +291,7 @@ class _Run(Study):
         case = self.p.all_axial_path
         geometry = compile_path(case.path)
         s = evaluation_positions(geometry, self.step(case.step_cm))
-        rows = []
-        fig, axes = new_figure()
-        ax = axes[0, 0]
+        rows, curves = [], []
         for d in self.p.scale.diameters_cm:
             vine = self.vine(d, case.material_length_cm * CM)
             pressure = required_pressure(s, geometry, vine)
@@ -361,16 +304,11 @@ class _Run(Study):
                              bursts_first=bool(np.any(at_first >= burst)),
                              fraction=pressure.max() / burst))
             shown = s <= reach
-            line = ax.plot(s[shown] / CM, pressure[shown] / KPA,
-                           label=f"D = {d:g} cm" + ("" if not over.size else " (bursts)"))
-            ax.axhline(burst / KPA, color=line[0].get_color(), ls="--", lw=0.8)
-        ax.set_xlabel("tip position along the path (cm)")
-        ax.set_ylabel("required pressure (kPa); dashed: burst")
-        ax.set_title("scale on an all-axial-buckle path")
-        ax.legend()
-        self.figures.append(save(fig, self.out_dir, "scale.png",
+            curves.append((s[shown], pressure[shown]))
+        self.figures.append(save(scale_figure(rows, curves), self.out_dir, "scale.png",
                                  "Fig. 2.9 analogue: three diameters vs their burst pressures"))
-        self.diag["scale_rows"] = rows
+        self.diag["scale_rows"] = [{k: (bool(v) if isinstance(v, (bool, np.bool_)) else float(v))
+                                    for k, v in r.items()} for r in rows]
         done = [r for r in rows if r["completes"]]
         lowest = min(done, key=lambda r: r["peak"])["diameter"] if done else None
         self.metric("scale_lowest_pressure_diameter_cm", lowest, "cm",
@@ -401,35 +339,29 @@ class _Run(Study):
                            tip_tail_length=t.rolled_inverted_length_cm * CM,
                            tip_store_extra_pressure=t.rolled_extra_pressure_kpa * KPA)
         revs = s / turn_length
-        out = {}
-        fig, axes = new_figure()
-        ax = axes[0, 0]
+        out, curves = {}, {}
         for name, vine in (("inverted", inverted), ("rolled", rolled)):
             pressure = required_pressure(s, geometry, vine)
             over = np.nonzero(pressure >= burst)[0]
             out[name] = (pressure, float(revs[over[0]]) if over.size else None)
             shown = revs <= (revs[over[0]] if over.size else revs[-1])
-            ax.plot(revs[shown], pressure[shown] / KPA, label=f"{name} tail")
-        ax.axhline(burst / KPA, color="k", ls="--", label="burst")
-        ax.set_xlabel("revolutions between the cylinders")
-        ax.set_ylabel("required pressure (kPa)")
-        ax.set_yscale("log")
-        ax.set_title(f"rolled vs inverted tail, D = {d:g} cm")
-        ax.legend()
-        self.figures.append(save(fig, self.out_dir, "tail.png",
+            curves[name] = (revs[shown], pressure[shown])
+        self.figures.append(save(tail_figure(curves, burst, d), self.out_dir, "tail.png",
                                  "Fig. 2.11 analogue: concentric-cylinder wrap"))
         burst_rev = out["inverted"][1]
         # What-if with the text's capstan friction, to separate its share of the difference.
         paper_mu = load_dissertation_numbers(NAME)["capstan_mu_mean"]["paper"]
-        self.diag["paper_mu"] = paper_mu
-        self.diag["burst_rev_paper_mu"] = self._burst_revolutions(inverted, paper_mu, burst)
+        burst_rev_paper_mu = self._burst_revolutions(inverted, paper_mu, burst)
+        self.diag["inverted_tail_burst_revolutions_paper_mu"] = burst_rev_paper_mu
         self.metric("inverted_tail_burst_revolutions", burst_rev, "rev",
                     "revolutions at which the inverted-tail robot bursts",
                     f"capstan with fitted mu_c = {self.cal.wrap.mu_mean:.3f}; burst "
                     f"{burst / KPA:.1f} kPa; with mu_c = {paper_mu} it would burst at "
-                    f"{self.diag['burst_rev_paper_mu']:.2f} rev")
+                    f"{burst_rev_paper_mu:.2f} rev")
         rolled_pressure, rolled_burst = out["rolled"]
         reached = rolled_burst if rolled_burst is not None else float(revs[-1])
+        self.diag["rolled_tail_pressure_kpa"] = [float(rolled_pressure.min() / KPA),
+                                                 float(rolled_pressure.max() / KPA)]
         self.metric("rolled_tail_max_revolutions", reached, "rev",
                     "revolutions the rolled-tail robot reaches",
                     f"pressure {rolled_pressure.min() / KPA:.2f}-{rolled_pressure.max() / KPA:.2f} "
@@ -437,7 +369,8 @@ class _Run(Study):
 
     def _burst_revolutions(self, vine: VineProperties, mu: float, burst: float) -> float:
         """Wrap (rev) at which Y + C exp(mu theta) / A reaches ``burst``."""
-        excess = (burst - vine.yield_pressure) * vine.area / vine.hold_tension
+        body = vine.body
+        excess = (burst - body.yield_pressure) * body.area / body.hold_tension_n
         return float(np.log(excess) / mu / (2 * np.pi))
 
     def compliance(self):
@@ -462,8 +395,9 @@ class _Run(Study):
         rigid_peak = base["rigid"][1].max()
         compliant_vine, compliant_pressure = base["compliant"]
         ratio = rigid_peak / compliant_pressure.max()
-        sideways = compliant_vine.yield_pressure + tail_tension(s, geometry, compliant_vine) / (
-            compliant_vine.area)
+        body = compliant_vine.body
+        sideways = threshold_pressure(body.yield_pressure, body.radius,
+                                      tail_tension(s, geometry, compliant_vine))
         sweep = np.asarray(c.shear_ratio_sweep)
         ratios = []
         for r in sweep:
@@ -478,90 +412,163 @@ class _Run(Study):
                     "peak ratio for G_12 / E_1 in the sweep",
                     f"G_12 / E_1 = {sweep.tolist()}; chosen fabric at "
                     f"{c.weave_shear_stiffness_n_per_m / c.thread_stiffness_n_per_m:g}")
-        fig, axes = new_figure(ncols=2)
-        ax = axes[0, 0]
-        for name, (vine, pressure) in base.items():
-            ax.plot(s / CM, pressure / KPA, label=f"{name} (E t = {vine.axial_stiffness:.0f}, "
-                                                  f"G t = {vine.shear_stiffness:.0f} N/m)")
-        ax.set_xlabel("tip position along the path (cm)")
-        ax.set_ylabel("required pressure (kPa)")
-        ax.set_title("membrane compliance on an all-axial path")
-        ax.legend(fontsize=8)
-        ax = axes[0, 1]
-        ax.semilogx(sweep, ratios, "o-")
-        ax.set_xlabel("weave shear / thread stiffness, G_12 / E_1")
-        ax.set_ylabel("peak pressure ratio, rigid / compliant")
-        ax.set_title("sensitivity to the unmeasured fabric shear")
-        self.figures.append(save(fig, self.out_dir, "compliance.png",
+        self.figures.append(save(compliance_figure(s, base, sweep, ratios), self.out_dir,
+                                 "compliance.png",
                                  "Fig. 2.8 analogue: rigid vs bias-cut compliant fabric"))
 
     def differences(self) -> str:
         """Report text explaining where and why our numbers differ from the text's."""
-        m = self.metrics
-        v = {k: metric.value for k, metric in m.items()}
-        paper = {k: metric.paper for k, metric in m.items()}
-        return "\n".join([
-            self._capstan_difference(v, paper),
-            f"- **Axial buckling.** See the section above: the printed prediction row is not "
-            f"eq. 2.9 with one thickness; the measured row is fitted through E t and G t to "
-            f"{v['axial_pcr_mape_measured']:.1f} % MAPE.",
-            self._scale_difference(),
-            self._tail_difference(v),
-            f"- **Compliance.** Rotating an orthotropic fabric from 0 to 45 deg and using eq. 2.9 "
-            f"gives a peak ratio of {v['compliance_peak_pressure_ratio']:.1f} (text: "
-            f"{format_value(paper['compliance_peak_pressure_ratio'])}). The text attributes part "
-            f"of the gain to bending that turns axial buckles into transverse ones; with every "
-            f"wall turned into a transverse buckle the ratio is the bound in that row's note. The "
-            f"fabric's shear stiffness is not measured; the figure's second panel shows how the "
-            f"ratio depends on it.",
-        ])
+        return text.differences({**{k: m.value for k, m in self.metrics.items()}, **self.diag},
+                                self.p)
 
-    def _capstan_difference(self, v, paper) -> str:
-        scan_d, scan_mu, scan_rmse = self.diag["wrap_scan"]
-        target = paper.get("capstan_mu_mean")
-        if target is not None and scan_mu.min() <= target <= scan_mu.max():
-            d_paper = float(np.interp(target, scan_mu, scan_d))
-            at_paper = (f"The printed mean {target} is reached at D = {d_paper:.2f} cm, where the "
-                        f"12-point RMSE is {np.interp(d_paper, scan_d, scan_rmse):.2f} kPa "
-                        f"instead of {v['wrap_rmse_kpa']:.2f} kPa.")
-        else:
-            at_paper = "No diameter in the scan reproduces the printed mean."
-        keys = [k for k in v if k.startswith("capstan_mu_") and k.endswith("g")]
-        ours = " / ".join(f"{v[k]:.3f}" for k in keys)
-        printed = " / ".join(format_value(paper.get(k)) for k in keys)
-        return (f"- **Capstan fit.** The wrap-test robot's diameter is not stated. Fitting it as "
-                f"the diameter for which the Sec. 2.4.1 procedure fits all 12 points best gives "
-                f"{v['wrap_test_diameter_cm']:.2f} cm and mu_c = {ours} for the loaded rows, "
-                f"against the printed {printed}. {at_paper} The first figure's right panel "
-                f"shows mu_c and the RMSE against the assumed diameter.")
 
-    def _scale_difference(self) -> str:
-        rows = self.diag["scale_rows"]
-        peaks = "; ".join(
-            f"{r['diameter']:g} cm: peak {r['peak'] / KPA:.1f} kPa, burst {r['burst'] / KPA:.1f} "
-            f"kPa ({'completes' if r['completes'] else 'bursts'})" for r in rows)
-        text = (f"- **Scale.** With a constant yield force (Y ~ 1/D^2), the calibrated eq. 2.9 "
-                f"and burst ~ 1/D: {peaks}. The text reports that the 4.86 cm robot burst at the "
-                f"first buckle, that the 2.4 cm robot traversed at the lowest pressure, and that "
-                f"the two smaller robots finished at about 65 % of burst each.")
-        done = [r for r in rows if r["completes"]]
-        if len(done) >= 2:
-            a, b = done[0], done[1]
-            text += (f" The burst strength is chosen ({self.p.robot.tensile_strength_mpa:g} MPa), "
-                     f"but the ratio of two robots' burst fractions does not depend on it: equal "
-                     f"fractions for {a['diameter']:g} and {b['diameter']:g} cm need a peak ratio "
-                     f"of {b['diameter'] / a['diameter']:.2f}, while our models give "
-                     f"{a['peak'] / b['peak']:.2f}. The yields of the three robots are not "
-                     f"given; a smaller robot with a higher yield than Y ~ 1/D^2 would close it.")
-        return text
+# ----------------------------------------------------------------- figures
+def wrap_test_figure(angles, loaded, tensions, unloaded, y, fit: WrapTestFit, masses, scan_d,
+                     scan_mu, scan_rmse):
+    """Table 2.1 with the capstan fits, and the fit against the assumed diameter."""
+    fig, axes = new_figure(ncols=2)
+    ax = axes[0, 0]
+    fine = np.linspace(angles.min() * 0.8, angles.max() * 1.05, 200)
+    rows = [*zip(masses, loaded, tensions, fit.mu_loaded),
+            (0.0, unloaded, fit.hold_tension, fit.mu_mean)]
+    for mass, data, tension, mu in rows:
+        line = ax.plot(fine / np.pi, wrap_test_pressure(fine, tension, mu, y, fit.radius) / KPA,
+                       label=f"{mass:g} g model (mu_c={mu:.3f})")
+        ax.plot(angles / np.pi, data / KPA, "o", color=line[0].get_color())
+    ax.set_xlabel("wrap angle (pi rad)")
+    ax.set_ylabel("growth pressure (kPa)")
+    ax.set_title(f"Wrap test, Table 2.1 (D = {2 * fit.radius / CM:.2f} cm)")
+    ax.legend()
+    ax = axes[0, 1]
+    ax.plot(scan_d, scan_mu, "b-", label="mean mu_c")
+    ax.set_xlabel("assumed wrap-test robot diameter (cm)")
+    ax.set_ylabel("mean mu_c", color="b")
+    twin = ax.twinx()
+    twin.plot(scan_d, scan_rmse, "r--", label="12-point RMSE")
+    twin.set_ylabel("12-point RMSE (kPa)", color="r")
+    ax.axvline(2 * fit.radius / CM, color="k", lw=0.8)
+    ax.set_title("the fit depends on the unstated diameter")
+    return fig
 
-    def _tail_difference(self, v) -> str:
-        burst = v["inverted_tail_burst_revolutions"]
-        bursts = (f"bursts after {burst:.2f} revolutions" if burst is not None
-                  else "does not burst within the path")
-        return (f"- **Rolled tail.** The inverted-tail robot {bursts} (text: after 3); with the "
-                f"text's mu_c of {self.diag['paper_mu']} it would burst after "
-                f"{self.diag['burst_rev_paper_mu']:.2f}. "
-                f"The rest of the gap rests on the unstated diameter and burst strength. The "
-                f"rolled-tail robot reaches {v['rolled_tail_max_revolutions']:.1f} revolutions at "
-                f"near-constant pressure.")
+
+def axial_figure(radius, lengths, measured, printed, two, one: AxialFit, diameter_cm):
+    """Table 2.2 with eq. 2.9 fitted two ways."""
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    fine = np.linspace(lengths.min() * 0.8, lengths.max() * 1.1, 200)
+    ax.plot(lengths / CM, measured / KPA, "ko", label="measured (Table 2.2)")
+    ax.plot(lengths / CM, printed / KPA, "rs", mfc="none", label="printed prediction")
+    ax.plot(fine / CM, critical_pressure(radius, fine, two.axial_stiffness,
+                                         two.shear_stiffness) / KPA,
+            label=f"eq. 2.9, fitted E t, G t (MAPE {two.mape:.1f} %)")
+    ax.plot(fine / CM, critical_pressure(radius, fine, one.axial_stiffness,
+                                         one.shear_stiffness) / KPA, "--",
+            label=f"eq. 2.9, t = {one.thickness / UM:.0f} um (MAPE {one.mape:.1f} %)")
+    ax.set_xlabel("free length (cm)")
+    ax.set_ylabel("critical pressure P_cr (kPa)")
+    ax.set_title(f"Axial self-buckling, D = {diameter_cm:g} cm")
+    ax.legend()
+    return fig
+
+
+def transverse_figure(radius, lengths, incidences, grid, wall_mu, diameter_cm, samples):
+    """theta_min (eq. 2.6) for three frictions and the predicted grid."""
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    fine = np.linspace(lengths.min() * 0.5, lengths.max() * 1.2, samples)
+    for mu in sorted({0.0, wall_mu, 2 * wall_mu}):
+        ax.plot(fine / CM, np.rad2deg(theta_min(radius, fine, mu)),
+                label=f"theta_min, mu={mu:g}")
+    L, S = np.meshgrid(lengths, incidences, indexing="ij")
+    ax.plot(L[grid] / CM, np.rad2deg(S[grid]), "go", label="predicted buckle")
+    ax.plot(L[~grid] / CM, np.rad2deg(S[~grid]), "rx", label="predicted no buckle")
+    ax.set_xlabel("unsupported length L (cm)")
+    ax.set_ylabel("angle of incidence (deg)")
+    ax.set_title(f"Transverse buckling, D = {diameter_cm:g} cm")
+    ax.legend()
+    return fig
+
+
+def path_figure(geometry: PathGeometry, vine: VineProperties, s, pressure, band):
+    """The tortuous path with its contacts, and the pressure along it with the yield band."""
+    fig, axes = new_figure(ncols=2)
+    xy = centerline(geometry)
+    ax = axes[0, 0]
+    ax.plot(xy[:, 0] / CM, xy[:, 1] / CM, "k-", lw=3, alpha=0.4)
+    axial = axial_contacts(geometry, vine)
+    idx = np.clip(np.searchsorted(np.linspace(0, geometry.length, len(xy)),
+                                  geometry.contact_position), 0, len(xy) - 1)
+    for i, label in enumerate(geometry.labels):
+        marker = "rs" if axial[i] else "g^"
+        ax.plot(xy[idx[i], 0] / CM, xy[idx[i], 1] / CM, marker)
+        ax.annotate(label, xy[idx[i]] / CM, textcoords="offset points", xytext=(4, 4),
+                    fontsize=8)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (cm)")
+    ax.set_ylabel("y (cm)")
+    ax.set_title("path (red: axial buckle, green: transverse)")
+    ax = axes[0, 1]
+    ax.fill_between(s / CM, band["min"] / KPA, band["max"] / KPA, alpha=0.15,
+                    label="yield min-max")
+    ax.fill_between(s / CM, band["sd_low"] / KPA, band["sd_high"] / KPA, alpha=0.3,
+                    label="yield +/- 1 SD")
+    ax.plot(s / CM, pressure / KPA, "b-", label="eq. 2.10, mean yield")
+    ax.set_xlabel("tip position along the path (cm)")
+    ax.set_ylabel("required pressure (kPa)")
+    twin = ax.twinx()
+    twin.plot(s / CM, np.rad2deg(body_curvature(s, geometry)), "k:",
+              label="accumulated curvature")
+    twin.set_ylabel("accumulated curvature (deg)")
+    ax.legend(loc="upper left")
+    twin.legend(loc="lower right")
+    ax.set_title(f"composite model, D = {vine.body.diameter_cm:g} cm")
+    return fig
+
+
+def scale_figure(rows: list[dict], curves: list[tuple]):
+    """Pressure along the all-axial path for each diameter, up to where it bursts."""
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    for row, (s, pressure) in zip(rows, curves):
+        line = ax.plot(s / CM, pressure / KPA, label=f"D = {row['diameter']:g} cm"
+                       + ("" if row["completes"] else " (bursts)"))
+        ax.axhline(row["burst"] / KPA, color=line[0].get_color(), ls="--", lw=0.8)
+    ax.set_xlabel("tip position along the path (cm)")
+    ax.set_ylabel("required pressure (kPa); dashed: burst")
+    ax.set_title("scale on an all-axial-buckle path")
+    ax.legend()
+    return fig
+
+
+def tail_figure(curves: dict, burst: float, d: float):
+    """Pressure against revolutions for the inverted and the rolled tail."""
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    for name, (revs, pressure) in curves.items():
+        ax.plot(revs, pressure / KPA, label=f"{name} tail")
+    ax.axhline(burst / KPA, color="k", ls="--", label="burst")
+    ax.set_xlabel("revolutions between the cylinders")
+    ax.set_ylabel("required pressure (kPa)")
+    ax.set_yscale("log")
+    ax.set_title(f"rolled vs inverted tail, D = {d:g} cm")
+    ax.legend()
+    return fig
+
+
+def compliance_figure(positions, base: dict, sweep, ratios):
+    """Rigid vs compliant fabric along the path, and the ratio against the fabric shear."""
+    fig, axes = new_figure(ncols=2)
+    ax = axes[0, 0]
+    for name, (vine, pressure) in base.items():
+        ax.plot(positions / CM, pressure / KPA, label=f"{name} (E t = {vine.axial_stiffness:.0f}, "
+                                              f"G t = {vine.shear_stiffness:.0f} N/m)")
+    ax.set_xlabel("tip position along the path (cm)")
+    ax.set_ylabel("required pressure (kPa)")
+    ax.set_title("membrane compliance on an all-axial path")
+    ax.legend(fontsize=8)
+    ax = axes[0, 1]
+    ax.semilogx(sweep, ratios, "o-")
+    ax.set_xlabel("weave shear / thread stiffness, G_12 / E_1")
+    ax.set_ylabel("peak pressure ratio, rigid / compliant")
+    ax.set_title("sensitivity to the unmeasured fabric shear")
+    return fig
