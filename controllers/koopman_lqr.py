@@ -158,6 +158,7 @@ class KoopmanLqrDesign:
     reference_map: ReferenceMap
     build_seconds: float
     closed_loop_radius: float
+    bowl: Bowl | None = None
 
     @property
     def state_dim(self) -> int:
@@ -178,7 +179,8 @@ def _stabilizable(A, B, tol=1e-9) -> tuple[bool, float]:
 
 
 def design_koopman_lqr(episodes, params: KoopmanLqrParams, dt: float,
-                       tip: slice | None = None) -> KoopmanLqrDesign:
+                       tip: slice | None = None, *, arm_length: float | None = None,
+                       bowl_episodes=None) -> KoopmanLqrDesign:
     """Model, static operator, reference map and gains from step episodes, in one call.
 
     Args:
@@ -186,6 +188,10 @@ def design_koopman_lqr(episodes, params: KoopmanLqrParams, dt: float,
         params: the design choices.
         dt: sample period (s).
         tip: the state coordinates of the tip marker (default: the last three).
+        arm_length: the arm's length (m); with it the design also holds the
+            tip's reachable surface (``Bowl``), so references can be placed on it.
+        bowl_episodes: the episodes whose settled tips fit the bowl (default:
+            ``episodes``).
 
     Raises:
         ValueError: for bad parameters or an unstabilizable model.
@@ -226,8 +232,13 @@ def design_koopman_lqr(episodes, params: KoopmanLqrParams, dt: float,
             raise ValueError(f"the Riccati equation has no stabilizing solution: {err}") from err
         K, Ki = gain[:, :m], gain[:, m:] if params.integral_weight > 0 else Ki
         radius = float(np.abs(np.linalg.eigvals(A - B @ gain)).max())
+    bowl = None
+    if arm_length is not None:
+        tips = static_data(bowl_episodes if bowl_episodes is not None else episodes,
+                           Observables(0, 1))[0][:, tip]
+        bowl = Bowl.fit(tips, arm_length)
     return KoopmanLqrDesign(params, model, K, Ki, G, reference_map,
-                            time.perf_counter() - start, radius)
+                            time.perf_counter() - start, radius, bowl)
 
 
 class KoopmanLqrController(LeafSystem):
@@ -255,8 +266,8 @@ class KoopmanLqrController(LeafSystem):
         self._n, self._m, self._p = model.state_dim, model.lifted_dim, model.input_dim
         self._d = model.observables.delays
         self._tip = design.reference_map.tip
-        self.DeclareVectorInputPort("markers", self._n)
-        self.DeclareVectorInputPort("reference", 3)
+        self._markers = self.DeclareVectorInputPort("markers", self._n)
+        self._reference = self.DeclareVectorInputPort("reference", 3)
         self._z = self.DeclareDiscreteState(self._m)
         self._zref = self.DeclareDiscreteState(self._m)
         self._integral = self.DeclareDiscreteState(2)
@@ -298,8 +309,8 @@ class KoopmanLqrController(LeafSystem):
         return np.clip(u, self._low, self._high), u_static, u_dynamic, clipped
 
     def _update(self, context, state):
-        x = self.get_input_port(0).Eval(context)
-        x_ref = self._design.reference_map(self.get_input_port(1).Eval(context))
+        x = self._markers.Eval(context)
+        x_ref = self._design.reference_map(self._reference.Eval(context))
         flags = context.get_discrete_state(self._flags).get_value().copy()
         if flags[0] == 0:
             z_old, zref_old = np.tile(x, self._d + 1), np.tile(x_ref, self._d + 1)

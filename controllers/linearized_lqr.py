@@ -13,6 +13,7 @@ import dataclasses as dc
 import numpy as np
 from pydrake.systems.controllers import DiscreteTimeLinearQuadraticRegulator
 
+from controllers.arm_tasks.loop import LoopRecord
 from plants.arm.sensors import MarkerParams
 from plants.arm.simulation import ArmSimulation, ArmSimulationError
 
@@ -22,7 +23,7 @@ class _StateAccess:
 
     def __init__(self, sim: ArmSimulation):
         self.sim = sim
-        self.muscles = sim.parts.arm.muscles
+        self.muscles = sim.station.arm.muscles
         self.muscle_context = self.muscles.GetMyMutableContextFromRoot(sim.context)
         self.nq = sim.plant.num_positions()
         self.nv = sim.plant.num_velocities()
@@ -70,7 +71,7 @@ def linearize_arm(arm, rate_hz: float = 60.0, settle_s: float = 3.0,
     def step(x, u):
         sim.context.SetTime(t0)
         access.set(x)
-        sim.diagram.get_input_port(0).FixValue(sim.context, u)
+        sim.diagram.GetInputPort("duty").FixValue(sim.context, u)
         sim.simulator.Initialize()
         sim.simulator.AdvanceTo(t0 + dt)
         return access.get()
@@ -118,22 +119,22 @@ class LinearizedLqr:
         delta = np.linalg.lstsq(M, rhs, rcond=None)[0]
         return lin.x0 + delta[:n], lin.u0 + delta[n:]
 
-    def hold(self, arm, tip, seconds: float) -> dict:
-        """Runs the nonlinear arm under this controller; returns tip positions and duties."""
+    def hold(self, arm, tip, seconds: float) -> LoopRecord:
+        """Runs the nonlinear arm under this controller; the record has ``tip`` and ``duty``."""
         sim = ArmSimulation(arm, MarkerParams(count=arm.segment_count, noise_mm=0.0))
         rate = 1.0 / self.lin.dt
         sim.run(np.tile(self.lin.u0, (int(round(3.0 * rate)), 1)), rate)
         access = _StateAccess(sim)
         x_star, u_star = self.target(tip)
         low, high = arm.duty_range
-        tips, duties, diverged = [], [], ""
+        tips, duties, error = [], [], None
         for _ in range(int(round(seconds * rate))):
             u = np.clip(u_star - self.K @ (access.get() - x_star), low, high)
             try:
                 record = sim.run(u[None], rate)
             except ArmSimulationError as err:
-                diverged = str(err)
+                error = str(err)
                 break
             tips.append(record["tip"][-1])
             duties.append(u)
-        return dict(tip=np.array(tips), duty=np.array(duties), diverged=diverged)
+        return LoopRecord(tip=np.array(tips), duty=np.array(duties), error=error)

@@ -112,10 +112,11 @@ class TipMagnet(LeafSystem):
         self._offset = np.asarray(tip_offset, dtype=float)
         self._k = params.hold_stiffness_n_per_m
         self._c = _damping(params.hold_damping_ratio, self._k, params.mass)
-        self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
-        self.DeclareAbstractInputPort("body_spatial_velocities",
-                                      AbstractValue.Make([SpatialVelocity()]))
-        self.DeclareVectorInputPort("release", 1)
+        self._poses = self.DeclareAbstractInputPort("body_poses",
+                                                    AbstractValue.Make([RigidTransform()]))
+        self._velocities = self.DeclareAbstractInputPort(
+            "body_spatial_velocities", AbstractValue.Make([SpatialVelocity()]))
+        self._release = self.DeclareVectorInputPort("release", 1)
         self._state = self.DeclareDiscreteState(2)  # [captured, released]
         self.DeclarePeriodicDiscreteUpdateEvent(time_step_s, 0.0, self._update)
         self.DeclareAbstractOutputPort(
@@ -126,14 +127,14 @@ class TipMagnet(LeafSystem):
         self.DeclareVectorOutputPort("gap", BasicVector(1), self._calc_gap)
 
     def _points(self, context):
-        poses = self.get_input_port(0).Eval(context)
+        poses = self._poses.Eval(context)
         X_tip, X_ball = poses[self._tip], poses[self._ball]
         offset_W = X_tip.rotation().multiply(self._offset)
         return X_tip.translation() + offset_W, offset_W, X_ball.translation()
 
     def _update(self, context, state):
         captured, released = context.get_discrete_state(self._state).get_value()
-        if captured and self.get_input_port(2).Eval(context)[0] > 0.5:
+        if captured and self._release.Eval(context)[0] > 0.5:
             captured, released = 0.0, 1.0
         elif not captured and not released:
             tip, _, ball = self._points(context)
@@ -156,7 +157,7 @@ class TipMagnet(LeafSystem):
             output.set_value([])
             return
         tip, offset_W, ball = self._points(context)
-        velocities = self.get_input_port(1).Eval(context)
+        velocities = self._velocities.Eval(context)
         v_tip = _point_velocity(velocities[self._tip], offset_W)
         v_ball = velocities[self._ball].translational()
         force = self._k * (tip - ball) + self._c * (v_tip - v_ball)
@@ -187,10 +188,11 @@ class PendulumString(LeafSystem):
         self._c = _damping(params.string_damping_ratio, self._k, params.mass)
         self._ball_index = ball_body_index
         self._ball = int(ball_body_index)
-        self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
-        self.DeclareAbstractInputPort("body_spatial_velocities",
-                                      AbstractValue.Make([SpatialVelocity()]))
-        self.DeclareVectorInputPort("cut", 1)
+        self._poses = self.DeclareAbstractInputPort("body_poses",
+                                                    AbstractValue.Make([RigidTransform()]))
+        self._velocities = self.DeclareAbstractInputPort(
+            "body_spatial_velocities", AbstractValue.Make([SpatialVelocity()]))
+        self._cut_port = self.DeclareVectorInputPort("cut", 1)
         self._cut = self.DeclareDiscreteState(1)
         self.DeclarePeriodicDiscreteUpdateEvent(time_step_s, 0.0, self._update)
         self.DeclareAbstractOutputPort(
@@ -198,7 +200,7 @@ class PendulumString(LeafSystem):
             self._calc_forces)
 
     def _update(self, context, state):
-        if self.get_input_port(2).Eval(context)[0] > 0.5:
+        if self._cut_port.Eval(context)[0] > 0.5:
             state.set_value(self._cut, [1.0])
 
     def is_cut(self, context) -> bool:
@@ -208,8 +210,8 @@ class PendulumString(LeafSystem):
         if self.is_cut(context):
             output.set_value([])
             return
-        ball = self.get_input_port(0).Eval(context)[self._ball].translation()
-        velocity = self.get_input_port(1).Eval(context)[self._ball].translational()
+        ball = self._poses.Eval(context)[self._ball].translation()
+        velocity = self._velocities.Eval(context)[self._ball].translational()
         r = ball - self._pivot
         distance = np.linalg.norm(r)
         stretch = distance - self._length

@@ -166,9 +166,10 @@ class MuscleActuation(LeafSystem):
                      3.0 / np.tan(theta) ** 2, 1.0 / np.sin(theta) ** 2)
         self._owner = np.minimum(np.arange(count + 1), count - 1)
         self._decay = np.exp(-arm.time_step_ms / arm.valve_time_constant_ms)
-        self.DeclareVectorInputPort("duty", self._n)
-        self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
-        self.DeclareVectorInputPort("tip_force", 3)
+        self._duty_port = self.DeclareVectorInputPort("duty", self._n)
+        self._poses_port = self.DeclareAbstractInputPort("body_poses",
+                                                         AbstractValue.Make([RigidTransform()]))
+        self._tip_force_port = self.DeclareVectorInputPort("tip_force", 3)
         self._pressure = self.DeclareDiscreteState(self._n)
         self._clipped = self.DeclareDiscreteState(1)
         self.DeclarePeriodicDiscreteUpdateEvent(arm.time_step_ms * 1e-3, 0.0, self._update)
@@ -187,7 +188,7 @@ class MuscleActuation(LeafSystem):
         return int(context.get_discrete_state(self._clipped).get_value()[0])
 
     def _update(self, context, state):
-        duty = self.get_input_port(0).Eval(context)
+        duty = self._duty_port.Eval(context)
         if not np.all(np.isfinite(duty)):
             raise ValueError(f"duty must be finite, got {duty!r}")
         low, high = self._arm.duty_range
@@ -200,7 +201,7 @@ class MuscleActuation(LeafSystem):
 
     def _frames(self, context):
         """Rotations (S, 3, 3) and origins (S, 3) of the segments in the world."""
-        poses = self.get_input_port(1).Eval(context)
+        poses = self._poses_port.Eval(context)
         matrices = np.array([poses[b].GetAsMatrix34() for b in self._body_ints])
         return matrices[:, :, :3], matrices[:, :, 3]
 
@@ -236,7 +237,7 @@ class MuscleActuation(LeafSystem):
         # Points 0..S-1 belong to segments 0..S-1; the last point (the tip) to S-1.
         wrench = np.concatenate([torques[:-1], forces[:-1]], axis=1)
         wrench[-1] += np.concatenate([torques[-1], forces[-1]])
-        tip_force = self.get_input_port(2).Eval(context)
+        tip_force = self._tip_force_port.Eval(context)
         if np.any(tip_force):
             tip_offset = rotations[-1] @ np.array([0.0, 0.0, -self._length])
             wrench[-1, :3] += _cross(tip_offset, np.asarray(tip_force, dtype=float))

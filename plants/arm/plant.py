@@ -220,16 +220,16 @@ def AddPneumaticArm(builder, arm: ArmParams, add_bodies=None,
     builder.Connect(zero.get_output_port(), plant.get_actuation_input_port(model))
     muscles = builder.AddSystem(MuscleActuation(arm, [b.index() for b in segments]))
     muscles.set_name("muscles")
-    builder.Connect(plant.get_body_poses_output_port(), muscles.get_input_port(1))
+    builder.Connect(plant.get_body_poses_output_port(), muscles.GetInputPort("body_poses"))
     force_inputs = []
     if extra_force_inputs > 0:
         mux = builder.AddSystem(ExternallyAppliedSpatialForceMultiplexer(1 + extra_force_inputs))
         mux.set_name("spatial_forces")
-        builder.Connect(muscles.get_output_port(0), mux.get_input_port(0))
+        builder.Connect(muscles.GetOutputPort("spatial_forces"), mux.get_input_port(0))
         builder.Connect(mux.get_output_port(), plant.get_applied_spatial_force_input_port())
         force_inputs = [mux.get_input_port(i + 1) for i in range(extra_force_inputs)]
     else:
-        builder.Connect(muscles.get_output_port(0),
+        builder.Connect(muscles.GetOutputPort("spatial_forces"),
                         plant.get_applied_spatial_force_input_port())
     return PneumaticArm(plant, scene_graph, model, segments, joints, muscles, arm, extras,
                         force_inputs)

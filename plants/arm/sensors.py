@@ -81,7 +81,8 @@ class MarkerSensor(LeafSystem):
         size = 3 * len(self._points)
         self._delay = markers.latency_samples
         self.period = 1.0 / markers.rate_hz
-        self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
+        self._poses = self.DeclareAbstractInputPort("body_poses",
+                                                    AbstractValue.Make([RigidTransform()]))
         self._buffer = self.DeclareDiscreteState(size * (self._delay + 1))
         self._size = size
         self.DeclarePeriodicDiscreteUpdateEvent(self.period, 0.0, self._sample)
@@ -93,7 +94,7 @@ class MarkerSensor(LeafSystem):
         return len(self._points)
 
     def true_positions(self, context) -> np.ndarray:
-        poses = self.get_input_port(0).Eval(context)
+        poses = self._poses.Eval(context)
         return np.concatenate([poses[b].multiply(p) for b, (_, p) in zip(self._bodies,
                                                                         self._points)])
 

@@ -1,99 +1,25 @@
-"""Builds the arm's diagram and runs it under sampled inputs.
+"""Runs the arm station (``plants.arm.station``) under sampled inputs.
 
-``MakeArmDiagram`` wires the plant, its muscles, the marker sensor and a tip
-state system into a diagram with inputs ``duty`` and ``tip_force`` and
-outputs ``markers``, ``pressures``, ``tip_state`` (position and velocity of
-the tip point, world frame) and ``tip_pose`` (position and quaternion).
 ``ArmSimulation`` holds inputs constant over each sample period (zero-order
 hold, as the valve controller does), records the outputs, and stops with
 ``ArmSimulationError`` naming the time and cause if the state diverges.
 """
 
-import dataclasses as dc
 import sys
 
 import numpy as np
-from pydrake.common.value import AbstractValue
-from pydrake.geometry import MeshcatVisualizer
-from pydrake.math import RigidTransform
-from pydrake.multibody.math import SpatialVelocity
 from pydrake.systems.analysis import Simulator
-from pydrake.systems.framework import DiagramBuilder, LeafSystem
 from tqdm import tqdm
 
 from plants.arm.params import ArmParams
-from plants.arm.plant import AddPneumaticArm
-from plants.arm.sensors import MarkerParams, MarkerSensor
+from plants.arm.sensors import MarkerParams
+from plants.arm.station import ArmScenario, ArmStation, MakeArmStation
+
+OUTPUTS = ("markers", "pressures", "tip_state", "tip_pose")
 
 
 class ArmSimulationError(RuntimeError):
     """The arm simulation diverged; the message names the time and the cause."""
-
-
-class TipState(LeafSystem):
-    """Pose and velocity (world) of the tip point at the end of the last segment.
-
-    Output ports: ``tip_state`` [position (3), velocity (3)] and ``tip_pose``
-    [position (3), orientation quaternion w, x, y, z (4)].
-    """
-
-    def __init__(self, body_index, tip_offset):
-        super().__init__()
-        self._body = int(body_index)
-        self._offset = np.asarray(tip_offset, dtype=float)
-        self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
-        self.DeclareAbstractInputPort("body_spatial_velocities",
-                                      AbstractValue.Make([SpatialVelocity()]))
-        self.DeclareVectorOutputPort("tip_state", 6, self._calc)
-        self.DeclareVectorOutputPort("tip_pose", 7, self._calc_pose)
-
-    def _calc_pose(self, context, output):
-        X = self.get_input_port(0).Eval(context)[self._body]
-        position = X.translation() + X.rotation().multiply(self._offset)
-        output.SetFromVector(np.concatenate([position, X.rotation().ToQuaternion().wxyz()]))
-
-    def _calc(self, context, output):
-        X = self.get_input_port(0).Eval(context)[self._body]
-        V = self.get_input_port(1).Eval(context)[self._body]
-        offset_W = X.rotation().multiply(self._offset)
-        velocity = V.translational() + np.cross(V.rotational(), offset_W)
-        output.SetFromVector(np.concatenate([X.translation() + offset_W, velocity]))
-
-
-@dc.dataclass
-class ArmDiagram:
-    diagram: object
-    arm: object
-    sensor: MarkerSensor
-    tip: TipState
-    visualizer: object = None
-
-
-def MakeArmDiagram(arm: ArmParams, markers: MarkerParams, seed: int = 0,
-                   meshcat=None) -> ArmDiagram:
-    """The arm with sensors, ready to simulate (see the module docstring for ports)."""
-    builder = DiagramBuilder()
-    handles = AddPneumaticArm(builder, arm)
-    plant = handles.plant
-    bodies = [b.index() for b in handles.segments]
-    sensor = builder.AddSystem(MarkerSensor(arm, markers, bodies, seed))
-    sensor.set_name("markers")
-    builder.Connect(plant.get_body_poses_output_port(), sensor.get_input_port(0))
-    tip = builder.AddSystem(TipState(bodies[-1], [0.0, 0.0, -arm.segment_length]))
-    tip.set_name("tip_state")
-    builder.Connect(plant.get_body_poses_output_port(), tip.get_input_port(0))
-    builder.Connect(plant.get_body_spatial_velocities_output_port(), tip.get_input_port(1))
-    builder.ExportInput(handles.muscles.get_input_port(0), "duty")
-    builder.ExportInput(handles.muscles.get_input_port(2), "tip_force")
-    builder.ExportOutput(sensor.get_output_port(), "markers")
-    builder.ExportOutput(handles.muscles.get_output_port(1), "pressures")
-    builder.ExportOutput(tip.get_output_port(0), "tip_state")
-    builder.ExportOutput(tip.get_output_port(1), "tip_pose")
-    visualizer = (MeshcatVisualizer.AddToBuilder(builder, handles.scene_graph, meshcat)
-                  if meshcat is not None else None)
-    diagram = builder.Build()
-    diagram.set_name(f"{arm.name}_arm")
-    return ArmDiagram(diagram, handles, sensor, tip, visualizer)
 
 
 class ArmSimulation:
@@ -104,35 +30,39 @@ class ArmSimulation:
         markers: the marker sensor's layout and sampling.
         seed: seeds the marker noise.
         meshcat: optional Meshcat to draw into.
-        parts: optional prebuilt ArmDiagram whose first ports match
-            ``MakeArmDiagram``'s (the ball scene of ``plants.arm.ball_scene``).
+        station: optional prebuilt station of this arm without a controller
+            (the ball scene, say); ``markers``, ``seed`` and ``meshcat`` are then
+            the station's own.
     """
 
     def __init__(self, arm: ArmParams, markers: MarkerParams, seed: int = 0, meshcat=None,
-                 parts: ArmDiagram | None = None):
+                 station: ArmStation | None = None):
         self.arm = arm
-        self.parts = parts if parts is not None else MakeArmDiagram(arm, markers, seed, meshcat)
-        self.diagram = self.parts.diagram
+        self.station = station if station is not None else MakeArmStation(
+            ArmScenario(arm=arm.name, markers=markers, seed=seed), meshcat, arm=arm)
+        self.diagram = self.station.diagram
+        self._duty = self.diagram.GetInputPort("duty")
+        self._tip_force = self.diagram.GetInputPort("tip_force")
         self.simulator = Simulator(self.diagram)
         self.simulator.set_target_realtime_rate(0.0)
         self.context = self.simulator.get_mutable_context()
-        self.plant = self.parts.arm.plant
+        self.plant = self.station.arm.plant
         self.plant_context = self.plant.GetMyMutableContextFromRoot(self.context)
         low = arm.duty_range[0]
-        self.diagram.get_input_port(0).FixValue(self.context, np.full(len(arm.muscles), low))
-        self.diagram.get_input_port(1).FixValue(self.context, np.zeros(3))
+        self._duty.FixValue(self.context, np.full(len(arm.muscles), low))
+        self._tip_force.FixValue(self.context, np.zeros(3))
         self.simulator.Initialize()
 
     def outputs(self) -> dict:
-        return {
-            "markers": self.diagram.get_output_port(0).Eval(self.context).copy(),
-            "pressures": self.diagram.get_output_port(1).Eval(self.context).copy(),
-            "tip_state": self.diagram.get_output_port(2).Eval(self.context).copy(),
-            "tip_pose": self.diagram.get_output_port(3).Eval(self.context).copy(),
-        }
+        """The station's arm outputs now, by port name."""
+        return {name: self.output(name) for name in OUTPUTS}
+
+    def output(self, name: str) -> np.ndarray:
+        """A copy of the station's output port ``name`` now."""
+        return self.diagram.GetOutputPort(name).Eval(self.context).copy()
 
     def clipped_inputs(self) -> int:
-        muscles = self.parts.arm.muscles
+        muscles = self.station.arm.muscles
         return muscles.clipped_count(muscles.GetMyContextFromRoot(self.context))
 
     def run(self, inputs, rate_hz: float, tip_force=None) -> dict:
@@ -160,9 +90,9 @@ class ArmSimulation:
         rows = tqdm(inputs, desc=f"{self.arm.name} simulation", unit="sample", leave=False,
                     file=sys.stderr, disable=None if len(inputs) > 600 else True)
         for k, row in enumerate(rows):
-            self.diagram.get_input_port(0).FixValue(self.context, row)
+            self._duty.FixValue(self.context, row)
             if tip_force is not None:
-                self.diagram.get_input_port(1).FixValue(self.context, tip_force[k])
+                self._tip_force.FixValue(self.context, tip_force[k])
             self._advance(start + (k + 1) * period)
             out = self.outputs()
             records["time"].append(self.context.get_time())

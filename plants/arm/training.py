@@ -9,14 +9,11 @@ the excitation and the marker noise.
 
 import numpy as np
 
-from plants.arm.excitation import circle_inputs, gaussian_inputs, step_inputs
+from plants.arm.excitation import LEVELS, circle_inputs, gaussian_inputs, step_inputs
 from plants.arm.muscles import valve_pressure
 from plants.arm.params import ArmParams
 from plants.arm.sensors import MarkerParams
 from plants.arm.simulation import ArmSimulation
-
-LEVELS = ("duty", "pressure")
-
 
 def pressure_levels(arm: ArmParams):
     """s in [0, 1] -> the duty cycle whose steady valve pressure is s of the way to supply.

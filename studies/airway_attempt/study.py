@@ -16,7 +16,7 @@ from airway.sizing import coverage, nearest_size, tile_centers
 from airway.tissue import load_cadaver_set, load_mannequins, sample_cadaver
 from studies.airway_attempt.drawing import draw_state
 from studies.airway_attempt.params import Params
-from studies.parallel import process_map
+from plants.common.parallel import process_map
 from studies.plotting import new_figure, save, write_diagram
 from studies.report import ResultCollector, StudyResult
 

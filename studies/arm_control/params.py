@@ -6,7 +6,7 @@ from typing import Optional
 from controllers.koopman_lqr import KoopmanLqrParams, validate_lqr_params
 from plants.arm.sensors import MarkerParams
 from plants.common.validation import require_positive
-from studies.arm_training import StepTraining, validate_step_training
+from plants.arm.excitation import StepTraining, validate_step_training
 
 
 @dc.dataclass

@@ -5,7 +5,7 @@ from typing import Optional
 
 from plants.arm.sensors import MarkerParams
 from plants.common.validation import require_in_range, require_positive
-from studies.arm_training import StepTraining, validate_step_training
+from plants.arm.excitation import StepTraining, validate_step_training
 
 
 @dc.dataclass

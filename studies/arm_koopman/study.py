@@ -29,11 +29,11 @@ from controllers.koopman import (
     static_data,
     step_normalized_rms,
 )
+from plants.arm import data as arm_data
+from plants.arm.data import EpisodeJob
 from plants.arm.params import ARM_PARAMS_FILE, load_arm
 from plants.arm.sensors import tip_tangent_angle_deg
-from studies import episode_cache
 from studies.arm_koopman.params import Params
-from studies.episode_cache import EpisodeJob
 from studies.plotting import new_figure, save
 from studies.report import ResultCollector, StudyResult
 
@@ -81,7 +81,7 @@ def data_jobs(params: Params, seed: int) -> dict[str, list[EpisodeJob]]:
 def load_data(params: Params, seed: int) -> dict[str, list[dict]]:
     jobs = data_jobs(params, seed)
     flat = [j for group in jobs.values() for j in group]
-    records = iter(episode_cache.episodes(flat, desc=f"{NAME} data"))
+    records = iter(arm_data.episodes(flat, desc=f"{NAME} data"))
     return {role: [next(records) for _ in group] for role, group in jobs.items()}
 
 

@@ -17,7 +17,7 @@ from plants.arm.simulation import ArmSimulation, ArmSimulationError
 from studies import arm_control
 from studies.arm_control.study import robot1_controller
 from studies.catch_throw.params import Params
-from studies.parallel import process_map
+from plants.common.parallel import process_map
 from studies.plotting import new_figure, save
 from studies.report import ResultCollector, StudyResult
 

@@ -1,0 +1,46 @@
+"""The arm's tasks (Ch. 4, Sec. 4.3): closed loop, references, catching and throwing.
+
+- ``design_arm_controller``: Koopman-LQR (with its tip bowl) from training records;
+- ``ArmLoop``, ``LoopRecord``, ``LoopRun``, ``run_loop``, ``run_loops``: the
+  station in closed loop, one run or many in worker processes;
+- ``circle``, ``pointing``, ``moving_path``: tip references on the bowl;
+- catching: ``predict_pendulum``, ``intercept`` and the supervisor
+  ``run_catch`` (``CatchSettings``, ``CatchTrial`` -> ``CatchResult``);
+- throwing: ``flight_time``, ``landing_point``, the CasADi planner
+  ``plan_throw``, ``execute_throw`` and ``run_throw`` (``ThrowSettings``,
+  ``ThrowTrial`` -> ``ThrowResult``).
+"""
+
+from controllers.arm_tasks.catch import (
+    CatchResult,
+    CatchSettings,
+    CatchTrial,
+    intercept,
+    predict_pendulum,
+    run_catch,
+)
+from controllers.arm_tasks.design import design_arm_controller
+from controllers.arm_tasks.loop import ArmLoop, LoopRecord, LoopRun, run_loop, run_loops
+from controllers.arm_tasks.references import circle, moving_path, pointing
+from controllers.arm_tasks.throw import (
+    ThrowAttempt,
+    ThrowExecution,
+    ThrowPlan,
+    ThrowResult,
+    ThrowSettings,
+    ThrowTrial,
+    execute_throw,
+    flight_time,
+    landing_point,
+    plan_throw,
+    run_throw,
+)
+
+__all__ = [
+    "design_arm_controller",
+    "ArmLoop", "LoopRecord", "LoopRun", "run_loop", "run_loops",
+    "circle", "moving_path", "pointing",
+    "CatchResult", "CatchSettings", "CatchTrial", "intercept", "predict_pendulum", "run_catch",
+    "ThrowAttempt", "ThrowExecution", "ThrowPlan", "ThrowResult", "ThrowSettings", "ThrowTrial",
+    "execute_throw", "flight_time", "landing_point", "plan_throw", "run_throw",
+]

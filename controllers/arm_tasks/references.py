@@ -1,0 +1,67 @@
+"""Tip references for the arm tasks, placed on the arm's reachable surface (the design's bowl).
+
+Each returns a (T, 3) reference at ``rate_hz`` (m, world) and, where the
+task scores only part of it, a mask of the scored samples.
+"""
+
+import numpy as np
+
+
+def circle(bowl, radius: float, frequency_hz: float, rate_hz: float, hold_s: float = 2.0,
+           min_s: float = 5.0):
+    """A circle about the arm's axis at the bowl's height for ``radius``.
+
+    The reference holds the start point for ``hold_s``, then circles for one
+    revolution or ``min_s``, whichever is longer.
+
+    Returns:
+        (reference (T, 3), mask (T,) of the circling samples).
+    """
+    dt = 1.0 / rate_hz
+    length = max(1.0 / frequency_hz, min_s)
+    t = np.arange(int(round((hold_s + length) * rate_hz))) * dt
+    phase = 2 * np.pi * frequency_hz * np.clip(t - hold_s, 0.0, None)
+    ref = np.stack([radius * np.cos(phase), radius * np.sin(phase),
+                    np.full_like(t, bowl(radius))], axis=1)
+    return ref, t >= hold_s
+
+
+def pointing(bowl, seed: int, targets: int, hold_s: float, rate_hz: float,
+             radii_m=(0.05, 0.2)):
+    """Random static targets on the bowl, each held for ``hold_s``.
+
+    Returns:
+        (reference (T, 3), mask (T,) of each target's last second).
+    """
+    rng = np.random.default_rng(seed)
+    r = rng.uniform(*radii_m, targets)
+    angle = rng.uniform(0, 2 * np.pi, targets)
+    points = np.stack([r * np.cos(angle), r * np.sin(angle), bowl(r)], 1)
+    per = int(round(hold_s * rate_hz))
+    return np.repeat(points, per, axis=0), np.tile(np.arange(per) >= per - int(rate_hz),
+                                                   targets)
+
+
+def moving_path(bowl, seed: int, seconds: float, peak_speed_mps: float, rate_hz: float,
+                half_width_m: float = 0.18):
+    """A smooth random path on the bowl (a moved pole) with the given peak speed (m/s).
+
+    Two sums of three sines in x and y, scaled to ``half_width_m`` and then
+    slowed or sped in time until their peak speed is ``peak_speed_mps``.
+    """
+    rng = np.random.default_rng(seed)
+    dt = 1.0 / rate_hz
+    t = np.arange(int(round(seconds * rate_hz))) * dt
+    freqs = rng.uniform(0.15, 0.5, size=(2, 3))
+    phases = rng.uniform(0, 2 * np.pi, size=(2, 3))
+    amps = rng.uniform(0.5, 1.0, size=(2, 3))
+
+    def path(scale):
+        xy = (amps[..., None] * np.sin(2 * np.pi * scale * freqs[..., None] * t
+                                       + phases[..., None])).sum(axis=1).T
+        return half_width_m * xy / np.abs(xy).max()
+
+    xy = path(1.0)
+    speed = np.linalg.norm(np.diff(xy, axis=0), axis=1).max() / dt
+    xy = path(peak_speed_mps / speed)
+    return np.column_stack([xy, bowl(np.hypot(xy[:, 0], xy[:, 1]))])

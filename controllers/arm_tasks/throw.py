@@ -1,0 +1,333 @@
+"""Throwing with the Koopman model: ballistic landing and a CasADi plan of inputs and release.
+
+A ball released at p with velocity v flies ballistically (no drag) and lands
+on the plane z = z_land after the positive root t of
+
+    p_z + v_z t - g t^2 / 2 = z_land.
+
+``plan_throw`` chooses duty cycles u_0 ... u_{N-1} in the valves' range and a
+release step k over the lifted model z+ = A z + B u (x = C z), with the tip
+velocity estimated from the delay states, v_k = (tip(z_k) - tip(z_k, one
+sample back)) / dt, so that the flight from release lands on the bin. For
+each candidate release step, CasADi's Opti (IPOPT) minimises the input
+changes subject to the dynamics, the bounds and the landing constraint; the
+feasible plan of least cost wins.
+
+``execute_throw`` runs a plan open loop on the Drake arm holding the ball,
+and ``run_throw`` plans, executes and corrects the aim by the miss.
+"""
+
+import dataclasses as dc
+import time
+
+import numpy as np
+
+from plants.arm.ball import BallParams
+from plants.arm.simulation import ArmSimulation
+from plants.arm.station import ArmScenario, MakeArmStation, set_ball
+
+GRAVITY = 9.81
+
+
+def flight_time(position, velocity, z_land: float, gravity: float = GRAVITY) -> float:
+    """Time until a ball at ``position`` with ``velocity`` reaches height ``z_land`` falling.
+
+    Raises:
+        ValueError: if it never gets there (below the plane and not rising enough).
+    """
+    pz, vz = float(position[2]), float(velocity[2])
+    disc = vz**2 + 2 * gravity * (pz - z_land)
+    if disc < 0:
+        raise ValueError(f"the ball never reaches z = {z_land:g} m (it peaks below it)")
+    t = (vz + np.sqrt(disc)) / gravity
+    if t <= 0:
+        raise ValueError(f"the ball is already below z = {z_land:g} m and falling")
+    return float(t)
+
+
+def landing_point(position, velocity, z_land: float, gravity: float = GRAVITY) -> np.ndarray:
+    """Where the ballistic flight crosses z = z_land on the way down."""
+    t = flight_time(position, velocity, z_land, gravity)
+    p, v = np.asarray(position, float), np.asarray(velocity, float)
+    return p + v * t + np.array([0.0, 0.0, -0.5 * gravity * t**2])
+
+
+@dc.dataclass
+class ThrowPlan:
+    """A planned throw.
+
+    Attributes:
+        inputs: (N, p) duty cycles.
+        release_step: the input step after which the magnet lets go.
+        flight_s: planned flight time.
+        tip: (N + 1, 3) planned tip positions; tip_velocity at release.
+        cost: the objective; status: IPOPT's return status.
+        seconds: wall time of the whole search.
+        candidates: release steps tried, and which were feasible.
+    """
+
+    inputs: np.ndarray
+    release_step: int
+    flight_s: float
+    tip: np.ndarray
+    tip_velocity: np.ndarray
+    cost: float
+    status: str
+    seconds: float
+    candidates: dict
+
+
+def _tip(z, tip: slice, n: int, back: int = 0):
+    start = back * n
+    return z[start + tip.start:start + tip.stop]
+
+
+def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
+               release_steps=None, tip: slice | None = None, smooth: float = 1.0,
+               tolerance_m: float = 1e-3) -> ThrowPlan:
+    """Inputs and release step that land the ball on ``bin_xy`` (see the module docstring).
+
+    Args:
+        model: a KoopmanModel with at least one delay (for the velocity).
+        z0: the lifted state at the start.
+        bin_xy: the bin's centre (x, y), m.
+        z_land: the height of the bin's rim, m.
+        horizon: N input steps.
+        duty_range: [low, high].
+        release_steps: candidate release steps (default: every 3rd from N/3 to N).
+        tip: the state coordinates of the tip marker (default: the last three).
+        smooth: weight of the input-change penalty against the input deviation.
+        tolerance_m: the landing constraint is met within this.
+
+    Raises:
+        ValueError: if no candidate gives a feasible plan (the bin is out of reach).
+    """
+    import casadi as ca
+
+    if model.observables.delays < 1:
+        raise ValueError("the throw needs a model with at least one delay (the tip velocity)")
+    if horizon < 2:
+        raise ValueError(f"horizon must be >= 2 steps, got {horizon}")
+    n, p = model.state_dim, model.input_dim
+    tip = tip if tip is not None else slice(n - 3, n)
+    low, high = duty_range
+    mid = 0.5 * (low + high)
+    dt = model.dt
+    if release_steps is None:
+        release_steps = range(max(2, horizon // 3), horizon + 1, 3)
+    A, B = model.A, model.B
+    start = time.perf_counter()
+    best, tried = None, {}
+    for k in release_steps:
+        opti = ca.Opti()
+        U = opti.variable(k, p)
+        T = opti.variable()
+        z = ca.DM(np.asarray(z0, float))
+        cost = 0
+        previous = ca.DM(np.full(p, mid)).T
+        for i in range(k):
+            u = U[i, :]
+            z = ca.mtimes(ca.DM(A), z) + ca.mtimes(ca.DM(B), u.T)
+            cost += smooth * ca.sumsqr(u - previous) + 1e-3 * ca.sumsqr(u - mid)
+            previous = u
+        position = _tip(z, tip, n)
+        velocity = (position - _tip(z, tip, n, back=1)) / dt
+        landing = position + velocity * T
+        landing[2] = landing[2] - 0.5 * GRAVITY * T**2
+        opti.minimize(cost)
+        opti.subject_to(opti.bounded(low, ca.vec(U), high))
+        opti.subject_to(opti.bounded(0.02, T, 3.0))
+        opti.subject_to(landing[2] == z_land)
+        opti.subject_to(ca.sumsqr(landing[:2] - ca.DM(np.asarray(bin_xy, float))) <=
+                        tolerance_m**2)
+        opti.set_initial(U, mid)
+        opti.set_initial(T, 0.3)
+        opti.solver("ipopt", {"print_time": False}, {"print_level": 0, "max_iter": 300,
+                                                      "sb": "yes"})
+        try:
+            sol = opti.solve()
+            status = sol.stats()["return_status"]
+        except RuntimeError:
+            tried[int(k)] = False
+            continue
+        tried[int(k)] = True
+        value = float(sol.value(cost))
+        if best is None or value < best[0]:
+            inputs = np.atleast_2d(sol.value(U)).reshape(k, p)
+            best = (value, k, inputs, float(sol.value(T)), status)
+    if best is None:
+        raise ValueError(f"no feasible throw to bin {tuple(bin_xy)} within {horizon} steps "
+                         f"(release steps tried: {sorted(tried)}): out of reach")
+    value, k, inputs, flight, status = best
+    z = model.simulate(np.asarray(z0, float), inputs)
+    tips = z[:, tip]
+    velocity = (tips[-1] - z[-1][n + tip.start:n + tip.stop]) / dt
+    return ThrowPlan(inputs, int(k), flight, tips, velocity, value, status,
+                     time.perf_counter() - start, tried)
+
+
+@dc.dataclass
+class ThrowSettings:
+    """The bin and the planner (units in the names).
+
+    Attributes:
+        ball: the ball and the tip magnet (the string is not used).
+        bin_height_m: the rim's height (the mount is at z = 0).
+        bin_radius_m: a landing this close to the bin's centre is in.
+        horizon_steps: input steps of a plan.
+        max_corrections: re-plans after a miss.
+        settle_s: time at mid-range inputs before the throw.
+        hold_s: how long the last input is held after the release.
+    """
+
+    ball: BallParams = dc.field(default_factory=BallParams)
+    bin_height_m: float = -1.0
+    bin_radius_m: float = 0.05
+    horizon_steps: int = 36
+    max_corrections: int = 6
+    settle_s: float = 1.5
+    hold_s: float = 2.0
+
+
+@dc.dataclass
+class ThrowTrial:
+    """One throw: the arm, the Koopman model it plans on, the bin's centre (x, y), m."""
+
+    arm: object
+    markers: object
+    model: object
+    settings: ThrowSettings
+    bin_xy: np.ndarray
+    seed: int = 0
+    label: str = ""
+
+
+@dc.dataclass
+class ThrowExecution:
+    """A plan run on the Drake arm.
+
+    Attributes:
+        landing: where the ball crossed the rim's height (x, y), m; None if it never did.
+        tip: (N, 3) the tip during the plan.
+        ball: (K, 6) the ball's state from the release on.
+        release_velocity: the tip's velocity at the release (m/s).
+    """
+
+    landing: np.ndarray | None
+    tip: np.ndarray
+    ball: np.ndarray
+    release_velocity: np.ndarray
+
+
+@dc.dataclass
+class ThrowAttempt:
+    """One plan and its execution: planning time (s), IPOPT status, miss (m), paths."""
+
+    plan_s: float
+    status: str
+    error: float
+    planned_tip: np.ndarray | None = None
+    tip: np.ndarray | None = None
+    ball: np.ndarray | None = None
+
+
+@dc.dataclass
+class ThrowResult:
+    """The outcome of a throw with its corrections.
+
+    Attributes:
+        success: the last landing lies within the bin's radius.
+        reason: why not (empty on success).
+        attempts: every plan executed, in order.
+        iterations: corrections made.
+        plan: the last plan (None if none was feasible).
+    """
+
+    label: str
+    success: bool
+    reason: str
+    attempts: list[ThrowAttempt]
+    iterations: int
+    plan: ThrowPlan | None = None
+
+
+def _settle(sim: ArmSimulation, arm, rate: float, settle_s: float) -> dict:
+    mid = np.full(len(arm.muscles), np.mean(arm.duty_range))
+    return sim.run(np.tile(mid, (int(settle_s * rate), 1)), rate)
+
+
+def execute_throw(arm, markers, settings: ThrowSettings, plan: ThrowPlan, seed: int,
+                  rate: float = 60.0, meshcat=None) -> ThrowExecution:
+    """Runs ``plan`` open loop on the Drake arm holding the ball; returns where it came down."""
+    # The string is 10 m long from the mount: slack, so only the magnet holds the ball.
+    ball = dc.replace(settings.ball, string_length_cm=1000.0)
+    station = MakeArmStation(ArmScenario(arm=arm.name, markers=markers, seed=seed, ball=ball,
+                                         pivot_m=[0.0, 0.0, 0.0]), meshcat, arm=arm)
+    sim = ArmSimulation(arm, markers, seed, station=station)
+    release = sim.diagram.GetInputPort("release")
+    release.FixValue(sim.context, [0.0])
+    _settle(sim, arm, rate, settings.settle_s)
+    set_ball(station, sim.context, sim.output("tip_state")[:3])
+    sim.simulator.Initialize()
+    if meshcat is not None:
+        station.visualizer.StartRecording()
+    record = sim.run(plan.inputs, rate)
+    release.FixValue(sim.context, [1.0])
+    hold = np.tile(plan.inputs[-1], (int(settings.hold_s * rate), 1))
+    path = [sim.output("ball_state")]
+    for row in hold:
+        sim.run(row[None], rate)
+        path.append(sim.output("ball_state"))
+        if path[-1][2] < settings.bin_height_m:
+            break
+    if meshcat is not None:
+        station.visualizer.StopRecording()
+        station.visualizer.PublishRecording()
+    path = np.array(path)
+    landing = None
+    if path[-1, 2] < settings.bin_height_m:
+        a, b = path[-2], path[-1]
+        w = (a[2] - settings.bin_height_m) / (a[2] - b[2])
+        landing = (a + w * (b - a))[:2]
+    return ThrowExecution(landing, record["tip"], path, record["tip_velocity"][-1])
+
+
+def run_throw(trial: ThrowTrial) -> ThrowResult:
+    """Plan on the Koopman model, run on the Drake arm, correct the aim by the miss."""
+    s = trial.settings
+    rate = 1.0 / trial.model.dt
+    rest = _settle(ArmSimulation(trial.arm, trial.markers, trial.seed), trial.arm, rate,
+                   s.settle_s)["markers"]
+    d = trial.model.observables.delays
+    z0 = trial.model.observables.lift_history(rest[-(d + 1):])
+    aim = np.asarray(trial.bin_xy, float).copy()
+    attempts = []
+    previous = None
+    for iteration in range(s.max_corrections + 1):
+        try:
+            plan = plan_throw(trial.model, z0, aim, s.bin_height_m, s.horizon_steps,
+                              trial.arm.duty_range)
+        except ValueError as err:
+            return ThrowResult(trial.label, False, str(err), attempts, iteration)
+        result = execute_throw(trial.arm, trial.markers, s, plan, trial.seed, rate)
+        if result.landing is None:
+            attempts.append(ThrowAttempt(plan.seconds, plan.status, np.inf))
+            return ThrowResult(trial.label, False, "the ball never came down to the bin's rim",
+                               attempts, iteration)
+        miss = np.asarray(trial.bin_xy) - result.landing
+        attempts.append(ThrowAttempt(plan.seconds, plan.status, float(np.linalg.norm(miss)),
+                                     plan.tip, result.tip, result.ball))
+        if np.linalg.norm(miss) <= s.bin_radius_m:
+            return ThrowResult(trial.label, True, "", attempts, iteration, plan)
+        # Secant step: the landing moves by about ``gain`` times the aim's move.
+        if previous is not None:
+            moved = np.linalg.norm(result.landing - previous[1])
+            shifted = np.linalg.norm(aim - previous[0])
+            gain = float(np.clip(moved / shifted, 0.2, 1.0)) if shifted > 0 else 1.0
+        else:
+            gain = 1.0
+        previous = (aim.copy(), result.landing.copy())
+        aim = aim + miss / gain
+    return ThrowResult(trial.label, False, f"still {1000 * attempts[-1].error:.0f} mm off "
+                       f"after {s.max_corrections} corrections", attempts, s.max_corrections,
+                       plan)

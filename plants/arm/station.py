@@ -1,0 +1,268 @@
+"""The arm station: one builder for the arm, its sensors, an optional ball scene and controller.
+
+``ArmScenario`` (loaded from YAML by ``LoadArmScenario``) names the arm, its
+markers, its training, the controller's design parameters and, optionally, a
+ball on a pendulum string. ``MakeArmStation`` builds the diagram:
+
+- always: the plant and muscles (``AddPneumaticArm``), the marker sensor and
+  the tip's state; inputs ``duty`` (valve duty cycles) and ``tip_force`` (N,
+  world), outputs ``markers`` (m, world, flattened), ``pressures`` (Pa),
+  ``tip_state`` (position m, velocity m/s; world) and ``tip_pose`` (position,
+  quaternion w x y z);
+- with ``scenario.ball``: the ball (a free body), the tip magnet and the
+  string from ``scenario.pivot_m``; input ``release`` (> 0.5 lets go),
+  outputs ``ball_state`` (position, velocity), ``captured`` and ``gap`` (ball
+  centre to tip point, m);
+- with ``controller`` (any System with a ``markers`` input and a ``duty``
+  output, such as ``controllers.koopman_lqr.KoopmanLqrController``): the
+  markers feed it and its duty cycles drive the valves; ``duty`` becomes an
+  output and every other port of the controller is exported under its own
+  name (``reference``, ``u_static``, ...).
+
+``prebuild_callback(builder, station)`` runs just before ``Build`` so a caller
+can add and connect systems of its own (the pattern of the manipulation
+course's ``MakeHardwareStation``).
+"""
+
+import dataclasses as dc
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.common.yaml import yaml_load_typed
+from pydrake.geometry import MeshcatVisualizer
+from pydrake.math import RigidTransform
+from pydrake.multibody.math import SpatialVelocity
+from pydrake.systems.framework import DiagramBuilder, LeafSystem
+
+from controllers.koopman_lqr import KoopmanLqrParams, validate_lqr_params
+from plants.arm.ball import AddBall, BallParams, PendulumString, TipMagnet, validate_ball
+from plants.arm.excitation import StepTraining, validate_step_training
+from plants.arm.params import ARM_PARAMS_FILE, ArmParams, load_arm
+from plants.arm.plant import AddPneumaticArm, PneumaticArm
+from plants.arm.sensors import MarkerParams, MarkerSensor, marker_points
+from plants.common.validation import require_positive
+
+SCENARIOS_FILE = Path(__file__).parent / "scenarios.yaml"
+
+
+@dc.dataclass
+class ArmScenario:
+    """Everything one arm experiment needs (YAML).
+
+    Attributes:
+        arm: the arm's name in ``arms_file``.
+        arms_file: the arms' parameter file (None: ``plants/arm/arms.yaml``).
+        markers: the marker sensor.
+        rate_hz: the training and control rate.
+        training: the held random steps the controller learns from.
+        training_seeds: one training episode per seed.
+        controller: the Koopman-LQR design parameters.
+        ball: the ball, magnet and string (None: no ball).
+        pivot_m: the string's pivot (x, y, z), m, world; needed with ``ball``.
+        seed: the marker noise seed.
+    """
+
+    arm: str = "robot1"
+    arms_file: Optional[str] = None
+    markers: MarkerParams = dc.field(default_factory=MarkerParams)
+    rate_hz: float = 60.0
+    training: StepTraining = dc.field(default_factory=StepTraining)
+    training_seeds: list[int] = dc.field(default_factory=lambda: [0])
+    controller: KoopmanLqrParams = dc.field(default_factory=KoopmanLqrParams)
+    ball: Optional[BallParams] = None
+    pivot_m: Optional[list[float]] = None
+    seed: int = 0
+
+    def load_arm(self) -> ArmParams:
+        """The named arm's parameters, validated."""
+        return load_arm(self.arm, self.arms_file or ARM_PARAMS_FILE)
+
+
+def validate_scenario(s: ArmScenario, arm: ArmParams) -> None:
+    """Raises ValueError naming the scenario field that is out of its domain."""
+    require_positive("rate_hz", s.rate_hz)
+    validate_step_training(s.training)
+    validate_lqr_params(s.controller, "controller.")
+    if not s.training_seeds:
+        raise ValueError("training_seeds must list at least one seed, got []")
+    _validate_ball_scene(s, arm.time_step_ms * 1e-3)
+
+
+def _validate_ball_scene(s: ArmScenario, time_step_s: float) -> None:
+    if s.ball is None:
+        return
+    validate_ball(s.ball, time_step_s)
+    if s.pivot_m is None or len(s.pivot_m) != 3:
+        raise ValueError(f"pivot_m must be (x, y, z) in m when a ball is set, got {s.pivot_m}")
+
+
+def LoadArmScenario(name: str = "robot1", filename: str | Path | None = None) -> ArmScenario:
+    """The scenario ``name`` from a YAML file of named scenarios (default: scenarios.yaml)."""
+    path = Path(filename) if filename is not None else SCENARIOS_FILE
+    return yaml_load_typed(schema=ArmScenario, filename=str(path), child_name=name)
+
+
+class PointState(LeafSystem):
+    """Pose and velocity (world) of a point fixed in one body.
+
+    Input ports: ``body_poses`` and ``body_spatial_velocities`` (the plant's).
+    Output ports: ``state`` [position (3), velocity (3)] and ``pose``
+    [position (3), orientation quaternion w, x, y, z (4)].
+    """
+
+    def __init__(self, body_index, offset_B=(0.0, 0.0, 0.0)):
+        super().__init__()
+        self._body = int(body_index)
+        self._offset = np.asarray(offset_B, dtype=float)
+        self._poses = self.DeclareAbstractInputPort("body_poses",
+                                                    AbstractValue.Make([RigidTransform()]))
+        self._velocities = self.DeclareAbstractInputPort(
+            "body_spatial_velocities", AbstractValue.Make([SpatialVelocity()]))
+        self.DeclareVectorOutputPort("state", 6, self._calc_state)
+        self.DeclareVectorOutputPort("pose", 7, self._calc_pose)
+
+    def _calc_pose(self, context, output):
+        X = self._poses.Eval(context)[self._body]
+        position = X.translation() + X.rotation().multiply(self._offset)
+        output.SetFromVector(np.concatenate([position, X.rotation().ToQuaternion().wxyz()]))
+
+    def _calc_state(self, context, output):
+        X = self._poses.Eval(context)[self._body]
+        V = self._velocities.Eval(context)[self._body]
+        offset_W = X.rotation().multiply(self._offset)
+        velocity = V.translational() + np.cross(V.rotational(), offset_W)
+        output.SetFromVector(np.concatenate([X.translation() + offset_W, velocity]))
+
+
+@dc.dataclass
+class ArmStation:
+    """The built station and handles to its parts (ports in the module docstring).
+
+    Attributes:
+        diagram: the Diagram.
+        arm: the plant handles (``PneumaticArm``: plant, scene graph, muscles, ...).
+        sensor: the marker sensor.
+        tip: the tip's PointState.
+        visualizer: the MeshcatVisualizer, when a Meshcat was given.
+        ball: the ball's body, magnet, string: the ball scene's parts (else None).
+        controller: the controller system, when one was given.
+    """
+
+    diagram: object
+    arm: PneumaticArm
+    sensor: MarkerSensor
+    tip: PointState
+    visualizer: object = None
+    ball: object = None
+    magnet: TipMagnet | None = None
+    string: PendulumString | None = None
+    controller: object = None
+
+
+def MakeArmStation(scenario: ArmScenario, meshcat=None, *, arm: ArmParams | None = None,
+                   controller=None, prebuild_callback=None) -> ArmStation:
+    """Builds the station of ``scenario`` (see the module docstring).
+
+    Args:
+        scenario: the arm, markers, optional ball scene.
+        meshcat: optional Meshcat to draw into.
+        arm: the arm's parameters, overriding ``scenario.arm`` (a modified arm).
+        controller: optional System with input ``markers`` and output ``duty``.
+        prebuild_callback: optional ``f(builder, station)`` run before Build
+            (``station.diagram`` is None then).
+    """
+    arm = arm if arm is not None else scenario.load_arm()
+    dt = arm.time_step_ms * 1e-3
+    ball = scenario.ball
+    _validate_ball_scene(scenario, dt)
+    builder = DiagramBuilder()
+    if ball is None:
+        handles = AddPneumaticArm(builder, arm)
+    else:
+        handles = AddPneumaticArm(builder, arm, add_bodies=lambda plant: AddBall(plant, ball),
+                                  extra_force_inputs=2)
+    plant = handles.plant
+    bodies = [b.index() for b in handles.segments]
+    tip_offset = [0.0, 0.0, -arm.segment_length]
+    sensor = builder.AddSystem(MarkerSensor(arm, scenario.markers, bodies, scenario.seed))
+    sensor.set_name("markers")
+    tip = builder.AddSystem(PointState(bodies[-1], tip_offset))
+    tip.set_name("tip_state")
+    station = ArmStation(None, handles, sensor, tip)
+    observers = [sensor, tip]
+    if ball is not None:
+        body = handles.extras
+        magnet = builder.AddSystem(TipMagnet(ball, bodies[-1], tip_offset, body.index(), dt))
+        magnet.set_name("tip_magnet")
+        string = builder.AddSystem(PendulumString(ball, scenario.pivot_m, body.index(), dt))
+        string.set_name("pendulum_string")
+        ball_state = builder.AddSystem(PointState(body.index()))
+        ball_state.set_name("ball_state")
+        observers += [magnet, string, ball_state]
+        builder.Connect(magnet.GetOutputPort("spatial_forces"), handles.force_inputs[0])
+        builder.Connect(string.GetOutputPort("spatial_forces"), handles.force_inputs[1])
+        builder.Connect(magnet.GetOutputPort("captured"), string.GetInputPort("cut"))
+        station.ball, station.magnet, station.string = body, magnet, string
+    for system in observers:
+        builder.Connect(plant.get_body_poses_output_port(), system.GetInputPort("body_poses"))
+        if system.HasInputPort("body_spatial_velocities"):
+            builder.Connect(plant.get_body_spatial_velocities_output_port(),
+                            system.GetInputPort("body_spatial_velocities"))
+    duty = handles.muscles.GetInputPort("duty")
+    if controller is None:
+        builder.ExportInput(duty, "duty")
+    else:
+        _connect_controller(builder, controller, sensor, duty, arm, scenario.markers)
+        station.controller = controller
+    builder.ExportInput(handles.muscles.GetInputPort("tip_force"), "tip_force")
+    builder.ExportOutput(sensor.GetOutputPort("markers"), "markers")
+    builder.ExportOutput(handles.muscles.GetOutputPort("pressures"), "pressures")
+    builder.ExportOutput(tip.GetOutputPort("state"), "tip_state")
+    builder.ExportOutput(tip.GetOutputPort("pose"), "tip_pose")
+    if ball is not None:
+        builder.ExportInput(station.magnet.GetInputPort("release"), "release")
+        builder.ExportOutput(ball_state.GetOutputPort("state"), "ball_state")
+        builder.ExportOutput(station.magnet.GetOutputPort("captured"), "captured")
+        builder.ExportOutput(station.magnet.GetOutputPort("gap"), "gap")
+    if meshcat is not None:
+        station.visualizer = MeshcatVisualizer.AddToBuilder(builder, handles.scene_graph,
+                                                            meshcat)
+    if prebuild_callback is not None:
+        prebuild_callback(builder, station)
+    station.diagram = builder.Build()
+    station.diagram.set_name(f"{arm.name}_station")
+    return station
+
+
+def _connect_controller(builder, controller, sensor, duty, arm, markers) -> None:
+    measured = controller.GetInputPort("markers")
+    if measured.size() != 3 * len(marker_points(arm, markers)):
+        raise ValueError(f"the controller takes {measured.size()} marker coordinates but the "
+                         f"arm's markers give {3 * len(marker_points(arm, markers))}")
+    command = controller.GetOutputPort("duty")
+    if command.size() != len(arm.muscles):
+        raise ValueError(f"the controller gives {command.size()} duty cycles but the arm has "
+                         f"{len(arm.muscles)} muscles")
+    builder.AddSystem(controller)
+    builder.Connect(sensor.GetOutputPort("markers"), measured)
+    builder.Connect(command, duty)
+    for i in range(controller.num_input_ports()):
+        port = controller.get_input_port(i)
+        if port.get_name() != "markers":
+            builder.ExportInput(port, port.get_name())
+    for i in range(controller.num_output_ports()):
+        port = controller.get_output_port(i)
+        builder.ExportOutput(port, port.get_name())
+
+
+def set_ball(station: ArmStation, root_context, position, velocity=(0.0, 0.0, 0.0)) -> None:
+    """Places the ball (a free body) at ``position`` (m) with ``velocity`` (m/s), world."""
+    if station.ball is None:
+        raise ValueError("set_ball needs a station built with a ball (scenario.ball)")
+    plant = station.arm.plant
+    context = plant.GetMyMutableContextFromRoot(root_context)
+    plant.SetFreeBodyPose(context, station.ball, RigidTransform(np.asarray(position, float)))
+    plant.SetFreeBodySpatialVelocity(context, station.ball,
+                                     SpatialVelocity(np.zeros(3), np.asarray(velocity, float)))
