@@ -277,7 +277,7 @@ def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
 
 @bench_entry("koopman_lqr")
 def _koopman_lqr(params: Params, quick: bool) -> dict[str, Metric]:
-    from controllers.arm_loop import ClosedLoopSimulation
+    from controllers.arm_tasks import ArmLoop
     from controllers.koopman import from_arm_record
     from controllers.koopman_lqr import KoopmanLqrController, KoopmanLqrParams, design_koopman_lqr
     from plants.arm.params import load_arm
@@ -290,8 +290,8 @@ def _koopman_lqr(params: Params, quick: bool) -> dict[str, Metric]:
     design = design_koopman_lqr([from_arm_record(record)], KoopmanLqrParams(), 1 / 60)
     controller = KoopmanLqrController(design)
     context = controller.CreateDefaultContext()
-    controller.get_input_port(0).FixValue(context, record["markers"][-1])
-    controller.get_input_port(1).FixValue(context, [0.1, 0.0, -0.43])
+    controller.GetInputPort("markers").FixValue(context, record["markers"][-1])
+    controller.GetInputPort("reference").FixValue(context, [0.1, 0.0, -0.43])
     updates = 200 if quick else 2000
 
     def run_updates():
@@ -300,7 +300,7 @@ def _koopman_lqr(params: Params, quick: bool) -> dict[str, Metric]:
 
     seconds = best_time(run_updates, 1 if quick else params.repeats)
     hold_s = 1.0 if quick else 5.0
-    sim = ClosedLoopSimulation(arm, markers, design)
+    sim = ArmLoop(arm, markers, design)
     start = time.perf_counter()
     sim.run(np.tile([0.1, 0.0, -0.43], (int(hold_s * 60), 1)))
     wall = time.perf_counter() - start
@@ -318,8 +318,8 @@ def _koopman_lqr(params: Params, quick: bool) -> dict[str, Metric]:
 
 @bench_entry("throw_plan")
 def _throw_plan(params: Params, quick: bool) -> dict[str, Metric]:
+    from controllers.arm_tasks import plan_throw
     from controllers.koopman import KoopmanModel, Observables
-    from controllers.throw import plan_throw
 
     # The tip of a lightly damped arm-like model, driven by two antagonistic inputs.
     eye, zero = np.eye(3), np.zeros((3, 3))

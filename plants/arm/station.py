@@ -22,6 +22,10 @@ ball on a pendulum string. ``MakeArmStation`` builds the diagram:
 ``prebuild_callback(builder, station)`` runs just before ``Build`` so a caller
 can add and connect systems of its own (the pattern of the manipulation
 course's ``MakeHardwareStation``).
+
+For replays, ``SetArmCamera`` points a Meshcat camera at the hanging arm and
+``DrawPath`` / ``DrawPoint`` draw a reference, a ball's path or a target
+beside it.
 """
 
 import dataclasses as dc
@@ -31,7 +35,7 @@ from typing import Optional
 import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.common.yaml import yaml_load_typed
-from pydrake.geometry import MeshcatVisualizer
+from pydrake.geometry import MeshcatVisualizer, Rgba, Sphere
 from pydrake.math import RigidTransform
 from pydrake.multibody.math import SpatialVelocity
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
@@ -266,3 +270,25 @@ def set_ball(station: ArmStation, root_context, position, velocity=(0.0, 0.0, 0.
     plant.SetFreeBodyPose(context, station.ball, RigidTransform(np.asarray(position, float)))
     plant.SetFreeBodySpatialVelocity(context, station.ball,
                                      SpatialVelocity(np.zeros(3), np.asarray(velocity, float)))
+
+
+def SetArmCamera(meshcat, arm: ArmParams) -> None:
+    """Points the Meshcat camera at the arm's middle from 2.5 arm lengths away, a little above."""
+    L = arm.length
+    meshcat.SetCameraPose(camera_in_world=np.array([1.8 * L, -1.6 * L, 0.3 * L]),
+                          target_in_world=np.array([0.0, 0.0, -0.6 * L]))
+
+
+def DrawPath(meshcat, name: str, points, rgba=(0.1, 0.3, 0.9, 1.0), line_width: float = 3.0):
+    """Draws ``points`` (N, 3), m, world, as a polyline at ``/paths/<name>``."""
+    vertices = np.asarray(points, dtype=float)
+    if vertices.ndim != 2 or vertices.shape[1] != 3 or len(vertices) < 2:
+        raise ValueError(f"points must be an (N >= 2, 3) array, got shape {vertices.shape}")
+    meshcat.SetLine(f"/paths/{name}", np.asfortranarray(vertices.T), line_width, Rgba(*rgba))
+
+
+def DrawPoint(meshcat, name: str, position, radius_m: float = 0.015,
+              rgba=(0.9, 0.2, 0.1, 0.8)) -> None:
+    """Draws a sphere of ``radius_m`` at ``position`` (m, world) at ``/targets/<name>``."""
+    meshcat.SetObject(f"/targets/{name}", Sphere(radius_m), Rgba(*rgba))
+    meshcat.SetTransform(f"/targets/{name}", RigidTransform(np.asarray(position, float)))

@@ -15,6 +15,7 @@ from plants.arm.params import ArmParams
 from plants.arm.sensors import MarkerParams
 from plants.arm.simulation import ArmSimulation
 
+
 def pressure_levels(arm: ArmParams):
     """s in [0, 1] -> the duty cycle whose steady valve pressure is s of the way to supply.
 

@@ -4,9 +4,9 @@ import dataclasses as dc
 from typing import Optional
 
 from controllers.koopman_lqr import KoopmanLqrParams, validate_lqr_params
+from plants.arm.excitation import StepTraining, validate_step_training
 from plants.arm.sensors import MarkerParams
 from plants.common.validation import require_positive
-from plants.arm.excitation import StepTraining, validate_step_training
 
 
 @dc.dataclass

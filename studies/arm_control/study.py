@@ -8,31 +8,26 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from controllers.arm_loop import ClosedLoopSimulation
-from controllers.koopman import Observables, from_arm_record, split_samples, static_data
-from controllers.koopman_lqr import Bowl, design_koopman_lqr
+from controllers.arm_tasks import (
+    ArmLoop,
+    LoopRun,
+    circle,
+    design_arm_controller,
+    moving_path,
+    pointing,
+    run_loops,
+)
 from controllers.linearized_lqr import LinearizedLqr, linearize_arm
+from plants.arm.data import EpisodeJob, episodes
 from plants.arm.params import ARM_PARAMS_FILE, load_arm
 from plants.arm.sensors import tip_tangent_angle_deg
-from studies import episode_cache
+from plants.arm.station import DrawPath, SetArmCamera
 from studies.arm_control.params import Params
-from studies.closed_loop_runs import LoopRun, run_all
-from studies.episode_cache import EpisodeJob
 from studies.plotting import new_figure, save, write_diagram
 from studies.report import ResultCollector, StudyResult
 
 NAME = "arm-control"
 TITLE = "Koopman-LQR with the static Koopman pregain on the soft arms (Ch. 4)"
-
-
-def robot1_controller(params: Params, quick: bool, seed: int):
-    """Robot 1, its markers, the dissertation-form design and the bowl, from the study's data.
-
-    For studies that build on this one (catch and throw); the data come from the cache.
-    """
-    state = _Run(dc.replace(params, robot2=False), quick, seed, Path("."))
-    return (state.arms["robot1"], state.markers["robot1"],
-            state.design("robot1", state.p.dissertation), state.bowls["robot1"])
 
 
 def shrink(params: Params, quick: bool) -> Params:
@@ -48,6 +43,15 @@ def shrink(params: Params, quick: bool) -> Params:
         circle_hold_s=1.0, baseline_frequencies_hz=[1.1], pointing_targets=2,
         pointing_hold_s=2.0, sweep_delays=[0, 2], sweep_minutes=[0.4, 0.8],
         disturbance_gap_s=1.5, moving_duration_s=3.0)
+
+
+def _worst(values) -> tuple[float | None, str]:
+    """(largest value, "") or, when any run diverged (NaN), (None, a note saying how many)."""
+    values = np.asarray(list(values), dtype=float)
+    diverged = int(np.isnan(values).sum())
+    if diverged:
+        return None, f"; {diverged} of {len(values)} runs diverged: no worst case"
+    return float(values.max()), ""
 
 
 class _Run(ResultCollector):
@@ -69,34 +73,24 @@ class _Run(ResultCollector):
         if p.robot2:
             jobs.append(EpisodeJob(self.arms["robot2"], p.robot2_markers, "steps",
                                    int(seeds[7]), options))
-        records = episode_cache.episodes(jobs, desc=f"{NAME} training data")
-        self.train = {"robot1": [from_arm_record(r, name=f"robot1[{i}]")
-                                 for i, r in enumerate(records[:p.robot1_training_episodes])]}
+        records = episodes(jobs, desc=f"{NAME} training data")
+        self.records = {"robot1": records[:p.robot1_training_episodes]}
         if p.robot2:
-            self.train["robot2"] = [from_arm_record(records[-1], name="robot2")]
-        self.bowls = {name: self._bowl(name) for name in self.train}
+            self.records["robot2"] = records[p.robot1_training_episodes:]
+        self.bowls = {}
         self.rng = np.random.default_rng(seed)
 
     # Helpers ----------------------------------------------------------
-    def _episodes(self, arm_name, minutes):
-        return split_samples(self.train[arm_name], int(round(minutes * 60 * self.p.rate_hz)),
-                             self.p.improved.delays + 12)
-
-    def _bowl(self, name):
-        tips = static_data(self.train[name], Observables(0, 1))[0][:, -3:]
-        return Bowl.fit(tips, self.arms[name].length)
-
     def design(self, arm_name, lqr_params):
-        return design_koopman_lqr(self._episodes(arm_name, lqr_params.training_minutes),
-                                  lqr_params, self.dt)
+        """A design from the arm's training records; its bowl places the arm's references."""
+        design = design_arm_controller(self.arms[arm_name], self.records[arm_name], lqr_params,
+                                       self.p.rate_hz)
+        self.bowls.setdefault(arm_name, design.bowl)
+        return design
 
     def circle(self, arm_name, radius, frequency):
-        hold, length = self.p.circle_hold_s, max(1.0 / frequency, self.p.circle_min_s)
-        t = np.arange(int(round((hold + length) * self.p.rate_hz))) * self.dt
-        phase = 2 * np.pi * frequency * np.clip(t - hold, 0.0, None)
-        ref = np.stack([radius * np.cos(phase), radius * np.sin(phase),
-                        np.full_like(t, self.bowls[arm_name](radius))], axis=1)
-        return ref, t >= hold
+        return circle(self.bowls[arm_name], radius, frequency, self.p.rate_hz,
+                      self.p.circle_hold_s, self.p.circle_min_s)
 
     def job(self, arm_name, design, reference, force=None, label=""):
         return LoopRun(self.arms[arm_name], self.markers[arm_name], design, reference, force,
@@ -104,9 +98,9 @@ class _Run(ResultCollector):
 
     @staticmethod
     def rms(record, reference, mask):
-        if record["diverged"]:
+        if record.diverged:
             return float("nan")
-        e = np.linalg.norm(record["tip"][mask] - reference[mask], axis=1)
+        e = np.linalg.norm(record.tip[mask] - reference[mask], axis=1)
         return float(np.sqrt(np.mean(e**2)))
 
     # Parts --------------------------------------------------------------
@@ -134,7 +128,7 @@ class _Run(ResultCollector):
         refs = [self.circle("robot1", R / 1000, f) for R, f in cells]
         jobs = [self.job("robot1", d, ref) for d in (self.d_diss, self.d_best)
                 for ref, _ in refs]
-        records = run_all(jobs, desc="circle grid")
+        records = run_loops(jobs, desc="circle grid")
         n = len(cells)
         self.grid = {}
         for name, recs in (("dissertation", records[:n]), ("improved", records[n:])):
@@ -150,22 +144,26 @@ class _Run(ResultCollector):
         p = self.p
         table = self.grid["dissertation"]
         pct = {k: 100 * v["rms"] / (k[0] / 1000) for k, v in table.items()}
-        self.metric("circle_rms_pct_radius_max", float(np.nanmax(list(pct.values()))), "%",
+        worst, diverged = _worst(pct.values())
+        self.metric("circle_rms_pct_radius_max", worst, "%",
                     "worst RMS tip error over the circle grid, % of the radius",
-                    "the dissertation's controller: tiled z_ref, Q on every lifted entry")
+                    "the dissertation's controller: tiled z_ref, Q on every lifted entry"
+                    + diverged)
         self.metric("circle_rms_mm", {f"{R:g}mm_{f:g}Hz": round(1000 * v["rms"], 2)
                                       for (R, f), v in table.items()}, "mm",
                     "RMS 3-D tip error per radius and frequency", "dissertation's controller")
         best = {k: 100 * v["rms"] / (k[0] / 1000) for k, v in self.grid["improved"].items()}
-        self.metric("improved_circle_rms_pct_radius_max", float(np.nanmax(list(best.values()))),
+        worst, diverged = _worst(best.values())
+        self.metric("improved_circle_rms_pct_radius_max", worst,
                     "%", "worst RMS error, % of the radius, with the reference history and Q on "
                     "the tip",
-                    "beyond the dissertation: z_ref holds the reference's own recent history")
+                    "beyond the dissertation: z_ref holds the reference's own recent history"
+                    + diverged)
         fastest = table[(max(p.circle_radii_mm), max(p.circle_frequencies_hz))]
         rec, mask = fastest["record"], fastest["mask"]
-        if not rec["diverged"]:
-            speed = np.linalg.norm(rec["tip_velocity"][mask], axis=1)
-            accel = np.linalg.norm(np.diff(rec["tip_velocity"][mask], axis=0), axis=1) / self.dt
+        if not rec.diverged:
+            speed = np.linalg.norm(rec.tip_velocity[mask], axis=1)
+            accel = np.linalg.norm(np.diff(rec.tip_velocity[mask], axis=0), axis=1) / self.dt
             arm = self.arms["robot1"]
             self.metric("peak_tip_speed_mps", float(speed.max()), "m/s",
                         "peak tip speed, fastest and largest circle", "true tip velocity")
@@ -174,15 +172,16 @@ class _Run(ResultCollector):
                         "difference of the tip velocity at 60 Hz")
             self.metric("speed_to_length_per_s", float(speed.max() / arm.length), "1/s",
                         "peak tip speed over the arm length", f"L = {arm.length:g} m")
-        angles = [(tip_tangent_angle_deg(v["record"]["markers"][v["mask"]]).max()
-                   if not v["record"]["diverged"] else np.nan) for v in table.values()]
-        self.metric("max_curvature_closed_loop_deg", float(np.nanmax(angles)), "deg",
-                    "largest tip angle over the grid", "from the last two markers")
+        angles = [(tip_tangent_angle_deg(v["record"].markers[v["mask"]]).max()
+                   if not v["record"].diverged else np.nan) for v in table.values()]
+        worst, diverged = _worst(angles)
+        self.metric("max_curvature_closed_loop_deg", worst, "deg",
+                    "largest tip angle over the grid", "from the last two markers" + diverged)
         shares = []
         for f in p.circle_frequencies_hz:
-            dyn = [np.sqrt(np.mean(table[(R, f)]["record"]["u_dynamic"][table[(R, f)]["mask"]]
+            dyn = [np.sqrt(np.mean(table[(R, f)]["record"].u_dynamic[table[(R, f)]["mask"]]
                                    ** 2)) for R in p.circle_radii_mm
-                   if not table[(R, f)]["record"]["diverged"]]
+                   if not table[(R, f)]["record"].diverged]
             shares.append(float(np.mean(dyn)) if dyn else np.nan)
         self.shares = shares
         rises = bool(len(shares) > 1 and shares[-1] > shares[0]
@@ -200,14 +199,14 @@ class _Run(ResultCollector):
             for f in p.circle_frequencies_hz:
                 v = self.grid["dissertation"][(R, f)]
                 rec = v["record"]
-                if rec["diverged"]:
+                if rec.diverged:
                     continue
                 t = t0 + np.arange(len(v["ref"])) * self.dt
                 axes[i, 0].plot(t, 1000 * v["ref"][:, 0], color="tab:blue", lw=0.8)
-                axes[i, 0].plot(t, 1000 * rec["tip"][:, 0], color="tab:red", lw=0.8)
-                axes[i, 1].plot(t, rec["duty"][:, 0], color="tab:blue", lw=0.7)
-                axes[i, 1].plot(t, rec["u_static"][:, 0], color="goldenrod", lw=0.7)
-                axes[i, 1].plot(t, 0.575 + rec["u_dynamic"][:, 0], color="tab:red", lw=0.7)
+                axes[i, 0].plot(t, 1000 * rec.tip[:, 0], color="tab:red", lw=0.8)
+                axes[i, 1].plot(t, rec.duty[:, 0], color="tab:blue", lw=0.7)
+                axes[i, 1].plot(t, rec.u_static[:, 0], color="goldenrod", lw=0.7)
+                axes[i, 1].plot(t, 0.575 + rec.u_dynamic[:, 0], color="tab:red", lw=0.7)
                 t0 = t[-1] + 0.5
             axes[i, 0].set_ylabel(f"R = {R:g} mm\ntip x (mm)")
             axes[i, 1].set_ylabel("muscle 1 input")
@@ -237,14 +236,8 @@ class _Run(ResultCollector):
     def pointing(self, arm_name="robot1"):
         """Static targets across the workspace, each held; the reference for steady errors."""
         p = self.p
-        rng = np.random.default_rng(self.seed + 11)
-        r = rng.uniform(0.05, 0.2, p.pointing_targets)
-        angle = rng.uniform(0, 2 * np.pi, p.pointing_targets)
-        targets = np.stack([r * np.cos(angle), r * np.sin(angle), self.bowls[arm_name](r)], 1)
-        per = int(round(p.pointing_hold_s * p.rate_hz))
-        ref = np.repeat(targets, per, axis=0)
-        last = np.tile(np.arange(per) >= per - int(p.rate_hz), p.pointing_targets)
-        return ref, last
+        return pointing(self.bowls[arm_name], self.seed + 11, p.pointing_targets,
+                        p.pointing_hold_s, p.rate_hz)
 
     def pointing_error(self, record, ref, last):
         """(mean steady tip error (m), worst jitter (m), held) over the held targets.
@@ -253,9 +246,9 @@ class _Run(ResultCollector):
         second of a target; the loop holds the arm when it stays below
         ``hold_jitter_mm`` at every target.
         """
-        if record["diverged"]:
+        if record.diverged:
             return float("nan"), float("nan"), False
-        tips = record["tip"][last].reshape(self.p.pointing_targets, -1, 3)
+        tips = record.tip[last].reshape(self.p.pointing_targets, -1, 3)
         error = np.linalg.norm(tips - ref[last].reshape(tips.shape), axis=2).mean()
         jitter = np.sqrt(((tips - tips.mean(axis=1, keepdims=True)) ** 2).sum(axis=2).mean(
             axis=1)).max()
@@ -270,7 +263,7 @@ class _Run(ResultCollector):
         circles = [self.circle("robot1", R / 1000, f) for R, f in cells]
         jobs = [self.job("robot1", d, ref) for d in designs.values()]
         jobs += [self.job("robot1", d, c) for d in list(designs.values())[2:] for c, _ in circles]
-        records = run_all(jobs, desc="baselines")
+        records = run_loops(jobs, desc="baselines")
         steady = {name: self.pointing_error(rec, ref, last)[0]
                   for name, rec in zip(designs, records)}
         self.metric("pregain_steady_state_improvement",
@@ -321,8 +314,8 @@ class _Run(ResultCollector):
             except ValueError:
                 designs.append(None)
                 ok.append(False)
-        records = run_all([self.job("robot1", d, ref) for d in designs if d is not None],
-                          desc="delays x minutes")
+        records = run_loops([self.job("robot1", d, ref) for d in designs if d is not None],
+                            desc="delays x minutes")
         it = iter(records)
         result = {}
         for (d, m), good in zip(combos, ok):
@@ -372,10 +365,10 @@ class _Run(ResultCollector):
         for radius in (0.12, 0.2):
             target = np.array([radius, 0.0, float(self.bowls["robot1"](radius))])
             rec = ctrl.hold(arm, target, 2.0 if self.quick else 4.0)
-            if rec["diverged"]:
+            if rec.diverged:
                 results.append((radius, False, np.nan))
                 continue
-            last = rec["tip"][-int(self.p.rate_hz):]
+            last = rec.tip[-int(self.p.rate_hz):]
             still = np.linalg.norm(np.diff(last, axis=0), axis=1).max() / self.dt < 0.05
             results.append((radius, bool(still), float(np.linalg.norm(last[-1] - target))))
         self.metric("linearization_lqr_stable", all(ok for _, ok, _ in results), "",
@@ -399,13 +392,13 @@ class _Run(ResultCollector):
         span = max(1, int(round(width * p.rate_hz)))
         for s, direction in zip(starts, directions):
             force[s:s + span] = p.disturbance_force_n * direction
-        (rec,) = run_all([self.job("robot1", self.d_diss, ref, force)], workers=1,
-                         desc="disturbance")
-        if rec["diverged"]:
+        (rec,) = run_loops([self.job("robot1", self.d_diss, ref, force)], workers=1,
+                           desc="disturbance")
+        if rec.diverged:
             self.metric("disturbance_recovery_s", None, "s", "recovery after tip impulses",
-                        rec["diverged"])
+                        rec.error)
             return
-        error = np.linalg.norm(rec["tip"] - ref, axis=1)
+        error = np.linalg.norm(rec.tip - ref, axis=1)
         tol = p.recovery_tolerance_mm / 1000
         recovery, dyn, stat = [], [], []
         for s in starts:
@@ -413,8 +406,8 @@ class _Run(ResultCollector):
             window = slice(end, min(T, end + int(round(gap * p.rate_hz)) - span))
             outside = np.nonzero(error[window] > tol)[0]
             recovery.append((outside[-1] + 1 if outside.size else 0) * self.dt)
-            dyn.append(np.sqrt(np.mean(rec["u_dynamic"][window] ** 2)))
-            stat.append(np.sqrt(np.mean((rec["u_static"][window] - rec["u_static"][0]) ** 2)))
+            dyn.append(np.sqrt(np.mean(rec.u_dynamic[window] ** 2)))
+            stat.append(np.sqrt(np.mean((rec.u_static[window] - rec.u_static[0]) ** 2)))
         self.metric("disturbance_recovery_s", float(np.mean(recovery)), "s",
                     f"time after each {p.disturbance_force_n:g} N, {width:g} s tip impulse until "
                     f"the tip stays within {p.recovery_tolerance_mm:g} mm",
@@ -429,8 +422,8 @@ class _Run(ResultCollector):
         axes[0, 0].set_ylabel("tip error (mm)")
         for s in starts:
             axes[0, 0].axvline(s * self.dt, color="tab:red", lw=0.6)
-        axes[1, 0].plot(t, rec["u_static"][:, 0], color="goldenrod", label="static")
-        axes[1, 0].plot(t, rec["u_dynamic"][:, 0], color="tab:red", label="dynamic")
+        axes[1, 0].plot(t, rec.u_static[:, 0], color="goldenrod", label="static")
+        axes[1, 0].plot(t, rec.u_dynamic[:, 0], color="tab:red", label="dynamic")
         axes[1, 0].set_ylabel("muscle 1 input")
         axes[1, 0].set_xlabel("time (s)")
         axes[1, 0].legend(fontsize=7)
@@ -440,23 +433,8 @@ class _Run(ResultCollector):
 
     def moving_path(self, arm_name, seconds):
         """A smooth random path through the workspace with the set peak speed (a moved pole)."""
-        p = self.p
-        rng = np.random.default_rng(self.seed + 23)
-        t = np.arange(int(round(seconds * p.rate_hz))) * self.dt
-        freqs = rng.uniform(0.15, 0.5, size=(2, 3))
-        phases = rng.uniform(0, 2 * np.pi, size=(2, 3))
-        amps = rng.uniform(0.5, 1.0, size=(2, 3))
-
-        def path(scale):
-            xy = (amps[..., None] * np.sin(2 * np.pi * scale * freqs[..., None] * t
-                                           + phases[..., None])).sum(axis=1).T
-            return 0.18 * xy / np.abs(xy).max()
-
-        xy = path(1.0)
-        speed = np.linalg.norm(np.diff(xy, axis=0), axis=1).max() / self.dt
-        xy = path(p.moving_speed_mps / speed)
-        z = self.bowls[arm_name](np.hypot(xy[:, 0], xy[:, 1]))
-        return np.column_stack([xy, z])
+        return moving_path(self.bowls[arm_name], self.seed + 23, seconds,
+                           self.p.moving_speed_mps, self.p.rate_hz)
 
     def moving(self):
         """Fig. 4.10: a pole tip moved through the workspace; time within contact."""
@@ -468,16 +446,16 @@ class _Run(ResultCollector):
             names.append("robot2")
             jobs.append(self.job("robot2", self.d_r2, self.moving_path("robot2",
                                                                        p.moving_duration_s)))
-        records = run_all(jobs, desc="moving target")
+        records = run_loops(jobs, desc="moving target")
         fig, axes = new_figure(ncols=len(names), width=4.5, height=4.5)
         for ax, name, job, rec in zip(axes[0], names, jobs, records):
             key = ("" if name == "robot1" else "r2_") + "moving_target_contact_fraction"
-            if rec["diverged"]:
+            if rec.diverged:
                 self.metric(key, None, "", f"{name}: share of time within contact",
-                            rec["diverged"])
+                            rec.error)
                 continue
             skip = int(p.rate_hz)
-            error = np.linalg.norm(rec["tip"][skip:] - job.reference[skip:], axis=1)
+            error = np.linalg.norm(rec.tip[skip:] - job.reference[skip:], axis=1)
             speed = np.linalg.norm(np.diff(job.reference, axis=0), axis=1) / self.dt
             self.metric(key, float(np.mean(error < p.contact_radius_mm / 1000)), "",
                         f"{name}: share of time the tip is within {p.contact_radius_mm:g} mm of "
@@ -485,7 +463,7 @@ class _Run(ResultCollector):
                         f"{speed.mean():.2f} m/s; first second left out")
             ax.plot(job.reference[:, 0], job.reference[:, 1], color="tab:blue", lw=0.8,
                     label="target")
-            ax.plot(rec["tip"][:, 0], rec["tip"][:, 1], color="tab:red", lw=0.8, label="tip")
+            ax.plot(rec.tip[:, 0], rec.tip[:, 1], color="tab:red", lw=0.8, label="tip")
             ax.set_aspect("equal")
             ax.set_title(name)
             ax.legend(fontsize=7)
@@ -501,17 +479,17 @@ class _Run(ResultCollector):
         build = time.perf_counter() - start
         cells = [(R, f) for R in p.circle_radii_mm for f in p.baseline_frequencies_hz]
         circles = [self.circle("robot2", R / 1000, f) for R, f in cells]
-        records = run_all([self.job("robot2", self.d_r2, c) for c, _ in circles],
-                          desc="robot 2 circles")
+        records = run_loops([self.job("robot2", self.d_r2, c) for c, _ in circles],
+                            desc="robot 2 circles")
         pct = [100 * self.rms(rec, c, mask) / (R / 1000)
                for (R, f), (c, mask), rec in zip(cells, circles, records)]
         cells_text = ", ".join(f"{R:g} mm/{f:g} Hz {v:.1f} %" for (R, f), v in zip(cells, pct))
-        self.metric("r2_circle_rms_pct_radius_max",
-                    float(np.nanmax(pct)) if np.isfinite(pct).any() else None, "%",
+        worst, diverged = _worst(pct)
+        self.metric("r2_circle_rms_pct_radius_max", worst, "%",
                     "Robot 2: worst RMS circle error, % of the radius",
                     f"{len(cells)} circles at {p.baseline_frequencies_hz} Hz; the controller "
                     f"built in {build:.2f} s from its own {p.dissertation.training_minutes:g} "
-                    f"minutes of steps; {cells_text}")
+                    f"minutes of steps; {cells_text}" + diverged)
 
     def recording(self):
         """Meshcat replay of the fastest circle and the closed-loop diagram."""
@@ -521,17 +499,21 @@ class _Run(ResultCollector):
         meshcat = Meshcat()
         R, f = max(p.circle_radii_mm), max(p.circle_frequencies_hz)
         ref, _ = self.circle("robot1", R / 1000, f)
-        sim = ClosedLoopSimulation(self.arms["robot1"], self.markers["robot1"], self.d_diss,
-                                   self.seed, meshcat=meshcat)
-        visualizer = sim.parts.visualizer
+        arm = self.arms["robot1"]
+        sim = ArmLoop(arm, self.markers["robot1"], self.d_diss, self.seed, meshcat=meshcat)
+        SetArmCamera(meshcat, arm)
+        DrawPath(meshcat, "reference", ref)
+        visualizer = sim.visualizer
         visualizer.StartRecording()
-        sim.run(ref[: int(round(4 * p.rate_hz))])
+        record = sim.run(ref[: int(round(4 * p.rate_hz))])
         visualizer.StopRecording()
         visualizer.PublishRecording()
+        DrawPath(meshcat, "tip", record.tip, rgba=(0.9, 0.2, 0.1, 1.0), line_width=2.0)
         (self.out_dir / "fastest_circle.html").write_text(meshcat.StaticHtml())
         svg = write_diagram(sim.diagram, self.out_dir)
         self.sections.append(("Replay and diagram", (
-            f"- Meshcat replay of Robot 1 on the {R:g} mm, {f:g} Hz circle (first 4 s): "
+            f"- Meshcat replay of Robot 1 on the {R:g} mm, {f:g} Hz circle (first 4 s; the "
+            "reference circle in blue, the tip's path in red): "
             "[fastest_circle.html](fastest_circle.html).\n"
             f"- Closed-loop Drake diagram: {svg}; Graphviz source [diagram.dot](diagram.dot).")))
 

@@ -3,9 +3,9 @@
 import dataclasses as dc
 from typing import Optional
 
+from plants.arm.excitation import StepTraining, validate_step_training
 from plants.arm.sensors import MarkerParams
 from plants.common.validation import require_in_range, require_positive
-from plants.arm.excitation import StepTraining, validate_step_training
 
 
 @dc.dataclass

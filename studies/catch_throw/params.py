@@ -1,15 +1,15 @@
 """Parameters of the ``catch-throw`` study, as loaded from YAML (units in the names)."""
 
 import dataclasses as dc
-from typing import Optional
 
 from plants.arm.ball import BallParams, validate_ball
+from plants.arm.station import ArmScenario, LoadArmScenario, validate_scenario
 from plants.common.validation import require_nonnegative, require_positive
 
 
 @dc.dataclass
 class Params:
-    control_params: Optional[str] = None
+    scenario: ArmScenario = dc.field(default_factory=lambda: LoadArmScenario("robot1"))
     ball: BallParams = dc.field(default_factory=BallParams)
     catch_radius_m: float = 0.12
     catch_trials: int = 20
@@ -32,6 +32,7 @@ class Params:
 
 def validate(params: Params) -> None:
     """Checks every parameter up front; errors name the YAML key, value and domain."""
+    validate_scenario(params.scenario, params.scenario.load_arm())
     validate_ball(params.ball, 1e-3)
     for key in ("catch_radius_m", "lead_s", "visible_radius_m", "catch_s", "reach_radius_m",
                 "reach_tolerance_m", "bin_radius_m"):

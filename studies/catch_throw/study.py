@@ -6,18 +6,22 @@ import time
 from pathlib import Path
 
 import numpy as np
-from pydrake.common.yaml import yaml_load_typed
 from tqdm import tqdm
 
-from controllers.arm_loop import ClosedLoopSimulation
-from controllers.catch import intercept, predict_pendulum
-from controllers.throw import plan_throw
-from plants.arm.ball_scene import MakeArmWithBall, set_ball
-from plants.arm.simulation import ArmSimulation, ArmSimulationError
-from studies import arm_control
-from studies.arm_control.study import robot1_controller
-from studies.catch_throw.params import Params
+from controllers.arm_tasks import (
+    CatchSettings,
+    CatchTrial,
+    ThrowSettings,
+    ThrowTrial,
+    design_arm_controller,
+    execute_throw,
+    run_catch,
+    run_throw,
+)
+from plants.arm.data import training_episodes
+from plants.arm.station import DrawPath, DrawPoint, SetArmCamera
 from plants.common.parallel import process_map
+from studies.catch_throw.params import Params
 from studies.plotting import new_figure, save
 from studies.report import ResultCollector, StudyResult
 
@@ -28,162 +32,12 @@ TITLE = "Catching a swinging ball and throwing it into bins with Koopman models 
 def shrink(params: Params, quick: bool) -> Params:
     if not quick:
         return params
+    scenario = dc.replace(
+        params.scenario,
+        training=dc.replace(params.scenario.training, steps=16, hold_s=3.0, settle_s=0.5),
+        controller=dc.replace(params.scenario.controller, training_minutes=0.8))
     return dc.replace(params, catch_trials=2, throw_trials=1, catch_s=2.5, max_corrections=2,
-                      horizon_steps=24)
-
-
-@dc.dataclass
-class CatchTrial:
-    arm: object
-    markers: object
-    design: object
-    bowl: object
-    p: Params
-    pivot: np.ndarray
-    start: np.ndarray
-    velocity: np.ndarray
-    seed: int
-    label: str
-
-
-def run_catch(trial: CatchTrial, meshcat=None) -> dict:
-    """One swing: wait at the neutral pose, plan an intercept once the ball is seen, hold it."""
-    p = trial.p
-    sim = ClosedLoopSimulation(trial.arm, trial.markers, trial.design, trial.seed, meshcat,
-                               ball=p.ball, pivot=trial.pivot)
-    sim.set_ball(trial.start, trial.velocity)
-    if meshcat is not None:
-        sim.parts.visualizer.StartRecording()
-    rng = np.random.default_rng(trial.seed)
-    dt = trial.design.model.dt
-    neutral = np.array([0.0, 0.0, -trial.arm.length])
-    plan = {"target": None, "time": None, "reason": "the ball never came into view"}
-
-    def reference(k, sim):
-        if plan["target"] is None:
-            ball = sim.output("ball_state")
-            if np.hypot(ball[0], ball[1]) <= p.visible_radius_m:
-                seen = ball[:3] + p.ball_noise_mm * 1e-3 * rng.standard_normal(3)
-                times, path = predict_pendulum(trial.pivot, seen, ball[3:], 3.0, dt / 4)
-                hit = intercept(times, path, trial.bowl, p.reach_radius_m, p.reach_tolerance_m,
-                                p.lead_s)
-                if hit is None:
-                    plan["reason"] = "the predicted swing never enters the reachable workspace"
-                    plan["target"] = neutral
-                else:
-                    plan["target"], plan["time"], plan["reason"] = hit[1], k * dt + hit[0], ""
-        return neutral if plan["target"] is None else plan["target"]
-
-    try:
-        record = sim.run(reference, periods=int(round(p.catch_s / dt)))
-    except ArmSimulationError as err:
-        return dict(label=trial.label, success=False, reason=str(err))
-    if meshcat is not None:
-        sim.parts.visualizer.StopRecording()
-        sim.parts.visualizer.PublishRecording()
-    caught = np.nonzero(record["captured"] > 0.5)[0]
-    out = dict(label=trial.label, success=bool(caught.size), reason=plan["reason"] or (
-        "" if caught.size else "the tip missed the ball"), planned_time=plan["time"],
-        tip=record["tip"], ball=record["ball"][:, :3])
-    if caught.size:
-        k = int(caught[0])
-        out.update(capture_time=float(record["time"][k]),
-                   tip_speed=float(np.linalg.norm(record["tip_velocity"][k])))
-    return out
-
-
-@dc.dataclass
-class ThrowTrial:
-    arm: object
-    markers: object
-    model: object
-    p: Params
-    bin_xy: np.ndarray
-    seed: int
-    label: str
-
-
-def execute_throw(arm, markers, p: Params, plan, seed: int, rate: float = 60.0,
-                  meshcat=None) -> dict:
-    """Runs a plan open loop on the Drake arm with the ball; returns where the ball came down."""
-    # The string is 10 m long from the mount: slack, so only the magnet holds the ball.
-    ball = dc.replace(p.ball, string_length_cm=1000.0)
-    parts = MakeArmWithBall(arm, markers, ball, pivot=[0.0, 0.0, 0.0], seed=seed,
-                            meshcat=meshcat)
-    sim = ArmSimulation(arm, markers, seed, parts=parts)
-    release_port = sim.diagram.GetInputPort("release")
-    release_port.FixValue(sim.context, [0.0])
-    mid = np.full(len(arm.muscles), np.mean(arm.duty_range))
-    sim.run(np.tile(mid, (int(1.5 * rate), 1)), rate)          # settle at the start pose
-    set_ball(parts, sim.context, sim.outputs()["tip_state"][:3])
-    sim.simulator.Initialize()
-    if meshcat is not None:
-        parts.visualizer.StartRecording()
-    record = sim.run(plan.inputs, rate)
-    release_port.FixValue(sim.context, [1.0])
-    hold = np.tile(plan.inputs[-1], (int(2.0 * rate), 1))
-    ball_path = [sim.diagram.GetOutputPort("ball_state").Eval(sim.context).copy()]
-    for row in hold:
-        sim.run(row[None], rate)
-        ball = sim.diagram.GetOutputPort("ball_state").Eval(sim.context).copy()
-        ball_path.append(ball)
-        if ball[2] < p.bin_height_m:
-            break
-    if meshcat is not None:
-        parts.visualizer.StopRecording()
-        parts.visualizer.PublishRecording()
-    ball_path = np.array(ball_path)
-    if ball_path[-1, 2] >= p.bin_height_m:
-        return dict(landing=None, tip=record["tip"], ball=ball_path)
-    a, b = ball_path[-2], ball_path[-1]
-    w = (a[2] - p.bin_height_m) / (a[2] - b[2])
-    return dict(landing=(a + w * (b - a))[:2], tip=record["tip"], ball=ball_path,
-                release_velocity=record["tip_velocity"][-1])
-
-
-def run_throw(trial: ThrowTrial) -> dict:
-    """Plan on the Koopman model, run on the Drake arm, correct the aim by the miss."""
-    p = trial.p
-    rate = 1.0 / trial.model.dt
-    sim = ArmSimulation(trial.arm, trial.markers, trial.seed)
-    mid = np.full(len(trial.arm.muscles), np.mean(trial.arm.duty_range))
-    rest = sim.run(np.tile(mid, (int(1.5 * rate), 1)), rate)["markers"]
-    d = trial.model.observables.delays
-    z0 = trial.model.observables.lift_history(rest[-(d + 1):])
-    aim = np.asarray(trial.bin_xy, float).copy()
-    history = []
-    previous = None
-    for iteration in range(p.max_corrections + 1):
-        try:
-            plan = plan_throw(trial.model, z0, aim, p.bin_height_m, p.horizon_steps,
-                              trial.arm.duty_range)
-        except ValueError as err:
-            return dict(label=trial.label, success=False, reason=str(err), history=history,
-                        iterations=iteration)
-        result = execute_throw(trial.arm, trial.markers, p, plan, trial.seed, rate)
-        if result["landing"] is None:
-            history.append(dict(plan_s=plan.seconds, status=plan.status, error=np.inf))
-            return dict(label=trial.label, success=False, history=history,
-                        reason="the ball never came down to the bin's rim", iterations=iteration)
-        miss = np.asarray(trial.bin_xy) - result["landing"]
-        history.append(dict(plan_s=plan.seconds, status=plan.status,
-                            error=float(np.linalg.norm(miss)), planned_tip=plan.tip,
-                            tip=result["tip"], ball=result["ball"]))
-        if np.linalg.norm(miss) <= p.bin_radius_m:
-            return dict(label=trial.label, success=True, reason="", history=history,
-                        iterations=iteration, plan=plan)
-        # Secant step: the landing moves by about ``gain`` times the aim's move.
-        if previous is not None:
-            moved = np.linalg.norm(result["landing"] - previous[1])
-            shifted = np.linalg.norm(aim - previous[0])
-            gain = float(np.clip(moved / shifted, 0.2, 1.0)) if shifted > 0 else 1.0
-        else:
-            gain = 1.0
-        previous = (aim.copy(), result["landing"].copy())
-        aim = aim + miss / gain
-    return dict(label=trial.label, success=False, history=history, plan=plan,
-                reason=f"still {1000 * history[-1]['error']:.0f} mm off after "
-                       f"{p.max_corrections} corrections", iterations=p.max_corrections)
+                      horizon_steps=24, scenario=scenario)
 
 
 class _Run(ResultCollector):
@@ -192,13 +46,22 @@ class _Run(ResultCollector):
         self.p = shrink(params, quick)
         self.quick = quick
         self.seed = seed
-        control_file = params.control_params or arm_control.DEFAULT_PARAMS
-        control = yaml_load_typed(schema=arm_control.Params, filename=str(control_file))
-        arm_control.validate(control)
+        scenario = self.p.scenario
         start = time.perf_counter()
-        self.arm, self.markers, self.design, self.bowl = robot1_controller(control, quick, seed)
+        self.arm, self.markers = scenario.load_arm(), scenario.markers
+        records = training_episodes(self.arm, self.markers, scenario.training,
+                                    scenario.training_seeds, scenario.rate_hz)
+        self.design = design_arm_controller(self.arm, records, scenario.controller,
+                                            scenario.rate_hz)
+        self.bowl = self.design.bowl
         self.setup_s = time.perf_counter() - start
         self.rng = np.random.default_rng(seed)
+        p = self.p
+        self.catch_settings = CatchSettings(p.ball, p.visible_radius_m, p.ball_noise_mm,
+                                            p.reach_radius_m, p.reach_tolerance_m, p.lead_s,
+                                            p.catch_s)
+        self.throw_settings = ThrowSettings(p.ball, p.bin_height_m, p.bin_radius_m,
+                                            p.horizon_steps, p.max_corrections)
 
     def swing(self, direction: int):
         """Pivot, start position and velocity of a randomized swing (direction 1: along y,
@@ -224,18 +87,18 @@ class _Run(ResultCollector):
         for direction in (1, 2):
             for i in range(p.catch_trials):
                 pivot, start, velocity = self.swing(direction)
-                jobs.append(CatchTrial(self.arm, self.markers, self.design, self.bowl, p,
-                                       pivot, start, velocity, int(self.rng.integers(2**31)),
-                                       f"dir{direction}[{i}]"))
+                jobs.append(CatchTrial(self.arm, self.markers, self.design,
+                                       self.catch_settings, pivot, start, velocity,
+                                       int(self.rng.integers(2**31)), f"dir{direction}[{i}]"))
         results = process_map(run_catch, jobs, "catches", "trial")
         self.catch_results = results
         fig, axes = new_figure(ncols=2, width=5.0, height=4.2)
         for direction in (1, 2):
-            rows = [r for r in results if r["label"].startswith(f"dir{direction}")]
-            rate = np.mean([r["success"] for r in rows])
-            times = [r["capture_time"] for r in rows if r["success"]]
-            speeds = [r["tip_speed"] for r in rows if r["success"]]
-            failures = sorted({r["reason"] for r in rows if not r["success"]})
+            rows = [r for r in results if r.label.startswith(f"dir{direction}")]
+            rate = np.mean([r.success for r in rows])
+            times = [r.capture_time for r in rows if r.success]
+            speeds = [r.tip_speed for r in rows if r.success]
+            failures = sorted({r.reason for r in rows if not r.success})
             self.metric(f"catch_success_rate_dir{direction}", float(rate), "",
                         f"catches, swing along {'y' if direction == 1 else 'x'}",
                         f"{len(rows)} randomized swings ({p.swing_deg[0]:g}-{p.swing_deg[1]:g} "
@@ -249,9 +112,9 @@ class _Run(ResultCollector):
                         "median tip speed at capture", "")
             ax = axes[0, direction - 1]
             for r in rows[:5]:
-                if "ball" in r:
-                    ax.plot(r["ball"][:, 0], r["ball"][:, 1], color="tab:orange", lw=0.7)
-                    ax.plot(r["tip"][:, 0], r["tip"][:, 1], color="tab:blue", lw=0.7)
+                if r.ball is not None:
+                    ax.plot(r.ball[:, 0], r.ball[:, 1], color="tab:orange", lw=0.7)
+                    ax.plot(r.tip[:, 0], r.tip[:, 1], color="tab:blue", lw=0.7)
             ax.set_aspect("equal")
             ax.set_xlabel("x (m)")
             ax.set_ylabel("y (m)")
@@ -266,24 +129,24 @@ class _Run(ResultCollector):
         for b, centre in enumerate(p.bins, start=1):
             for i in range(p.throw_trials):
                 jitter = p.bin_jitter_m * self.rng.uniform(-1, 1, 2)
-                jobs.append(ThrowTrial(self.arm, self.markers, self.design.model, p,
-                                       np.asarray(centre) + jitter,
+                jobs.append(ThrowTrial(self.arm, self.markers, self.design.model,
+                                       self.throw_settings, np.asarray(centre) + jitter,
                                        int(self.rng.integers(2**31)), f"bin{b}[{i}]"))
         results = process_map(run_throw, jobs, "throws", "trial")
         self.throw_results = results
         errors, plan_s, iterations = [], [], []
         statuses = set()
         for r in results:
-            if r["history"]:
-                errors.append(r["history"][-1]["error"])
-                plan_s += [h["plan_s"] for h in r["history"]]
-                statuses |= {h["status"] for h in r["history"]}
-            if r["success"]:
-                iterations.append(r["iterations"])
+            if r.attempts:
+                errors.append(r.attempts[-1].error)
+                plan_s += [a.plan_s for a in r.attempts]
+                statuses |= {a.status for a in r.attempts}
+            if r.success:
+                iterations.append(r.iterations)
         for b in (1, 2):
-            rows = [r for r in results if r["label"].startswith(f"bin{b}")]
-            failures = sorted({r["reason"] for r in rows if not r["success"]})
-            self.metric(f"throw_success_rate_bin{b}", float(np.mean([r["success"] for r in rows])),
+            rows = [r for r in results if r.label.startswith(f"bin{b}")]
+            failures = sorted({r.reason for r in rows if not r.success})
+            self.metric(f"throw_success_rate_bin{b}", float(np.mean([r.success for r in rows])),
                         "", f"throws into bin {b} at {tuple(p.bins[b - 1])} m",
                         f"{len(rows)} trials, bin moved by up to {100 * p.bin_jitter_m:g} cm, "
                         f"radius {100 * p.bin_radius_m:g} cm, rim at z = {p.bin_height_m:g} m"
@@ -303,15 +166,15 @@ class _Run(ResultCollector):
         fig, axes = new_figure(ncols=2, width=5.5, height=4.2)
         for b in (1, 2):
             ax = axes[0, b - 1]
-            rows = [r for r in results if r["label"].startswith(f"bin{b}") and r["history"]]
+            rows = [r for r in results if r.label.startswith(f"bin{b}") and r.attempts]
             for r in rows[:3]:
-                h = r["history"][-1]
-                if "tip" not in h:
+                h = r.attempts[-1]
+                if h.tip is None:
                     continue
-                ax.plot(h["planned_tip"][:, 0], h["planned_tip"][:, 2], "--", color="tab:green",
+                ax.plot(h.planned_tip[:, 0], h.planned_tip[:, 2], "--", color="tab:green",
                         lw=0.8)
-                ax.plot(h["tip"][:, 0], h["tip"][:, 2], color="tab:blue", lw=0.8)
-                ax.plot(h["ball"][:, 0], h["ball"][:, 2], color="tab:orange", lw=0.8)
+                ax.plot(h.tip[:, 0], h.tip[:, 2], color="tab:blue", lw=0.8)
+                ax.plot(h.ball[:, 0], h.ball[:, 2], color="tab:orange", lw=0.8)
             centre = p.bins[b - 1]
             ax.plot([centre[0] - p.bin_radius_m, centre[0] + p.bin_radius_m],
                     [p.bin_height_m] * 2, color="k", lw=3)
@@ -330,21 +193,37 @@ class _Run(ResultCollector):
         links = []
         pivot, start, velocity = self.swing(1)
         meshcat = Meshcat()
-        run_catch(CatchTrial(self.arm, self.markers, self.design, self.bowl, p, pivot, start,
-                             velocity, self.seed, "recorded"), meshcat)
+        SetArmCamera(meshcat, self.arm)
+        DrawPoint(meshcat, "pivot", pivot, 0.01, (0.2, 0.2, 0.2, 1.0))
+        catch = run_catch(CatchTrial(self.arm, self.markers, self.design, self.catch_settings,
+                                     pivot, start, velocity, self.seed, "recorded"), meshcat)
+        if catch.ball is not None:
+            DrawPath(meshcat, "ball", catch.ball, rgba=(1.0, 0.55, 0.0, 1.0))
+            DrawPath(meshcat, "tip", catch.tip, rgba=(0.1, 0.3, 0.9, 1.0), line_width=2.0)
         (self.out_dir / "catch.html").write_text(meshcat.StaticHtml())
-        links.append("one catch (direction 1): [catch.html](catch.html)")
+        links.append("one catch (direction 1; the ball's path in orange, the tip's in blue, "
+                     f"{'caught' if catch.success else 'missed: ' + catch.reason}): "
+                     "[catch.html](catch.html)")
         for b, centre in enumerate(p.bins, start=1):
-            result = run_throw(ThrowTrial(self.arm, self.markers, self.design.model, p,
-                                          np.asarray(centre, float), self.seed, f"bin {b}"))
-            if result.get("plan") is None:
-                links.append(f"bin {b}: no plan to replay ({result['reason']})")
+            result = run_throw(ThrowTrial(self.arm, self.markers, self.design.model,
+                                          self.throw_settings, np.asarray(centre, float),
+                                          self.seed, f"bin {b}"))
+            if result.plan is None:
+                links.append(f"bin {b}: no plan to replay ({result.reason})")
                 continue
             meshcat = Meshcat()
-            execute_throw(self.arm, self.markers, p, result["plan"], self.seed,
-                          1.0 / self.design.model.dt, meshcat)
+            SetArmCamera(meshcat, self.arm)
+            angle = np.linspace(0, 2 * np.pi, 49)
+            rim = np.column_stack([centre[0] + p.bin_radius_m * np.cos(angle),
+                                   centre[1] + p.bin_radius_m * np.sin(angle),
+                                   np.full_like(angle, p.bin_height_m)])
+            DrawPath(meshcat, "bin", rim, rgba=(0.1, 0.6, 0.2, 1.0), line_width=4.0)
+            throw = execute_throw(self.arm, self.markers, self.throw_settings, result.plan,
+                                  self.seed, 1.0 / self.design.model.dt, meshcat)
+            DrawPath(meshcat, "ball", throw.ball[:, :3], rgba=(1.0, 0.55, 0.0, 1.0))
             (self.out_dir / f"throw_bin{b}.html").write_text(meshcat.StaticHtml())
-            links.append(f"a throw into bin {b}: [throw_bin{b}.html](throw_bin{b}.html)")
+            links.append(f"a throw into bin {b} (the bin's rim in green, the ball's flight in "
+                         f"orange): [throw_bin{b}.html](throw_bin{b}.html)")
         self.sections.append(("Replays", "- " + "\n- ".join(links)))
 
 

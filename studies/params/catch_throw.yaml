@@ -1,7 +1,16 @@
 # Parameters of the `catch-throw` study (Haggerty 2023, Sec. 4.3.3, Figs. 4.11-4.12, Movie S3).
-# The Koopman-LQR design and its training data are the arm-control study's
-# (studies/params/arm_control.yaml); the episodes come from the same cache.
-control_params: null           # null: studies/params/arm_control.yaml
+# Robot 1 and its Koopman-LQR design (plants.arm.station.ArmScenario): the
+# dissertation's controller on the arm-control study's training (same seeds, so
+# the episodes come from the same cache).
+scenario:
+  arm: robot1
+  markers: {layout: backbone, count: 4, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
+  rate_hz: 60.0
+  training: {steps: 50, hold_s: 6.0, settle_s: 1.0, co_contraction: complementary,
+             levels: pressure}
+  training_seeds: [1369798745, 2153889110]
+  controller: {delays: 2, training_minutes: 5.0, q_tip: 1.0, q_other: 1.0, r: 3.0,
+               reference: tiled}
 ball: {mass_g: 3.7, diameter_cm: 4.0, capture_radius_cm: 3.0, hold_stiffness_n_per_m: 300.0,
        hold_damping_ratio: 0.7, string_length_cm: 60.0, string_stiffness_n_per_m: 300.0,
        string_damping_ratio: 0.3}

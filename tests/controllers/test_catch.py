@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from controllers.catch import intercept, predict_pendulum
+from controllers.arm_tasks.catch import intercept, predict_pendulum
 
 
 def test_pendulum_prediction_keeps_the_string_and_its_period():

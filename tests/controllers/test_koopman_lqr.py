@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from controllers.arm_loop import ClosedLoopSimulation, MakeClosedLoopArm
+from controllers.arm_tasks import ArmLoop
 from controllers.koopman import Episode, KoopmanModel, Observables, from_arm_record
 from controllers.koopman_lqr import (
     KoopmanLqrController,
@@ -33,8 +33,8 @@ def hand_design(K=None, G=None, reference="history", duty_range=(0.3, 0.85)):
 
 
 def step(controller, context, markers, reference):
-    controller.get_input_port(0).FixValue(context, markers)
-    controller.get_input_port(1).FixValue(context, reference)
+    controller.GetInputPort("markers").FixValue(context, markers)
+    controller.GetInputPort("reference").FixValue(context, reference)
     # The controller's one periodic update, as the simulator would run it.
     context.SetDiscreteState(controller.EvalUniquePeriodicDiscreteUpdate(context))
     return {name: controller.GetOutputPort(name).Eval(context).copy()
@@ -150,22 +150,22 @@ def arm_design():
 
 def test_closed_loop_dimension_checks(arm_design):
     arm, markers, design = arm_design
-    with pytest.raises(ValueError, match="states"):
-        MakeClosedLoopArm(arm, dc.replace(markers, count=5), design)
+    with pytest.raises(ValueError, match="marker coordinates"):
+        ArmLoop(arm, dc.replace(markers, count=5), design)
     with pytest.raises(ValueError, match="muscles"):
-        MakeClosedLoopArm(load_arm("robot2"), MarkerParams(count=4), design)
+        ArmLoop(load_arm("robot2"), MarkerParams(count=4), design)
 
 
 def test_closed_loop_holds_a_static_reference(arm_design):
     arm, markers, design = arm_design
     target = np.array([0.12, 0.05, -0.43])
-    sim = ClosedLoopSimulation(arm, markers, design, seed=4)
-    record = sim.run(np.tile(target, (240, 1)))
-    error = np.linalg.norm(record["tip"][-60:, :2] - target[:2], axis=1)
+    record = ArmLoop(arm, markers, design, seed=4).run(np.tile(target, (240, 1)))
+    assert not record.diverged and record.tip.shape == (240, 3)
+    error = np.linalg.norm(record.tip[-60:, :2] - target[:2], axis=1)
     # After 3 s, the last second stays within 3 cm of the target in x-y
     # (radius 13 cm; the model saw 35 s of steps).
     assert error.max() < 0.03
-    assert np.all((record["duty"] >= 0.3) & (record["duty"] <= 0.85))
+    assert np.all((record.duty >= 0.3) & (record.duty <= 0.85))
 
 
 def test_direct_linearization_and_its_lqr():
@@ -182,5 +182,5 @@ def test_direct_linearization_and_its_lqr():
     assert tip_gain[0, 0] == pytest.approx(-tip_gain[0, 1], rel=1e-3) and abs(tip_gain[0, 0]) > 0
     controller = LinearizedLqr(lin)
     record = controller.hold(arm, [0.1, 0.0, -0.44], 3.0)
-    assert not record["diverged"]
-    assert np.linalg.norm(record["tip"][-1, :2] - [0.1, 0.0]) < 0.01
+    assert not record.diverged
+    assert np.linalg.norm(record.tip[-1, :2] - [0.1, 0.0]) < 0.01

@@ -1,8 +1,8 @@
 import numpy as np
 import pytest
 
+from controllers.arm_tasks.throw import GRAVITY, flight_time, landing_point, plan_throw
 from controllers.koopman import KoopmanModel, Observables
-from controllers.throw import GRAVITY, flight_time, landing_point, plan_throw
 
 
 def test_landing_point_matches_the_projectile_formulas():

@@ -5,9 +5,9 @@ import pytest
 from pydrake.systems.analysis import Simulator
 
 from plants.arm.ball import BallParams, validate_ball
-from plants.arm.ball_scene import MakeArmWithBall, set_ball
 from plants.arm.params import load_arm
 from plants.arm.sensors import MarkerParams
+from plants.arm.station import ArmScenario, MakeArmStation, set_ball
 
 ARM = load_arm("robot1")
 # A 10 m string from the mount never tightens: the ball moves freely near the arm.
@@ -15,7 +15,8 @@ SLACK = BallParams(string_length_cm=1000.0)
 
 
 def scene(ball=SLACK, pivot=(0.0, 0.0, 0.0)):
-    parts = MakeArmWithBall(ARM, MarkerParams(count=4, noise_mm=0.0), ball, pivot)
+    parts = MakeArmStation(ArmScenario(markers=MarkerParams(count=4, noise_mm=0.0), ball=ball,
+                                       pivot_m=list(pivot)), arm=ARM)
     sim = Simulator(parts.diagram)
     context = sim.get_mutable_context()
     parts.diagram.GetInputPort("duty").FixValue(context, np.full(4, 0.575))
