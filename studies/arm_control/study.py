@@ -20,7 +20,7 @@ from controllers.arm_tasks import (
 from controllers.linearized_lqr import LinearizedLqr, linearize_arm
 from plants.arm.data import EpisodeJob, episodes
 from plants.arm.params import ARM_PARAMS_FILE, load_arm
-from plants.arm.sensors import tip_tangent_angle_deg
+from plants.arm.sensors import MarkerParams, tip_tangent_angle_deg
 from plants.arm.station import DrawPath, SetArmCamera
 from studies.arm_control.params import Params
 from studies.plotting import new_figure, save, write_diagram
@@ -36,7 +36,7 @@ def shrink(params: Params, quick: bool) -> Params:
         return params
     t = dc.replace(params.training, steps=16, hold_s=3.0, settle_s=0.5)
     return dc.replace(
-        params, training=t, robot1_training_episodes=2,
+        params, training=t, training_episodes={params.arms[0]: 2},
         dissertation=dc.replace(params.dissertation, training_minutes=0.8),
         improved=dc.replace(params.improved, training_minutes=0.8),
         circle_radii_mm=[180], circle_frequencies_hz=[0.5, 1.1], circle_min_s=2.0,
@@ -54,6 +54,33 @@ def _worst(values) -> tuple[float | None, str]:
     return float(values.max()), ""
 
 
+# Circle radii (and the pointing targets' outer radius) as fractions of an arm's reach,
+# when the parameters give none; Robot 1's printed radii are about these of its reach.
+REACH_FRACTIONS = (0.45, 0.8, 1.0)
+POINTING_FRACTIONS = (0.2, 0.9)
+
+
+def metric_prefix(arm_name: str) -> str:
+    """Robot 1's metric keys are unprefixed, Robot 2's start ``r2_``, any other arm's its name."""
+    return {"robot1": "", "robot2": "r2_"}.get(arm_name, f"{arm_name}_")
+
+
+def episode_count(p: Params, arm_name: str) -> int:
+    return p.training_episodes.get(arm_name, 1)
+
+
+def training_seeds(seed: int, index: int, count: int) -> list[int]:
+    """Training seeds of the ``index``-th arm from one stream of the study's seed.
+
+    The first arm takes the stream's first ``count`` words; arm i > 0 the last
+    ``count`` of the i-th block of eight (the two-robot study's seeds, so its
+    cached episodes keep their keys).
+    """
+    end = count if index == 0 else 8 * index
+    words = np.random.SeedSequence([seed, 7]).generate_state(end)
+    return [int(w) for w in words[end - count:end]]
+
+
 class _Run(ResultCollector):
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(out_dir)
@@ -61,24 +88,36 @@ class _Run(ResultCollector):
         self.quick = quick
         self.seed = seed
         arms_file = params.arms_file or ARM_PARAMS_FILE
-        self.arms = {"robot1": load_arm("robot1", arms_file), "robot2": load_arm("robot2",
-                                                                                 arms_file)}
-        self.markers = {"robot1": p.robot1_markers, "robot2": p.robot2_markers}
+        self.main, self.others = p.arms[0], p.arms[1:]
+        self.arms = {name: load_arm(name, arms_file) for name in p.arms}
+        self.markers = {name: p.markers.get(name, MarkerParams()) for name in p.arms}
         self.dt = 1.0 / p.rate_hz
-        t = p.training
-        options = t.options(p.rate_hz)
-        seeds = np.random.SeedSequence([seed, 7]).generate_state(8)
-        jobs = [EpisodeJob(self.arms["robot1"], p.robot1_markers, "steps", int(seeds[i]),
-                           options) for i in range(p.robot1_training_episodes)]
-        if p.robot2:
-            jobs.append(EpisodeJob(self.arms["robot2"], p.robot2_markers, "steps",
-                                   int(seeds[7]), options))
-        records = episodes(jobs, desc=f"{NAME} training data")
-        self.records = {"robot1": records[:p.robot1_training_episodes]}
-        if p.robot2:
-            self.records["robot2"] = records[p.robot1_training_episodes:]
+        options = p.training.options(p.rate_hz)
+        jobs = {name: [EpisodeJob(self.arms[name], self.markers[name], "steps", s, options)
+                       for s in training_seeds(seed, i, episode_count(p, name))]
+                for i, name in enumerate(p.arms)}
+        records = iter(episodes([j for group in jobs.values() for j in group],
+                                desc=f"{NAME} training data"))
+        self.records = {name: [next(records) for _ in group] for name, group in jobs.items()}
         self.bowls = {}
+        self.d_others = {}
         self.rng = np.random.default_rng(seed)
+
+    def metric(self, key, value, unit="", label="", note="", *, arm=None):
+        """Records ``key`` under the arm's prefix (default: the first arm's)."""
+        super().metric(metric_prefix(arm or self.main) + key, value, unit, label, note)
+
+    def radii_mm(self, arm_name) -> list[float]:
+        """The circle radii: the parameters', else fractions of the arm's own reach."""
+        if self.self.radii_mm(self.main) is not None:
+            return list(self.self.radii_mm(self.main))
+        return [round(1000 * f * self.reach(arm_name)) for f in REACH_FRACTIONS]
+
+    def reach(self, arm_name) -> float:
+        """The farthest settled tip from the axis in the arm's training (m)."""
+        settled = [r["tip"][r["settled"]] for r in self.records[arm_name]]
+        tips = np.concatenate(settled)
+        return float(np.hypot(tips[:, 0], tips[:, 1]).max())
 
     # Helpers ----------------------------------------------------------
     def design(self, arm_name, lqr_params):
@@ -107,12 +146,12 @@ class _Run(ResultCollector):
     def designs(self):
         p = self.p
         start = time.perf_counter()
-        self.d_diss = self.design("robot1", p.dissertation)
+        self.d_diss = self.design(self.main, p.dissertation)
         self.build_s = time.perf_counter() - start
-        self.d_best = self.design("robot1", p.improved)
-        self.d_pregain = self.design("robot1", dc.replace(p.improved, lqr=False))
-        self.d_lqr = self.design("robot1", dc.replace(p.improved, pregain=False))
-        self.d_lqi = self.design("robot1", dc.replace(p.improved, pregain=False,
+        self.d_best = self.design(self.main, p.improved)
+        self.d_pregain = self.design(self.main, dc.replace(p.improved, lqr=False))
+        self.d_lqr = self.design(self.main, dc.replace(p.improved, pregain=False))
+        self.d_lqi = self.design(self.main, dc.replace(p.improved, pregain=False,
                                                       integral_weight=p.lqi_weight))
         self.metric("model_and_controller_build_s", self.build_s, "s",
                     "model, static operator, reference map and LQR gain from the data",
@@ -124,9 +163,9 @@ class _Run(ResultCollector):
     def circles(self):
         """Fig. 4.9 / A.3: the circle grid with one controller, the dissertation's and ours."""
         p = self.p
-        cells = [(R, f) for R in p.circle_radii_mm for f in p.circle_frequencies_hz]
-        refs = [self.circle("robot1", R / 1000, f) for R, f in cells]
-        jobs = [self.job("robot1", d, ref) for d in (self.d_diss, self.d_best)
+        cells = [(R, f) for R in self.radii_mm(self.main) for f in p.circle_frequencies_hz]
+        refs = [self.circle(self.main, R / 1000, f) for R, f in cells]
+        jobs = [self.job(self.main, d, ref) for d in (self.d_diss, self.d_best)
                 for ref, _ in refs]
         records = run_loops(jobs, desc="circle grid")
         n = len(cells)
@@ -159,12 +198,12 @@ class _Run(ResultCollector):
                     "the tip",
                     "beyond the dissertation: z_ref holds the reference's own recent history"
                     + diverged)
-        fastest = table[(max(p.circle_radii_mm), max(p.circle_frequencies_hz))]
+        fastest = table[(max(self.radii_mm(self.main)), max(p.circle_frequencies_hz))]
         rec, mask = fastest["record"], fastest["mask"]
         if not rec.diverged:
             speed = np.linalg.norm(rec.tip_velocity[mask], axis=1)
             accel = np.linalg.norm(np.diff(rec.tip_velocity[mask], axis=0), axis=1) / self.dt
-            arm = self.arms["robot1"]
+            arm = self.arms[self.main]
             self.metric("peak_tip_speed_mps", float(speed.max()), "m/s",
                         "peak tip speed, fastest and largest circle", "true tip velocity")
             self.metric("peak_tip_accel_mps2", float(accel.max()), "m/s^2",
@@ -180,7 +219,7 @@ class _Run(ResultCollector):
         shares = []
         for f in p.circle_frequencies_hz:
             dyn = [np.sqrt(np.mean(table[(R, f)]["record"].u_dynamic[table[(R, f)]["mask"]]
-                                   ** 2)) for R in p.circle_radii_mm
+                                   ** 2)) for R in self.radii_mm(self.main)
                    if not table[(R, f)]["record"].diverged]
             shares.append(float(np.mean(dyn)) if dyn else np.nan)
         self.shares = shares
@@ -193,8 +232,8 @@ class _Run(ResultCollector):
 
     def _circle_figures(self, cells):
         p = self.p
-        fig, axes = new_figure(ncols=2, nrows=len(p.circle_radii_mm), width=6.5, height=2.4)
-        for i, R in enumerate(p.circle_radii_mm):
+        fig, axes = new_figure(ncols=2, nrows=len(self.radii_mm(self.main)), width=6.5, height=2.4)
+        for i, R in enumerate(self.radii_mm(self.main)):
             t0 = 0.0
             for f in p.circle_frequencies_hz:
                 v = self.grid["dissertation"][(R, f)]
@@ -219,12 +258,12 @@ class _Run(ResultCollector):
         fig, axes = new_figure(ncols=2, width=5.0, height=3.6)
         for ax, name in zip(axes[0], ("dissertation", "improved")):
             grid = np.array([[100 * self.grid[name][(R, f)]["rms"] / (R / 1000)
-                              for f in p.circle_frequencies_hz] for R in p.circle_radii_mm])
+                              for f in p.circle_frequencies_hz] for R in self.radii_mm(self.main)])
             im = ax.imshow(grid, cmap="viridis_r", aspect="auto", vmin=0)
             for (i, j), value in np.ndenumerate(grid):
                 ax.text(j, i, f"{value:.0f}", ha="center", va="center", color="w", fontsize=8)
             ax.set_xticks(range(len(p.circle_frequencies_hz)), p.circle_frequencies_hz)
-            ax.set_yticks(range(len(p.circle_radii_mm)), p.circle_radii_mm)
+            ax.set_yticks(range(len(self.radii_mm(self.main))), self.radii_mm(self.main))
             ax.set_xlabel("frequency (Hz)")
             ax.set_ylabel("radius (mm)")
             ax.set_title(f"{name}: RMS error, % of radius", fontsize=9)
@@ -233,11 +272,14 @@ class _Run(ResultCollector):
                                  "RMS tip error over the circle grid: the dissertation's "
                                  "controller and the improved reference"))
 
-    def pointing(self, arm_name="robot1"):
+    def pointing(self, arm_name=None):
         """Static targets across the workspace, each held; the reference for steady errors."""
         p = self.p
+        arm_name = arm_name or self.main
+        radii = (np.asarray(p.pointing_radii_mm) / 1000 if p.pointing_radii_mm is not None
+                 else self.reach(arm_name) * np.asarray(POINTING_FRACTIONS))
         return pointing(self.bowls[arm_name], self.seed + 11, p.pointing_targets,
-                        p.pointing_hold_s, p.rate_hz)
+                        p.pointing_hold_s, p.rate_hz, tuple(radii))
 
     def pointing_error(self, record, ref, last):
         """(mean steady tip error (m), worst jitter (m), held) over the held targets.
@@ -259,10 +301,10 @@ class _Run(ResultCollector):
         ref, last = self.pointing()
         designs = {"Koopman-LQR + pregain": self.d_diss, "improved": self.d_best,
                    "pregain only": self.d_pregain, "LQR only": self.d_lqr, "LQI": self.d_lqi}
-        cells = [(R, f) for R in p.circle_radii_mm for f in p.baseline_frequencies_hz]
-        circles = [self.circle("robot1", R / 1000, f) for R, f in cells]
-        jobs = [self.job("robot1", d, ref) for d in designs.values()]
-        jobs += [self.job("robot1", d, c) for d in list(designs.values())[2:] for c, _ in circles]
+        cells = [(R, f) for R in self.radii_mm(self.main) for f in p.baseline_frequencies_hz]
+        circles = [self.circle(self.main, R / 1000, f) for R, f in cells]
+        jobs = [self.job(self.main, d, ref) for d in designs.values()]
+        jobs += [self.job(self.main, d, c) for d in list(designs.values())[2:] for c, _ in circles]
         records = run_loops(jobs, desc="baselines")
         steady = {name: self.pointing_error(rec, ref, last)[0]
                   for name, rec in zip(designs, records)}
@@ -279,7 +321,7 @@ class _Run(ResultCollector):
         for R, f in cells:
             table[("Koopman-LQR + pregain", R, f)] = 100 * self.grid["dissertation"].get(
                 (R, f), {"rms": np.nan})["rms"] / (R / 1000)
-        fast = (max(p.circle_radii_mm), max(p.baseline_frequencies_hz))
+        fast = (max(self.radii_mm(self.main)), max(p.baseline_frequencies_hz))
         self.metric("lqi_rms_ratio", table[("LQI",) + fast] / table[("Koopman-LQR + pregain",)
                                                                       + fast], "",
                     f"LQI's RMS error over Koopman-LQR's at {fast[0]:g} mm, {fast[1]:g} Hz",
@@ -308,13 +350,13 @@ class _Run(ResultCollector):
         designs, ok = [], []
         for d, m in combos:
             try:
-                designs.append(self.design("robot1", dc.replace(base, delays=d,
+                designs.append(self.design(self.main, dc.replace(base, delays=d,
                                                                 training_minutes=m)))
                 ok.append(True)
             except ValueError:
                 designs.append(None)
                 ok.append(False)
-        records = run_loops([self.job("robot1", d, ref) for d in designs if d is not None],
+        records = run_loops([self.job(self.main, d, ref) for d in designs if d is not None],
                             desc="delays x minutes")
         it = iter(records)
         result = {}
@@ -358,12 +400,12 @@ class _Run(ResultCollector):
 
     def linearization(self):
         """LQR on a direct (finite-difference) linearization of the plant, full-state feedback."""
-        arm = self.arms["robot1"]
+        arm = self.arms[self.main]
         lin = linearize_arm(arm, self.p.rate_hz)
         ctrl = LinearizedLqr(lin, q_tip=self.p.improved.q_tip, r=self.p.improved.r)
         results = []
         for radius in (0.12, 0.2):
-            target = np.array([radius, 0.0, float(self.bowls["robot1"](radius))])
+            target = np.array([radius, 0.0, float(self.bowls[self.main](radius))])
             rec = ctrl.hold(arm, target, 2.0 if self.quick else 4.0)
             if rec.diverged:
                 results.append((radius, False, np.nan))
@@ -382,7 +424,7 @@ class _Run(ResultCollector):
     def disturbance(self):
         """Fig. A.5: three tip impulses under a static reference; recovery and effort split."""
         p = self.p
-        target = np.array([0.12, 0.0, float(self.bowls["robot1"](0.12))])
+        target = np.array([0.12, 0.0, float(self.bowls[self.main](0.12))])
         gap, width = p.disturbance_gap_s, p.disturbance_duration_s
         T = int(round((4 * gap) * p.rate_hz))
         ref = np.tile(target, (T, 1))
@@ -392,7 +434,7 @@ class _Run(ResultCollector):
         span = max(1, int(round(width * p.rate_hz)))
         for s, direction in zip(starts, directions):
             force[s:s + span] = p.disturbance_force_n * direction
-        (rec,) = run_loops([self.job("robot1", self.d_diss, ref, force)], workers=1,
+        (rec,) = run_loops([self.job(self.main, self.d_diss, ref, force)], workers=1,
                            desc="disturbance")
         if rec.diverged:
             self.metric("disturbance_recovery_s", None, "s", "recovery after tip impulses",
@@ -439,20 +481,17 @@ class _Run(ResultCollector):
     def moving(self):
         """Fig. 4.10: a pole tip moved through the workspace; time within contact."""
         p = self.p
-        ref = self.moving_path("robot1", p.moving_duration_s)
-        jobs = [self.job("robot1", self.d_diss, ref)]
-        names = ["robot1"]
-        if p.robot2:
-            names.append("robot2")
-            jobs.append(self.job("robot2", self.d_r2, self.moving_path("robot2",
-                                                                       p.moving_duration_s)))
+        names = [self.main] + self.others
+        designs = {self.main: self.d_diss, **self.d_others}
+        jobs = [self.job(name, designs[name], self.moving_path(name, p.moving_duration_s))
+                for name in names]
         records = run_loops(jobs, desc="moving target")
         fig, axes = new_figure(ncols=len(names), width=4.5, height=4.5)
         for ax, name, job, rec in zip(axes[0], names, jobs, records):
-            key = ("" if name == "robot1" else "r2_") + "moving_target_contact_fraction"
+            key = "moving_target_contact_fraction"
             if rec.diverged:
                 self.metric(key, None, "", f"{name}: share of time within contact",
-                            rec.error)
+                            rec.error, arm=name)
                 continue
             skip = int(p.rate_hz)
             error = np.linalg.norm(rec.tip[skip:] - job.reference[skip:], axis=1)
@@ -460,7 +499,7 @@ class _Run(ResultCollector):
             self.metric(key, float(np.mean(error < p.contact_radius_mm / 1000)), "",
                         f"{name}: share of time the tip is within {p.contact_radius_mm:g} mm of "
                         "the moving target", f"target peak speed {speed.max():.2f} m/s, mean "
-                        f"{speed.mean():.2f} m/s; first second left out")
+                        f"{speed.mean():.2f} m/s; first second left out", arm=name)
             ax.plot(job.reference[:, 0], job.reference[:, 1], color="tab:blue", lw=0.8,
                     label="target")
             ax.plot(rec.tip[:, 0], rec.tip[:, 1], color="tab:red", lw=0.8, label="tip")
@@ -471,25 +510,28 @@ class _Run(ResultCollector):
                                  "Fig. 4.10 analogue: tracking a target moved through the "
                                  f"workspace at up to {p.moving_speed_mps:g} m/s"))
 
-    def robot2(self):
-        """Movie S5: Robot 2 with only its parameter set changed."""
+    def other_arms(self):
+        """Movie S5: every further arm (Robot 2) with only its parameter set changed."""
         p = self.p
-        start = time.perf_counter()
-        self.d_r2 = self.design("robot2", p.dissertation)
-        build = time.perf_counter() - start
-        cells = [(R, f) for R in p.circle_radii_mm for f in p.baseline_frequencies_hz]
-        circles = [self.circle("robot2", R / 1000, f) for R, f in cells]
-        records = run_loops([self.job("robot2", self.d_r2, c) for c, _ in circles],
-                            desc="robot 2 circles")
-        pct = [100 * self.rms(rec, c, mask) / (R / 1000)
-               for (R, f), (c, mask), rec in zip(cells, circles, records)]
-        cells_text = ", ".join(f"{R:g} mm/{f:g} Hz {v:.1f} %" for (R, f), v in zip(cells, pct))
-        worst, diverged = _worst(pct)
-        self.metric("r2_circle_rms_pct_radius_max", worst, "%",
-                    "Robot 2: worst RMS circle error, % of the radius",
-                    f"{len(cells)} circles at {p.baseline_frequencies_hz} Hz; the controller "
-                    f"built in {build:.2f} s from its own {p.dissertation.training_minutes:g} "
-                    f"minutes of steps; {cells_text}" + diverged)
+        for name in self.others:
+            start = time.perf_counter()
+            self.d_others[name] = self.design(name, p.dissertation)
+            build = time.perf_counter() - start
+            cells = [(R, f) for R in self.radii_mm(name) for f in p.baseline_frequencies_hz]
+            circles = [self.circle(name, R / 1000, f) for R, f in cells]
+            records = run_loops([self.job(name, self.d_others[name], c) for c, _ in circles],
+                                desc=f"{name} circles")
+            pct = [100 * self.rms(rec, c, mask) / (R / 1000)
+                   for (R, f), (c, mask), rec in zip(cells, circles, records)]
+            cells_text = ", ".join(f"{R:g} mm/{f:g} Hz {v:.1f} %"
+                                   for (R, f), v in zip(cells, pct))
+            worst, diverged = _worst(pct)
+            self.metric("circle_rms_pct_radius_max", worst, "%",
+                        f"{name}: worst RMS circle error, % of the radius",
+                        f"{len(cells)} circles at {p.baseline_frequencies_hz} Hz; the controller "
+                        f"built in {build:.2f} s from its own "
+                        f"{p.dissertation.training_minutes:g} minutes of steps; {cells_text}"
+                        + diverged, arm=name)
 
     def recording(self):
         """Meshcat replay of the fastest circle and the closed-loop diagram."""
@@ -497,10 +539,10 @@ class _Run(ResultCollector):
 
         p = self.p
         meshcat = Meshcat()
-        R, f = max(p.circle_radii_mm), max(p.circle_frequencies_hz)
-        ref, _ = self.circle("robot1", R / 1000, f)
-        arm = self.arms["robot1"]
-        sim = ArmLoop(arm, self.markers["robot1"], self.d_diss, self.seed, meshcat=meshcat)
+        R, f = max(self.radii_mm(self.main)), max(p.circle_frequencies_hz)
+        ref, _ = self.circle(self.main, R / 1000, f)
+        arm = self.arms[self.main]
+        sim = ArmLoop(arm, self.markers[self.main], self.d_diss, self.seed, meshcat=meshcat)
         SetArmCamera(meshcat, arm)
         DrawPath(meshcat, "reference", ref)
         visualizer = sim.visualizer
@@ -579,8 +621,8 @@ def run(params: Params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult
     state = _Run(params, quick, seed, out_dir)
     parts = [state.designs, state.circles, state.baselines, state.linearization, state.sweep,
              state.disturbance]
-    if state.p.robot2:
-        parts.append(state.robot2)
+    if state.others:
+        parts.append(state.other_arms)
     parts += [state.moving, state.recording]
     for part in tqdm(parts, desc=NAME, file=sys.stderr, leave=False, disable=None):
         part()

@@ -1,8 +1,13 @@
 # Parameters of the `arm-control` study (Haggerty 2023, Sec. 4.3, Figs. 4.9-4.13, App. A).
 arms_file: null
+# The arms to run, from the arms file: the first gets every part of the study,
+# each further one the circles at the baseline frequencies and the moving target
+# (Robot 2 with only its parameter set changed, Movie S5). Add a name to run it.
+arms: [robot1, robot2]
 rate_hz: 60.0
-robot1_markers: {layout: backbone, count: 4, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
-robot2_markers: {layout: muscles, count: 5, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
+markers:                         # per arm; an arm not listed gets 4 backbone markers
+  robot1: {layout: backbone, count: 4, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
+  robot2: {layout: muscles, count: 5, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
 training:                        # held random steps (Sec. 4.3.5), one episode = 5 minutes
   steps: 50
   hold_s: 6.0
@@ -12,7 +17,8 @@ training:                        # held random steps (Sec. 4.3.5), one episode =
   # valves' sigmoid puts most uniform duty cycles on its flat ends, leaving the
   # middle of the workspace without settled poses (see the report).
   levels: pressure
-robot1_training_episodes: 2      # 10 minutes, for the training-minutes sweep (Fig. 4.13B)
+training_episodes:               # per arm (an arm not listed: 1 episode)
+  robot1: 2                      # 10 minutes, for the training-minutes sweep (Fig. 4.13B)
 # The dissertation's controller (Sec. 4.3.5): 2 delays, 5 minutes, diagonal Q on
 # the whole lifted state, the reference repeated in the delay slots.
 dissertation: {delays: 2, training_minutes: 5.0, q_tip: 1.0, q_other: 1.0, r: 3.0,
@@ -21,13 +27,14 @@ dissertation: {delays: 2, training_minutes: 5.0, q_tip: 1.0, q_other: 1.0, r: 3.
 improved: {delays: 2, training_minutes: 5.0, q_tip: 1.0, q_other: 0.0, r: 1.0,
            reference: history}
 lqi_weight: 0.01                 # integrator weight of the LQI baseline
-circle_radii_mm: [100, 180, 220]                     # Fig. 4.9
+circle_radii_mm: [100, 180, 220]   # Fig. 4.9; null: 45, 80 and 100 % of each arm's reach
 circle_frequencies_hz: [0.1, 0.3, 0.5, 0.7, 0.9, 1.1]
 circle_hold_s: 2.0               # held at the start point before circling
 circle_min_s: 5.0                # at least one revolution and this long
 baseline_frequencies_hz: [0.1, 0.5, 1.1]
 pointing_targets: 6              # static targets for Fig. 4.13B and the steady-state errors
 pointing_hold_s: 3.0
+pointing_radii_mm: [50, 200]     # targets' radii range; null: 20-90 % of the arm's reach
 hold_jitter_mm: 2.0               # "held": the tip RMS-jitters less than this about its mean
 sweep_delays: [0, 1, 2, 3, 5]    # Fig. 4.13B
 sweep_minutes: [1, 2, 5, 10]
@@ -38,4 +45,3 @@ recovery_tolerance_mm: 10.0
 moving_speed_mps: 0.8            # Fig. 4.10: a pole moved at over 0.7 m/s
 moving_duration_s: 15.0
 contact_radius_mm: 30.0          # the tip "touches" the pole within this distance
-robot2: true                     # Robot 2 with its own training, same study settings
