@@ -30,14 +30,14 @@ class _StateAccess:
 
     def get(self) -> np.ndarray:
         plant, ctx = self.sim.plant, self.sim.plant_context
-        pressure = self.muscle_context.get_discrete_state(0).get_value()
+        pressure = self.muscles.get_pressures(self.muscle_context)
         return np.concatenate([plant.GetPositions(ctx), plant.GetVelocities(ctx), pressure])
 
     def set(self, x: np.ndarray) -> None:
         plant, ctx = self.sim.plant, self.sim.plant_context
         plant.SetPositions(ctx, x[:self.nq])
         plant.SetVelocities(ctx, x[self.nq:self.nq + self.nv])
-        self.muscle_context.SetDiscreteState(0, x[self.nq + self.nv:])
+        self.muscles.set_pressures(self.muscle_context, x[self.nq + self.nv:])
 
     def tip(self) -> np.ndarray:
         return self.sim.outputs()["tip_state"][:3]

@@ -187,6 +187,14 @@ class MuscleActuation(LeafSystem):
     def clipped_count(self, context) -> int:
         return int(context.get_discrete_state(self._clipped).get_value()[0])
 
+    def get_pressures(self, context) -> np.ndarray:
+        """The muscles' gauge pressures (Pa) held in ``context``."""
+        return context.get_discrete_state(self._pressure).get_value().copy()
+
+    def set_pressures(self, context, pressures) -> None:
+        """Sets the muscles' gauge pressures (Pa) in ``context``."""
+        context.SetDiscreteState(self._pressure, np.asarray(pressures, dtype=float))
+
     def _update(self, context, state):
         duty = self._duty_port.Eval(context)
         if not np.all(np.isfinite(duty)):

@@ -103,9 +103,15 @@ def _validate_ball_scene(s: ArmScenario, time_step_s: float) -> None:
 
 
 def LoadArmScenario(name: str = "robot1", filename: str | Path | None = None) -> ArmScenario:
-    """The scenario ``name`` from a YAML file of named scenarios (default: scenarios.yaml)."""
+    """The scenario ``name`` from a YAML file of named scenarios (default: scenarios.yaml).
+
+    Raises:
+        ValueError: naming the field, when a value is out of its domain.
+    """
     path = Path(filename) if filename is not None else SCENARIOS_FILE
-    return yaml_load_typed(schema=ArmScenario, filename=str(path), child_name=name)
+    scenario = yaml_load_typed(schema=ArmScenario, filename=str(path), child_name=name)
+    validate_scenario(scenario, scenario.load_arm())
+    return scenario
 
 
 class PointState(LeafSystem):

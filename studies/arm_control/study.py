@@ -109,8 +109,8 @@ class _Run(ResultCollector):
 
     def radii_mm(self, arm_name) -> list[float]:
         """The circle radii: the parameters', else fractions of the arm's own reach."""
-        if self.self.radii_mm(self.main) is not None:
-            return list(self.self.radii_mm(self.main))
+        if self.p.circle_radii_mm is not None:
+            return list(self.p.circle_radii_mm)
         return [round(1000 * f * self.reach(arm_name)) for f in REACH_FRACTIONS]
 
     def reach(self, arm_name) -> float:
@@ -232,8 +232,9 @@ class _Run(ResultCollector):
 
     def _circle_figures(self, cells):
         p = self.p
-        fig, axes = new_figure(ncols=2, nrows=len(self.radii_mm(self.main)), width=6.5, height=2.4)
-        for i, R in enumerate(self.radii_mm(self.main)):
+        radii = self.radii_mm(self.main)
+        fig, axes = new_figure(ncols=2, nrows=len(radii), width=6.5, height=2.4)
+        for i, R in enumerate(radii):
             t0 = 0.0
             for f in p.circle_frequencies_hz:
                 v = self.grid["dissertation"][(R, f)]
@@ -258,12 +259,12 @@ class _Run(ResultCollector):
         fig, axes = new_figure(ncols=2, width=5.0, height=3.6)
         for ax, name in zip(axes[0], ("dissertation", "improved")):
             grid = np.array([[100 * self.grid[name][(R, f)]["rms"] / (R / 1000)
-                              for f in p.circle_frequencies_hz] for R in self.radii_mm(self.main)])
+                              for f in p.circle_frequencies_hz] for R in radii])
             im = ax.imshow(grid, cmap="viridis_r", aspect="auto", vmin=0)
             for (i, j), value in np.ndenumerate(grid):
                 ax.text(j, i, f"{value:.0f}", ha="center", va="center", color="w", fontsize=8)
             ax.set_xticks(range(len(p.circle_frequencies_hz)), p.circle_frequencies_hz)
-            ax.set_yticks(range(len(self.radii_mm(self.main))), self.radii_mm(self.main))
+            ax.set_yticks(range(len(radii)), radii)
             ax.set_xlabel("frequency (Hz)")
             ax.set_ylabel("radius (mm)")
             ax.set_title(f"{name}: RMS error, % of radius", fontsize=9)
@@ -387,6 +388,10 @@ class _Run(ResultCollector):
         self.metric("training_minutes_needed", float(mneeded[0]) if mneeded else None, "min",
                     "fewest training minutes that hold the arm within 10 % of the best error",
                     "minutes " + text(minutes))
+        self._sweep_figure(delays, minutes)
+
+    def _sweep_figure(self, delays, minutes):
+        base = self.p.dissertation
         fig, axes = new_figure(ncols=2, width=5.0, height=3.6)
         axes[0, 0].plot(list(delays), [1000 * v[0] for v in delays.values()], "o-")
         axes[0, 0].set_xlabel("delays")
@@ -457,6 +462,11 @@ class _Run(ResultCollector):
         self.metric("disturbance_dynamic_share", float(np.mean(dyn)), "duty",
                     "RMS of the LQR input while recovering", "the pregain does not move: its "
                     f"RMS change is {np.mean(stat):.2g}")
+        self._disturbance_figure(rec, error, starts)
+
+    def _disturbance_figure(self, rec, error, starts):
+        p = self.p
+        T = len(error)
         fig, axes = new_figure(nrows=2, width=8.0, height=2.6)
         t = np.arange(T) * self.dt
         axes[0, 0].plot(t, 1000 * error)
@@ -486,8 +496,7 @@ class _Run(ResultCollector):
         jobs = [self.job(name, designs[name], self.moving_path(name, p.moving_duration_s))
                 for name in names]
         records = run_loops(jobs, desc="moving target")
-        fig, axes = new_figure(ncols=len(names), width=4.5, height=4.5)
-        for ax, name, job, rec in zip(axes[0], names, jobs, records):
+        for name, job, rec in zip(names, jobs, records):
             key = "moving_target_contact_fraction"
             if rec.diverged:
                 self.metric(key, None, "", f"{name}: share of time within contact",
@@ -500,6 +509,13 @@ class _Run(ResultCollector):
                         f"{name}: share of time the tip is within {p.contact_radius_mm:g} mm of "
                         "the moving target", f"target peak speed {speed.max():.2f} m/s, mean "
                         f"{speed.mean():.2f} m/s; first second left out", arm=name)
+        self._moving_figure(names, jobs, records)
+
+    def _moving_figure(self, names, jobs, records):
+        fig, axes = new_figure(ncols=len(names), width=4.5, height=4.5)
+        for ax, name, job, rec in zip(axes[0], names, jobs, records):
+            if rec.diverged:
+                continue
             ax.plot(job.reference[:, 0], job.reference[:, 1], color="tab:blue", lw=0.8,
                     label="target")
             ax.plot(rec.tip[:, 0], rec.tip[:, 1], color="tab:red", lw=0.8, label="tip")
@@ -508,7 +524,7 @@ class _Run(ResultCollector):
             ax.legend(fontsize=7)
         self.figures.append(save(fig, self.out_dir, "moving_target.png",
                                  "Fig. 4.10 analogue: tracking a target moved through the "
-                                 f"workspace at up to {p.moving_speed_mps:g} m/s"))
+                                 f"workspace at up to {self.p.moving_speed_mps:g} m/s"))
 
     def other_arms(self):
         """Movie S5: every further arm (Robot 2) with only its parameter set changed."""

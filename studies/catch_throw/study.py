@@ -92,7 +92,6 @@ class _Run(ResultCollector):
                                        int(self.rng.integers(2**31)), f"dir{direction}[{i}]"))
         results = process_map(run_catch, jobs, "catches", "trial")
         self.catch_results = results
-        fig, axes = new_figure(ncols=2, width=5.0, height=4.2)
         for direction in (1, 2):
             rows = [r for r in results if r.label.startswith(f"dir{direction}")]
             rate = np.mean([r.success for r in rows])
@@ -110,6 +109,12 @@ class _Run(ResultCollector):
             self.metric(f"catch_tip_speed_median_dir{direction}_mps",
                         float(np.median(speeds)) if speeds else None, "m/s",
                         "median tip speed at capture", "")
+        self._catch_figure(results)
+
+    def _catch_figure(self, results):
+        fig, axes = new_figure(ncols=2, width=5.0, height=4.2)
+        for direction in (1, 2):
+            rows = [r for r in results if r.label.startswith(f"dir{direction}")]
             ax = axes[0, direction - 1]
             for r in rows[:5]:
                 if r.ball is not None:
@@ -163,6 +168,10 @@ class _Run(ResultCollector):
                     if iterations else None, "", "mean corrections of the successful throws",
                     "each correction moves the aim by the last miss over the measured "
                     "landing gain (secant) and plans again")
+        self._throw_figure(results)
+
+    def _throw_figure(self, results):
+        p = self.p
         fig, axes = new_figure(ncols=2, width=5.5, height=4.2)
         for b in (1, 2):
             ax = axes[0, b - 1]

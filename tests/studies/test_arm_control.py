@@ -41,3 +41,23 @@ def test_bad_params(tmp_path, capsys):
     assert arm_control.main(["--quick", "--out", str(tmp_path / "o"), "--params",
                              str(params)]) == 2
     assert "improved.r" in capsys.readouterr().err
+
+
+def test_arms_come_from_the_parameters(tmp_path, capsys):
+    params = tmp_path / "p.yaml"
+    params.write_text("arms: [robot1, robot9]\n")
+    assert arm_control.main(["--quick", "--out", str(tmp_path / "o"), "--params",
+                             str(params)]) == 2
+    assert "robot9" in capsys.readouterr().err
+
+
+def test_seeds_and_metric_keys_follow_the_arm_names():
+    from studies.arm_control.study import metric_prefix, training_seeds
+
+    # The first arm takes the stream's first words, the second the eighth: the seeds the
+    # two-robot study always used, so cached episodes keep their keys.
+    assert training_seeds(0, 0, 2) == [1369798745, 2153889110]
+    assert training_seeds(0, 1, 1) == [3408867410]
+    assert len(set(training_seeds(0, 2, 3) + training_seeds(0, 0, 2))) == 5
+    assert (metric_prefix("robot1"), metric_prefix("robot2"), metric_prefix("arm3")) == (
+        "", "r2_", "arm3_")
