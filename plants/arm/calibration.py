@@ -15,7 +15,7 @@ def curvature_deg(sim: ArmSimulation) -> float:
     Twist about the body axis is not counted; the mount's axis hangs along -z.
     """
     axes = [np.array([0.0, 0.0, 1.0])]
-    for body in sim.parts.arm.segments:
+    for body in sim.station.arm.segments:
         X = sim.plant.EvalBodyPoseInWorld(sim.plant_context, body)
         axes.append(X.rotation().matrix()[:, 2])
     axes = np.array(axes)

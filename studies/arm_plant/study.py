@@ -211,7 +211,7 @@ class _Run(ResultCollector):
         arm = self.arms["robot1"]
         meshcat = Meshcat()
         sim = ArmSimulation(arm, self.markers["robot1"], self.seed, meshcat=meshcat)
-        visualizer = sim.parts.visualizer
+        visualizer = sim.station.visualizer
         visualizer.StartRecording()
         rate = self.p.training.rate_hz
         seconds = self.p.recording_s / (3 if self.quick else 1)
