@@ -7,9 +7,12 @@ from plants.arm.ball import BallParams
 from plants.arm.sensors import MarkerParams
 from plants.arm.station import (
     ArmScenario,
+    DrawPath,
+    DrawPoint,
     LoadArmScenario,
     MakeArmStation,
     PointState,
+    SetArmCamera,
     set_ball,
     validate_scenario,
 )
@@ -96,3 +99,16 @@ def test_validate_scenario_names_the_field():
         validate_scenario(dc.replace(scenario, training_seeds=[]), arm)
     with pytest.raises(ValueError, match="rate_hz"):
         validate_scenario(dc.replace(scenario, rate_hz=0.0), arm)
+
+
+def test_replay_helpers_draw_beside_the_arm():
+    from pydrake.geometry import Meshcat
+
+    meshcat = Meshcat()
+    station = MakeArmStation(ArmScenario(markers=MARKERS), meshcat)
+    SetArmCamera(meshcat, station.arm.params)
+    DrawPath(meshcat, "reference", [[0.1, 0.0, -0.4], [0.0, 0.1, -0.4], [-0.1, 0.0, -0.4]])
+    DrawPoint(meshcat, "target", [0.1, 0.0, -0.4])
+    assert meshcat.HasPath("/paths/reference") and meshcat.HasPath("/targets/target")
+    with pytest.raises(ValueError, match="points"):
+        DrawPath(meshcat, "bad", [[0.0, 0.0, 0.0]])
