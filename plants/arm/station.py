@@ -84,22 +84,23 @@ class ArmScenario:
         return load_arm(self.arm, self.arms_file or ARM_PARAMS_FILE)
 
 
-def validate_scenario(s: ArmScenario, arm: ArmParams) -> None:
-    """Raises ValueError naming the scenario field that is out of its domain."""
-    require_positive("rate_hz", s.rate_hz)
-    validate_step_training(s.training)
-    validate_lqr_params(s.controller, "controller.")
+def validate_scenario(s: ArmScenario, arm: ArmParams, prefix: str = "") -> None:
+    """Raises ValueError naming the field (after ``prefix``) that is out of its domain."""
+    require_positive(f"{prefix}rate_hz", s.rate_hz)
+    validate_step_training(s.training, f"{prefix}training")
+    validate_lqr_params(s.controller, f"{prefix}controller.")
     if not s.training_seeds:
-        raise ValueError("training_seeds must list at least one seed, got []")
-    _validate_ball_scene(s, arm.time_step_ms * 1e-3)
+        raise ValueError(f"{prefix}training_seeds must list at least one seed, got []")
+    _validate_ball_scene(s, arm.time_step_ms * 1e-3, prefix)
 
 
-def _validate_ball_scene(s: ArmScenario, time_step_s: float) -> None:
+def _validate_ball_scene(s: ArmScenario, time_step_s: float, prefix: str = "") -> None:
     if s.ball is None:
         return
     validate_ball(s.ball, time_step_s)
     if s.pivot_m is None or len(s.pivot_m) != 3:
-        raise ValueError(f"pivot_m must be (x, y, z) in m when a ball is set, got {s.pivot_m}")
+        raise ValueError(f"{prefix}pivot_m must be (x, y, z) in m when a ball is set, got "
+                         f"{s.pivot_m}")
 
 
 def LoadArmScenario(name: str = "robot1", filename: str | Path | None = None) -> ArmScenario:

@@ -32,7 +32,7 @@ class Params:
 
 def validate(params: Params) -> None:
     """Checks every parameter up front; errors name the YAML key, value and domain."""
-    validate_scenario(params.scenario, params.scenario.load_arm())
+    validate_scenario(params.scenario, params.scenario.load_arm(), "scenario.")
     validate_ball(params.ball, 1e-3)
     for key in ("catch_radius_m", "lead_s", "visible_radius_m", "catch_s", "reach_radius_m",
                 "reach_tolerance_m", "bin_radius_m"):

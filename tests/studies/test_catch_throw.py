@@ -27,3 +27,11 @@ def test_a_swing_that_misses_the_workspace_is_rejected(tmp_path, capsys):
     assert catch_throw.main(["--quick", "--out", str(tmp_path / "o"), "--params",
                              str(params)]) == 2
     assert "never enters the workspace" in capsys.readouterr().err
+
+
+def test_a_bad_scenario_names_its_field(tmp_path, capsys):
+    params = tmp_path / "p.yaml"
+    params.write_text("scenario: {arm: robot1, training_seeds: []}\n")
+    assert catch_throw.main(["--quick", "--out", str(tmp_path / "o"), "--params",
+                             str(params)]) == 2
+    assert "scenario.training_seeds" in capsys.readouterr().err
