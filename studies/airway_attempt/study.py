@@ -11,11 +11,11 @@ from airway.device import Device, load_devices, make_device
 from airway.fast import fast_attempt
 from airway.sizing import coverage, nearest_size, tile_centers
 from airway.tissue import load_cadaver_set, load_mannequins, sample_cadaver
+from plants.common.parallel import process_map
 from studies.airway_attempt import figures
 from studies.airway_attempt.params import Params, validate
 from studies.airway_attempt.text import differences
 from studies.framework import Study, register
-from studies.parallel import process_map
 from studies.plotting import write_diagram
 from studies.timing import best_time
 

@@ -34,12 +34,12 @@ from controllers.koopman import (
     step_normalized_rms,
 )
 from controllers.koopman.pipeline import model_pipeline
+from plants.arm import data as arm_data
+from plants.arm.data import EpisodeJob
 from plants.arm.params import default_markers, display_name, load_arms, short_name
 from plants.arm.sensors import tip_tangent_angle_deg
-from studies import episode_cache
 from studies.arm_koopman.params import Params, validate
 from studies.arm_koopman.text import differences
-from studies.episode_cache import EpisodeJob
 from studies.framework import Study, register
 from studies.plotting import new_figure, save
 
@@ -80,7 +80,7 @@ def data_jobs(params: Params, seed: int) -> dict[str, list[EpisodeJob]]:
 def load_data(params: Params, seed: int) -> dict[str, list[dict]]:
     jobs = data_jobs(params, seed)
     flat = [j for group in jobs.values() for j in group]
-    records = iter(episode_cache.episodes(flat, desc=f"{NAME} data"))
+    records = iter(arm_data.episodes(flat, desc=f"{NAME} data"))
     return {role: [next(records) for _ in group] for role, group in jobs.items()}
 
 

@@ -244,7 +244,7 @@ class _Run(Study):
         arm = self.arms[name]
         meshcat = Meshcat()
         sim = ArmSimulation(arm, self.markers[name], self.seed, meshcat=meshcat)
-        visualizer = sim.parts.visualizer
+        visualizer = sim.station.visualizer
         visualizer.StartRecording()
         rate = self.p.training.rate_hz
         seconds = self.p.recording_s

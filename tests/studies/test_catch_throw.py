@@ -25,5 +25,13 @@ def test_a_swing_that_misses_the_workspace_is_rejected(tmp_path, capsys):
     params = tmp_path / "p.yaml"
     params.write_text("catch_radius_m: 0.5\n")
     assert main(["run", "catch-throw", "--quick", "--out", str(tmp_path / "o"), "--params",
-                             str(params)]) == 2
+                str(params)]) == 2
     assert "never enters the workspace" in capsys.readouterr().err
+
+
+def test_a_bad_scenario_names_its_field(tmp_path, capsys):
+    params = tmp_path / "p.yaml"
+    params.write_text("scenario: {arm: robot1, training_seeds: []}\n")
+    assert main(["run", "catch-throw", "--quick", "--out", str(tmp_path / "o"), "--params",
+                str(params)]) == 2
+    assert "scenario.training_seeds" in capsys.readouterr().err
