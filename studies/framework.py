@@ -83,6 +83,7 @@ class Study:
     Params: ClassVar[type]
     DEFAULT_PARAMS: ClassVar[Path]
     PARTS: ClassVar[tuple[str, ...]] = ()
+    DIFFERENCES_HEADING: ClassVar[str] = DIFFERENCES_HEADING
 
     def __init__(self, params, quick: bool, seed: int, out_dir: Path):
         self.p = params
@@ -107,7 +108,7 @@ class Study:
         return [getattr(self, name) for name in self.PARTS]
 
     def differences(self) -> Optional[str]:
-        """Markdown for the section "Where we differ ...", or None for no section."""
+        """Markdown for the section ``DIFFERENCES_HEADING``, or None for no section."""
         return None
 
     def metric(self, key, value, unit="", label="", note=""):
@@ -131,7 +132,7 @@ class Study:
         attach_paper_values(cls.NAME, study.metrics)
         text = study.differences()
         if text is not None:
-            study.sections.append((DIFFERENCES_HEADING, text))
+            study.sections.append((cls.DIFFERENCES_HEADING, text))
         return StudyResult(study=cls.NAME, title=cls.TITLE, quick=quick, seed=seed,
                            params=dc.asdict(used), metrics=study.metrics,
                            figures=study.figures, sections=study.sections)

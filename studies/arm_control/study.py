@@ -17,8 +17,8 @@ from controllers.arm_tasks import (
 )
 from controllers.linearized_lqr import LinearizedLqr, linearize_arm
 from plants.arm.data import EpisodeJob, episodes
-from plants.arm.params import ARM_PARAMS_FILE, load_arm
-from plants.arm.sensors import MarkerParams, tip_tangent_angle_deg
+from plants.arm.params import ARM_PARAMS_FILE, default_markers, load_arm
+from plants.arm.sensors import tip_tangent_angle_deg
 from plants.arm.station import DrawPath, SetArmCamera
 from studies.arm_control.params import Params, validate
 from studies.arm_control.text import differences
@@ -89,7 +89,8 @@ class _Run(Study):
         arms_file = params.arms_file or ARM_PARAMS_FILE
         self.main, self.others = p.arms[0], p.arms[1:]
         self.arms = {name: load_arm(name, arms_file) for name in p.arms}
-        self.markers = {name: p.markers.get(name, MarkerParams()) for name in p.arms}
+        self.markers = {name: p.markers.get(name) or default_markers(self.arms[name], p.rate_hz)
+                        for name in p.arms}
         self.dt = 1.0 / p.rate_hz
         options = p.training.options(p.rate_hz)
         jobs = {name: [EpisodeJob(self.arms[name], self.markers[name], "steps", s, options)

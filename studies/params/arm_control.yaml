@@ -5,7 +5,7 @@ arms_file: null
 # (Robot 2 with only its parameter set changed, Movie S5). Add a name to run it.
 arms: [robot1, robot2]
 rate_hz: 60.0
-markers:                         # per arm; an arm not listed gets 4 backbone markers
+markers:                         # per arm; an arm not listed gets a backbone marker every third segment
   robot1: {layout: backbone, count: 4, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
   robot2: {layout: muscles, count: 5, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
 training:                        # held random steps (Sec. 4.3.5), one episode = 5 minutes

@@ -56,6 +56,8 @@ def sequence_scenario(params: Params, quick: bool) -> Scenario:
 class _Run(Study):
     """State shared by the experiments of one study run."""
 
+    DIFFERENCES_HEADING = "Where the Drake robot departs from the closed forms"
+
     TITLE = "Drake vine robot with SRM against the closed forms (Ch. 2-3)"
     Params = Params
     PARTS = ("wrap", "transverse", "peg_course", "srm_threshold", "retraction", "workspace",

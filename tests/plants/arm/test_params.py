@@ -50,7 +50,8 @@ def test_own_file(arms_file):
 
 def test_unknown_key_names_the_field(tmp_path):
     path = tmp_path / "arms.yaml"
-    path.write_text(SMALL_ARM.replace("  segment_count: 4\n", "  segment_count: 4\n  colour: red\n"))
+    path.write_text(SMALL_ARM.replace("  segment_count: 4\n",
+                                      "  segment_count: 4\n  colour: red\n"))
     with pytest.raises(ValueError, match=r"small\.colour is not a parameter of ArmParams"):
         load_arm("small", path)
 
