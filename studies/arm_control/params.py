@@ -3,11 +3,9 @@
 import dataclasses as dc
 from typing import Optional
 
-import yaml
-
 from controllers.koopman_lqr import KoopmanLqrParams, validate_lqr_params
 from plants.arm.excitation import StepTraining, validate_step_training
-from plants.arm.params import ARM_PARAMS_FILE
+from plants.arm.params import load_arms
 from plants.arm.sensors import MarkerParams
 from plants.common.validation import require_nonnegative, require_positive
 
@@ -20,7 +18,7 @@ class Params:
     part of the study, each further one the circles at the baseline
     frequencies and the moving target with the dissertation's controller.
     ``markers`` and ``training_episodes`` are per arm (an arm not listed gets
-    four backbone markers and one episode). ``circle_radii_mm`` and
+    a backbone marker every third segment and one episode). ``circle_radii_mm`` and
     ``pointing_radii_mm`` null: fractions of each arm's reach.
     """
 
@@ -56,11 +54,6 @@ class Params:
     contact_radius_mm: float = 30.0
 
 
-def _arm_names(filename) -> list[str]:
-    with open(filename) as f:
-        return [k for k, v in (yaml.safe_load(f) or {}).items() if isinstance(v, dict)]
-
-
 def _validate_markers(m: MarkerParams, key: str) -> None:
     if m.layout not in ("backbone", "muscles"):
         raise ValueError(f"{key}.layout must be 'backbone' or 'muscles', got {m.layout!r}")
@@ -83,18 +76,16 @@ def validate(params: Params) -> None:
         require_positive(key, getattr(params, key))
     validate_step_training(params.training)
     t = params.training
-    if not params.arms or len(set(params.arms)) != len(params.arms):
-        raise ValueError(f"arms must name one or more different arms, got {params.arms}")
-    known = _arm_names(params.arms_file or ARM_PARAMS_FILE)
+    load_arms(params.arms, params.arms_file)
+    # Entries for arms that are not run are ignored: a --params file adds to the default
+    # maps (robot1's two episodes stay), so a run of another arm must not trip over them.
     for name in params.arms:
-        if name not in known:
-            raise ValueError(f"arms: {name!r} is not in the arms file (it has {known})")
-    for name, count in params.training_episodes.items():
-        if name not in params.arms or int(count) != count or not 1 <= count <= 8:
-            raise ValueError(f"training_episodes.{name} must be an integer in [1, 8] for an "
-                             f"arm in arms {params.arms}, got {count!r}")
-    for name, markers in params.markers.items():
-        _validate_markers(markers, f"markers.{name}")
+        count = params.training_episodes.get(name, 1)
+        if int(count) != count or not 1 <= count <= 8:
+            raise ValueError(f"training_episodes.{name} must be an integer in [1, 8], "
+                             f"got {count!r}")
+        if name in params.markers:
+            _validate_markers(params.markers[name], f"markers.{name}")
     main = params.arms[0]
 
     def budget(name):

@@ -28,3 +28,19 @@ def test_arms_file_without_a_needed_arm(study, tmp_path, capsys):
     code, err = bad_input(study, tmp_path, capsys, "arms_file: {arms}\n", THIRD_ARM)
     assert code == 2 and len(err.splitlines()) == 1
     assert "has no arm 'robot1'; it has: robot3" in err
+
+
+def test_arm_control_takes_a_third_arm_by_name(tmp_path):
+    from studies.cli import load_params
+    from studies.framework import study_class
+
+    (tmp_path / "arms.yaml").write_text(THIRD_ARM)
+    study = study_class("arm-control")
+    params_file = tmp_path / "p.yaml"
+    params_file.write_text(f"arms_file: {tmp_path / 'arms.yaml'}\narms: [robot3]\n"
+                           "training_episodes: {robot3: 2}\n")
+    params = load_params(study, params_file)
+    study.validate(params)  # robot1's default episode count does not get in the way
+    params_file.write_text(f"arms_file: {tmp_path / 'arms.yaml'}\narms: [robot3]\n")
+    with pytest.raises(ValueError, match="sweep_minutes"):
+        study.validate(load_params(study, params_file))
