@@ -270,3 +270,35 @@ def constant_curvature_orientations(points, total_length, max_bend,
         held = arc_family(points[:, 0] - obstacle_distance, points[:, 1],
                           total_length - obstacle_distance)
     return np.column_stack([free, held])
+
+
+def workspace_grid(x_range, y_range, step):
+    """A regular grid over the plane (m or fractions of L_max, as the ranges are given).
+
+    Args:
+        x_range: (low, high) of x, both included when ``step`` divides the span.
+        y_range: (low, high) of y.
+        step: grid spacing (> 0).
+
+    Returns:
+        (xs, ys, points): the axes and the (len(ys) * len(xs), 2) points, x fastest.
+    """
+    step = require_positive("step", step)
+    xs = np.arange(x_range[0], x_range[1] + 1e-12, step)
+    ys = np.arange(y_range[0], y_range[1] + 1e-12, step)
+    return xs, ys, np.column_stack([g.ravel() for g in np.meshgrid(xs, ys)])
+
+
+def orientation_ranges(points, phi_grid, total_length, limits: JointLimits,
+                       obstacle: ObstacleSupport | None = None, min_last_length=0.0):
+    """Measure (rad) of the tip orientations that reach each point (Fig. 3.5).
+
+    ``orientation_feasibility`` on ``phi_grid`` followed by ``orientation_range``;
+    the arguments are theirs.
+
+    Returns:
+        (N,) ranges (rad).
+    """
+    feasible = orientation_feasibility(points, phi_grid, total_length, limits, obstacle,
+                                       min_last_length=min_last_length)
+    return orientation_range(feasible, phi_grid)

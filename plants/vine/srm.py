@@ -29,6 +29,8 @@ import numpy as np
 from scipy.optimize import brentq
 
 from plants.common.validation import require_in_range, require_nonnegative, require_positive
+from plants.vine.body import EvertingBody
+from plants.vine.path import PathGeometry, VineProperties, body_curvature, required_pressure
 
 
 def layer_pitch(thickness, folds=1, packing=1.0):
@@ -187,3 +189,108 @@ def advance_pressure_spread(friction_mean, friction_sd, inversion_mean, inversio
     inversion_sd = require_nonnegative("inversion_sd", inversion_sd)
     mean = SrmContact(friction_mean, inversion_mean).advance_pressure(area)
     return mean, 2.0 * np.hypot(friction_sd, inversion_sd) / area
+
+
+def advance_pressure_samples(rng: np.random.Generator, friction_mean, friction_sd,
+                             inversion_mean, inversion_sd, area, count: int) -> np.ndarray:
+    """Monte Carlo draws (Pa) of the advance threshold 2 (F_fric + F_I) / A.
+
+    The two forces (N) are drawn from independent normals, clipped to stay
+    physical: the friction positive, the inversion force non-negative.
+
+    Args:
+        rng: the random generator.
+        friction_mean, friction_sd: F_fric mean and SD (N).
+        inversion_mean, inversion_sd: F_I mean and SD (N).
+        area: body cross-section (m^2).
+        count: number of draws (>= 1).
+    """
+    area = require_positive("area", area)
+    count = int(require_positive("count", count))
+    friction = np.clip(rng.normal(friction_mean, friction_sd, count), 1e-6, None)
+    inversion = np.clip(rng.normal(inversion_mean, inversion_sd, count), 0.0, None)
+    return 2 * (friction + inversion) / area
+
+
+@dc.dataclass
+class TorqueScaling:
+    """Motor torques and spool capacity of robots scaled from one design (eqs. 3.3-3.8).
+
+    Attributes:
+        robot_diameter: robot diameters (m).
+        reel_torque: reel motor torque (N m) per diameter (eq. 3.6).
+        steer_torque: steering motor torque (N m) per diameter (eq. 3.8).
+        spool_length: tail (m) the scaled spool holds (eq. 3.3).
+    """
+
+    robot_diameter: np.ndarray
+    reel_torque: np.ndarray
+    steer_torque: np.ndarray
+    spool_length: np.ndarray
+
+
+def torque_scaling(max_pressure, robot_diameters, spool_to_robot, inversion_force,
+                   friction_force, pitch, bar_radius) -> TorqueScaling:
+    """Torques and capacity when the spool scales with the robot.
+
+    Args:
+        max_pressure: P_max (Pa).
+        robot_diameters: robot diameters (m).
+        spool_to_robot: spool diameter / robot diameter of the design.
+        inversion_force: F_I (N), the same at every size.
+        friction_force: F_fric (N), the same at every size.
+        pitch: spiral constant a (m) of the tail.
+        bar_radius: reel bar radius b (m).
+    """
+    d = np.asarray(robot_diameters, dtype=float)
+    spool = spool_to_robot * d / 2
+    return TorqueScaling(
+        robot_diameter=d,
+        reel_torque=retraction_torque(max_pressure, d / 2, spool, inversion_force,
+                                      friction_force),
+        steer_torque=steering_torque(max_pressure, d / 2),
+        spool_length=spool_length(spool, pitch, bar_radius))
+
+
+@dc.dataclass
+class ReelComparison:
+    """Pressure to grow along a course with a base reel and with an SRM (Fig. 3.6).
+
+    Attributes:
+        path_angle_deg: body curvature (deg) accumulated at the end of each straight leg.
+        peak_pressure: per robot (``"base reel"``, ``"SRM (tip reel)"``), the peak
+            required pressure (Pa) on each straight leg.
+    """
+
+    path_angle_deg: np.ndarray
+    peak_pressure: dict[str, np.ndarray]
+
+
+def compare_reels(body: EvertingBody, geometry: PathGeometry, srm_tip_gap: float,
+                  samples_per_leg: int) -> ReelComparison:
+    """Eq. 3.1 for a base reel (tail through every bend) against an SRM (tail at the tip).
+
+    The walls are pegs that the body wraps, so the buckling stiffnesses do not
+    matter (set to 1 N/m) and the skin is long enough never to run out.
+
+    Args:
+        body: the robot's body (Y, C, mu_c).
+        geometry: the compiled peg course.
+        srm_tip_gap: tail between the SRM and the tip (m).
+        samples_per_leg: evaluated tip positions on each straight leg (>= 2).
+    """
+    srm_tip_gap = require_nonnegative("srm_tip_gap", srm_tip_gap)
+    if samples_per_leg < 2:
+        raise ValueError(f"samples_per_leg must be >= 2, got {samples_per_leg!r}")
+    common = dict(body=body, wall_mu=0.3, axial_stiffness=1.0, shear_stiffness=1.0,
+                  material_length=10 * geometry.length)
+    robots = {"base reel": VineProperties(tail="base_reel", **common),
+              "SRM (tip reel)": VineProperties(tail="tip_store", tip_tail_length=srm_tip_gap,
+                                               **common)}
+    starts = np.concatenate([[0.0], geometry.bend_end])
+    ends = np.concatenate([geometry.bend_start, [geometry.length]])
+    peaks = {name: np.array([required_pressure(np.linspace(a, b, samples_per_leg), geometry,
+                                               vine).max() for a, b in zip(starts, ends)])
+             for name, vine in robots.items()}
+    return ReelComparison(path_angle_deg=np.rad2deg(body_curvature(ends, geometry)),
+                          peak_pressure=peaks)
