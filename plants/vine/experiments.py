@@ -27,6 +27,7 @@ from plants.vine.scenes import (
 )
 from plants.vine.simulation import VineSimulation
 from plants.vine.srm import SrmContact
+from plants.vine.visualization import frame_scene
 
 
 def grows(robot: VinePlantParams, scenario: Scenario, pressure_kpa: float, probe_s: float,
@@ -254,3 +255,89 @@ def anchored_workspace(robot: VinePlantParams, supported_cm: float, support_deg:
     return dict(sim=(x, y, phi), eq311=(float(px), float(py), float(pphi)),
                 error_m=float(np.hypot(x - px, y - py)), support_held_deg=held,
                 support_deg=support_deg, shape=sim.segment_positions(), peg=centre * CM)
+
+
+@dc.dataclass
+class CapstanFit:
+    """Exponential fit ln(P - Y) = mu_c theta + c of growth pressure against path angle.
+
+    Attributes:
+        capstan_mu: fitted slope mu_c (1/rad).
+        intercept: fitted c, ln of the pressure excess (kPa) at theta = 0.
+        r2: coefficient of determination of the fit in ln(P - Y).
+    """
+
+    capstan_mu: float
+    intercept: float
+    r2: float
+
+
+def fit_capstan(path_angles, pressure_kpa, yield_kpa: float) -> CapstanFit:
+    """Fit the capstan law to growth pressures measured along a course (eq. 3.1).
+
+    Args:
+        path_angles: accumulated path angle theta (rad) per measurement.
+        pressure_kpa: growth pressure P (kPa) per measurement, all above ``yield_kpa``.
+        yield_kpa: yield pressure Y (kPa).
+    """
+    angles = np.asarray(path_angles, dtype=float)
+    pressure = np.asarray(pressure_kpa, dtype=float)
+    if angles.shape != pressure.shape or angles.size < 3:
+        raise ValueError(f"path_angles and pressure_kpa must be equal-length with at least 3 "
+                         f"points, got {angles.size} and {pressure.size}")
+    if np.any(pressure <= yield_kpa):
+        raise ValueError(f"pressure_kpa must exceed yield_kpa = {yield_kpa:g}, got "
+                         f"{pressure.min():g}")
+    excess = np.log(pressure - yield_kpa)
+    slope, intercept = np.polyfit(angles, excess, 1)
+    fitted = slope * angles + intercept
+    r2 = 1 - np.sum((excess - fitted) ** 2) / np.sum((excess - excess.mean()) ** 2)
+    return CapstanFit(capstan_mu=float(slope), intercept=float(intercept), r2=float(r2))
+
+
+@dc.dataclass
+class SequenceRun:
+    """A scenario's commands run one after the other.
+
+    Attributes:
+        log: the simulation log as arrays (``VineSimulation.run().arrays()``).
+        command_ends: time (s) at which each command ends.
+        end_index: log sample at each command's end.
+    """
+
+    log: dict
+    command_ends: np.ndarray
+    end_index: list[int]
+
+
+def run_sequence(robot: VinePlantParams, scenario: Scenario) -> SequenceRun:
+    """Run ``scenario`` (e.g. the Fig. 3.2 operating sequence) and index its command ends."""
+    log = VineSimulation(robot, scenario, chunk_s=0.01).run().arrays()
+    ends = np.cumsum([c.duration_s for c in scenario.commands])
+    index = [int(np.searchsorted(log["time"], t - 1e-9)) for t in ends]
+    return SequenceRun(log=log, command_ends=ends, end_index=index)
+
+
+def record_growth(robot: VinePlantParams, scenario: Scenario, meshcat, pressure_kpa: float,
+                  duration_s: float) -> VineSimulation:
+    """Grow ``robot`` in ``scenario`` and publish a Meshcat recording of it.
+
+    Args:
+        robot: the robot.
+        scenario: its scene; the camera is framed on it.
+        meshcat: the ``pydrake.geometry.Meshcat`` to record in.
+        pressure_kpa: growth pressure (kPa), reel paying out.
+        duration_s: simulated time (s).
+
+    Returns:
+        The simulation, for its diagram.
+    """
+    sim = VineSimulation(robot, scenario, meshcat=meshcat, chunk_s=0.01)
+    frame_scene(meshcat, scenario)
+    sim.visualizer.StartRecording()
+    sim.set_pressure(pressure_kpa)
+    sim.set_reel("out")
+    sim.advance(duration_s)
+    sim.visualizer.StopRecording()
+    sim.visualizer.PublishRecording()
+    return sim

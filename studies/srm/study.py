@@ -13,19 +13,21 @@ import numpy as np
 
 from plants.common.units import CM, KPA, MM, UM
 from plants.vine.body import EvertingBody
+from plants.vine.design import loglog_slope
 from plants.vine.kinematics import (
     JointLimits,
     ObstacleSupport,
     constant_curvature_orientations,
-    orientation_feasibility,
-    orientation_range,
+    orientation_ranges,
     sample_configurations,
+    workspace_grid,
 )
-from plants.vine.path import VineProperties, body_curvature, compile_path, required_pressure
+from plants.vine.path import compile_path
 from plants.vine.srm import (
     SrmContact,
-    SrmRegime,
+    advance_pressure_samples,
     advance_pressure_spread,
+    compare_reels,
     folds_needed,
     layer_pitch,
     retraction_torque,
@@ -33,18 +35,14 @@ from plants.vine.srm import (
     spool_length_as_printed,
     spool_radius_for_length,
     steering_torque,
+    torque_scaling,
 )
 from studies.framework import Study, register
-from studies.plotting import new_figure, save
-from studies.srm import text
+from studies.plotting import save
+from studies.srm import figures, text
 from studies.srm.params import Params, validate
 
 NAME = "srm"
-
-
-def _slope(x, y) -> float:
-    """Log-log slope of y against x."""
-    return float(np.polyfit(np.log(x), np.log(y), 1)[0])
 
 
 @register(NAME)
@@ -72,6 +70,9 @@ class _Run(Study):
 
     def differences(self) -> str:
         return _differences(self)
+
+    def figure(self, fig, name: str, caption: str) -> None:
+        self.figures.append(save(fig, self.out_dir, name, caption))
 
     # ---------------------------------------------------------------- spool
     def spool(self):
@@ -102,12 +103,11 @@ class _Run(Study):
                     f"our spool plus the {d.frame_allowance_mm:g} mm frame allowance (chosen)")
         radii = np.linspace(5, 40, 8 if self.quick else 36) * MM
         self.metric("spool_length_scaling_exponent",
-                    _slope(radii[2:], spool_length(radii[2:], pitch, bar)), "",
+                    loglog_slope(radii[2:], spool_length(radii[2:], pitch, bar)), "",
                     "log-log slope of length vs spool radius", "10-40 mm spools")
-        fig = spool_figure(radii, spool_length(radii, ideal, bar), spool_length(radii, pitch, bar),
-                           d, design_r)
-        self.figures.append(save(fig, self.out_dir, "spool.png",
-                                 "Fig. 3.8 analogue: spool length vs radius"))
+        fig = figures.spool_figure(radii, spool_length(radii, ideal, bar),
+                                   spool_length(radii, pitch, bar), d, design_r)
+        self.figure(fig, "spool.png", "Fig. 3.8 analogue: spool length vs radius")
 
     # -------------------------------------------------------------- torques
     def torques(self):
@@ -127,26 +127,26 @@ class _Run(Study):
                     f"{d.motor_rated_torque_nm / reel:.1f}x margin")
         self.metric("steer_torque_nm", steer, "N m", "steering motor torque (eq. 3.8)",
                     f"pi P_max r^3; {d.motor_rated_torque_nm / steer:.1f}x margin on the motor")
-        diameters = np.asarray(d.scaling_diameters_mm) * MM
         ratio = d.design_spool_diameter_mm / d.design_robot_diameter_mm
-        reel_scaled = retraction_torque(p_max, diameters / 2, ratio * diameters / 2,
-                                        c.inversion_force_mean_n, c.friction_force_mean_n)
-        self.metric("reel_torque_scaling_exponent", _slope(diameters, reel_scaled), "",
-                    "log-log slope of reel torque vs robot diameter",
+        scaled = torque_scaling(p_max, np.asarray(d.scaling_diameters_mm) * MM, ratio,
+                                c.inversion_force_mean_n, c.friction_force_mean_n, self.pitch,
+                                self.bar)
+        diameters = scaled.robot_diameter
+        self.metric("reel_torque_scaling_exponent", loglog_slope(diameters, scaled.reel_torque),
+                    "", "log-log slope of reel torque vs robot diameter",
                     "spool scaled with the robot; the constant forces pull it below 3 for "
                     "small robots")
-        self.metric("steer_torque_scaling_exponent",
-                    _slope(diameters, steering_torque(p_max, diameters / 2)), "",
-                    "log-log slope of steering torque vs robot diameter", "pi P r^3")
+        self.metric("steer_torque_scaling_exponent", loglog_slope(diameters, scaled.steer_torque),
+                    "", "log-log slope of steering torque vs robot diameter", "pi P r^3")
         self.metric("length_vs_robot_diameter_exponent",
-                    _slope(diameters, spool_length(ratio * diameters / 2, self.pitch, self.bar)),
+                    loglog_slope(diameters, scaled.spool_length),
                     "", "log-log slope of spool length vs robot diameter",
                     "the spool scaled with the robot")
         rows = ["| robot diameter (mm) | reel torque (N m) | steering torque (N m) | "
                 "spool length (m) |", "| --- | --- | --- | --- |"]
-        for dia, tr in zip(diameters, reel_scaled):
-            rows.append(f"| {dia / MM:g} | {tr:.3g} | {steering_torque(p_max, dia / 2):.3g} | "
-                        f"{spool_length(ratio * dia / 2, self.pitch, self.bar):.3g} |")
+        for dia, tr, ts, length in zip(diameters, scaled.reel_torque, scaled.steer_torque,
+                                       scaled.spool_length):
+            rows.append(f"| {dia / MM:g} | {tr:.3g} | {ts:.3g} | {length:.3g} |")
         self.sections.append(("Torques and capacity vs scale", (
             f"At P_max = {d.max_operating_pressure_kpa:g} kPa, with the spool "
             f"{ratio:.2f} of the robot's diameter as in the text's design:\n\n" + "\n".join(rows))))
@@ -161,11 +161,9 @@ class _Run(Study):
                                               area)
         hold = contact.hold_pressure(area)
         n = c.monte_carlo_samples
-        friction = np.clip(self.rng.normal(c.friction_force_mean_n, c.friction_force_sd_n, n),
-                           1e-6, None)
-        inversion = np.clip(self.rng.normal(c.inversion_force_mean_n, c.inversion_force_sd_n, n),
-                            0.0, None)
-        samples = 2 * (friction + inversion) / area
+        samples = advance_pressure_samples(self.rng, c.friction_force_mean_n,
+                                           c.friction_force_sd_n, c.inversion_force_mean_n,
+                                           c.inversion_force_sd_n, area, n)
         low, high = np.percentile(samples, [2.5, 97.5])
         regimes = {p: contact.regime(p, area).value for p in
                    (0.5 * hold, 0.5 * (hold + advance), 1.5 * advance)}
@@ -183,29 +181,16 @@ class _Run(Study):
         self.metric("srm_regimes_check", list(regimes.values()), "",
                     "regime at half the hold, mid-band and 1.5x advance pressure",
                     "expected: holds, creeps, advances")
-        self.figures.append(save(movement_figure(advance, area, samples, c, d.skin_diameter_mm),
-                                 self.out_dir, "srm_movement.png",
-                                 "SRM movement condition and its uncertainty"))
+        self.figure(figures.movement_figure(advance, area, samples, c, d.skin_diameter_mm),
+                    "srm_movement.png", "SRM movement condition and its uncertainty")
 
     # ------------------------------------------------------------ peg course
     def peg_course(self):
         pc, d, tail = self.p.peg_course, self.p.design, self.p.tail
         body = tail.apply(EvertingBody(diameter_cm=d.skin_diameter_mm * MM / CM))
-        geometry = compile_path(pc.path(pc.max_pegs, body.diameter_cm))
-        common = dict(body=body, wall_mu=0.3, axial_stiffness=1.0, shear_stiffness=1.0,
-                      material_length=10 * geometry.length)
-        robots = {"base reel": VineProperties(tail="base_reel", **common),
-                  "SRM (tip reel)": VineProperties(tail="tip_store",
-                                                   tip_tail_length=pc.srm_tip_gap_cm * CM,
-                                                   **common)}
-        starts = np.concatenate([[0.0], geometry.bend_end])
-        ends = np.concatenate([geometry.bend_start, [geometry.length]])
-        angles = np.rad2deg(body_curvature(ends, geometry))
-        peaks = {}
-        for name, vine in robots.items():
-            peaks[name] = np.array([
-                required_pressure(np.linspace(a, b, 20 if self.quick else 100), geometry,
-                                  vine).max() for a, b in zip(starts, ends)])
+        reels = compare_reels(body, compile_path(pc.path(pc.max_pegs, body.diameter_cm)),
+                              pc.srm_tip_gap_cm * CM, 20 if self.quick else 100)
+        angles, peaks = reels.path_angle_deg, reels.peak_pressure
         base, srm = peaks["base reel"], peaks["SRM (tip reel)"]
         note = (f"mu_c = {tail.capstan_mu:.3f}, C = {tail.hold_tension_n:.3f} N, yield force "
                 f"{tail.yield_force_n:.2f} N from {text.tail_source(tail)}; {pc.max_pegs} pegs")
@@ -218,9 +203,8 @@ class _Run(Study):
                     bool(srm.max() < self.metrics["srm_advance_threshold_kpa"].value * KPA), "",
                     "SRM robot grows below its advance threshold",
                     "needed so that the SRM holds while it unreels")
-        self.figures.append(save(peg_course_figure(angles, peaks, d.skin_diameter_mm),
-                                 self.out_dir, "peg_course.png",
-                                 "Fig. 3.6 analogue: base reel vs SRM on the peg course"))
+        self.figure(figures.peg_course_figure(angles, peaks, d.skin_diameter_mm), "peg_course.png",
+                    "Fig. 3.6 analogue: base reel vs SRM on the peg course")
 
     # ------------------------------------------------------------- workspace
     def workspace(self):
@@ -230,16 +214,12 @@ class _Run(Study):
         device = JointLimits.from_degrees(*w.device_limits_deg)
         obstacle = ObstacleSupport(w.obstacle_distance, np.deg2rad(w.obstacle_support_deg),
                                    np.deg2rad(w.obstacle_support_deg))
-        step = w.grid_step
-        xs = np.arange(w.x_range[0], w.x_range[1] + 1e-12, step)
-        ys = np.arange(w.y_range[0], w.y_range[1] + 1e-12, step)
-        grid = np.column_stack([g.ravel() for g in np.meshgrid(xs, ys)])
+        xs, ys, grid = workspace_grid(w.x_range, w.y_range, w.grid_step)
         phi = np.deg2rad(np.arange(-180.0, 270.0, w.phi_step_deg))
 
         def ranges(points, limits, obs):
-            feasible = orientation_feasibility(points, phi, total, limits, obs,
-                                               min_last_length=w.min_last_length)
-            return np.rad2deg(orientation_range(feasible, phi))
+            return np.rad2deg(orientation_ranges(points, phi, total, limits, obs,
+                                                 min_last_length=w.min_last_length))
 
         with_obstacle = ranges(grid, model, obstacle)
         free = ranges(grid, model, None)
@@ -278,120 +258,13 @@ class _Run(Study):
         samples = w.samples
         free_tips = sample_configurations(self.rng, samples, total, model)["tip"]
         held_tips = sample_configurations(self.rng, samples, total, model, obstacle)["tip"]
-        self.figures.append(save(workspace_figure(w, total, model, obstacle, free_tips, held_tips),
-                                 self.out_dir, "workspace.png",
-                                 "Fig. 3.4 analogue: reachable workspace"))
-        self.figures.append(save(heatmap_figure(w, xs, ys, with_obstacle, count_obstacle, obstacle),
-                                 self.out_dir, "orientation_heatmap.png",
-                                 "Fig. 3.5 analogue: orientation ranges, SRM vs constant "
-                                 "curvature"))
+        self.figure(figures.workspace_figure(w, total, model, obstacle, free_tips, held_tips),
+                    "workspace.png", "Fig. 3.4 analogue: reachable workspace")
+        self.figure(figures.heatmap_figure(w, xs, ys, with_obstacle, count_obstacle, obstacle),
+                    "orientation_heatmap.png",
+                    "Fig. 3.5 analogue: orientation ranges, SRM vs constant curvature")
 
 
 def _differences(state: "_Run") -> str:
     """Report text explaining where and why our numbers differ from the text's."""
     return text.differences({k: m.value for k, m in state.metrics.items()}, state.p)
-
-# ----------------------------------------------------------------- figures
-def spool_figure(radii, ideal_length, length, d, design_r):
-    """Tail length on the spool against its radius, perfect and measured packing."""
-    fig, axes = new_figure()
-    ax = axes[0, 0]
-    ax.plot(radii / MM, ideal_length, "m--", label="perfect packing")
-    ax.plot(radii / MM, length, "b-",
-            label=f"measured packing ({100 * d.packing_fraction:.1f} %)")
-    ax.axhline(d.target_length_m, color="k", lw=0.8, label=f"{d.target_length_m:g} m target")
-    ax.axvline(design_r / MM, color="gray", ls=":",
-               label=f"the text's {d.design_spool_diameter_mm:g} mm spool")
-    ax.set_xlabel("spool outer radius (mm)")
-    ax.set_ylabel("tail length on the spool (m)")
-    ax.set_title("Spool capacity, exact Archimedes arc length")
-    ax.legend()
-    return fig
-
-
-def movement_figure(advance, area, samples, c, skin_diameter_mm):
-    """The regimes of eq. 3.9 against pressure, and the Monte Carlo threshold spread."""
-    fig, axes = new_figure(ncols=2)
-    ax = axes[0, 0]
-    pressure = np.linspace(0, 2 * advance, 200)
-    ax.plot(pressure / KPA, pressure * area / 2, "k-", label="P A / 2")
-    ax.axhspan(0, c.friction_force_mean_n - c.inversion_force_mean_n, color="g", alpha=0.2,
-               label=SrmRegime.HOLDS.value)
-    ax.axhspan(c.friction_force_mean_n - c.inversion_force_mean_n,
-               c.friction_force_mean_n + c.inversion_force_mean_n, color="y", alpha=0.2,
-               label=SrmRegime.CREEPS.value)
-    ax.axhspan(c.friction_force_mean_n + c.inversion_force_mean_n,
-               pressure[-1] * area / 2, color="r", alpha=0.15, label=SrmRegime.ADVANCES.value)
-    ax.set_xlabel("body pressure (kPa)")
-    ax.set_ylabel("force (N)")
-    ax.set_title(f"SRM movement regimes (eq. 3.9), D = {skin_diameter_mm:g} mm")
-    ax.legend()
-    ax = axes[0, 1]
-    ax.hist(samples / KPA, bins=40, color="gray")
-    ax.axvline(advance / KPA, color="r", label="nominal threshold")
-    ax.set_xlabel("advance threshold (kPa)")
-    ax.set_ylabel("Monte Carlo samples")
-    ax.set_title("threshold from F_fric, F_I uncertainty")
-    ax.legend()
-    return fig
-
-
-def workspace_figure(w, total, limits, obstacle, free_tips, held_tips):
-    """Fig. 3.4: PRP tips for three SRM positions, and sampled workspaces with an obstacle."""
-    fig, axes = new_figure(ncols=2, width=5.5, height=5.0)
-    ax = axes[0, 0]
-    theta = np.linspace(limits.lower, limits.upper, 60)
-    for fraction in w.l1_fractions:
-        l1 = fraction * total
-        l2 = np.linspace(w.min_last_length, (total - l1) / 2, 25)
-        if l2[-1] < w.min_last_length:
-            continue
-        L2, TH = np.meshgrid(l2, theta)
-        ax.plot((l1 + L2 * np.cos(TH)).ravel(), (L2 * np.sin(TH)).ravel(), ".", ms=3,
-                label=f"L1 = {100 * fraction:.0f} %")
-    ax.set_title("(A) no obstacle")
-    ax = axes[0, 1]
-    ax.plot(free_tips[:, 0], free_tips[:, 1], ".", ms=3, color="gray", label="W_o")
-    ax.plot(held_tips[:, 0], held_tips[:, 1], ".", ms=3, color="tab:orange",
-            label="W_1 (obstacle)")
-    ax.plot([obstacle.distance], [0.0], "ks", ms=6, label="obstacle")
-    ax.set_title("(B) with one obstacle")
-    for ax in axes[0]:
-        ax.set_aspect("equal")
-        ax.set_xlabel("x (fraction of L_max)")
-        ax.set_ylabel("y (fraction of L_max)")
-        ax.legend(fontsize=8)
-    return fig
-
-
-def heatmap_figure(w, xs, ys, ranges, cc_counts, obstacle):
-    """Fig. 3.5: orientation ranges of the SRM robot and of a constant-curvature one."""
-    fig, axes = new_figure(ncols=2, width=5.5, height=5.0)
-    extent = [xs[0], xs[-1], ys[0], ys[-1]]
-    image = axes[0, 0].imshow(ranges.reshape(len(ys), len(xs)), origin="lower",
-                              extent=extent, cmap="viridis")
-    fig.colorbar(image, ax=axes[0, 0], label="tip-orientation range (deg)")
-    axes[0, 0].set_title("SRM, one obstacle")
-    image = axes[0, 1].imshow(cc_counts.reshape(len(ys), len(xs)), origin="lower",
-                              extent=extent, cmap="magma", vmin=0, vmax=2)
-    fig.colorbar(image, ax=axes[0, 1], label="number of orientations")
-    axes[0, 1].set_title("constant curvature, one obstacle")
-    for ax in axes[0]:
-        ax.plot([obstacle.distance], [0.0], "ws", mec="k")
-        for point in (w.target_near, w.target_away, w.target_extent):
-            ax.plot(*point, "r+", ms=10)
-        ax.set_xlabel("x (fraction of L_max)")
-        ax.set_ylabel("y (fraction of L_max)")
-    return fig
-
-
-def peg_course_figure(angles, peaks: dict, skin_diameter_mm: float):
-    fig, axes = new_figure()
-    ax = axes[0, 0]
-    for name, values in peaks.items():
-        ax.plot(angles, values / KPA, "o-", label=name)
-    ax.set_xlabel("path angle (deg)")
-    ax.set_ylabel("pressure to grow (kPa)")
-    ax.set_title(f"Serpentine peg course, D = {skin_diameter_mm:g} mm")
-    ax.legend()
-    return fig

@@ -13,19 +13,14 @@ import dataclasses as dc
 from pathlib import Path
 
 import numpy as np
-from matplotlib.patches import Circle
 from pydrake.common.yaml import yaml_load_typed
 
-from plants.common.units import CM, KPA
 from plants.vine import experiments as ex
-from plants.vine.buckling import theta_min
 from plants.vine.plant_params import Scenario, VinePlantParams
 from plants.vine.scenes import peg_scenario
-from plants.vine.simulation import VineSimulation
-from plants.vine.visualization import frame_scene
 from studies.framework import Study, register
-from studies.plotting import new_figure, save, write_diagram
-from studies.vine_sim import text
+from studies.plotting import save, write_diagram
+from studies.vine_sim import figures, text
 from studies.vine_sim.params import Params, validate
 
 PARAMS_DIR = Path(__file__).parents[1] / "params"
@@ -100,7 +95,7 @@ class _Run(Study):
         self.metric("growth_onset_sim_kpa", [r["sim_kpa"] for r in rows], "kPa",
                     "simulated onset per wrap", "the closed form: "
                     + ", ".join(f"{r['closed_kpa']:.3f}" for r in rows))
-        self.figure(growth_onset_figure(rows, w.cylinder_diameter_cm), "growth_onset.png",
+        self.figure(figures.growth_onset_figure(rows, w.cylinder_diameter_cm), "growth_onset.png",
                     "Growth onset while wrapped (Table 2.1 setup)")
 
     def transverse(self):
@@ -116,8 +111,8 @@ class _Run(Study):
         self.metric("transverse_agreement_thrust_corrected", corrected, f"of {len(rows)}",
                     "grid cases where simulation and the thrust-corrected eq. 2.6 agree",
                     "eq. 2.5 balanced with the net eversion force P A - Y A - C as the thrust")
-        self.figure(transverse_figure(rows, self.ldpe, t.free_length_cm), "transverse_sim.png",
-                    "Fig. 2.5 analogue: simulated buckles vs eq. 2.6")
+        self.figure(figures.transverse_figure(rows, self.ldpe, t.free_length_cm),
+                    "transverse_sim.png", "Fig. 2.5 analogue: simulated buckles vs eq. 2.6")
 
     def peg_course(self):
         pc = self.p.peg_course
@@ -125,13 +120,11 @@ class _Run(Study):
         angles = np.array([r["path_angle"] for r in rows])
         base = np.array([r["base_sim_kpa"] for r in rows])
         srm = np.array([r["srm_sim_kpa"] for r in rows])
-        excess = np.log(base - self.base.yield_pressure_kpa)
-        slope, intercept = np.polyfit(angles, excess, 1)
-        fitted = slope * angles + intercept
-        r2 = 1 - np.sum((excess - fitted) ** 2) / np.sum((excess - excess.mean()) ** 2)
-        self.metric("peg_base_exp_fit_r2", float(r2), "",
+        fit = ex.fit_capstan(angles, base, self.base.yield_pressure_kpa)
+        self.metric("peg_base_exp_fit_r2", fit.r2, "",
                     "R^2 of ln(P - Y) vs path angle, base reel",
-                    f"fitted mu_c = {slope:.3f} against the model's {self.base.capstan_mu:.3f}")
+                    f"fitted mu_c = {fit.capstan_mu:.3f} against the model's "
+                    f"{self.base.capstan_mu:.3f}")
         self.metric("peg_srm_spread_pct", float(100 * np.ptp(srm) / np.mean(srm)), "%",
                     "spread of the SRM's growth pressure over the path angles",
                     f"tail only over the last {pc.srm_tip_gap_cm:g} cm")
@@ -141,7 +134,7 @@ class _Run(Study):
         self.metric("peg_pressure_ratio_srm_630deg_sim", float(srm[-1] / srm[0]), "",
                     f"SRM, {np.rad2deg(angles[-1]):.0f} deg / 0 deg (simulated)",
                     f"closed form: {rows[-1]['srm_closed_kpa'] / rows[0]['srm_closed_kpa']:.3f}")
-        self.figure(peg_course_figure(rows, self.srm.diameter_cm), "peg_course_sim.png",
+        self.figure(figures.peg_course_figure(rows, self.srm.diameter_cm), "peg_course_sim.png",
                     "Fig. 3.6 analogue in Drake: base reel vs SRM")
 
     def srm_threshold(self):
@@ -178,8 +171,8 @@ class _Run(Study):
         self.metric("retraction_straight_base_share", float(straight["retracted_share"]), "",
                     "share of a straight body a base reel retracts",
                     "same length as the bent body, no pegs")
-        self.figure(retraction_figure(srm, base, straight, r.pressure_kpa), "retraction.png",
-                    "Retraction with the SRM at the tip vs with a base reel")
+        self.figure(figures.retraction_figure(srm, base, straight, r.pressure_kpa),
+                    "retraction.png", "Retraction with the SRM at the tip vs with a base reel")
 
     def workspace(self):
         w = self.p.workspace
@@ -199,15 +192,13 @@ class _Run(Study):
         self.metric("prp_tip_heading_error_deg_max",
                     max(abs(np.rad2deg(r["sim"][2] - r["prp"][2])) for r in rows), "deg",
                     "largest tip-heading difference", "")
-        self.figure(workspace_figure(rows, anchored, a.peg_radius_cm), "workspace_sim.png",
+        self.figure(figures.workspace_figure(rows, anchored, a.peg_radius_cm), "workspace_sim.png",
                     "Simulated PRP poses vs eq. 3.10")
 
     def sequence(self):
         scenario = sequence_scenario(self.p, self.quick)
-        sim = VineSimulation(self.srm, scenario, chunk_s=0.01)
-        log = sim.run().arrays()
-        ends = np.cumsum([c.duration_s for c in scenario.commands])
-        index = [int(np.searchsorted(log["time"], t - 1e-9)) for t in ends]
+        run = ex.run_sequence(self.srm, scenario)
+        log, index = run.log, run.end_index
         travel = 100 * float(log["srm_front"][index[1]] - log["srm_front"][index[0]])
         self.metric("sequence_lengths_cm", [100 * log["length"][i] for i in index], "cm",
                     "everted length at the end of each command (Fig. 3.2 sequence)",
@@ -215,7 +206,7 @@ class _Run(Study):
         self.metric("sequence_srm_travel_cm", travel, "cm",
                     "SRM travel while the reel is locked at high pressure",
                     text.srm_travel_note(travel, scenario.commands[1].pressure_kpa, self.srm))
-        self.figure(sequence_figure(log, ends, scenario), "sequence.png",
+        self.figure(figures.sequence_figure(log, run.command_ends, scenario), "sequence.png",
                     "Fig. 3.2 operating sequence run from its YAML")
 
     def speed(self):
@@ -234,14 +225,7 @@ class _Run(Study):
         meshcat = Meshcat()
         scenario = peg_scenario(self.srm.diameter_cm, rec.pegs, self.p.peg_course,
                                 self.p.peg_course.srm_tip_gap_cm)
-        sim = VineSimulation(self.srm, scenario, meshcat=meshcat, chunk_s=0.01)
-        frame_scene(meshcat, scenario)
-        sim.visualizer.StartRecording()
-        sim.set_pressure(rec.pressure_kpa)
-        sim.set_reel("out")
-        sim.advance(rec.duration_s)
-        sim.visualizer.StopRecording()
-        sim.visualizer.PublishRecording()
+        sim = ex.record_growth(self.srm, scenario, meshcat, rec.pressure_kpa, rec.duration_s)
         (self.out_dir / "peg_course_replay.html").write_text(meshcat.StaticHtml())
         svg = write_diagram(sim.diagram, self.out_dir)
         self.sections.append(("Replay and diagram", (
@@ -254,117 +238,3 @@ class _Run(Study):
 def _differences(state: _Run) -> str:
     """Report text explaining where the Drake robot departs from the closed forms."""
     return text.differences({k: m.value for k, m in state.metrics.items()}, state.p)
-
-
-# ----------------------------------------------------------------- figures
-def growth_onset_figure(rows: list[dict], cylinder_diameter_cm: float):
-    fig, axes = new_figure()
-    ax = axes[0, 0]
-    theta = np.array([r["wrap"] for r in rows]) / np.pi
-    ax.plot(theta, [r["closed_kpa"] for r in rows], "b-", label="eq. 2.2 + capstan")
-    ax.plot(theta, [r["sim_kpa"] for r in rows], "ro", label="Drake simulation")
-    ax.set_xlabel("wrap angle (pi rad)")
-    ax.set_ylabel("growth-onset pressure (kPa)")
-    ax.set_title(f"Wrapped around a {cylinder_diameter_cm:g} cm cylinder")
-    ax.legend()
-    return fig
-
-
-def transverse_figure(rows: list[dict], robot: VinePlantParams, free_length_cm):
-    fig, axes = new_figure()
-    ax = axes[0, 0]
-    lengths = np.linspace(min(free_length_cm) * 0.8, max(free_length_cm) * 1.1, 100)
-    ax.plot(lengths, np.rad2deg(theta_min(robot.radius, lengths * CM, robot.wall_friction)),
-            "b-", label="eq. 2.6")
-    for r in rows:
-        marker = "go" if r["sim_buckles"] else "rx"
-        ax.plot(r["length_cm"], r["angle_deg"], marker, ms=9)
-    ax.plot([], [], "go", label="simulated buckle")
-    ax.plot([], [], "rx", label="simulated stall")
-    ax.set_xlabel("unsupported length (cm)")
-    ax.set_ylabel("angle of incidence (deg)")
-    ax.set_title("Transverse buckling in Drake (Fig. 2.5 grid)")
-    ax.legend()
-    return fig
-
-
-def peg_course_figure(rows: list[dict], diameter_cm: float):
-    fig, axes = new_figure()
-    ax = axes[0, 0]
-    deg = np.rad2deg([r["path_angle"] for r in rows])
-    ax.plot(deg, [r["base_closed_kpa"] for r in rows], "b-", label="base reel, closed form")
-    ax.plot(deg, [r["base_sim_kpa"] for r in rows], "bo", label="base reel, Drake")
-    ax.plot(deg, [r["srm_closed_kpa"] for r in rows], "g-", label="SRM, closed form")
-    ax.plot(deg, [r["srm_sim_kpa"] for r in rows], "gs", label="SRM, Drake")
-    ax.set_xlabel("path angle (deg)")
-    ax.set_ylabel("pressure to sustain growth (kPa)")
-    ax.set_title(f"Serpentine peg course, D = {diameter_cm:g} cm")
-    ax.legend()
-    return fig
-
-
-def retraction_figure(srm: dict, base: dict, straight: dict, pressure_kpa: float):
-    fig, axes = new_figure(ncols=2)
-    ax = axes[0, 0]
-    for name, run in (("SRM at the tip", srm), ("base reel", base),
-                      ("base reel, straight body", straight)):
-        ax.plot(run["time"], run["length"], label=name)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("everted length (m)")
-    ax.set_title(f"Retraction at {pressure_kpa:g} kPa")
-    ax.legend()
-    ax = axes[0, 1]
-    for name, run in (("SRM, end", srm),
-                      ("base reel, at buckle" if base["buckled"] else "base reel, end", base)):
-        ax.plot(run["shape"][:, 0], run["shape"][:, 1], ".-", label=name)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    ax.legend()
-    return fig
-
-
-def workspace_figure(rows: list[dict], anchored: dict, peg_radius_cm: float):
-    fig, axes = new_figure()
-    ax = axes[0, 0]
-    for r in rows:
-        line = ax.plot(r["shape"][:, 0], r["shape"][:, 1], ".-", ms=3,
-                       label=f"L1 {100 * r['l1_m']:.0f} cm, {r['hinge_deg']:g} deg")
-        ax.plot(*r["prp"][:2], "o", mfc="none", ms=12, color=line[0].get_color())
-    line = ax.plot(anchored["shape"][:, 0], anchored["shape"][:, 1], ".-", ms=3,
-                   label="anchored on a peg")
-    ax.plot(*anchored["eq311"][:2], "s", mfc="none", ms=12, color=line[0].get_color())
-    ax.add_patch(Circle(anchored["peg"], peg_radius_cm * CM, color="gray"))
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    ax.set_title("Drake bodies; circles: eq. 3.10 tips, square: eq. 3.11")
-    ax.legend(fontsize=8)
-    return fig
-
-
-def sequence_figure(log: dict, ends, scenario: Scenario):
-    fig, axes = new_figure(ncols=2)
-    ax = axes[0, 0]
-    ax.plot(log["time"], 100 * log["length"], label="everted length")
-    ax.plot(log["time"], 100 * log["srm_front"], label="SRM front")
-    for t in ends[:-1]:
-        ax.axvline(t, color="gray", lw=0.5)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("arc length (cm)")
-    twin = ax.twinx()
-    twin.plot(log["time"], log["pressure"] / KPA, "k:", label="pressure")
-    twin.set_ylabel("pressure (kPa)")
-    ax.legend(loc="upper left")
-    ax.set_title("Operating sequence of Fig. 3.2")
-    ax = axes[0, 1]
-    tip = np.asarray(log["tip_xy"])
-    ax.plot(tip[:, 0], tip[:, 1], "-", label="tip path")
-    for obstacle in scenario.obstacles:
-        ax.add_patch(Circle((obstacle.x_cm * CM, obstacle.y_cm * CM),
-                            obstacle.radius_cm * CM, color="gray"))
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    ax.legend()
-    return fig

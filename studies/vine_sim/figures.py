@@ -1,0 +1,122 @@
+"""Figures of the ``vine-sim`` study: the Drake robot beside the closed forms of Ch. 2-3."""
+
+import numpy as np
+from matplotlib.patches import Circle
+
+from plants.common.units import CM, KPA
+from plants.vine.buckling import theta_min
+from plants.vine.plant_params import Scenario, VinePlantParams
+from studies.plotting import new_figure
+
+
+def growth_onset_figure(rows: list[dict], cylinder_diameter_cm: float):
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    theta = np.array([r["wrap"] for r in rows]) / np.pi
+    ax.plot(theta, [r["closed_kpa"] for r in rows], "b-", label="eq. 2.2 + capstan")
+    ax.plot(theta, [r["sim_kpa"] for r in rows], "ro", label="Drake simulation")
+    ax.set_xlabel("wrap angle (pi rad)")
+    ax.set_ylabel("growth-onset pressure (kPa)")
+    ax.set_title(f"Wrapped around a {cylinder_diameter_cm:g} cm cylinder")
+    ax.legend()
+    return fig
+
+
+def transverse_figure(rows: list[dict], robot: VinePlantParams, free_length_cm):
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    lengths = np.linspace(min(free_length_cm) * 0.8, max(free_length_cm) * 1.1, 100)
+    ax.plot(lengths, np.rad2deg(theta_min(robot.radius, lengths * CM, robot.wall_friction)),
+            "b-", label="eq. 2.6")
+    for r in rows:
+        marker = "go" if r["sim_buckles"] else "rx"
+        ax.plot(r["length_cm"], r["angle_deg"], marker, ms=9)
+    ax.plot([], [], "go", label="simulated buckle")
+    ax.plot([], [], "rx", label="simulated stall")
+    ax.set_xlabel("unsupported length (cm)")
+    ax.set_ylabel("angle of incidence (deg)")
+    ax.set_title("Transverse buckling in Drake (Fig. 2.5 grid)")
+    ax.legend()
+    return fig
+
+
+def peg_course_figure(rows: list[dict], diameter_cm: float):
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    deg = np.rad2deg([r["path_angle"] for r in rows])
+    ax.plot(deg, [r["base_closed_kpa"] for r in rows], "b-", label="base reel, closed form")
+    ax.plot(deg, [r["base_sim_kpa"] for r in rows], "bo", label="base reel, Drake")
+    ax.plot(deg, [r["srm_closed_kpa"] for r in rows], "g-", label="SRM, closed form")
+    ax.plot(deg, [r["srm_sim_kpa"] for r in rows], "gs", label="SRM, Drake")
+    ax.set_xlabel("path angle (deg)")
+    ax.set_ylabel("pressure to sustain growth (kPa)")
+    ax.set_title(f"Serpentine peg course, D = {diameter_cm:g} cm")
+    ax.legend()
+    return fig
+
+
+def retraction_figure(srm: dict, base: dict, straight: dict, pressure_kpa: float):
+    fig, axes = new_figure(ncols=2)
+    ax = axes[0, 0]
+    for name, run in (("SRM at the tip", srm), ("base reel", base),
+                      ("base reel, straight body", straight)):
+        ax.plot(run["time"], run["length"], label=name)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("everted length (m)")
+    ax.set_title(f"Retraction at {pressure_kpa:g} kPa")
+    ax.legend()
+    ax = axes[0, 1]
+    for name, run in (("SRM, end", srm),
+                      ("base reel, at buckle" if base["buckled"] else "base reel, end", base)):
+        ax.plot(run["shape"][:, 0], run["shape"][:, 1], ".-", label=name)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.legend()
+    return fig
+
+
+def workspace_figure(rows: list[dict], anchored: dict, peg_radius_cm: float):
+    fig, axes = new_figure()
+    ax = axes[0, 0]
+    for r in rows:
+        line = ax.plot(r["shape"][:, 0], r["shape"][:, 1], ".-", ms=3,
+                       label=f"L1 {100 * r['l1_m']:.0f} cm, {r['hinge_deg']:g} deg")
+        ax.plot(*r["prp"][:2], "o", mfc="none", ms=12, color=line[0].get_color())
+    line = ax.plot(anchored["shape"][:, 0], anchored["shape"][:, 1], ".-", ms=3,
+                   label="anchored on a peg")
+    ax.plot(*anchored["eq311"][:2], "s", mfc="none", ms=12, color=line[0].get_color())
+    ax.add_patch(Circle(anchored["peg"], peg_radius_cm * CM, color="gray"))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title("Drake bodies; circles: eq. 3.10 tips, square: eq. 3.11")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def sequence_figure(log: dict, ends, scenario: Scenario):
+    fig, axes = new_figure(ncols=2)
+    ax = axes[0, 0]
+    ax.plot(log["time"], 100 * log["length"], label="everted length")
+    ax.plot(log["time"], 100 * log["srm_front"], label="SRM front")
+    for t in ends[:-1]:
+        ax.axvline(t, color="gray", lw=0.5)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("arc length (cm)")
+    twin = ax.twinx()
+    twin.plot(log["time"], log["pressure"] / KPA, "k:", label="pressure")
+    twin.set_ylabel("pressure (kPa)")
+    ax.legend(loc="upper left")
+    ax.set_title("Operating sequence of Fig. 3.2")
+    ax = axes[0, 1]
+    tip = np.asarray(log["tip_xy"])
+    ax.plot(tip[:, 0], tip[:, 1], "-", label="tip path")
+    for obstacle in scenario.obstacles:
+        ax.add_patch(Circle((obstacle.x_cm * CM, obstacle.y_cm * CM),
+                            obstacle.radius_cm * CM, color="gray"))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.legend()
+    return fig
