@@ -11,8 +11,13 @@ Modules, each imported on its own (``from plants.vine.body import EvertingBody``
 * ``membrane``: burst pressure and off-axis stiffness of a woven skin.
 * ``path``: the composite tortuous-path model (eq. 2.10), ``VineProperties``.
 * ``calibration``: fits to Tables 2.1 and 2.2.
-* ``srm``: the steering-reeling mechanism, eqs. 3.1-3.9.
-* ``kinematics``: PRP and n-obstacle kinematics and workspaces, eqs. 3.10-3.11.
+* ``design``: the Sec. 2.5 design insights on eq. 2.10 (``ScaledVine``, the fits
+  carried to any diameter; path evaluation with the yield band, scale sweep,
+  rolled vs inverted tail, fabric compliance).
+* ``srm``: the steering-reeling mechanism, eqs. 3.1-3.9, with the torque scaling,
+  the Monte Carlo advance threshold and base reel vs SRM on a peg course.
+* ``kinematics``: PRP and n-obstacle kinematics and workspaces, eqs. 3.10-3.11,
+  and orientation ranges over a grid.
 * ``plant_params``: ``VinePlantParams`` (an ``EvertingBody`` cut into Drake
   segments), ``Scenario``, ``Obstacle``, ``Command`` and ``robots.yaml``, the
   calibrated robots.
@@ -21,11 +26,12 @@ Modules, each imported on its own (``from plants.vine.body import EvertingBody``
 * ``scenes``: walls, pegs, the peg course (``PegCourse``), the Fig. 2.5 grid
   (``TransverseTest``) and the other test layouts.
 * ``experiments``: the Drake experiments of Ch. 2-3 (growth-onset bisection,
-  transverse grid, peg course, SRM threshold, retraction, PRP poses, speed).
+  transverse grid, peg course and its capstan fit, SRM threshold, retraction, PRP
+  poses, speed, the operating sequence and a Meshcat recording).
 * ``visualization``: ``frame_scene``, the Meshcat camera on the robot.
 """
 
 __all__ = [
-    "body", "buckling", "calibration", "eversion", "experiments", "kinematics", "membrane",
+    "body", "buckling", "calibration", "design", "eversion", "experiments", "kinematics", "membrane",
     "path", "plant", "plant_params", "scenes", "simulation", "srm", "visualization",
 ]

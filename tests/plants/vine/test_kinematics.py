@@ -12,8 +12,10 @@ from plants.vine.kinematics import (
     constant_curvature_orientations,
     orientation_feasibility,
     orientation_range,
+    orientation_ranges,
     prp_tip,
     sample_configurations,
+    workspace_grid,
 )
 
 SYM = JointLimits.from_degrees(-105, 105)
@@ -146,3 +148,23 @@ def test_obstacle_gives_constant_curvature_a_second_orientation():
     both = constant_curvature_orientations(np.array([[0.6, 0.2]]), 1.0, np.deg2rad(270), 0.3)
     assert np.isfinite(both).all()
     assert both[0, 0] != pytest.approx(both[0, 1])
+
+
+def test_workspace_grid_includes_both_ends_x_fastest():
+    xs, ys, points = workspace_grid([-0.5, 0.5], [0.0, 0.2], 0.1)
+    assert len(xs) == 11 and len(ys) == 3
+    assert points.shape == (33, 2)
+    np.testing.assert_allclose(points[:2], [[-0.5, 0.0], [-0.4, 0.0]])
+    np.testing.assert_allclose(points[-1], [0.5, 0.2])
+    with pytest.raises(ValueError, match="step"):
+        workspace_grid([0, 1], [0, 1], 0.0)
+
+
+def test_orientation_ranges_is_feasibility_then_range():
+    points = np.array([[0.5, 0.1], [0.2, -0.3], [2.0, 0.0]])
+    phi = np.deg2rad(np.arange(-180.0, 270.0, 5.0))
+    obstacle = ObstacleSupport(0.3, np.deg2rad(45), np.deg2rad(45))
+    ranges = orientation_ranges(points, phi, 1.0, SYM, obstacle, min_last_length=0.0625)
+    feasible = orientation_feasibility(points, phi, 1.0, SYM, obstacle, min_last_length=0.0625)
+    np.testing.assert_allclose(ranges, orientation_range(feasible, phi))
+    assert ranges[0] > 0 and ranges[2] == 0.0

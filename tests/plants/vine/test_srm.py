@@ -2,10 +2,14 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
+from plants.vine.body import EvertingBody
+from plants.vine.path import compile_path, serpentine_peg_path
 from plants.vine.srm import (
     SrmContact,
     SrmRegime,
+    advance_pressure_samples,
     advance_pressure_spread,
+    compare_reels,
     folds_needed,
     layer_pitch,
     retraction_force,
@@ -15,6 +19,7 @@ from plants.vine.srm import (
     spool_length_as_printed,
     spool_radius_for_length,
     steering_torque,
+    torque_scaling,
 )
 
 T = 71e-6
@@ -113,3 +118,40 @@ def test_threshold_spread_matches_monte_carlo():
 def test_bad_input(call, name):
     with pytest.raises(ValueError, match=name):
         call()
+
+
+def test_monte_carlo_samples_match_the_linear_spread():
+    area = np.pi * 0.0375**2
+    samples = advance_pressure_samples(np.random.default_rng(1), 0.65, 0.05, 0.3, 0.05, area,
+                                       20000)
+    mean, sd = advance_pressure_spread(0.65, 0.05, 0.3, 0.05, area)
+    assert samples.shape == (20000,)
+    assert np.mean(samples) == pytest.approx(mean, rel=5e-3)
+    assert np.std(samples) == pytest.approx(sd, rel=3e-2)
+    with pytest.raises(ValueError, match="area"):
+        advance_pressure_samples(np.random.default_rng(1), 0.65, 0.05, 0.3, 0.05, 0.0, 10)
+
+
+def test_torque_scaling_matches_the_single_design():
+    d = np.array([0.034, 0.068])
+    scaled = torque_scaling(7e3, d, 42 / 68, 0.3, 0.65, 1e-4, 1.5e-3)
+    assert scaled.reel_torque[1] == pytest.approx(retraction_torque(7e3, 0.034, 0.021, 0.3, 0.65))
+    assert scaled.steer_torque[1] == pytest.approx(steering_torque(7e3, 0.034))
+    assert scaled.steer_torque[1] / scaled.steer_torque[0] == pytest.approx(8.0)
+    assert scaled.spool_length[1] == pytest.approx(spool_length(0.021, 1e-4, 1.5e-3))
+
+
+def test_srm_pressure_stays_flat_while_the_base_reel_compounds():
+    body = EvertingBody(diameter_cm=7.5, yield_pressure_kpa=0.01, hold_tension_n=0.5,
+                        capstan_mu=0.2)
+    geometry = compile_path(serpentine_peg_path(4, 20.0, 20.0, 2.0, 10.0))
+    reels = compare_reels(body, geometry, 0.05, 20)
+    base, srm = reels.peak_pressure["base reel"], reels.peak_pressure["SRM (tip reel)"]
+    assert reels.path_angle_deg[0] == pytest.approx(0.0)
+    assert np.all(np.diff(reels.path_angle_deg) > 0)
+    assert base[-1] / base[0] > 2.0
+    # the SRM carries only the last few cm of tail: once that lies in one turn it stops growing
+    np.testing.assert_allclose(srm[2:], srm[-1], rtol=1e-9)
+    assert srm[-1] < 0.25 * base[-1]
+    with pytest.raises(ValueError, match="samples_per_leg"):
+        compare_reels(body, geometry, 0.05, 1)
