@@ -32,6 +32,6 @@ Modules, each imported on its own (``from plants.vine.body import EvertingBody``
 """
 
 __all__ = [
-    "body", "buckling", "calibration", "design", "eversion", "experiments", "kinematics", "membrane",
-    "path", "plant", "plant_params", "scenes", "simulation", "srm", "visualization",
+    "body", "buckling", "calibration", "design", "eversion", "experiments", "kinematics",
+    "membrane", "path", "plant", "plant_params", "scenes", "simulation", "srm", "visualization",
 ]
