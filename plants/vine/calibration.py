@@ -20,8 +20,9 @@ import dataclasses as dc
 import numpy as np
 from scipy.optimize import least_squares, minimize_scalar
 
+from plants.common.units import CM
 from plants.common.validation import require_positive
-from plants.vine.buckling import critical_pressure
+from plants.vine.buckling import critical_pressure, critical_pressure_root
 from plants.vine.eversion import cross_section_area, threshold_pressure
 
 
@@ -214,3 +215,85 @@ def fit_membrane_stiffness(radius, lengths, measured, initial=(1.7e4, 1.2e4)) ->
     fit = least_squares(residual, x0=np.log(initial), xtol=1e-14, ftol=1e-14, x_scale=1.0)
     axial, shear = np.exp(fit.x)
     return _axial_fit(radius, lengths, measured, axial, shear, None, fit)
+
+
+def loglog_slope(x, y) -> float:
+    """Least-squares slope of ln y against ln x (the exponent of a power law y ~ x^k)."""
+    return float(np.polyfit(np.log(x), np.log(y), 1)[0])
+
+
+@dc.dataclass
+class WrapDiameterScan:
+    """The wrap-test fit against the assumed (unstated) robot diameter.
+
+    Attributes:
+        diameter_cm: assumed diameters (cm).
+        mu_mean: mean loaded-row capstan friction per diameter.
+        rmse: RMSE (Pa) of the whole procedure over all points, per diameter.
+    """
+
+    diameter_cm: np.ndarray
+    mu_mean: np.ndarray
+    rmse: np.ndarray
+
+
+def scan_wrap_diameter(wrap_angle, loaded_pressures, loaded_tensions, unloaded_pressure,
+                       yield_pressure, diameters_cm) -> WrapDiameterScan:
+    """``calibrate_wrap_test`` at each assumed diameter (cm); the other arguments are its own."""
+    fits = [calibrate_wrap_test(wrap_angle, loaded_pressures, loaded_tensions,
+                                unloaded_pressure, yield_pressure, radius=d * CM / 2)
+            for d in diameters_cm]
+    return WrapDiameterScan(diameter_cm=np.asarray(diameters_cm, dtype=float),
+                            mu_mean=np.array([f.mu_mean for f in fits]),
+                            rmse=np.array([f.rmse for f in fits]))
+
+
+@dc.dataclass
+class AxialComparison:
+    """Eq. 2.9 fitted to Table 2.2's measured and printed rows, two ways each.
+
+    Attributes:
+        stiffness: E t and G t fitted to the measured row.
+        thickness: one wall thickness with the literature moduli, measured row.
+        printed_thickness: one wall thickness fitted to the printed predicted row.
+        printed_stiffness: E t and G t fitted to the printed predicted row.
+        root_error: largest relative gap between eq. 2.9 and the direct root of
+            eq. 2.8 with the fitted stiffnesses.
+        measured_slope: log-log slope of the measured P_cr against L.
+        printed_slope: log-log slope of the printed row against L.
+    """
+
+    stiffness: AxialFit
+    thickness: AxialFit
+    printed_thickness: AxialFit
+    printed_stiffness: AxialFit
+    root_error: float
+    measured_slope: float
+    printed_slope: float
+
+
+def compare_axial_fits(radius, lengths, measured, printed, youngs_modulus,
+                       shear_modulus) -> AxialComparison:
+    """Fit eq. 2.9 to the measured and the printed critical pressures (Table 2.2).
+
+    Args:
+        radius: body radius R (m).
+        lengths: buckle lengths L (m).
+        measured: measured P_cr (Pa) per length.
+        printed: the printed predicted P_cr (Pa) per length.
+        youngs_modulus: literature E (Pa) for the thickness fit.
+        shear_modulus: literature G (Pa) for the thickness fit.
+    """
+    lengths = np.asarray(lengths, dtype=float)
+    two = fit_membrane_stiffness(radius, lengths, measured)
+    roots = np.array([critical_pressure_root(radius, L, two.axial_stiffness,
+                                             two.shear_stiffness) for L in lengths])
+    return AxialComparison(
+        stiffness=two,
+        thickness=fit_wall_thickness(radius, lengths, measured, youngs_modulus, shear_modulus),
+        printed_thickness=fit_wall_thickness(radius, lengths, printed, youngs_modulus,
+                                             shear_modulus),
+        printed_stiffness=fit_membrane_stiffness(radius, lengths, printed),
+        root_error=float(np.max(np.abs(roots / two.predicted - 1.0))),
+        measured_slope=loglog_slope(lengths, measured),
+        printed_slope=loglog_slope(lengths, printed))

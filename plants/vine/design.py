@@ -38,11 +38,6 @@ from plants.vine.path import (
 )
 
 
-def loglog_slope(x, y) -> float:
-    """Least-squares slope of ln y against ln x (the exponent of a power law y ~ x^k)."""
-    return float(np.polyfit(np.log(x), np.log(y), 1)[0])
-
-
 @dc.dataclass(frozen=True)
 class ScaledVine:
     """A robot family: the reference body's fits carried to any diameter.

@@ -13,7 +13,7 @@ import numpy as np
 
 from plants.common.units import CM, KPA, MM, UM
 from plants.vine.body import EvertingBody
-from plants.vine.design import loglog_slope
+from plants.vine.calibration import loglog_slope
 from plants.vine.kinematics import (
     JointLimits,
     ObstacleSupport,

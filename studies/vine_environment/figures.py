@@ -4,14 +4,14 @@ import numpy as np
 
 from plants.common.units import CM, KPA, UM
 from plants.vine.buckling import critical_pressure, theta_min
-from plants.vine.calibration import AxialFit, WrapTestFit, wrap_test_pressure
+from plants.vine.calibration import AxialFit, WrapDiameterScan, WrapTestFit, wrap_test_pressure
 from plants.vine.design import ComplianceResult, PathEvaluation, ScaleRow, TailComparison
 from plants.vine.path import PathGeometry, VineProperties, body_curvature, centerline
 from studies.plotting import new_figure
 
 
-def wrap_test_figure(angles, loaded, tensions, unloaded, y, fit: WrapTestFit, masses, scan_d,
-                     scan_mu, scan_rmse):
+def wrap_test_figure(angles, loaded, tensions, unloaded, y, fit: WrapTestFit, masses,
+                     scan: WrapDiameterScan):
     """Table 2.1 with the capstan fits, and the fit against the assumed diameter."""
     fig, axes = new_figure(ncols=2)
     ax = axes[0, 0]
@@ -27,11 +27,11 @@ def wrap_test_figure(angles, loaded, tensions, unloaded, y, fit: WrapTestFit, ma
     ax.set_title(f"Wrap test, Table 2.1 (D = {2 * fit.radius / CM:.2f} cm)")
     ax.legend()
     ax = axes[0, 1]
-    ax.plot(scan_d, scan_mu, "b-", label="mean mu_c")
+    ax.plot(scan.diameter_cm, scan.mu_mean, "b-", label="mean mu_c")
     ax.set_xlabel("assumed wrap-test robot diameter (cm)")
     ax.set_ylabel("mean mu_c", color="b")
     twin = ax.twinx()
-    twin.plot(scan_d, scan_rmse, "r--", label="12-point RMSE")
+    twin.plot(scan.diameter_cm, scan.rmse / KPA, "r--", label="12-point RMSE")
     twin.set_ylabel("12-point RMSE (kPa)", color="r")
     ax.axvline(2 * fit.radius / CM, color="k", lw=0.8)
     ax.set_title("the fit depends on the unstated diameter")

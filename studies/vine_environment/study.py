@@ -15,13 +15,13 @@ import numpy as np
 
 from plants.common.units import CM, GRAM, KPA, MPA, STANDARD_GRAVITY, UM
 from plants.vine.body import CalibratedTail, EvertingBody, load_calibrated_tail
-from plants.vine.buckling import critical_pressure_root, theta_min
+from plants.vine.buckling import theta_min
 from plants.vine.calibration import (
     AxialFit,
     WrapTestFit,
     calibrate_wrap_test,
-    fit_membrane_stiffness,
-    fit_wall_thickness,
+    compare_axial_fits,
+    scan_wrap_diameter,
 )
 from plants.vine.design import (
     ScaledVine,
@@ -30,7 +30,6 @@ from plants.vine.design import (
     compliance_ratio,
     compliance_sweep,
     evaluate_path,
-    loglog_slope,
     scale_sweep,
 )
 from plants.vine.path import compile_path
@@ -118,12 +117,11 @@ class _Run(Study):
         at_stated = calibrate_wrap_test(
             angles, loaded, tensions, unloaded, y, radius=self.p.robot.diameter_cm * CM / 2
         )
-        scan_d = np.linspace(0.8, 2.6, 10 if self.quick else 37)
-        scan = [calibrate_wrap_test(angles, loaded, tensions, unloaded, y, radius=d * CM / 2)
-                for d in scan_d]
-        self.diag["wrap_scan_diameter_cm"] = scan_d.tolist()
-        self.diag["wrap_scan_mu"] = [f.mu_mean for f in scan]
-        self.diag["wrap_scan_rmse_kpa"] = [f.rmse / KPA for f in scan]
+        scan = scan_wrap_diameter(angles, loaded, tensions, unloaded, y,
+                                  np.linspace(0.8, 2.6, 10 if self.quick else 37))
+        self.diag["wrap_scan_diameter_cm"] = scan.diameter_cm.tolist()
+        self.diag["wrap_scan_mu"] = scan.mu_mean.tolist()
+        self.diag["wrap_scan_rmse_kpa"] = (scan.rmse / KPA).tolist()
         tail = tail_from_fit(fit, y, self.p.robot)
         packaged = load_calibrated_tail()
         self.diag["tail_file_matches_fit"] = bool(np.allclose(
@@ -147,8 +145,7 @@ class _Run(Study):
                     "wrap-test robot diameter",
                     "fitted: minimises the 12-point RMSE of the whole procedure"
                     if fit.radius_fitted else "chosen in the parameter file")
-        fig = figures.wrap_test_figure(angles, loaded, tensions, unloaded, y, fit, masses, scan_d,
-                               self.diag["wrap_scan_mu"], self.diag["wrap_scan_rmse_kpa"])
+        fig = figures.wrap_test_figure(angles, loaded, tensions, unloaded, y, fit, masses, scan)
         self.figures.append(save(fig, self.out_dir, "wrap_test.png",
                                  "Fig. 2.4 analogue: Table 2.1 (dots) and the capstan fits"))
         return fit
@@ -159,16 +156,9 @@ class _Run(Study):
         lengths = np.asarray(a.buckle_length_cm) * CM
         measured = np.asarray(a.measured_kpa) * KPA
         printed = np.asarray(a.printed_predicted_kpa) * KPA
-        e, g = a.youngs_modulus_mpa * MPA, a.shear_modulus_mpa * MPA
-        two = fit_membrane_stiffness(radius, lengths, measured)
-        one = fit_wall_thickness(radius, lengths, measured, e, g)
-        printed_one = fit_wall_thickness(radius, lengths, printed, e, g)
-        printed_two = fit_membrane_stiffness(radius, lengths, printed)
-        roots = np.array([critical_pressure_root(radius, L, two.axial_stiffness,
-                                                 two.shear_stiffness) for L in lengths])
-        root_error = np.max(np.abs(roots / two.predicted - 1.0))
-        printed_slope = loglog_slope(lengths, printed)
-
+        cmp = compare_axial_fits(radius, lengths, measured, printed, a.youngs_modulus_mpa * MPA,
+                                 a.shear_modulus_mpa * MPA)
+        two, one, printed_one = cmp.stiffness, cmp.thickness, cmp.printed_thickness
         self.metric("axial_pcr_mape_measured", two.mape, "%",
                     "eq. 2.9 fit to measured P_cr, MAPE",
                     f"fitted membrane E t = {two.axial_stiffness:.0f} N/m "
@@ -186,20 +176,21 @@ class _Run(Study):
         self.metric("axial_printed_row_one_thickness_mape", printed_one.mape, "%",
                     "best one-thickness eq. 2.9 vs the printed predicted row",
                     f"best t = {printed_one.thickness / UM:.1f} um; even two free stiffnesses "
-                    f"leave {printed_two.mape:.1f} %: the printed row is not eq. 2.9")
-        self.metric("axial_loglog_slope_measured", loglog_slope(lengths, measured), "",
+                    f"leave {cmp.printed_stiffness.mape:.1f} %: the printed row is not eq. 2.9")
+        self.metric("axial_loglog_slope_measured", cmp.measured_slope, "",
                     "log-log slope of measured P_cr vs L",
-                    f"printed row {printed_slope:.2f}; eq. 2.9 with G t >> E t / L^2 gives -2")
-        self.metric("axial_eq29_vs_root_max_rel_error", float(root_error), "",
+                    f"printed row {cmp.printed_slope:.2f}; eq. 2.9 with G t >> E t / L^2 gives -2")
+        self.metric("axial_eq29_vs_root_max_rel_error", cmp.root_error, "",
                     "eq. 2.9 closed form vs direct root of eq. 2.8", "brentq on eq. 2.8")
 
-        self.figures.append(save(figures.axial_figure(radius, lengths, measured, printed, two, one,
-                                              a.diameter_cm),
+        self.figures.append(save(figures.axial_figure(radius, lengths, measured, printed, two,
+                                                      one, a.diameter_cm),
                                  self.out_dir, "axial_buckling.png",
                                  "Fig. 2.6 analogue: eq. 2.9 calibrated to Table 2.2"))
         values = {k: m.value for k, m in self.metrics.items()}
         self.sections.append(("Axial buckling: the printed prediction row", text.axial_section(
-            values, printed_slope, two.shear_stiffness / (g * one.thickness) * 100)))
+            values, cmp.printed_slope,
+            two.shear_stiffness / (a.shear_modulus_mpa * MPA * one.thickness) * 100)))
         return two, one
 
     # ------------------------------------------------------------ buckling

@@ -6,10 +6,13 @@ from hypothesis import strategies as st
 from plants.vine.buckling import critical_pressure
 from plants.vine.calibration import (
     calibrate_wrap_test,
+    compare_axial_fits,
     fit_capstan_mu,
     fit_hold_tension,
     fit_membrane_stiffness,
     fit_wall_thickness,
+    loglog_slope,
+    scan_wrap_diameter,
     wrap_test_pressure,
 )
 
@@ -102,3 +105,31 @@ def test_table_2_2_measured_row_fit_quality():
     assert two.mape < 5.0
     assert one.mape > 2 * two.mape
     assert 20e-6 < one.thickness < 150e-6
+
+
+def test_loglog_slope_recovers_a_power_law():
+    x = np.array([1.0, 2.0, 5.0, 9.0])
+    assert loglog_slope(x, 3.0 * x**-1.7) == pytest.approx(-1.7)
+
+
+def test_wrap_scan_is_best_at_the_true_diameter():
+    r, mu, hold = 0.009, 0.21, 0.07
+    tensions = np.array([0.147, 0.196])
+    loaded = np.vstack([wrap_test_pressure(ANGLES, t, mu, Y, r) for t in tensions])
+    unloaded = wrap_test_pressure(ANGLES, hold, mu, Y, r)
+    scan = scan_wrap_diameter(ANGLES, loaded, tensions, unloaded, Y, [1.2, 1.8, 2.4])
+    assert np.argmin(scan.rmse) == 1
+    assert scan.mu_mean[1] == pytest.approx(mu, rel=1e-6)
+    assert scan.rmse[1] < 1e-6 * Y < scan.rmse[0]
+
+
+def test_axial_comparison_on_an_exact_eq_2_9_row():
+    radius, lengths = 0.012, np.array([0.25, 0.4, 0.6, 0.9])
+    measured = critical_pressure(radius, lengths, 2.0e4, 8.0e2)
+    printed = 1.3 * measured * (lengths / lengths[0]) ** 0.4
+    cmp = compare_axial_fits(radius, lengths, measured, printed, 303e6, 206e6)
+    assert cmp.stiffness.mape < 1e-3
+    assert cmp.root_error < 1e-3
+    assert cmp.measured_slope == pytest.approx(loglog_slope(lengths, measured))
+    assert cmp.printed_slope == pytest.approx(cmp.measured_slope + 0.4)
+    assert cmp.printed_stiffness.mape > cmp.stiffness.mape

@@ -12,7 +12,6 @@ from plants.vine.design import (
     compliance_ratio,
     compliance_sweep,
     evaluate_path,
-    loglog_slope,
     scale_sweep,
 )
 from plants.vine.path import PathSection, PathSpec, compile_path, required_pressure
@@ -32,11 +31,6 @@ def axial_path():
         PathSection(length_cm=20.0, turn_deg=30.0, contact_angle_deg=5.0),
         PathSection(length_cm=20.0, turn_deg=-30.0, contact_angle_deg=5.0),
         PathSection(length_cm=20.0)]))
-
-
-def test_loglog_slope_recovers_a_power_law():
-    x = np.array([1.0, 2.0, 5.0, 9.0])
-    assert loglog_slope(x, 3.0 * x**-1.7) == pytest.approx(-1.7)
 
 
 def test_yield_scales_with_the_exponent_and_the_tail_carries_over():
