@@ -22,6 +22,7 @@ from scipy.optimize import least_squares, minimize_scalar
 
 from plants.common.units import CM
 from plants.common.validation import require_positive
+from plants.vine.body import CalibratedTail
 from plants.vine.buckling import critical_pressure, critical_pressure_root
 from plants.vine.eversion import cross_section_area, threshold_pressure
 
@@ -297,3 +298,18 @@ def compare_axial_fits(radius, lengths, measured, printed, youngs_modulus,
         root_error=float(np.max(np.abs(roots / two.predicted - 1.0))),
         measured_slope=loglog_slope(lengths, measured),
         printed_slope=loglog_slope(lengths, printed))
+
+
+def tail_from_wrap_fit(fit: WrapTestFit, yield_pressure: float, area: float,
+                       source: str) -> CalibratedTail:
+    """The calibrated tail (``plants/vine/tail.yaml`` format) that a wrap-test fit gives.
+
+    Args:
+        fit: the wrap-test fit (its mean mu_c and the unloaded hold tension C).
+        yield_pressure: mean measured Y (Pa) of the robot the yield force comes from.
+        area: that robot's cross-section (m^2); F_y = Y A carries over to other sizes.
+        source: where the numbers come from, kept in the tail.
+    """
+    require_positive("area", area)
+    return CalibratedTail(capstan_mu=fit.mu_mean, hold_tension_n=fit.hold_tension,
+                          yield_force_n=yield_pressure * area, source=source)

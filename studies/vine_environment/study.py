@@ -14,14 +14,13 @@ from pathlib import Path
 import numpy as np
 
 from plants.common.units import CM, GRAM, KPA, MPA, STANDARD_GRAVITY, UM
-from plants.vine.body import CalibratedTail, EvertingBody, load_calibrated_tail
-from plants.vine.buckling import theta_min
+from plants.vine.body import load_calibrated_tail
+from plants.vine.buckling import theta_min, transverse_buckles
 from plants.vine.calibration import (
-    AxialFit,
-    WrapTestFit,
     calibrate_wrap_test,
     compare_axial_fits,
     scan_wrap_diameter,
+    tail_from_wrap_fit,
 )
 from plants.vine.design import (
     ScaledVine,
@@ -42,30 +41,7 @@ from studies.vine_environment.params import Params, validate
 NAME = "vine-environment"
 
 
-@dc.dataclass
-class Calibration:
-    """What the wrap and axial fits hand to the path models (SI)."""
-
-    wrap: WrapTestFit
-    axial: AxialFit
-    yield_pressure: float
-    wall_thickness: float
-
-
 TAIL_SOURCE = "Ch. 2 wrap-test fit and mean yield of vine-environment's defaults"
-
-
-def tail_from_fit(fit: WrapTestFit, yield_pressure: float, robot: EvertingBody) -> CalibratedTail:
-    """The calibrated tail (``plants/vine/tail.yaml``) that this study's wrap fit gives.
-
-    Args:
-        fit: the wrap-test fit.
-        yield_pressure: the mean measured Y (Pa) at the robot's diameter.
-        robot: the robot whose yield force F_y = Y A carries over.
-    """
-    return CalibratedTail(capstan_mu=fit.mu_mean, hold_tension_n=fit.hold_tension,
-                          yield_force_n=yield_pressure * robot.area,
-                          source=TAIL_SOURCE)
 
 
 @register(NAME)
@@ -91,18 +67,21 @@ class _Run(Study):
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
-        self.cal: Calibration | None = None
+        self.family: ScaledVine | None = None
         self.diag: dict = {}
 
     def calibrate(self):
-        """The wrap-test and axial-buckling fits the path models use (``self.cal``)."""
+        """The wrap-test and axial-buckling fits, carried to any diameter (``self.family``)."""
         wrap = self.wrap_test()
         axial, thickness = self.axial_buckling()
         wall = self.p.robot.wall_thickness_um
-        self.cal = Calibration(
-            wrap=wrap, axial=axial,
-            yield_pressure=self.p.yield_pressure.mean_kpa * KPA,
-            wall_thickness=thickness.thickness if wall is None else wall * UM)
+        self.family = ScaledVine(
+            robot=self.p.robot, yield_pressure=self.p.yield_pressure.mean_kpa * KPA,
+            yield_scaling_exponent=self.p.scale.yield_scaling_exponent,
+            hold_tension=wrap.hold_tension, capstan_mu=wrap.mu_mean,
+            axial_stiffness=axial.axial_stiffness, shear_stiffness=axial.shear_stiffness,
+            wall_thickness=thickness.thickness if wall is None else wall * UM,
+            wall_mu=self.p.transverse.wall_mu)
 
     # ------------------------------------------------------------------ fits
     def wrap_test(self):
@@ -122,7 +101,7 @@ class _Run(Study):
         self.diag["wrap_scan_diameter_cm"] = scan.diameter_cm.tolist()
         self.diag["wrap_scan_mu"] = scan.mu_mean.tolist()
         self.diag["wrap_scan_rmse_kpa"] = (scan.rmse / KPA).tolist()
-        tail = tail_from_fit(fit, y, self.p.robot)
+        tail = tail_from_wrap_fit(fit, y, self.p.robot.area, TAIL_SOURCE)
         packaged = load_calibrated_tail()
         self.diag["tail_file_matches_fit"] = bool(np.allclose(
             [tail.capstan_mu, tail.hold_tension_n, tail.yield_force_n],
@@ -203,7 +182,7 @@ class _Run(Study):
         self.metric("theta_min_deg_15cm_mu", float(np.rad2deg(first)), "deg",
                     f"theta_min at L = {t.free_length_cm[0]:g} cm, mu = {t.wall_mu:g}",
                     "eq. 2.6 in closed form: atan(R/L) + atan(mu); wall friction chosen")
-        grid = incidences[None, :] > theta_min(radius, lengths, t.wall_mu)[:, None]
+        grid = transverse_buckles(incidences[None, :], radius, lengths[:, None], t.wall_mu)
         self.metric("transverse_grid_buckles", grid.astype(int).tolist(), "",
                     "predicted buckle (1) per free length (rows) and angle (columns)",
                     f"angles {t.incidence_deg} deg are chosen; the tested ones are only drawn")
@@ -213,20 +192,10 @@ class _Run(Study):
                                  "Fig. 2.5 analogue: theta_min (eq. 2.6) and the test grid"))
 
     # ------------------------------------------------------------ paths
-    def family(self) -> ScaledVine:
-        """The robot at any diameter with this run's fits."""
-        return ScaledVine(
-            robot=self.p.robot, yield_pressure=self.cal.yield_pressure,
-            yield_scaling_exponent=self.p.scale.yield_scaling_exponent,
-            hold_tension=self.cal.wrap.hold_tension, capstan_mu=self.cal.wrap.mu_mean,
-            axial_stiffness=self.cal.axial.axial_stiffness,
-            shear_stiffness=self.cal.axial.shear_stiffness,
-            wall_thickness=self.cal.wall_thickness, wall_mu=self.p.transverse.wall_mu)
-
     def tortuous_path(self):
         case, y = self.p.tortuous_path, self.p.yield_pressure
         geometry = compile_path(case.path)
-        vine = self.family().vine(self.p.robot.diameter_cm, case.material_length_cm * CM)
+        vine = self.family.vine(self.p.robot.diameter_cm, case.material_length_cm * CM)
         ev = evaluate_path(geometry, vine, case.step_cm * CM, {
             "sd_low": y.mean_kpa - y.sd_kpa, "sd_high": y.mean_kpa + y.sd_kpa,
             "min": y.min_kpa, "max": y.max_kpa})
@@ -248,7 +217,7 @@ class _Run(Study):
     # ------------------------------------------------------------ design
     def scale(self):
         case = self.p.all_axial_path
-        rows = scale_sweep(self.family(), compile_path(case.path), case.step_cm * CM,
+        rows = scale_sweep(self.family, compile_path(case.path), case.step_cm * CM,
                            self.p.scale.diameters_cm, case.material_length_cm * CM)
         self.figures.append(save(figures.scale_figure(rows), self.out_dir, "scale.png",
                                  "Fig. 2.9 analogue: three diameters vs their burst pressures"))
@@ -272,7 +241,7 @@ class _Run(Study):
 
     def tail(self):
         t, d = self.p.tail, self.p.robot.diameter_cm
-        tails = compare_tails(self.family(), d, t.mean_radius_cm, t.revolutions,
+        tails = compare_tails(self.family, d, t.mean_radius_cm, t.revolutions,
                               t.bends_per_revolution, t.inverted_material_revolutions,
                               t.rolled_inverted_length_cm, t.rolled_extra_pressure_kpa,
                               40 if self.quick else 400)
@@ -285,7 +254,7 @@ class _Run(Study):
         self.diag["inverted_tail_burst_revolutions_paper_mu"] = burst_rev_paper_mu
         self.metric("inverted_tail_burst_revolutions", tails.burst_revolution["inverted"], "rev",
                     "revolutions at which the inverted-tail robot bursts",
-                    f"capstan with fitted mu_c = {self.cal.wrap.mu_mean:.3f}; burst "
+                    f"capstan with fitted mu_c = {self.family.capstan_mu:.3f}; burst "
                     f"{tails.burst / KPA:.1f} kPa; with mu_c = {paper_mu} it would burst at "
                     f"{burst_rev_paper_mu:.2f} rev")
         rolled = tails.pressure["rolled"]
@@ -300,7 +269,7 @@ class _Run(Study):
 
     def compliance(self):
         c, case = self.p.compliance, self.p.all_axial_path
-        args = (self.family(), compile_path(case.path), case.step_cm * CM, c.diameter_cm,
+        args = (self.family, compile_path(case.path), case.step_cm * CM, c.diameter_cm,
                 case.material_length_cm * CM, c.thread_stiffness_n_per_m)
         angles = (c.rigid_thread_angle_deg, c.compliant_thread_angle_deg)
         base = compliance_ratio(*args, c.weave_shear_stiffness_n_per_m, c.poisson_ratio, *angles)

@@ -86,8 +86,8 @@ def test_packaged_tail_is_this_studys_fit(quick_run):
 
     from plants.common.units import CM, GRAM, KPA, STANDARD_GRAVITY
     from plants.vine.body import load_calibrated_tail
-    from plants.vine.calibration import calibrate_wrap_test
-    from studies.vine_environment.study import tail_from_fit
+    from plants.vine.calibration import calibrate_wrap_test, tail_from_wrap_fit
+    from studies.vine_environment.study import TAIL_SOURCE
 
     params = study_class("vine-environment").default_params()
     w = params.wrap_test
@@ -97,7 +97,8 @@ def test_packaged_tail_is_this_studys_fit(quick_run):
         np.asarray(w.loaded_mass_g) * GRAM * STANDARD_GRAVITY,
         np.asarray(w.unloaded_pressure_kpa) * KPA, y,
         radius=None if w.diameter_cm is None else w.diameter_cm * CM / 2)
-    fitted, packaged = tail_from_fit(fit, y, params.robot), load_calibrated_tail()
+    fitted = tail_from_wrap_fit(fit, y, params.robot.area, TAIL_SOURCE)
+    packaged = load_calibrated_tail()
     assert fitted == packaged
     out, _ = quick_run
     assert "(plants/vine/tail.yaml) is this fit." in (out / "report.md").read_text()

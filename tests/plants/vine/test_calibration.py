@@ -13,6 +13,7 @@ from plants.vine.calibration import (
     fit_wall_thickness,
     loglog_slope,
     scan_wrap_diameter,
+    tail_from_wrap_fit,
     wrap_test_pressure,
 )
 
@@ -133,3 +134,16 @@ def test_axial_comparison_on_an_exact_eq_2_9_row():
     assert cmp.measured_slope == pytest.approx(loglog_slope(lengths, measured))
     assert cmp.printed_slope == pytest.approx(cmp.measured_slope + 0.4)
     assert cmp.printed_stiffness.mape > cmp.stiffness.mape
+
+
+def test_tail_from_wrap_fit_keeps_the_yield_force():
+    tensions = np.array([0.147, 0.196])
+    loaded = np.vstack([wrap_test_pressure(ANGLES, t, 0.21, Y, 0.009) for t in tensions])
+    unloaded = wrap_test_pressure(ANGLES, 0.07, 0.21, Y, 0.009)
+    fit = calibrate_wrap_test(ANGLES, loaded, tensions, unloaded, Y, radius=0.009)
+    tail = tail_from_wrap_fit(fit, Y, 4.5e-4, "test")
+    assert (tail.capstan_mu, tail.hold_tension_n) == (fit.mu_mean, fit.hold_tension)
+    assert tail.yield_force_n == pytest.approx(Y * 4.5e-4)
+    assert tail.source == "test"
+    with pytest.raises(ValueError, match="area"):
+        tail_from_wrap_fit(fit, Y, 0.0, "test")
