@@ -294,3 +294,45 @@ def compare_reels(body: EvertingBody, geometry: PathGeometry, srm_tip_gap: float
              for name, vine in robots.items()}
     return ReelComparison(path_angle_deg=np.rad2deg(body_curvature(ends, geometry)),
                           peak_pressure=peaks)
+
+
+@dc.dataclass(frozen=True)
+class SpoolDesign:
+    """The tail's spiral on the SRM reel (eqs. 3.2-3.3).
+
+    Attributes:
+        folds: times the lay-flat tail is folded to fit the reel.
+        pitch: spiral constant a (m) at the measured packing.
+        ideal_pitch: spiral constant a (m) at perfect packing.
+        bar_radius: reel bar radius b (m).
+    """
+
+    folds: int
+    pitch: float
+    ideal_pitch: float
+    bar_radius: float
+
+    def length(self, outer_radius, ideal: bool = False):
+        """Tail (m) held by a spool of ``outer_radius`` (m), measured or perfect packing."""
+        return spool_length(outer_radius, self.ideal_pitch if ideal else self.pitch,
+                            self.bar_radius)
+
+    def radius_for(self, length) -> float:
+        """Outer spool radius (m) that holds ``length`` (m) at the measured packing."""
+        return spool_radius_for_length(length, self.pitch, self.bar_radius)
+
+
+def design_spool(robot_diameter, reel_width, thickness, packing, bar_radius) -> SpoolDesign:
+    """The spiral of a robot's tail on a reel of the SRM.
+
+    Args:
+        robot_diameter: body diameter D (m); the flat tail is pi D / 2 wide.
+        reel_width: width of the reel (m) the folded tail must fit.
+        thickness: fabric thickness t (m).
+        packing: measured packing as a fraction of the theoretical density, in (0, 1].
+        bar_radius: reel bar radius b (m).
+    """
+    folds = folds_needed(robot_diameter, reel_width)
+    return SpoolDesign(folds=folds, pitch=layer_pitch(thickness, folds, packing),
+                       ideal_pitch=layer_pitch(thickness, folds, 1.0),
+                       bar_radius=float(require_nonnegative("bar_radius", bar_radius)))

@@ -28,12 +28,9 @@ from plants.vine.srm import (
     advance_pressure_samples,
     advance_pressure_spread,
     compare_reels,
-    folds_needed,
-    layer_pitch,
+    design_spool,
     retraction_torque,
-    spool_length,
     spool_length_as_printed,
-    spool_radius_for_length,
     steering_torque,
     torque_scaling,
 )
@@ -77,19 +74,19 @@ class _Run(Study):
     # ---------------------------------------------------------------- spool
     def spool(self):
         d = self.p.design
-        folds = folds_needed(d.skin_diameter_mm * MM, d.srm_diameter_mm * MM)
-        pitch = layer_pitch(d.skin_thickness_um * UM, folds, d.packing_fraction)
-        ideal = layer_pitch(d.skin_thickness_um * UM, folds, 1.0)
-        bar = d.reel_bar_diameter_mm * MM / 2
+        spool = design_spool(d.skin_diameter_mm * MM, d.srm_diameter_mm * MM,
+                             d.skin_thickness_um * UM, d.packing_fraction,
+                             d.reel_bar_diameter_mm * MM / 2)
+        pitch, bar = spool.pitch, spool.bar_radius
         design_r = d.design_spool_diameter_mm * MM / 2
-        needed_r = spool_radius_for_length(d.target_length_m, pitch, bar)
+        needed_r = spool.radius_for(d.target_length_m)
         self.pitch, self.bar = pitch, bar
         self.metric("spool_layer_pitch_um", pitch / UM, "um", "spiral constant a (eq. 3.2)",
-                    f"{folds} fold(s) so the lay-flat tail fits the SRM; 4 t / 2 pi / "
+                    f"{spool.folds} fold(s) so the lay-flat tail fits the SRM; 4 t / 2 pi / "
                     f"{d.packing_fraction:g} packing")
-        self.metric("spool_length_m_42mm", spool_length(design_r, pitch, bar), "m",
+        self.metric("spool_length_m_42mm", spool.length(design_r), "m",
                     f"tail on a {d.design_spool_diameter_mm:g} mm spool, exact eq. 3.3",
-                    f"perfect packing would hold {spool_length(design_r, ideal, bar):.2f} m")
+                    f"perfect packing would hold {spool.length(design_r, ideal=True):.2f} m")
         self.metric("spool_length_eq34_as_printed_m",
                     spool_length_as_printed(design_r, pitch, bar), "m",
                     "eq. 3.4 as printed, in SI",
@@ -97,16 +94,16 @@ class _Run(Study):
         self.metric("spool_diameter_mm_for_2p4m", 2 * needed_r / MM, "mm",
                     f"spool diameter for {d.target_length_m:g} m", "exact arc length, measured "
                     f"packing; the text's {d.design_spool_diameter_mm:g} mm spool holds "
-                    f"{spool_length(design_r, pitch, bar):.2f} m")
+                    f"{spool.length(design_r):.2f} m")
         robot_d = 2 * needed_r / MM + d.frame_allowance_mm
         self.metric("min_robot_diameter_mm", robot_d, "mm", "minimum robot diameter",
                     f"our spool plus the {d.frame_allowance_mm:g} mm frame allowance (chosen)")
         radii = np.linspace(5, 40, 8 if self.quick else 36) * MM
         self.metric("spool_length_scaling_exponent",
-                    loglog_slope(radii[2:], spool_length(radii[2:], pitch, bar)), "",
+                    loglog_slope(radii[2:], spool.length(radii[2:])), "",
                     "log-log slope of length vs spool radius", "10-40 mm spools")
-        fig = figures.spool_figure(radii, spool_length(radii, ideal, bar),
-                                   spool_length(radii, pitch, bar), d, design_r)
+        fig = figures.spool_figure(radii, spool.length(radii, ideal=True), spool.length(radii),
+                                   d, design_r)
         self.figure(fig, "spool.png", "Fig. 3.8 analogue: spool length vs radius")
 
     # -------------------------------------------------------------- torques
@@ -142,14 +139,8 @@ class _Run(Study):
                     loglog_slope(diameters, scaled.spool_length),
                     "", "log-log slope of spool length vs robot diameter",
                     "the spool scaled with the robot")
-        rows = ["| robot diameter (mm) | reel torque (N m) | steering torque (N m) | "
-                "spool length (m) |", "| --- | --- | --- | --- |"]
-        for dia, tr, ts, length in zip(diameters, scaled.reel_torque, scaled.steer_torque,
-                                       scaled.spool_length):
-            rows.append(f"| {dia / MM:g} | {tr:.3g} | {ts:.3g} | {length:.3g} |")
-        self.sections.append(("Torques and capacity vs scale", (
-            f"At P_max = {d.max_operating_pressure_kpa:g} kPa, with the spool "
-            f"{ratio:.2f} of the robot's diameter as in the text's design:\n\n" + "\n".join(rows))))
+        self.sections.append(("Torques and capacity vs scale", text.torque_section(
+            scaled, d.max_operating_pressure_kpa, ratio)))
 
     # ------------------------------------------------------------- movement
     def movement(self):

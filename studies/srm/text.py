@@ -6,8 +6,9 @@ it describes, so the text cannot contradict the metrics beside it.
 
 import numpy as np
 
-from plants.common.units import KPA
+from plants.common.units import KPA, MM
 from plants.vine.body import CalibratedTail, load_calibrated_tail
+from plants.vine.srm import TorqueScaling
 from studies.report import format_value, load_dissertation_numbers
 
 NAME = "srm"
@@ -20,6 +21,17 @@ def tail_source(tail: CalibratedTail) -> str:
     if tail == load_calibrated_tail():
         return f"the calibrated tail of plants/vine/tail.yaml, the {tail.source}"
     return "the tail set in the parameters"
+
+
+def torque_section(scaled: TorqueScaling, max_pressure_kpa: float, spool_to_robot: float) -> str:
+    """The torque and capacity table of robots scaled from the text's design."""
+    rows = ["| robot diameter (mm) | reel torque (N m) | steering torque (N m) | "
+            "spool length (m) |", "| --- | --- | --- | --- |"]
+    for dia, tr, ts, length in zip(scaled.robot_diameter, scaled.reel_torque,
+                                   scaled.steer_torque, scaled.spool_length):
+        rows.append(f"| {dia / MM:g} | {tr:.3g} | {ts:.3g} | {length:.3g} |")
+    return (f"At P_max = {max_pressure_kpa:g} kPa, with the spool {spool_to_robot:.2f} of the "
+            "robot's diameter as in the text's design:\n\n" + "\n".join(rows))
 
 
 def _spool(v, paper, d) -> str:

@@ -228,11 +228,7 @@ class _Run(Study):
         sim = ex.record_growth(self.srm, scenario, meshcat, rec.pressure_kpa, rec.duration_s)
         (self.out_dir / "peg_course_replay.html").write_text(meshcat.StaticHtml())
         svg = write_diagram(sim.diagram, self.out_dir)
-        self.sections.append(("Replay and diagram", (
-            f"- Meshcat replay of the SRM robot on {rec.pegs} pegs: "
-            "[peg_course_replay.html](peg_course_replay.html) (self-contained page; the blue "
-            "line is the course the body was laid along).\n"
-            f"- Drake system diagram: {svg}; Graphviz source [diagram.dot](diagram.dot).")))
+        self.sections.append(("Replay and diagram", text.replay_section(rec.pegs, svg)))
 
 
 def _differences(state: _Run) -> str:

@@ -33,6 +33,14 @@ def srm_travel_note(travel_cm: float, pressure_kpa: float, robot: VinePlantParam
     return f"held, as eq. 3.9 predicts ({threshold})"
 
 
+def replay_section(pegs: int, svg: str) -> str:
+    """Links to the Meshcat replay and the Drake diagram."""
+    return (f"- Meshcat replay of the SRM robot on {pegs} pegs: "
+            "[peg_course_replay.html](peg_course_replay.html) (self-contained page; the blue "
+            "line is the course the body was laid along).\n"
+            f"- Drake system diagram: {svg}; Graphviz source [diagram.dot](diagram.dot).")
+
+
 def _onset(v) -> str:
     error = v["growth_onset_error_pct_max"]
     if error <= CLOSE_PCT:

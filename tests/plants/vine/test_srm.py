@@ -10,6 +10,7 @@ from plants.vine.srm import (
     advance_pressure_samples,
     advance_pressure_spread,
     compare_reels,
+    design_spool,
     folds_needed,
     layer_pitch,
     retraction_force,
@@ -155,3 +156,13 @@ def test_srm_pressure_stays_flat_while_the_base_reel_compounds():
     assert srm[-1] < 0.25 * base[-1]
     with pytest.raises(ValueError, match="samples_per_leg"):
         compare_reels(body, geometry, 0.05, 1)
+
+
+def test_spool_design_folds_the_tail_and_holds_its_target():
+    spool = design_spool(0.075, 0.070, 71e-6, 0.572, 1.5e-3)
+    assert spool.folds == folds_needed(0.075, 0.070) == 1
+    assert spool.pitch == pytest.approx(spool.ideal_pitch / 0.572)
+    assert spool.length(0.021, ideal=True) > spool.length(0.021)
+    assert spool.length(spool.radius_for(2.4)) == pytest.approx(2.4)
+    with pytest.raises(ValueError, match="bar_radius"):
+        design_spool(0.075, 0.070, 71e-6, 0.572, -1.0)
