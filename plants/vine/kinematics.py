@@ -15,7 +15,8 @@ with L1 the whole length up to the SRM.
 
 ``orientation_feasibility`` tells, for each workspace point and each tip
 orientation on a grid, whether some configuration reaches the point with
-that orientation: from it follow the orientation-range heat maps (Fig. 3.5).
+that orientation: from it follow the orientation-range heat maps (Fig. 3.5),
+``orientation_ranges`` over a ``workspace_grid``.
 A constant-curvature vine robot, by contrast, reaches a point with a single
 orientation (two near an obstacle): ``constant_curvature_orientations``.
 """

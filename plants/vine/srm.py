@@ -20,6 +20,11 @@ Movement (eq. 3.9): with the reel locked, the SRM is pulled to the tip when
 P A / 2 > F_fric + F_I; it holds its place (and reeling retracts the body)
 when P A / 2 < F_fric - F_I; in between, reeling drags the SRM forward
 without retracting the body.
+
+Design evaluations on top: ``design_spool`` (the tail's spiral on the reel),
+``torque_scaling`` (torques and capacity of robots scaled from one design),
+``advance_pressure_samples`` (Monte Carlo of the advance threshold) and
+``compare_reels`` (base reel against SRM on a peg course, eq. 3.1, Fig. 3.6).
 """
 
 import dataclasses as dc
