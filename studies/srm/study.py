@@ -80,7 +80,7 @@ class _Run(Study):
         pitch, bar = spool.pitch, spool.bar_radius
         design_r = d.design_spool_diameter_mm * MM / 2
         needed_r = spool.radius_for(d.target_length_m)
-        self.pitch, self.bar = pitch, bar
+        self.spool = spool
         self.metric("spool_layer_pitch_um", pitch / UM, "um", "spiral constant a (eq. 3.2)",
                     f"{spool.folds} fold(s) so the lay-flat tail fits the SRM; 4 t / 2 pi / "
                     f"{d.packing_fraction:g} packing")
@@ -126,8 +126,8 @@ class _Run(Study):
                     f"pi P_max r^3; {d.motor_rated_torque_nm / steer:.1f}x margin on the motor")
         ratio = d.design_spool_diameter_mm / d.design_robot_diameter_mm
         scaled = torque_scaling(p_max, np.asarray(d.scaling_diameters_mm) * MM, ratio,
-                                c.inversion_force_mean_n, c.friction_force_mean_n, self.pitch,
-                                self.bar)
+                                c.inversion_force_mean_n, c.friction_force_mean_n,
+                                self.spool.pitch, self.spool.bar_radius)
         diameters = scaled.robot_diameter
         self.metric("reel_torque_scaling_exponent", loglog_slope(diameters, scaled.reel_torque),
                     "", "log-log slope of reel torque vs robot diameter",
