@@ -1,0 +1,278 @@
+"""Evaluating Koopman models: error sweeps, mode counts, reduced models, reconstructions.
+
+The evaluations behind Figs. 4.4-4.6, 4.8A-B, 4.13A and A.2 of Haggerty
+2023, on ``Episode`` lists: one-step errors against the training budget and
+the observables, oscillatory modes in a frequency band, the reduced model
+against the full one, multi-step reconstructions, the model's steady output,
+the static operator on held-out steps, and agreement with a peer fit.
+
+Errors are the two of ``controllers.koopman.errors``: Sec. 4.2.6 (relative to
+the step taken, dimensionless) and App. A (percent of the arm length).
+"""
+
+import dataclasses as dc
+import sys
+import time
+import warnings
+
+import numpy as np
+from tqdm import tqdm
+
+from controllers.koopman.episodes import Episode, split_samples
+from controllers.koopman.errors import length_normalized_rms_pct, step_normalized_rms
+from controllers.koopman.hdmdc import (
+    KoopmanModel,
+    RankDeficientWarning,
+    fit_hdmdc,
+    snapshot_matrices,
+)
+from controllers.koopman.observables import Observables
+from controllers.koopman.spectrum import KoopmanSpectrum, reduce_model
+from controllers.koopman.static import StaticOperator, static_data
+
+
+def fit_quietly(episodes, observables: Observables, dt: float) -> KoopmanModel:
+    """``fit_hdmdc`` without the rank-deficiency warning.
+
+    Sweeps fit many models on small budgets, where a rank-deficient
+    ``[X_lift; U]`` is expected (the minimum-norm solution is used); the
+    model's ``info`` still records the rank.
+    """
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RankDeficientWarning)
+        return fit_hdmdc(episodes, observables, dt)
+
+
+def step_error(model, episodes, floor: float) -> float:
+    """One-step e_RMS of Sec. 4.2.6 of ``model`` (full or reduced) over ``episodes``.
+
+    Args:
+        floor: steps shorter than this (m) are left out.
+    """
+    pred, actual, prev = model.one_step(episodes)
+    return step_normalized_rms(pred, actual, prev, floor)
+
+
+def length_error_pct(model, episodes, length: float) -> float:
+    """One-step e_RMS of App. A (percent of ``length``, m) of ``model`` over ``episodes``."""
+    pred, actual, _ = model.one_step(episodes)
+    return length_normalized_rms_pct(pred, actual, length)
+
+
+def split_by_step(episode: Episode) -> list[Episode]:
+    """The episode cut at each change of its step label; samples labelled < 0 are dropped.
+
+    A circle record labels each frequency with its own step and its lead-in
+    with -1, so this gives one episode per frequency.
+    """
+    if episode.step is None:
+        raise ValueError(f"episode {episode.name!r} has no step labels to split at")
+    out = []
+    for label in np.unique(episode.step):
+        if label < 0:
+            continue
+        keep = episode.step == label
+        out.append(Episode(episode.states[keep], episode.inputs[keep],
+                           name=f"{episode.name}/{label}"))
+    return out
+
+
+def sample_sweep(train, valid, observables: list[Observables], counts, dt: float,
+                 floor: float, min_length: int = 2) -> np.ndarray:
+    """Figs. 4.4-4.5: Sec. 4.2.6 error on ``valid`` against training samples and observables.
+
+    Each model is fitted on the first ``count`` samples of ``train``.
+
+    Args:
+        observables: the liftings to compare (rows of the result).
+        counts: training budgets in samples (columns of the result).
+        dt: sample period (s).
+        floor: the step floor of the error (m).
+        min_length: training pieces shorter than this are dropped.
+
+    Returns:
+        errors (len(observables), len(counts)); NaN where the budget holds no
+        more snapshot pairs than the model has unknowns per row.
+    """
+    n, p = train[0].state_dim, train[0].input_dim
+    errors = np.full((len(observables), len(counts)), np.nan)
+    for i, obs in enumerate(tqdm(observables, desc="observables sweep", file=sys.stderr,
+                                 leave=False, disable=None)):
+        for j, count in enumerate(counts):
+            if count - obs.delays * len(train) <= obs.dimension(n) + p:
+                continue
+            model = fit_quietly(split_samples(train, count, min_length), obs, dt)
+            errors[i, j] = step_error(model, valid, floor)
+    return errors
+
+
+def budget_sweep(train, evaluation, delays, samples, dt: float, length: float,
+                 min_length: int = 2) -> np.ndarray:
+    """Fig. 4.13A: App. A error on ``evaluation`` against delays and training samples.
+
+    Args:
+        delays: delay counts (rows), each with the state itself as observable.
+        samples: training budgets in samples (columns).
+        length: the arm length the error is relative to (m).
+
+    Returns:
+        errors in percent of ``length``, (len(delays), len(samples)).
+    """
+    table = np.empty((len(delays), len(samples)))
+    for i, d in enumerate(tqdm(delays, desc="delays x budgets", file=sys.stderr, leave=False,
+                               disable=None)):
+        for j, count in enumerate(samples):
+            model = fit_quietly(split_samples(train, count, min_length), Observables(d, 1), dt)
+            table[i, j] = length_error_pct(model, evaluation, length)
+    return table
+
+
+def observables_errors(train, evaluation, observables: list[Observables], dt: float,
+                       length: float) -> list[float]:
+    """App. A error (percent of ``length``, m) on ``evaluation`` of one fit per lifting."""
+    return [length_error_pct(fit_quietly(train, obs, dt), evaluation, length)
+            for obs in observables]
+
+
+def first_within(values, errors, within: float):
+    """The first of ``values`` whose error is within ``within`` (a fraction) of the smallest.
+
+    E.g. the training minutes at which the error has converged.
+    """
+    errors = np.asarray(errors, dtype=float)
+    if len(values) != len(errors) or not len(errors):
+        raise ValueError(f"values and errors must have the same non-zero length, got "
+                         f"{len(values)} and {len(errors)}")
+    if not within >= 0:
+        raise ValueError(f"within must be >= 0, got {within!r}")
+    ok = errors <= (1 + within) * errors.min()
+    return np.asarray(values)[ok][0]
+
+
+def oscillatory_modes_in_band(spec: KoopmanSpectrum, log_power: np.ndarray, low_hz: float,
+                              high_hz: float, decades: float = 3.0) -> int:
+    """Conjugate pairs with frequency in [low_hz, high_hz] (Hz) among the strong modes.
+
+    A mode is strong when its ``log_power`` (log10 mode power) lies within
+    ``decades`` of the largest. Each pair is counted once (positive imaginary part).
+    """
+    f = spec.frequency_hz
+    strong = log_power >= log_power.max() - decades
+    return int(np.count_nonzero((f >= low_hz) & (f <= high_hz) & strong
+                                & (spec.eigenvalues.imag > 0)))
+
+
+@dc.dataclass
+class ReducedModelCheck:
+    """A reduced model on chosen modes against the full model.
+
+    Attributes:
+        order: states of the reduced model.
+        full_error: Sec. 4.2.6 one-step error of the full model.
+        modal_error: the same of the reduced model lifted by modal coordinates V^-1 z.
+        least_squares_error: the same, lifted by least squares T^+ z.
+        reconstruction_pct: RMS error of x from the reduced coordinates, percent of the length.
+        mode_matrix_condition: condition number of the full model's mode matrix V.
+    """
+
+    order: int
+    full_error: float
+    modal_error: float
+    least_squares_error: float
+    reconstruction_pct: float
+    mode_matrix_condition: float
+
+
+def check_reduced_model(model: KoopmanModel, spec: KoopmanSpectrum, modes, valid,
+                        floor: float, length: float) -> ReducedModelCheck:
+    """Sec. 4.2.6: the reduced model on ``modes`` against ``model`` on ``valid``.
+
+    Args:
+        modes: indices into ``spec``, closed under conjugate pairs.
+        floor: the step floor of the error (m).
+        length: the arm length for the reconstruction error (m).
+    """
+    rom = reduce_model(model, spec, modes)
+    lsq = reduce_model(model, spec, modes, "least_squares")
+    Z = snapshot_matrices(valid, model.observables)[0]
+    back = Z @ rom.projection.T @ rom.C.T
+    return ReducedModelCheck(
+        rom.order, step_error(model, valid, floor), step_error(rom, valid, floor),
+        step_error(lsq, valid, floor),
+        length_normalized_rms_pct(back, Z[:, :model.state_dim], length),
+        float(np.linalg.cond(spec.modes)))
+
+
+@dc.dataclass
+class SegmentReconstruction:
+    """A multi-step prediction of one episode from its first d + 1 states.
+
+    Attributes:
+        predicted, measured: x from sample d on, (T - d, n).
+        error_pct: their App. A error (percent of the arm length).
+        swing_ratio: predicted over measured peak-to-peak swing of the tip's
+            x and y (the last marker's first two coordinates, summed).
+    """
+
+    predicted: np.ndarray
+    measured: np.ndarray
+    error_pct: float
+    swing_ratio: float
+
+
+def reconstruct(model, episode: Episode, length: float) -> SegmentReconstruction:
+    """Fig. A.2: the model rolled out over ``episode``; ``length`` (m) scales the error.
+
+    The states must end with the tip marker (x, y, z).
+    """
+    pred, actual = model.simulate_episode(episode)
+    tip_p, tip_a = pred[:, -3:-1], actual[:, -3:-1]
+    swing = (np.ptp(tip_p[:, 0]) + np.ptp(tip_p[:, 1])) / (
+        np.ptp(tip_a[:, 0]) + np.ptp(tip_a[:, 1]))
+    return SegmentReconstruction(pred, actual, length_normalized_rms_pct(pred, actual, length),
+                                 float(swing))
+
+
+def steady_output(model: KoopmanModel, inputs) -> np.ndarray:
+    """The model's steady state x = C (I - A)^-1 B u under constant ``inputs`` u."""
+    u = np.asarray(inputs, dtype=float)
+    if u.shape != (model.input_dim,):
+        raise ValueError(f"inputs must have shape ({model.input_dim},), got {u.shape}")
+    z = np.linalg.solve(np.eye(model.lifted_dim) - model.A, model.B @ u)
+    return model.C @ z
+
+
+def held_out_static_error(op: StaticOperator, episodes,
+                          observables: Observables) -> tuple[float, int] | None:
+    """RMS duty error of the static operator on the settled steps of ``episodes``.
+
+    Episodes too short for the delays or without settled samples are skipped.
+
+    Returns:
+        (RMS error of the predicted inputs, number of steps), or None when no
+        episode holds a settled step.
+    """
+    rest = [e for e in episodes
+            if e.length > observables.delays + 1 and e.settled is not None and e.settled.any()]
+    if not rest:
+        return None
+    Z, U = static_data(rest, observables)
+    return float(np.sqrt(np.mean((op(Z) - U) ** 2))), len(Z)
+
+
+def relative_difference(A, B, model: KoopmanModel) -> float:
+    """max(|A - A_m| / |A_m|, |B - B_m| / |B_m|) in Frobenius norms, against ``model``."""
+    return float(max(np.linalg.norm(A - model.A) / np.linalg.norm(model.A),
+                     np.linalg.norm(B - model.B) / np.linalg.norm(model.B)))
+
+
+def best_time(fn, repeats: int = 3):
+    """(shortest wall time in s of ``repeats`` calls of ``fn()``, the last result)."""
+    if repeats < 1:
+        raise ValueError(f"repeats must be >= 1, got {repeats}")
+    best = np.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        result = fn()
+        best = min(best, time.perf_counter() - start)
+    return best, result

@@ -1,0 +1,185 @@
+"""Characterising an arm: steady poses, its static map, a step response, held steps.
+
+The experiments behind Fig. 4.1 (top) and Fig. 4.8C of Haggerty 2023 and the
+step response of Sec. 4.3, each a function of the arm's parameters that
+returns plain data (no plotting).
+"""
+
+import dataclasses as dc
+
+import numpy as np
+
+from plants.arm.calibration import full_actuation, steady_pose
+from plants.arm.params import ArmParams
+from plants.arm.sensors import MarkerParams
+from plants.arm.simulation import ArmSimulation
+from plants.common.validation import require_positive
+
+
+def second_muscle(arm: ArmParams) -> int | None:
+    """The first muscle after muscle 0 that does not oppose it, or None.
+
+    Used for the two-muscle pose: muscles 0 and this one pull on the same side.
+    """
+    opposed = {m for pair in arm.antagonist_pairs if 0 in pair for m in pair}
+    return next((m for m in range(1, len(arm.muscles)) if m not in opposed), None)
+
+
+def pose_inputs(arm: ArmParams) -> list[tuple[str, np.ndarray]]:
+    """(label, duty cycles) of the steady poses of Fig. 4.1 (top).
+
+    Each muscle alone at the top of the duty range, then two non-opposing
+    muscles together (when the arm has two), then every muscle at the floor.
+    """
+    n = len(arm.muscles)
+    cases = [(f"muscle {m + 1}", full_actuation(arm, m)) for m in range(n)]
+    second = second_muscle(arm)
+    if second is not None:
+        both = full_actuation(arm, 0)
+        both[second] = arm.duty_range[1]
+        cases.append(("two muscles", both))
+    cases.append(("rest", np.full(n, arm.duty_range[0])))
+    return cases
+
+
+@dc.dataclass
+class SteadyPose:
+    """One steady pose.
+
+    Attributes:
+        label: what the input is (``"muscle 1"``, ``"two muscles"``, ``"rest"``).
+        duty: the held duty cycles (one per muscle).
+        bend_deg: total bending of the backbone (deg).
+        backbone: (N + 1, 3) marker positions from the mount down (m, world frame).
+    """
+
+    label: str
+    duty: np.ndarray
+    bend_deg: float
+    backbone: np.ndarray
+
+
+def steady_poses(arm: ArmParams, settle_s: float) -> list[SteadyPose]:
+    """The steady poses of ``pose_inputs(arm)``, each held for ``settle_s`` (s)."""
+    require_positive("settle_s", settle_s)
+    out = []
+    for label, duty in pose_inputs(arm):
+        pose = steady_pose(arm, duty, settle_s)
+        out.append(SteadyPose(label, duty, float(pose["bend_deg"]),
+                              np.vstack([[0.0, 0.0, 0.0], pose["backbone"]])))
+    return out
+
+
+@dc.dataclass
+class StaticMap:
+    """Steady tip deflection against the differential input of one antagonist pair.
+
+    Attributes:
+        pair: the two muscles (indices), driven complementary about mid-range.
+        differential: (u1 - u2) / (u_high - u_low), from -1 to 1.
+        deflection: steady tip x (m) at each differential input.
+        line: slope and intercept of the least-squares line through the points.
+        r2: its coefficient of determination (1 for a linear map).
+    """
+
+    pair: tuple[int, int]
+    differential: np.ndarray
+    deflection: np.ndarray
+    line: np.ndarray
+    r2: float
+
+    @property
+    def fitted(self) -> np.ndarray:
+        """The line at each differential input (m)."""
+        return np.polyval(self.line, self.differential)
+
+
+def static_map(arm: ArmParams, points: int, settle_s: float) -> StaticMap:
+    """Fig. 4.8C: the static input-to-deflection map of the arm's first antagonist pair.
+
+    Args:
+        arm: an arm with at least one antagonist pair.
+        points: differential inputs evenly spaced over [-1, 1] (>= 2).
+        settle_s: hold time of each input before reading the tip (s).
+    """
+    if not arm.antagonist_pairs:
+        raise ValueError(f"arm {arm.name!r} has no antagonist_pairs; a static map needs one")
+    if points < 2:
+        raise ValueError(f"points must be >= 2, got {points}")
+    low, high = arm.duty_range
+    mid, half = (low + high) / 2, (high - low) / 2
+    first, second = arm.antagonist_pairs[0]
+    differential = np.linspace(-1.0, 1.0, points)
+    deflection = []
+    for d in differential:
+        duty = np.full(len(arm.muscles), low)
+        duty[first], duty[second] = mid + d * half, mid - d * half
+        deflection.append(steady_pose(arm, duty, settle_s)["tip"][0])
+    deflection = np.array(deflection)
+    line = np.polyfit(differential, deflection, 1)
+    residual = deflection - np.polyval(line, differential)
+    r2 = 1 - residual @ residual / np.sum((deflection - deflection.mean()) ** 2)
+    return StaticMap((first, second), differential, deflection, line, float(r2))
+
+
+@dc.dataclass
+class StepResponse:
+    """The tip's response to a full step on one muscle.
+
+    Attributes:
+        time: sample times (s).
+        displacement: distance of the tip from where it started (m).
+        acceleration: |d tip velocity / dt| between samples (m/s^2), one fewer sample.
+        mocap_acceleration: |second difference of the tip position| at the
+            motion-capture rate (m/s^2), what markers would see.
+    """
+
+    time: np.ndarray
+    displacement: np.ndarray
+    acceleration: np.ndarray
+    mocap_acceleration: np.ndarray
+
+    @property
+    def time_to_peak_s(self) -> float:
+        """Time of the largest tip displacement (s)."""
+        return float(self.time[int(np.argmax(self.displacement))])
+
+
+def step_response(arm: ArmParams, markers: MarkerParams, seed: int, duration_s: float,
+                  rate_hz: float, mocap_hz: float = 60.0) -> StepResponse:
+    """Muscle 1 from the floor to the top of the duty range, the rest at the floor.
+
+    Args:
+        duration_s: how long the step is held (s).
+        rate_hz: input and recording rate (Hz).
+        mocap_hz: rate at which the tip position is differenced twice (Hz); the
+            stride is the nearest whole number of recorded samples.
+    """
+    require_positive("duration_s", duration_s)
+    require_positive("rate_hz", rate_hz)
+    require_positive("mocap_hz", mocap_hz)
+    sim = ArmSimulation(arm, markers, seed=seed)
+    steps = int(round(duration_s * rate_hz))
+    record = sim.run(np.tile(full_actuation(arm), (steps, 1)), rate_hz)
+    displacement = np.linalg.norm(record["tip"] - record["tip"][0], axis=1)
+    accel = np.linalg.norm(np.diff(record["tip_velocity"], axis=0), axis=1) * rate_hz
+    stride = max(1, int(round(rate_hz / mocap_hz)))
+    mocap = record["tip"][::stride]
+    mocap_accel = np.linalg.norm(np.diff(mocap, 2, axis=0), axis=1) * (rate_hz / stride) ** 2
+    return StepResponse(record["time"], displacement, accel, mocap_accel)
+
+
+def held_steps(arm: ArmParams, seconds: float, rate_hz: float, seed: int,
+               count: int = 3) -> np.ndarray:
+    """Inputs (samples, muscles) of ``count`` random duty vectors, each held seconds / count.
+
+    The duty cycles are uniform over the arm's duty range; used for replays.
+    """
+    require_positive("seconds", seconds)
+    require_positive("rate_hz", rate_hz)
+    if count < 1:
+        raise ValueError(f"count must be >= 1, got {count}")
+    low, high = arm.duty_range
+    rng = np.random.default_rng(seed)
+    return np.repeat(rng.uniform(low, high, size=(count, len(arm.muscles))),
+                     int(round(seconds * rate_hz / count)), axis=0)
