@@ -6,42 +6,52 @@ carry the arm's short name (``r1``, ``r2`` or the arm's own).
 """
 
 import dataclasses as dc
-import sys
-import time
-import warnings
 from pathlib import Path
 
-import matplotlib.pyplot as plt
 import numpy as np
-from tqdm import tqdm
 
 from controllers.koopman import (
-    Episode,
     Observables,
-    RankDeficientWarning,
     fit_hdmdc,
     fit_static_operator,
     from_arm_record,
-    length_normalized_rms_pct,
     peers,
-    reduce_model,
     select_modes,
     skip_samples,
     snapshot_matrices,
     spectrum,
     split_samples,
-    static_data,
-    step_normalized_rms,
+)
+from controllers.koopman.evaluation import (
+    best_time,
+    budget_sweep,
+    check_reduced_model,
+    first_within,
+    fit_quietly,
+    held_out_static_error,
+    observables_errors,
+    oscillatory_modes_in_band,
+    reconstruct,
+    relative_difference,
+    sample_sweep,
+    split_by_step,
+    steady_output,
 )
 from controllers.koopman.pipeline import model_pipeline
 from plants.arm import data as arm_data
 from plants.arm.data import EpisodeJob
 from plants.arm.params import default_markers, display_name, load_arms, short_name
 from plants.arm.sensors import tip_tangent_angle_deg
+from studies.arm_koopman.figures import (
+    control_eigenvalues_figure,
+    delays_minutes_figure,
+    early_eigenvalues_figure,
+    reconstruction_figure,
+    sweep_figure,
+)
 from studies.arm_koopman.params import Params, validate
 from studies.arm_koopman.text import differences
 from studies.framework import Study, register
-from studies.plotting import new_figure, save
 
 NAME = "arm-koopman"
 
@@ -88,24 +98,6 @@ def _episodes(records, name):
     return [from_arm_record(r, "markers", f"{name}[{i}]") for i, r in enumerate(records)]
 
 
-def _segments(record, name):
-    """The circle record cut at each frequency change (the reconstruction restarts there)."""
-    episode = from_arm_record(record, "markers", name)
-    out = []
-    for label in np.unique(episode.step):
-        if label < 0:
-            continue
-        keep = episode.step == label
-        out.append(Episode(episode.states[keep], episode.inputs[keep], name=f"{name}/{label}"))
-    return out
-
-
-def _fit(episodes, obs, dt):
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RankDeficientWarning)
-        return fit_hdmdc(episodes, obs, dt)
-
-
 @register(NAME)
 class _Run(Study):
     TITLE = "Koopman models of the soft arms: observables, modes, static operator (Ch. 4)"
@@ -138,8 +130,7 @@ class _Run(Study):
         levels = list(self.p.circle_amplitudes)
         self.circles = {lvl: from_arm_record(r, "markers", f"circle {lvl}")
                         for lvl, r in zip(levels, data["r1_circles"])}
-        self.circle_segments = {lvl: _segments(r, f"circle {lvl}")
-                                for lvl, r in zip(levels, data["r1_circles"])}
+        self.circle_segments = {lvl: split_by_step(c) for lvl, c in self.circles.items()}
         self.r1_samples = sum(e.length for e in self.r1_train)
         # Training pieces shorter than this hold no snapshot pair at the most delays.
         self.min_len = max([10, self.p.early_delays, *self.p.delays, *self.p.sweep_delays]) + 2
@@ -151,55 +142,19 @@ class _Run(Study):
     def differences(self) -> str:
         return _differences(self)
 
-    # Sec. 4.2.6 error on Robot 2's validation data.
-    def _early_error(self, model, valid=None):
-        pred, actual, prev = model.one_step(valid or self.r2_valid)
-        return step_normalized_rms(pred, actual, prev, self.floor)
-
-    # App. A error (% of Robot 1's length) on the circles.
-    def _circle_error(self, model):
-        pred, actual, _ = model.one_step(list(self.circles.values()))
-        return length_normalized_rms_pct(pred, actual, self.r1.length)
-
     def observables_sweep(self):
         """Figs. 4.4-4.5: e_RMS vs training samples, monomials vs delays (Robot 2)."""
-        n, p = self.r2_train[0].state_dim, self.r2_train[0].input_dim
         available = sum(e.length for e in self.r2_train)
         counts = sorted({min(c, available) for c in self.p.sample_counts})
         families = {"monomials": [Observables(0, q) for q in self.p.monomial_orders],
                     "delays": [Observables(d, 1) for d in self.p.delays]}
-        errors = {}
-        for family, choices in families.items():
-            for obs in tqdm(choices, desc=f"{family} sweep", file=sys.stderr, leave=False,
-                            disable=None):
-                row = []
-                for count in counts:
-                    if count - obs.delays * len(self.r2_train) <= obs.dimension(n) + p:
-                        row.append(np.nan)
-                        continue
-                    row.append(self._early_error(_fit(split_samples(self.r2_train, count,
-                                                                    self.min_len), obs,
-                                                      self.dt)))
-                errors[(family, obs)] = np.array(row)
-        self.sweep = (counts, errors)
-        fig, axes = new_figure(ncols=2, width=5.6)
-        counts_all = sorted({o.dimension(n) for (_, o) in errors})
-        cmap = plt.get_cmap("viridis")
-        colour = {c: cmap(i / max(1, len(counts_all) - 1)) for i, c in enumerate(counts_all)}
-        for ax, family in zip(axes[0], families):
-            for (fam, obs), row in errors.items():
-                if fam == family:
-                    ax.semilogy(counts, row, "o-", color=colour[obs.dimension(n)],
-                                label=f"{obs.label()} (m = {obs.dimension(n)})")
-            ax.set_xlabel("training samples")
-            ax.set_ylabel("one-step e_RMS (Sec. 4.2.6)")
-            ax.set_title(f"{self.who2}: {family}")
-            ax.legend(fontsize=6)
-        self.figures.append(save(fig, self.out_dir, "observables_sweep.png",
-                                 "Figs. 4.4-4.5 analogue: one-step error vs training samples for "
-                                 "monomials (left) and time delays (right); one colour per "
-                                 "observable count"))
-        last = {k: v[-1] for k, v in errors.items()}
+        errors = {family: sample_sweep(self.r2_train, self.r2_valid, choices, counts, self.dt,
+                                       self.floor, self.min_len)
+                  for family, choices in families.items()}
+        self.figures.append(sweep_figure(self.out_dir, self.who2, self.r2_train[0].state_dim,
+                                         counts, families, errors))
+        last = {(family, obs): row[-1] for family, choices in families.items()
+                for obs, row in zip(choices, errors[family])}
         state = last[("delays", Observables(0, 1))]
         best_mono = min(last[("monomials", o)] for o in families["monomials"] if o.order > 1) \
             if len(families["monomials"]) > 1 else state
@@ -224,51 +179,24 @@ class _Run(Study):
     def spectra(self):
         """Fig. 4.6 (Robot 2, 10 delays, mean mode power) and Fig. 4.8A-B (Robot 1)."""
         obs = Observables(self.p.early_delays, 1)
-        model = _fit(self.r2_train, obs, self.dt)
+        model = fit_quietly(self.r2_train, obs, self.dt)
         spec = spectrum(model)
-        Z = snapshot_matrices(self.r2_train, obs)[0]
-        power = spec.mode_power(Z, "mean")
+        power = spec.mode_power(snapshot_matrices(self.r2_train, obs)[0], "mean")
         chosen = select_modes(spec, power, self.p.reduced_modes)
         self.early = (model, spec, chosen)
-        fig, axes = new_figure(ncols=2, width=5.2, height=5.0)
-        sizes = 400 * power / power.max()
-        for ax, zoom in zip(axes[0], (False, True)):
-            _unit_circle(ax, self.dt, rays=False)
-            ax.scatter(spec.eigenvalues.real, spec.eigenvalues.imag, s=sizes, facecolor="none",
-                       edgecolor="0.5", lw=0.6, label="all")
-            ax.scatter(spec.eigenvalues[chosen].real, spec.eigenvalues[chosen].imag,
-                       s=sizes[chosen], facecolor="none", edgecolor="tab:green", lw=1.2,
-                       label=f"{len(chosen)} most powerful")
-            if zoom:
-                ax.set_xlim(0.8, 1.02)
-                ax.set_ylim(-0.25, 0.25)
-            ax.set_title("zoom" if zoom else f"{self.who2}, {obs.label()}: {model.lifted_dim} "
-                         "eigenvalues")
-            ax.legend(fontsize=7, loc="lower left")
-        self.figures.append(save(fig, self.out_dir, "eigenvalues_early.png",
-                                 "Fig. 4.6 analogue: Koopman eigenvalues sized by mean mode "
-                                 "power; green, the modes of the reduced model"))
+        self.figures.append(early_eigenvalues_figure(
+            self.out_dir, self.dt, spec, power, chosen,
+            f"{self.who2}, {obs.label()}: {model.lifted_dim} eigenvalues"))
         # Fig. 4.8 A-B: Robot 1, state only vs two delays, shaded by log max power.
-        fig, axes = new_figure(ncols=2, width=5.2, height=5.0)
-        band = {}
-        for ax, d in zip(axes[0], (0, self.p.control_delays)):
+        panels, band = [], {}
+        for d in (0, self.p.control_delays):
             obs = Observables(d, 1)
-            model = _fit(self.control_train, obs, self.dt)
-            spec = spectrum(model)
+            spec = spectrum(fit_quietly(self.control_train, obs, self.dt))
             Z = snapshot_matrices(self.control_train, obs)[0]
             power = np.log10(spec.mode_power(Z, "max") + 1e-300)
-            _unit_circle(ax, self.dt, rays=True)
-            sc = ax.scatter(spec.eigenvalues.real, spec.eigenvalues.imag, c=power, cmap="magma_r",
-                            s=18)
-            fig.colorbar(sc, ax=ax, label="log10 max mode power")
-            ax.set_title(f"{self.who1}, {obs.label()}")
-            f = spec.frequency_hz
-            strong = power >= power.max() - 3
-            band[d] = int(np.count_nonzero((f >= 1) & (f <= 5) & strong
-                                           & (spec.eigenvalues.imag > 0)))
-        self.figures.append(save(fig, self.out_dir, "eigenvalues_control.png",
-                                 "Fig. 4.8A-B analogue: state only (left) and two delays (right); "
-                                 "rays mark 1-5 Hz"))
+            panels.append((f"{self.who1}, {obs.label()}", spec, power))
+            band[d] = oscillatory_modes_in_band(spec, power, 1.0, 5.0, decades=3.0)
+        self.figures.append(control_eigenvalues_figure(self.out_dir, self.dt, panels))
         self.metric(f"{self.key1}_modes_1_5hz_state_only", band[0], "",
                     f"{self.who1}, state only: oscillatory modes in 1-5 Hz",
                     "pairs within 3 decades of the largest max mode power")
@@ -280,66 +208,40 @@ class _Run(Study):
     def reduced(self):
         """The reduced model on the most powerful modes against the full model (Sec. 4.2.6)."""
         model, spec, chosen = self.early
-        rom = reduce_model(model, spec, chosen)
-        full_error = self._early_error(model)
-        pred, actual, prev = rom.one_step(self.r2_valid)
-        rom_error = step_normalized_rms(pred, actual, prev, self.floor)
-        self.metric("rom35_error_ratio", rom_error / full_error, "",
-                    f"{rom.order}-mode model's one-step e_RMS over the full model's",
+        c = check_reduced_model(model, spec, chosen, self.r2_valid, self.floor, self.r2.length)
+        self.metric("rom35_error_ratio", c.modal_error / c.full_error, "",
+                    f"{c.order}-mode model's one-step e_RMS over the full model's",
                     f"{self.who2}, {model.observables.label()}, {model.lifted_dim} lifted states; "
-                    f"full {full_error:.3g}, reduced {rom_error:.3g}")
-        pred, actual, prev = reduce_model(model, spec, chosen, "least_squares").one_step(
-            self.r2_valid)
-        lsq_error = step_normalized_rms(pred, actual, prev, self.floor)
-        self.metric("rom35_lsq_error_ratio", lsq_error / full_error, "",
-                    f"the same {rom.order} modes, lifted by least squares: error over the full "
-                    "model's", f"reduced {lsq_error:.3g}; psi = T^+ z instead of the modal "
-                    "coordinates V^-1 z")
-        condition = float(np.linalg.cond(spec.modes))
-        recon = snapshot_matrices(self.r2_valid, model.observables)[0]
-        back = recon @ rom.projection.T @ rom.C.T
-        self.metric("rom35_state_reconstruction_pct", length_normalized_rms_pct(
-            back, recon[:, :model.state_dim], self.r2.length), "%",
-            f"RMS error of x from its {rom.order} modal coordinates, % of the arm length",
-            f"the condition number of the mode matrix V is {condition:.3g}")
-        self.metric("rom35_mode_matrix_condition", condition, "",
+                    f"full {c.full_error:.3g}, reduced {c.modal_error:.3g}")
+        self.metric("rom35_lsq_error_ratio", c.least_squares_error / c.full_error, "",
+                    f"the same {c.order} modes, lifted by least squares: error over the full "
+                    "model's", f"reduced {c.least_squares_error:.3g}; psi = T^+ z instead of the "
+                    "modal coordinates V^-1 z")
+        self.metric("rom35_state_reconstruction_pct", c.reconstruction_pct, "%",
+                    f"RMS error of x from its {c.order} modal coordinates, % of the arm length",
+                    f"the condition number of the mode matrix V is "
+                    f"{c.mode_matrix_condition:.3g}")
+        self.metric("rom35_mode_matrix_condition", c.mode_matrix_condition, "",
                     "condition number of the mode matrix V of the full model",
                     f"{self.who2}, {model.observables.label()}; large: dropped modes still "
                     "carry much of z")
 
     def delays_and_minutes(self):
         """Fig. 4.13A: one-step error on the circles vs delays and training minutes (Robot 1)."""
+        circles, length = list(self.circles.values()), self.r1.length
         per_minute = 60 * self.p.rate_hz
-        table = {}
-        for d in tqdm(self.p.sweep_delays, desc="delays x minutes", file=sys.stderr,
-                      leave=False, disable=None):
-            for minutes in self.p.minutes:
-                train = split_samples(self.r1_train, int(round(minutes * per_minute)),
-                                      self.min_len)
-                table[(d, minutes)] = self._circle_error(_fit(train, Observables(d, 1), self.dt))
-        control = {d: self._circle_error(_fit(self.control_train, Observables(d, 1), self.dt))
-                   for d in sorted(set(self.p.sweep_delays) | {0, 2, 5, 10})}
-        monomials = {q: self._circle_error(_fit(self.control_train, Observables(0, q), self.dt))
-                     for q in (1, 2, 3, 4)}
-        fig, axes = new_figure(ncols=2, width=5.6)
-        for d in self.p.sweep_delays:
-            axes[0, 0].plot(self.p.minutes, [table[(d, m)] for m in self.p.minutes], "o-",
-                            label=f"{d} delays")
-        axes[0, 0].set_xlabel("training minutes")
-        axes[0, 0].set_ylabel("one-step e_RMS (% of arm length, eq. A.2)")
-        axes[0, 0].set_yscale("log")
-        axes[0, 0].legend(fontsize=7)
-        axes[0, 0].set_title(f"{self.who1} on the circles")
-        axes[0, 1].plot(list(control), list(control.values()), "o-", label="time delays")
-        axes[0, 1].plot([q - 1 for q in monomials], list(monomials.values()), "s--",
-                        label="monomials to order q (plotted at q - 1)")
-        axes[0, 1].set_xlabel("delays")
-        axes[0, 1].set_yscale("log")
-        axes[0, 1].set_title(f"{self.p.control_minutes:g} training minutes")
-        axes[0, 1].legend(fontsize=7)
-        self.figures.append(save(fig, self.out_dir, "delays_minutes.png",
-                                 "Fig. 4.13A analogue: one-step error on the circle runs vs "
-                                 "training minutes and delays; monomials for comparison"))
+        table = budget_sweep(self.r1_train, circles, self.p.sweep_delays,
+                             [int(round(m * per_minute)) for m in self.p.minutes], self.dt,
+                             length, self.min_len)
+        delays = sorted(set(self.p.sweep_delays) | {0, 2, 5, 10})
+        control = dict(zip(delays, observables_errors(
+            self.control_train, circles, [Observables(d, 1) for d in delays], self.dt, length)))
+        monomials = dict(zip((1, 2, 3, 4), observables_errors(
+            self.control_train, circles, [Observables(0, q) for q in (1, 2, 3, 4)], self.dt,
+            length)))
+        self.figures.append(delays_minutes_figure(
+            self.out_dir, self.who1, self.p.minutes, self.p.sweep_delays, table,
+            self.p.control_minutes, control, monomials))
         note = (f"{self.who1}, {self.p.control_minutes:g} training minutes, one-step error over "
                 f"the circle runs ({', '.join(self.circles)})")
         for d, key in ((0, "erms_state_only_pct"), (2, "erms_delay2_pct"),
@@ -354,50 +256,33 @@ class _Run(Study):
                     "best error reduction of monomials (orders 2-4) over the state only",
                     note + "; <= 0 means no gain")
         d5 = max(d for d in self.p.sweep_delays if d <= 5)
-        row = np.array([table[(d5, m)] for m in self.p.minutes])
-        within = row <= (1 + self.p.converged_within) * row.min()
-        self.metric("minutes_to_converge", float(np.array(self.p.minutes)[within][0]), "min",
-                    f"training minutes until the {d5}-delay error is within "
-                    f"{100 * self.p.converged_within:g} % of its best", "")
-        self.delay_table = table
+        self.metric("minutes_to_converge", float(first_within(
+            self.p.minutes, table[self.p.sweep_delays.index(d5)], self.p.converged_within)),
+            "min", f"training minutes until the {d5}-delay error is within "
+            f"{100 * self.p.converged_within:g} % of its best", "")
 
     def reconstruction(self):
         """Fig. A.2: multi-step reconstruction of the circle runs (Robot 1)."""
         d = max(d for d in self.p.sweep_delays if d <= 5)
-        model = _fit(self.control_train, Observables(d, 1), self.dt)
+        model = fit_quietly(self.control_train, Observables(d, 1), self.dt)
         freqs = self.p.circle_frequencies_hz
-        levels = list(self.circle_segments)
-        errors = np.zeros((len(levels), len(freqs)))
-        amplitude = np.zeros_like(errors)
-        fig, axes = new_figure(nrows=len(levels), width=11.0, height=2.4)
-        for i, level in enumerate(levels):
-            t0 = 0.0
-            for j, seg in enumerate(self.circle_segments[level]):
-                pred, actual = model.simulate_episode(seg)
-                errors[i, j] = length_normalized_rms_pct(pred, actual, self.r1.length)
-                tip_p, tip_a = pred[:, -3:-1], actual[:, -3:-1]
-                amplitude[i, j] = (np.ptp(tip_p[:, 0]) + np.ptp(tip_p[:, 1])) / (
-                    np.ptp(tip_a[:, 0]) + np.ptp(tip_a[:, 1]))
-                t = t0 + np.arange(len(pred)) * self.dt
-                axes[i, 0].plot(t, 100 * actual[:, -3], "--", color="tab:blue", lw=0.9)
-                axes[i, 0].plot(t, 100 * pred[:, -3], color="tab:red", lw=0.9)
-                t0 = t[-1] + self.dt
-            circling = self.circles[level].step >= 0  # the lead step overshoots
-            deflection = tip_tangent_angle_deg(self.circles[level].states[circling]).max()
-            axes[i, 0].set_ylabel("tip x (cm)")
-            axes[i, 0].set_title(f"{level} deflection (tip up to {deflection:.0f} deg): "
-                                 "measured dashed, model red", fontsize=9)
-            self.metric(f"circle_deflection_{level}_deg", float(deflection), "deg",
+        runs = {level: [reconstruct(model, seg, self.r1.length) for seg in segments]
+                for level, segments in self.circle_segments.items()}
+        errors = np.array([[s.error_pct for s in run] for run in runs.values()])
+        swing = np.array([[s.swing_ratio for s in run] for run in runs.values()])
+        deflection = {}
+        for level, circle in self.circles.items():
+            circling = circle.step >= 0  # the lead step overshoots
+            deflection[level] = float(tip_tangent_angle_deg(circle.states[circling]).max())
+            self.metric(f"circle_deflection_{level}_deg", deflection[level], "deg",
                         f"largest tip angle, {level} circles",
                         "from the last two markers, over the circles (not the lead step)")
-        axes[-1, 0].set_xlabel("time in the run (s), restarted at each frequency")
-        self.figures.append(save(fig, self.out_dir, "reconstruction.png",
-                                 f"Fig. A.2 analogue: multi-step reconstruction of the circle runs "
-                                 f"with {d} delays; frequencies {freqs} Hz in turn"))
+        self.figures.append(reconstruction_figure(self.out_dir, self.dt, runs, deflection, d,
+                                                  freqs))
         header = "| deflection | " + " | ".join(f"{f:g} Hz" for f in freqs) + " |"
         lines = [header, "|" + " --- |" * (len(freqs) + 1)]
-        for i, level in enumerate(levels):
-            cells = [f"{errors[i, j]:.1f} % ({amplitude[i, j]:.2f})" for j in range(len(freqs))]
+        for level, e_row, s_row in zip(runs, errors, swing):
+            cells = [f"{e:.1f} % ({s:.2f})" for e, s in zip(e_row, s_row)]
             lines.append(f"| {level} | " + " | ".join(cells) + " |")
         self.sections.append((
             "Multi-step reconstruction of the circles (Fig. A.2)",
@@ -408,15 +293,13 @@ class _Run(Study):
         # Symmetric inputs hold the arm straight (the plant's tests check it); the tip
         # marker then hangs at z = -L. Where does the linear model put it?
         low, high = self.r1.duty_range
-        u_mid = np.full(model.input_dim, (low + high) / 2)
-        z_ss = np.linalg.solve(np.eye(model.lifted_dim) - model.A, model.B @ u_mid)
-        self.metric("model_straight_tip_height_error_cm",
-                    100 * float((model.C @ z_ss)[-1] + self.r1.length), "cm",
-                    "the model's steady tip height at the middle input, minus the true -L",
+        tip_z = steady_output(model, np.full(model.input_dim, (low + high) / 2))[-1]
+        self.metric("model_straight_tip_height_error_cm", 100 * float(tip_z + self.r1.length),
+                    "cm", "the model's steady tip height at the middle input, minus the true -L",
                     "(I - A)^-1 B u for the input that holds the real arm straight")
         self.metric("reconstruction_rms_pct_max", float(errors.max()), "%",
                     "worst multi-step reconstruction error over levels and frequencies", "")
-        self.metric("reconstruction_amplitude_ratio_fastest", float(amplitude[:, -1].mean()), "",
+        self.metric("reconstruction_amplitude_ratio_fastest", float(swing[:, -1].mean()), "",
                     f"predicted over measured tip swing at {freqs[-1]:g} Hz, mean of levels",
                     "the dissertation: the reconstruction misses some amplitude when fast")
 
@@ -424,21 +307,20 @@ class _Run(Study):
         """Static operator on held-out steps; fit and pipeline times; peers on the same data."""
         obs = Observables(self.p.control_delays, 1)
         op = fit_static_operator(self.control_train, obs)
-        rest = [e for e in skip_samples(self.r1_train, self.control_samples)
-                if e.length > obs.delays + 1 and e.settled is not None and e.settled.any()]
-        if rest:
-            Z, U = static_data(rest, obs)
-            error = float(np.sqrt(np.mean((op(Z) - U) ** 2)))
+        held_out = held_out_static_error(op, skip_samples(self.r1_train, self.control_samples),
+                                         obs)
+        if held_out is not None:
+            error, count = held_out
             self.metric("static_input_rms_error", error, "duty",
                         "static operator: RMS duty error on held-out settled steps",
-                        f"G from {op.columns} steps ({obs.label()}), tested on {len(Z)} "
+                        f"G from {op.columns} steps ({obs.label()}), tested on {count} "
                         "steps after the training minutes")
         samples = min(18000, self.r1_samples)
         data = split_samples(self.r1_train, samples)
-        fit_s = _best_time(lambda: _fit(data, obs, self.dt))[0]
+        fit_s = best_time(lambda: fit_quietly(data, obs, self.dt))[0]
         self.metric("fit_time_s", fit_s, "s", f"HDMDc fit, {samples} samples, {obs.label()}",
                     "lifting and the SVD solve, best of 3")
-        pipe_s, model = _best_time(lambda: model_pipeline(data, obs, self.dt))
+        pipe_s, model = best_time(lambda: model_pipeline(data, obs, self.dt))
         self.metric("pipeline_time_s", pipe_s, "s",
                     "lift, fit, spectrum, static operator and LQR gain",
                     "Drake DiscreteTimeLinearQuadraticRegulator, Q = I, R = 3 I; best of 3")
@@ -461,34 +343,10 @@ class _Run(Study):
             except ImportError as err:
                 self.metric(key, None, "", f"{key[:-9]}: not installed", str(err))
                 continue
-            diff = max(np.linalg.norm(A - ours.A) / np.linalg.norm(ours.A),
-                       np.linalg.norm(B - ours.B) / np.linalg.norm(ours.B))
-            self.metric(key, float(diff), "", f"relative difference of A, B vs {key[:-9]}",
+            self.metric(key, relative_difference(A, B, ours), "",
+                        f"relative difference of A, B vs {key[:-9]}",
                         f"{self.who2} steps, {ours.info.samples} samples, {obs.label()}, "
                         f"condition {ours.info.condition:.3g}")
-
-def _best_time(fn, repeats: int = 3):
-    """(shortest wall time of ``repeats`` calls, the last result)."""
-    best = np.inf
-    for _ in range(repeats):
-        start = time.perf_counter()
-        result = fn()
-        best = min(best, time.perf_counter() - start)
-    return best, result
-
-
-def _unit_circle(ax, dt, rays):
-    theta = np.linspace(0, 2 * np.pi, 400)
-    ax.plot(np.cos(theta), np.sin(theta), color="0.7", lw=0.8)
-    if rays:
-        for f in (1, 2, 3, 4, 5):
-            angle = 2 * np.pi * f * dt
-            for sign in (1, -1):
-                ax.plot([0, np.cos(angle)], [0, sign * np.sin(angle)], "--", color="0.6", lw=0.6)
-            ax.annotate(f"{f} Hz", (np.cos(angle), np.sin(angle)), fontsize=6)
-    ax.set_aspect("equal")
-    ax.set_xlabel("Re lambda")
-    ax.set_ylabel("Im lambda")
 
 
 def _differences(state: _Run) -> str:
