@@ -8,8 +8,12 @@
   ``LoadArmScenario`` and ``MakeArmStation``, the one builder of arm diagrams;
 - ``plants.arm.simulation``: ``ArmSimulation``, the station under sampled inputs;
 - ``plants.arm.excitation`` and ``plants.arm.training``: training inputs and episodes;
-- ``plants.arm.data``: ``StepTraining``, ``training_episodes`` and the episode cache.
+- ``plants.arm.data``: ``StepTraining``, ``training_episodes`` and the episode cache;
+- ``plants.arm.calibration``: steady poses and the muscle force factor fit;
+- ``plants.arm.characterisation``: the steady poses of Fig. 4.1, the static map of
+  Fig. 4.8C, a step response and held steps for replays.
 """
 
 __all__ = ["params", "plant", "muscles", "sensors", "ball", "station", "simulation",
-           "excitation", "training", "data", "calibration"]
+           "excitation", "training", "data", "calibration",
+           "characterisation"]
