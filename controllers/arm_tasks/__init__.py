@@ -6,18 +6,28 @@
 - ``circle``, ``pointing``, ``moving_path``: tip references on the bowl;
 - catching: ``predict_pendulum``, ``intercept`` and the supervisor
   ``run_catch`` (``CatchSettings``, ``CatchTrial`` -> ``CatchResult``);
+  batches of random swings (``SwingSpread``, ``random_swing``,
+  ``catch_trials``) and their measures (``summarize_catches`` ->
+  ``CatchSummary``);
 - throwing: ``flight_time``, ``landing_point``, the CasADi planner
   ``plan_throw``, ``execute_throw`` and ``run_throw`` (``ThrowSettings``,
-  ``ThrowTrial`` -> ``ThrowResult``).
+  ``ThrowTrial`` -> ``ThrowResult``); batches (``throw_trials``), their
+  measures (``summarize_throws`` -> ``ThrowSummary``) and the bin's rim
+  (``bin_rim``).
 """
 
 from controllers.arm_tasks.catch import (
     CatchResult,
     CatchSettings,
+    CatchSummary,
     CatchTrial,
+    SwingSpread,
+    catch_trials,
     intercept,
     predict_pendulum,
+    random_swing,
     run_catch,
+    summarize_catches,
 )
 from controllers.arm_tasks.design import design_arm_controller
 from controllers.arm_tasks.loop import ArmLoop, LoopRecord, LoopRun, run_loop, run_loops
@@ -28,19 +38,25 @@ from controllers.arm_tasks.throw import (
     ThrowPlan,
     ThrowResult,
     ThrowSettings,
+    ThrowSummary,
     ThrowTrial,
+    bin_rim,
     execute_throw,
     flight_time,
     landing_point,
     plan_throw,
     run_throw,
+    summarize_throws,
+    throw_trials,
 )
 
 __all__ = [
     "design_arm_controller",
     "ArmLoop", "LoopRecord", "LoopRun", "run_loop", "run_loops",
     "circle", "moving_path", "pointing",
-    "CatchResult", "CatchSettings", "CatchTrial", "intercept", "predict_pendulum", "run_catch",
-    "ThrowAttempt", "ThrowExecution", "ThrowPlan", "ThrowResult", "ThrowSettings", "ThrowTrial",
-    "execute_throw", "flight_time", "landing_point", "plan_throw", "run_throw",
+    "CatchResult", "CatchSettings", "CatchSummary", "CatchTrial", "SwingSpread", "catch_trials",
+    "intercept", "predict_pendulum", "random_swing", "run_catch", "summarize_catches",
+    "ThrowAttempt", "ThrowExecution", "ThrowPlan", "ThrowResult", "ThrowSettings",
+    "ThrowSummary", "ThrowTrial", "bin_rim", "execute_throw", "flight_time", "landing_point",
+    "plan_throw", "run_throw", "summarize_throws", "throw_trials",
 ]

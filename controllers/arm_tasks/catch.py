@@ -178,3 +178,102 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
         result.capture_time = float(record.time[k])
         result.tip_speed = float(np.linalg.norm(record.tip_velocity[k]))
     return result
+
+
+@dc.dataclass
+class SwingSpread:
+    """How the swings of a batch of catches are randomized (units in the names).
+
+    Attributes:
+        catch_radius_m: the swing's lowest point lies on the bowl at this distance
+            from the arm's axis, on the x axis.
+        swing_deg: (low, high) of the uniformly drawn swing amplitude.
+        pivot_noise_mm: standard deviation of the pivot's horizontal offset.
+    """
+
+    catch_radius_m: float = 0.12
+    swing_deg: tuple[float, float] = (15.0, 30.0)
+    pivot_noise_mm: float = 5.0
+
+
+def random_swing(rng: np.random.Generator, bowl, string_length_m: float, spread: SwingSpread,
+                 direction: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A randomized planar swing whose lowest point lies on the reachable surface.
+
+    The amplitude is uniform in ``spread.swing_deg`` and the phase uniform over
+    the period; the string is taut, so the start state lies on the pendulum's
+    small-angle orbit of that amplitude.
+
+    Args:
+        rng: draws, in order, the pivot offset (2), the amplitude and the phase.
+        bowl: the tip's reachable surface z(r) (m).
+        string_length_m: the string's length (m).
+        spread: how the swing is randomized.
+        direction: 1 swings along y, 2 along x.
+
+    Returns:
+        (pivot (3,), ball start (3,), ball velocity (3,)), m and m/s.
+    """
+    if direction not in (1, 2):
+        raise ValueError(f"direction must be 1 (along y) or 2 (along x), got {direction}")
+    length = string_length_m
+    lowest = np.array([spread.catch_radius_m, 0.0, bowl(spread.catch_radius_m)])
+    pivot = lowest + [0.0, 0.0, length]
+    pivot[:2] += spread.pivot_noise_mm * 1e-3 * rng.standard_normal(2)
+    amplitude = np.radians(rng.uniform(*spread.swing_deg))
+    phase = rng.uniform(0, 2 * np.pi)
+    omega = np.sqrt(9.81 / length)
+    angle, rate = amplitude * np.cos(phase), -amplitude * omega * np.sin(phase)
+    axis = np.array([0.0, 1.0, 0.0]) if direction == 1 else np.array([1.0, 0.0, 0.0])
+    down = np.array([0.0, 0.0, -1.0])
+    start = pivot + length * (np.cos(angle) * down + np.sin(angle) * axis)
+    velocity = length * rate * (-np.sin(angle) * down + np.cos(angle) * axis)
+    return pivot, start, velocity
+
+
+def catch_trials(arm, markers, design, settings: CatchSettings, spread: SwingSpread,
+                 trials: int, rng: np.random.Generator) -> list[CatchTrial]:
+    """``trials`` random swings along y (labels ``dir1[i]``), then as many along x (``dir2[i]``).
+
+    Each trial draws its swing (``random_swing``) and then its noise seed from ``rng``.
+    """
+    jobs = []
+    for direction in (1, 2):
+        for i in range(trials):
+            pivot, start, velocity = random_swing(rng, design.bowl,
+                                                  settings.ball.string_length_cm * 1e-2,
+                                                  spread, direction)
+            jobs.append(CatchTrial(arm, markers, design, settings, pivot, start, velocity,
+                                   int(rng.integers(2**31)), f"dir{direction}[{i}]"))
+    return jobs
+
+
+@dc.dataclass
+class CatchSummary:
+    """The success measures of a batch of catches.
+
+    Attributes:
+        trials: swings in the batch.
+        success_rate: share caught (NaN for an empty batch).
+        capture_time_median_s: median time from the start of the swing to capture
+            (None without a capture).
+        tip_speed_median_mps: median tip speed at capture (m/s; None without one).
+        failures: the distinct reasons of the misses, sorted.
+    """
+
+    trials: int
+    success_rate: float
+    capture_time_median_s: float | None
+    tip_speed_median_mps: float | None
+    failures: list[str]
+
+
+def summarize_catches(results: list[CatchResult]) -> CatchSummary:
+    """The success rate, median capture time and tip speed, and failure reasons of ``results``."""
+    times = [r.capture_time for r in results if r.success]
+    speeds = [r.tip_speed for r in results if r.success]
+    return CatchSummary(
+        len(results), float(np.mean([r.success for r in results])),
+        float(np.median(times)) if times else None,
+        float(np.median(speeds)) if speeds else None,
+        sorted({r.reason for r in results if not r.success}))

@@ -331,3 +331,68 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
     return ThrowResult(trial.label, False, f"still {1000 * attempts[-1].error:.0f} mm off "
                        f"after {s.max_corrections} corrections", attempts, s.max_corrections,
                        plan)
+
+
+def throw_trials(arm, markers, model, settings: ThrowSettings, bins, trials: int,
+                 jitter_m: float, rng: np.random.Generator) -> list[ThrowTrial]:
+    """``trials`` throws into each bin (labels ``bin1[i]``, ``bin2[i]``, ...).
+
+    Each trial moves its bin's centre (x, y) by a uniform draw within
+    ``jitter_m`` (m) per axis, then draws its noise seed from ``rng``.
+    """
+    if jitter_m < 0:
+        raise ValueError(f"jitter_m must be >= 0 m, got {jitter_m}")
+    jobs = []
+    for b, centre in enumerate(bins, start=1):
+        for i in range(trials):
+            jitter = jitter_m * rng.uniform(-1, 1, 2)
+            jobs.append(ThrowTrial(arm, markers, model, settings, np.asarray(centre) + jitter,
+                                   int(rng.integers(2**31)), f"bin{b}[{i}]"))
+    return jobs
+
+
+@dc.dataclass
+class ThrowSummary:
+    """The success measures of a batch of throws.
+
+    Attributes:
+        trials: throws in the batch.
+        success_rate: share landed in the bin (NaN for an empty batch).
+        failures: the distinct reasons of the misses, sorted.
+        landing_errors_m: each throw's last finite miss (m).
+        plan_s: wall time of every plan made (s).
+        iterations: corrections of each successful throw.
+        statuses: IPOPT's return statuses over all plans, sorted.
+    """
+
+    trials: int
+    success_rate: float
+    failures: list[str]
+    landing_errors_m: list[float]
+    plan_s: list[float]
+    iterations: list[int]
+    statuses: list[str]
+
+
+def summarize_throws(results: list[ThrowResult]) -> ThrowSummary:
+    """Success rate, misses, planning times and corrections of ``results``."""
+    errors, plan_s, statuses = [], [], set()
+    for r in results:
+        if r.attempts:
+            errors.append(r.attempts[-1].error)
+            plan_s += [a.plan_s for a in r.attempts]
+            statuses |= {a.status for a in r.attempts}
+    return ThrowSummary(len(results), float(np.mean([r.success for r in results])),
+                        sorted({r.reason for r in results if not r.success}),
+                        [e for e in errors if np.isfinite(e)], plan_s,
+                        [r.iterations for r in results if r.success], sorted(statuses))
+
+
+def bin_rim(centre_xy, radius_m: float, height_m: float, points: int = 49) -> np.ndarray:
+    """(points, 3) closed circle of the bin's rim about ``centre_xy`` at ``height_m`` (m)."""
+    if radius_m <= 0:
+        raise ValueError(f"radius_m must be > 0 m, got {radius_m}")
+    angle = np.linspace(0, 2 * np.pi, points)
+    return np.column_stack([centre_xy[0] + radius_m * np.cos(angle),
+                            centre_xy[1] + radius_m * np.sin(angle),
+                            np.full_like(angle, height_m)])
