@@ -5,7 +5,8 @@ joint angles and rates and the muscle pressures, duty cycles held over the
 sample) about the straight pose at the middle input. ``LinearizedLqr``
 regulates to the steady state of that linear model for a tip target, with
 full-state feedback: it reads the true plant state, more than markers give,
-so it is an optimistic version of this baseline.
+so it is an optimistic version of this baseline. ``hold_targets`` runs it on
+static targets and says which it held (``TargetHold``).
 """
 
 import dataclasses as dc
@@ -138,3 +139,48 @@ class LinearizedLqr:
             tips.append(record["tip"][-1])
             duties.append(u)
         return LoopRecord(tip=np.array(tips), duty=np.array(duties), error=error)
+
+
+@dc.dataclass
+class TargetHold:
+    """How the nonlinear arm held one static tip target under ``LinearizedLqr``.
+
+    Attributes:
+        target: the tip target (m).
+        held: the run did not diverge and the tip moved slower than the still speed
+            over its last second.
+        error_m: tip distance from the target at the end (m; NaN if diverged).
+    """
+
+    target: np.ndarray
+    held: bool
+    error_m: float
+
+
+def hold_targets(controller: LinearizedLqr, arm, targets, seconds: float,
+                 still_mps: float = 0.05) -> list[TargetHold]:
+    """Holds each tip target for ``seconds`` (s) and judges the last second of each run.
+
+    Args:
+        controller: the regulator, whose linearization sets the rate.
+        arm: the arm it was linearized on.
+        targets: tip targets (m, world).
+        seconds: how long each target is held (at least one second).
+        still_mps: the tip is still when no step of the last second is faster (m/s).
+    """
+    if seconds < 1.0:
+        raise ValueError(f"seconds must be >= 1 s to judge the last second, got {seconds}")
+    dt = controller.lin.dt
+    window = int(round(1.0 / dt))
+    results = []
+    for target in targets:
+        target = np.asarray(target, dtype=float)
+        record = controller.hold(arm, target, seconds)
+        if record.diverged:
+            results.append(TargetHold(target, False, float("nan")))
+            continue
+        last = record.tip[-window:]
+        still = np.linalg.norm(np.diff(last, axis=0), axis=1).max() / dt < still_mps
+        results.append(TargetHold(target, bool(still),
+                                  float(np.linalg.norm(last[-1] - target))))
+    return results

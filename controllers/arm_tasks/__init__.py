@@ -1,9 +1,17 @@
 """The arm's tasks (Ch. 4, Sec. 4.3): closed loop, references, catching and throwing.
 
 - ``design_arm_controller``: Koopman-LQR (with its tip bowl) from training records;
+  ``design_arm_controllers`` for a sweep of parameter sets;
 - ``ArmLoop``, ``LoopRecord``, ``LoopRun``, ``run_loop``, ``run_loops``: the
   station in closed loop, one run or many in worker processes;
 - ``circle``, ``pointing``, ``moving_path``: tip references on the bowl;
+- measures of runs (``evaluation``): ``run_circle_grids`` -> ``CircleGrid``
+  (RMS per circle, worst cases, peak tip motion, tip angle, LQR share),
+  ``pointing_error`` -> ``PointingError`` and ``fewest_within`` (steady
+  error and jitter at held targets), ``impulse_train`` and
+  ``impulse_recovery`` (disturbance recovery), ``contact_fraction`` and
+  ``path_speed`` (moving targets), ``rms_error``, ``worst_case`` (diverged
+  runs count) and ``rises_with``;
 - catching: ``predict_pendulum``, ``intercept`` and the supervisor
   ``run_catch`` (``CatchSettings``, ``CatchTrial`` -> ``CatchResult``);
   batches of random swings (``SwingSpread``, ``random_swing``,
@@ -29,7 +37,25 @@ from controllers.arm_tasks.catch import (
     run_catch,
     summarize_catches,
 )
-from controllers.arm_tasks.design import design_arm_controller
+from controllers.arm_tasks.design import design_arm_controller, design_arm_controllers
+from controllers.arm_tasks.evaluation import (
+    CircleGrid,
+    CircleRun,
+    ImpulseRecovery,
+    ImpulseTrain,
+    PointingError,
+    TipMotion,
+    contact_fraction,
+    fewest_within,
+    impulse_recovery,
+    impulse_train,
+    path_speed,
+    pointing_error,
+    rises_with,
+    rms_error,
+    run_circle_grids,
+    worst_case,
+)
 from controllers.arm_tasks.loop import ArmLoop, LoopRecord, LoopRun, run_loop, run_loops
 from controllers.arm_tasks.references import circle, moving_path, pointing
 from controllers.arm_tasks.throw import (
@@ -51,7 +77,10 @@ from controllers.arm_tasks.throw import (
 )
 
 __all__ = [
-    "design_arm_controller",
+    "design_arm_controller", "design_arm_controllers",
+    "CircleGrid", "CircleRun", "ImpulseRecovery", "ImpulseTrain", "PointingError", "TipMotion",
+    "contact_fraction", "fewest_within", "impulse_recovery", "impulse_train", "path_speed",
+    "pointing_error", "rises_with", "rms_error", "run_circle_grids", "worst_case",
     "ArmLoop", "LoopRecord", "LoopRun", "run_loop", "run_loops",
     "circle", "moving_path", "pointing",
     "CatchResult", "CatchSettings", "CatchSummary", "CatchTrial", "SwingSpread", "catch_trials",

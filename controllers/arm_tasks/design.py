@@ -24,3 +24,22 @@ def design_arm_controller(arm, records, params: KoopmanLqrParams,
     return design_koopman_lqr(split_samples(episodes, samples, int(params.delays) + 12),
                               params, 1.0 / rate_hz, arm_length=arm.length,
                               bowl_episodes=episodes)
+
+
+def design_arm_controllers(arm, records, params_list, rate_hz: float = 60.0) -> list:
+    """``design_arm_controller`` for each parameter set, None where the data cannot give one.
+
+    A set asking for more training minutes or delays than ``records`` hold
+    raises ValueError in the design; a sweep over such sets keeps its other
+    points, so that set's design is None here.
+
+    Returns:
+        One KoopmanLqrDesign or None per entry of ``params_list``, in order.
+    """
+    designs = []
+    for params in params_list:
+        try:
+            designs.append(design_arm_controller(arm, records, params, rate_hz))
+        except ValueError:
+            designs.append(None)
+    return designs
