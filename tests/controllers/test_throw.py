@@ -47,3 +47,48 @@ def test_unreachable_bins_and_models_without_delays_are_refused():
     still = KoopmanModel(np.eye(3), np.zeros((3, 2)), np.eye(3), Observables(0), 1 / 60)
     with pytest.raises(ValueError, match="delay"):
         plan_throw(still, np.zeros(3), [0.1, 0.0], -0.3, horizon=12, duty_range=[0.3, 0.85])
+
+
+def test_throw_summary_and_the_bins_rim():
+    from controllers.arm_tasks.throw import (
+        ThrowAttempt,
+        ThrowResult,
+        bin_rim,
+        summarize_throws,
+    )
+
+    results = [
+        ThrowResult("bin1[0]", True, "", [ThrowAttempt(0.5, "Solve_Succeeded", 0.08),
+                                          ThrowAttempt(0.7, "Solve_Succeeded", 0.02)], 1),
+        ThrowResult("bin1[1]", False, "the ball never came down to the bin's rim",
+                    [ThrowAttempt(0.4, "Infeasible_Problem_Detected", np.inf)], 0),
+        ThrowResult("bin2[0]", False, "no plan", [], 0),
+    ]
+    s = summarize_throws(results)
+    assert (s.trials, s.success_rate) == (3, pytest.approx(1 / 3))
+    assert s.landing_errors_m == [0.02] and s.plan_s == [0.5, 0.7, 0.4]
+    assert s.iterations == [1]
+    assert s.statuses == ["Infeasible_Problem_Detected", "Solve_Succeeded"]
+    assert s.failures == ["no plan", "the ball never came down to the bin's rim"]
+    rim = bin_rim([0.35, 0.0], 0.05, -1.0)
+    assert rim.shape == (49, 3)
+    np.testing.assert_allclose(np.hypot(rim[:, 0] - 0.35, rim[:, 1]), 0.05)
+    np.testing.assert_allclose(rim[0], rim[-1], atol=1e-12)
+    assert np.all(rim[:, 2] == -1.0)
+    with pytest.raises(ValueError, match="radius_m"):
+        bin_rim([0, 0], 0.0, -1.0)
+
+
+def test_throw_trials_jitter_each_bin_within_its_bound():
+    from controllers.arm_tasks.throw import ThrowSettings, throw_trials
+
+    jobs = throw_trials(None, None, None, ThrowSettings(), [[0.35, 0.0], [0.0, -0.5]], 3,
+                        0.03, np.random.default_rng(1))
+    assert [j.label for j in jobs] == [f"bin{b}[{i}]" for b in (1, 2) for i in range(3)]
+    for job in jobs:
+        centre = [0.35, 0.0] if job.label.startswith("bin1") else [0.0, -0.5]
+        assert np.all(np.abs(job.bin_xy - centre) <= 0.03)
+    assert len({j.seed for j in jobs}) == 6
+    with pytest.raises(ValueError, match="jitter_m"):
+        throw_trials(None, None, None, ThrowSettings(), [[0, 0]], 1, -0.1,
+                     np.random.default_rng(0))
