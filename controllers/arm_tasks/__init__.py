@@ -5,10 +5,12 @@
 - ``ArmLoop``, ``LoopRecord``, ``LoopRun``, ``run_loop``, ``run_loops``: the
   station in closed loop, one run or many in worker processes;
 - ``circle``, ``pointing``, ``moving_path``: tip references on the bowl;
+  ``settled_reach``: how far from its axis the arm reached in training;
 - measures of runs (``evaluation``): ``run_circle_grids`` -> ``CircleGrid``
   (RMS per circle, worst cases, peak tip motion, tip angle, LQR share),
   ``pointing_error`` -> ``PointingError`` and ``fewest_within`` (steady
-  error and jitter at held targets), ``impulse_train`` and
+  error and jitter at held targets), ``run_pointing_sweep`` ->
+  ``PointingSweep`` (against delays and training minutes), ``impulse_train`` and
   ``impulse_recovery`` (disturbance recovery), ``contact_fraction`` and
   ``path_speed`` (moving targets), ``rms_error``, ``worst_case`` (diverged
   runs count) and ``rises_with``;
@@ -44,6 +46,7 @@ from controllers.arm_tasks.evaluation import (
     ImpulseRecovery,
     ImpulseTrain,
     PointingError,
+    PointingSweep,
     TipMotion,
     contact_fraction,
     fewest_within,
@@ -54,10 +57,11 @@ from controllers.arm_tasks.evaluation import (
     rises_with,
     rms_error,
     run_circle_grids,
+    run_pointing_sweep,
     worst_case,
 )
 from controllers.arm_tasks.loop import ArmLoop, LoopRecord, LoopRun, run_loop, run_loops
-from controllers.arm_tasks.references import circle, moving_path, pointing
+from controllers.arm_tasks.references import circle, moving_path, pointing, settled_reach
 from controllers.arm_tasks.throw import (
     ThrowAttempt,
     ThrowExecution,
@@ -78,11 +82,12 @@ from controllers.arm_tasks.throw import (
 
 __all__ = [
     "design_arm_controller", "design_arm_controllers",
-    "CircleGrid", "CircleRun", "ImpulseRecovery", "ImpulseTrain", "PointingError", "TipMotion",
-    "contact_fraction", "fewest_within", "impulse_recovery", "impulse_train", "path_speed",
-    "pointing_error", "rises_with", "rms_error", "run_circle_grids", "worst_case",
+    "CircleGrid", "CircleRun", "ImpulseRecovery", "ImpulseTrain", "PointingError",
+    "PointingSweep", "TipMotion", "contact_fraction", "fewest_within", "impulse_recovery",
+    "impulse_train", "path_speed", "pointing_error", "rises_with", "rms_error",
+    "run_circle_grids", "run_pointing_sweep", "worst_case",
     "ArmLoop", "LoopRecord", "LoopRun", "run_loop", "run_loops",
-    "circle", "moving_path", "pointing",
+    "circle", "moving_path", "pointing", "settled_reach",
     "CatchResult", "CatchSettings", "CatchSummary", "CatchTrial", "SwingSpread", "catch_trials",
     "intercept", "predict_pendulum", "random_swing", "run_catch", "summarize_catches",
     "ThrowAttempt", "ThrowExecution", "ThrowPlan", "ThrowResult", "ThrowSettings",

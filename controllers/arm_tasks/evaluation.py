@@ -10,6 +10,7 @@ import dataclasses as dc
 
 import numpy as np
 
+from controllers.arm_tasks.design import design_arm_controllers
 from controllers.arm_tasks.loop import LoopRecord, LoopRun, run_loops
 from controllers.arm_tasks.references import circle
 from plants.arm.sensors import tip_tangent_angle_deg
@@ -213,6 +214,51 @@ def fewest_within(errors: dict, margin: float = 0.1):
         return None
     best = (1.0 + margin) * values.min()
     return next(k for k, v in zip(errors, values) if np.isfinite(v) and v <= best)
+
+
+@dc.dataclass
+class PointingSweep:
+    """Closed-loop pointing against the design's delays and training minutes (Fig. 4.13B).
+
+    Attributes:
+        delays: delays -> PointingError, at the base design's training minutes.
+        minutes: training minutes -> PointingError (ascending), at the base delays.
+    A setting whose design the data cannot give scores (NaN, NaN, not held).
+    """
+
+    delays: dict[int, PointingError]
+    minutes: dict[float, PointingError]
+
+
+def run_pointing_sweep(arm, markers, records, base, delays, minutes, reference: np.ndarray,
+                       last: np.ndarray, targets: int, hold_jitter_m: float, rate_hz: float,
+                       rng: np.random.Generator, desc: str = "delays x minutes") -> PointingSweep:
+    """Designs with each of ``delays`` and of ``minutes``, each run on a pointing reference.
+
+    Args:
+        arm, markers, records: the plant, its sensor and its training records.
+        base: the KoopmanLqrParams varied one field at a time.
+        delays: delay counts to try; minutes: training minutes to try (the base's own
+            minutes are always among them).
+        reference, last, targets: a ``references.pointing`` reference, its scored mask
+            and its target count.
+        hold_jitter_m: see ``pointing_error``.
+        rng: draws each run's noise seed, in the order delays, then minutes.
+    """
+    combos = [(d, base.training_minutes) for d in delays]
+    combos += [(base.delays, m) for m in minutes if m != base.training_minutes]
+    designs = design_arm_controllers(arm, records, [dc.replace(base, delays=d,
+                                                               training_minutes=m)
+                                                    for d, m in combos], rate_hz)
+    runs = iter(run_loops([LoopRun(arm, markers, d, reference, None, int(rng.integers(2**31)))
+                           for d in designs if d is not None], desc=desc))
+    failed = PointingError(float("nan"), float("nan"), False)
+    result = {combo: pointing_error(next(runs), reference, last, targets, hold_jitter_m)
+              if d is not None else failed for combo, d in zip(combos, designs)}
+    return PointingSweep(
+        {d: result[(d, base.training_minutes)] for d in delays},
+        {m: result[(base.delays, m)] for m in sorted(set(minutes) | {base.training_minutes})
+         if (base.delays, m) in result})
 
 
 @dc.dataclass

@@ -65,3 +65,17 @@ def moving_path(bowl, seed: int, seconds: float, peak_speed_mps: float, rate_hz:
     speed = np.linalg.norm(np.diff(xy, axis=0), axis=1).max() / dt
     xy = path(peak_speed_mps / speed)
     return np.column_stack([xy, bowl(np.hypot(xy[:, 0], xy[:, 1]))])
+
+
+def settled_reach(records) -> float:
+    """The farthest settled tip from the arm's axis over training records (m).
+
+    Args:
+        records: ``plants.arm.data`` records, each with ``tip`` (T, 3) and the
+            ``settled`` (T,) mask of samples at rest.
+    """
+    settled = [r["tip"][r["settled"]] for r in records]
+    if not settled:
+        raise ValueError("records must hold at least one training record, got none")
+    tips = np.concatenate(settled)
+    return float(np.hypot(tips[:, 0], tips[:, 1]).max())

@@ -9,11 +9,9 @@ import numpy as np
 from controllers.arm_tasks import (
     ArmLoop,
     LoopRun,
-    PointingError,
     circle,
     contact_fraction,
     design_arm_controller,
-    design_arm_controllers,
     fewest_within,
     impulse_recovery,
     impulse_train,
@@ -24,6 +22,8 @@ from controllers.arm_tasks import (
     rises_with,
     run_circle_grids,
     run_loops,
+    run_pointing_sweep,
+    settled_reach,
     worst_case,
 )
 from controllers.linearized_lqr import LinearizedLqr, hold_targets, linearize_arm
@@ -136,9 +136,7 @@ class _Run(Study):
 
     def reach(self, arm_name) -> float:
         """The farthest settled tip from the axis in the arm's training (m)."""
-        settled = [r["tip"][r["settled"]] for r in self.records[arm_name]]
-        tips = np.concatenate(settled)
-        return float(np.hypot(tips[:, 0], tips[:, 1]).max())
+        return settled_reach(self.records[arm_name])
 
     # Helpers ----------------------------------------------------------
     def design(self, arm_name, lqr_params):
@@ -273,20 +271,11 @@ class _Run(Study):
         p = self.p
         ref, last = self.pointing()
         base = p.dissertation
-        combos = [(d, base.training_minutes) for d in p.sweep_delays]
-        combos += [(base.delays, m) for m in p.sweep_minutes if m != base.training_minutes]
-        designs = design_arm_controllers(self.arms[self.main], self.records[self.main],
-                                  [dc.replace(base, delays=d, training_minutes=m)
-                                   for d, m in combos], p.rate_hz)
-        records = iter(run_loops([self.job(self.main, d, ref) for d in designs if d is not None],
-                                 desc="delays x minutes"))
-        failed = PointingError(np.nan, np.nan, False)
-        result = {combo: self.pointing_error(next(records), ref, last) if d is not None
-                  else failed for combo, d in zip(combos, designs)}
-        delays = {d: result[(d, base.training_minutes)] for d in p.sweep_delays}
-        minutes = {m: result[(base.delays, m)] for m in sorted(set(p.sweep_minutes)
-                                                                | {base.training_minutes})
-                   if (base.delays, m) in result}
+        sweep = run_pointing_sweep(self.arms[self.main], self.markers[self.main],
+                                   self.records[self.main], base, p.sweep_delays,
+                                   p.sweep_minutes, ref, last, p.pointing_targets,
+                                   p.hold_jitter_mm / 1000, p.rate_hz, self.rng)
+        delays, minutes = sweep.delays, sweep.minutes
 
         def text(values):
             return ", ".join(f"{k:g}: {1000 * v.steady_m:.1f} mm, jitter "

@@ -180,3 +180,46 @@ def test_hold_targets_judges_the_last_second():
     assert np.isnan(holds[2].error_m)
     with pytest.raises(ValueError, match="seconds"):
         hold_targets(_FakeLqr([]), None, [], 0.5)
+
+
+def test_settled_reach_is_the_farthest_settled_tip():
+    from controllers.arm_tasks import settled_reach
+
+    records = [{"tip": np.array([[0.3, 0.4, -0.4], [0.1, 0.0, -0.5]]),
+                "settled": np.array([False, True])},
+               {"tip": np.array([[0.0, 0.2, -0.45]]), "settled": np.array([True])}]
+    # The 0.5 m tip was moving, so it does not count.
+    assert settled_reach(records) == pytest.approx(0.2)
+    with pytest.raises(ValueError, match="records"):
+        settled_reach([])
+
+
+def test_pointing_sweep_varies_one_field_at_a_time(monkeypatch):
+    import dataclasses as dc
+
+    import controllers.arm_tasks.evaluation as evaluation
+    from controllers.koopman_lqr import KoopmanLqrParams
+
+    ref, last = pointing(flat, 0, 2, 2.0, RATE)
+    asked = []
+
+    def designs(arm, records, params_list, rate_hz):
+        asked.extend((p.delays, p.training_minutes) for p in params_list)
+        # The data cannot give zero delays.
+        return [None if p.delays == 0 else p for p in params_list]
+
+    def runs(jobs, desc):
+        # Each design's tip misses by its delays (mm), held still.
+        return [record(ref + [d.design.delays * 1e-3, 0, 0]) for d in jobs]
+
+    monkeypatch.setattr(evaluation, "design_arm_controllers", designs)
+    monkeypatch.setattr(evaluation, "run_loops", runs)
+    base = dc.replace(KoopmanLqrParams(), delays=4, training_minutes=2.0)
+    sweep = evaluation.run_pointing_sweep(None, None, None, base, [0, 2, 4], [1.0, 2.0, 3.0],
+                                          ref, last, 2, 0.002, RATE, np.random.default_rng(0))
+    assert asked == [(0, 2.0), (2, 2.0), (4, 2.0), (4, 1.0), (4, 3.0)]
+    assert list(sweep.delays) == [0, 2, 4] and list(sweep.minutes) == [1.0, 2.0, 3.0]
+    assert not sweep.delays[0].held and np.isnan(sweep.delays[0].steady_m)
+    assert sweep.delays[2].steady_m == pytest.approx(0.002)
+    assert sweep.minutes[3.0].steady_m == pytest.approx(0.004)
+    assert fewest_within(sweep.delays) == 2
