@@ -132,11 +132,8 @@ class _Run(Study):
         """The circle radii: the parameters', else fractions of the arm's own reach."""
         if self.p.circle_radii_mm is not None:
             return list(self.p.circle_radii_mm)
-        return [round(1000 * f * self.reach(arm_name)) for f in REACH_FRACTIONS]
-
-    def reach(self, arm_name) -> float:
-        """The farthest settled tip from the axis in the arm's training (m)."""
-        return settled_reach(self.records[arm_name])
+        reach = settled_reach(self.records[arm_name])
+        return [round(1000 * f * reach) for f in REACH_FRACTIONS]
 
     # Helpers ----------------------------------------------------------
     def design(self, arm_name, lqr_params):
@@ -163,7 +160,7 @@ class _Run(Study):
         p = self.p
         arm_name = arm_name or self.main
         radii = (np.asarray(p.pointing_radii_mm) / 1000 if p.pointing_radii_mm is not None
-                 else self.reach(arm_name) * np.asarray(POINTING_FRACTIONS))
+                 else settled_reach(self.records[arm_name]) * np.asarray(POINTING_FRACTIONS))
         return pointing(self.bowls[arm_name], self.seed + 11, p.pointing_targets,
                         p.pointing_hold_s, p.rate_hz, tuple(radii))
 
