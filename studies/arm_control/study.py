@@ -164,10 +164,6 @@ class _Run(Study):
         return pointing(self.bowls[arm_name], self.seed + 11, p.pointing_targets,
                         p.pointing_hold_s, p.rate_hz, tuple(radii))
 
-    def pointing_error(self, record, ref, last):
-        return pointing_error(record, ref, last, self.p.pointing_targets,
-                              self.p.hold_jitter_mm / 1000)
-
     # Parts --------------------------------------------------------------
     def designs(self):
         p = self.p
@@ -236,7 +232,8 @@ class _Run(Study):
                    "pregain only": self.d_pregain, "LQR only": self.d_lqr, "LQI": self.d_lqi}
         records = run_loops([self.job(self.main, d, ref) for d in designs.values()],
                             desc="baselines pointing")
-        steady = {name: self.pointing_error(rec, ref, last).steady_m
+        steady = {name: pointing_error(rec, ref, last, p.pointing_targets,
+                                       p.hold_jitter_mm / 1000).steady_m
                   for name, rec in zip(designs, records)}
         self.metric("pregain_steady_state_improvement",
                     steady["LQR only"] / steady["Koopman-LQR + pregain"], "",
