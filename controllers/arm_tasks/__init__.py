@@ -7,11 +7,13 @@
 - ``circle``, ``pointing``, ``moving_path``: tip references on the bowl;
   ``settled_reach``: how far from its axis the arm reached in training;
 - measures of runs (``evaluation``): ``run_circle_grids`` -> ``CircleGrid``
-  (RMS per circle, worst cases, peak tip motion, tip angle, LQR share),
+  of ``CircleRun``s (RMS per circle, worst cases, peak tip motion
+  ``TipMotion``, tip angle, LQR share),
   ``pointing_error`` -> ``PointingError`` and ``fewest_within`` (steady
   error and jitter at held targets), ``run_pointing_sweep`` ->
-  ``PointingSweep`` (against delays and training minutes), ``impulse_train`` and
-  ``impulse_recovery`` (disturbance recovery), ``contact_fraction`` and
+  ``PointingSweep`` (against delays and training minutes), ``impulse_train`` ->
+  ``ImpulseTrain`` and ``impulse_recovery`` -> ``ImpulseRecovery``
+  (disturbance recovery), ``contact_fraction`` and
   ``path_speed`` (moving targets), ``rms_error``, ``worst_case`` (diverged
   runs count) and ``rises_with``;
 - catching: ``predict_pendulum``, ``intercept`` and the supervisor

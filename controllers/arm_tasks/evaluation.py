@@ -4,6 +4,9 @@ Every measure takes ``LoopRecord``s and their references (m, world frame, at
 the controller's rate) and returns plain numbers or small dataclasses. A
 diverged run (``record.diverged``) scores NaN, and worst cases over several
 runs count it as a failure instead of dropping it (``worst_case``).
+``run_circle_grids`` and ``run_pointing_sweep`` also make the runs they
+measure (in worker processes, one noise seed per run from the caller's
+generator).
 """
 
 import dataclasses as dc
