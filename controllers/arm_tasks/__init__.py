@@ -25,7 +25,9 @@
   ``plan_throw``, ``execute_throw`` and ``run_throw`` (``ThrowSettings``,
   ``ThrowTrial`` -> ``ThrowResult``); batches (``throw_trials``), their
   measures (``summarize_throws`` -> ``ThrowSummary``) and the bin's rim
-  (``bin_rim``).
+  (``bin_rim``);
+- Meshcat replays framed on the arm with their paths drawn: ``replay_tracking``,
+  ``replay_catch``, ``replay_throw``.
 """
 
 from controllers.arm_tasks.catch import (
@@ -64,6 +66,7 @@ from controllers.arm_tasks.evaluation import (
 )
 from controllers.arm_tasks.loop import ArmLoop, LoopRecord, LoopRun, run_loop, run_loops
 from controllers.arm_tasks.references import circle, moving_path, pointing, settled_reach
+from controllers.arm_tasks.replay import replay_catch, replay_throw, replay_tracking
 from controllers.arm_tasks.throw import (
     ThrowAttempt,
     ThrowExecution,
@@ -95,4 +98,5 @@ __all__ = [
     "ThrowAttempt", "ThrowExecution", "ThrowPlan", "ThrowResult", "ThrowSettings",
     "ThrowSummary", "ThrowTrial", "bin_rim", "execute_throw", "flight_time", "landing_point",
     "plan_throw", "run_throw", "summarize_throws", "throw_trials",
+    "replay_catch", "replay_throw", "replay_tracking",
 ]

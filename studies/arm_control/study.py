@@ -7,7 +7,6 @@ from pathlib import Path
 import numpy as np
 
 from controllers.arm_tasks import (
-    ArmLoop,
     LoopRun,
     circle,
     contact_fraction,
@@ -19,6 +18,7 @@ from controllers.arm_tasks import (
     path_speed,
     pointing,
     pointing_error,
+    replay_tracking,
     rises_with,
     run_circle_grids,
     run_loops,
@@ -29,7 +29,6 @@ from controllers.arm_tasks import (
 from controllers.linearized_lqr import LinearizedLqr, hold_targets, linearize_arm
 from plants.arm.data import EpisodeJob, episodes
 from plants.arm.params import ARM_PARAMS_FILE, default_markers, load_arm
-from plants.arm.station import DrawPath, SetArmCamera
 from studies.arm_control.figures import (
     circle_grid_figure,
     circles_figure,
@@ -385,18 +384,10 @@ class _Run(Study):
         R, f = max(self.radii_mm(self.main)), max(p.circle_frequencies_hz)
         ref, _ = circle(self.bowls[self.main], R / 1000, f, p.rate_hz, p.circle_hold_s,
                         p.circle_min_s)
-        arm = self.arms[self.main]
-        sim = ArmLoop(arm, self.markers[self.main], self.d_diss, self.seed, meshcat=meshcat)
-        SetArmCamera(meshcat, arm)
-        DrawPath(meshcat, "reference", ref)
-        visualizer = sim.visualizer
-        visualizer.StartRecording()
-        record = sim.run(ref[: int(round(4 * p.rate_hz))])
-        visualizer.StopRecording()
-        visualizer.PublishRecording()
-        DrawPath(meshcat, "tip", record.tip, rgba=(0.9, 0.2, 0.1, 1.0), line_width=2.0)
+        _, loop = replay_tracking(meshcat, self.arms[self.main], self.markers[self.main],
+                                  self.d_diss, ref, self.seed, int(round(4 * p.rate_hz)))
         (self.out_dir / "fastest_circle.html").write_text(meshcat.StaticHtml())
-        svg = write_diagram(sim.diagram, self.out_dir)
+        svg = write_diagram(loop.diagram, self.out_dir)
         self.sections.append(("Replay and diagram", (
             f"- Meshcat replay of Robot 1 on the {R:g} mm, {f:g} Hz circle (first 4 s; the "
             "reference circle in blue, the tip's path in red): "

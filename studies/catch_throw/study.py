@@ -12,11 +12,11 @@ from controllers.arm_tasks import (
     SwingSpread,
     ThrowSettings,
     ThrowTrial,
-    bin_rim,
     catch_trials,
     design_arm_controller,
-    execute_throw,
     random_swing,
+    replay_catch,
+    replay_throw,
     run_catch,
     run_throw,
     summarize_catches,
@@ -24,7 +24,6 @@ from controllers.arm_tasks import (
     throw_trials,
 )
 from plants.arm.data import training_episodes
-from plants.arm.station import DrawPath, DrawPoint, SetArmCamera
 from plants.common.parallel import process_map
 from studies.catch_throw.figures import catch_figure, throw_figure
 from studies.catch_throw.params import Params, validate
@@ -129,13 +128,9 @@ class _Run(Study):
         pivot, start, velocity = random_swing(self.rng, self.bowl,
                                               p.ball.string_length_cm * 1e-2, self.spread, 1)
         meshcat = Meshcat()
-        SetArmCamera(meshcat, self.arm)
-        DrawPoint(meshcat, "pivot", pivot, 0.01, (0.2, 0.2, 0.2, 1.0))
-        catch = run_catch(CatchTrial(self.arm, self.markers, self.design, self.catch_settings,
-                                     pivot, start, velocity, self.seed, "recorded"), meshcat)
-        if catch.ball is not None:
-            DrawPath(meshcat, "ball", catch.ball, rgba=(1.0, 0.55, 0.0, 1.0))
-            DrawPath(meshcat, "tip", catch.tip, rgba=(0.1, 0.3, 0.9, 1.0), line_width=2.0)
+        catch = replay_catch(meshcat, CatchTrial(self.arm, self.markers, self.design,
+                                                 self.catch_settings, pivot, start, velocity,
+                                                 self.seed, "recorded"))
         (self.out_dir / "catch.html").write_text(meshcat.StaticHtml())
         links.append("one catch (direction 1; the ball's path in orange, the tip's in blue, "
                      f"{'caught' if catch.success else 'missed: ' + catch.reason}): "
@@ -148,12 +143,8 @@ class _Run(Study):
                 links.append(f"bin {b}: no plan to replay ({result.reason})")
                 continue
             meshcat = Meshcat()
-            SetArmCamera(meshcat, self.arm)
-            DrawPath(meshcat, "bin", bin_rim(centre, p.bin_radius_m, p.bin_height_m),
-                     rgba=(0.1, 0.6, 0.2, 1.0), line_width=4.0)
-            throw = execute_throw(self.arm, self.markers, self.throw_settings, result.plan,
-                                  self.seed, 1.0 / self.design.model.dt, meshcat)
-            DrawPath(meshcat, "ball", throw.ball[:, :3], rgba=(1.0, 0.55, 0.0, 1.0))
+            replay_throw(meshcat, self.arm, self.markers, self.throw_settings, result.plan,
+                         centre, self.seed, 1.0 / self.design.model.dt)
             (self.out_dir / f"throw_bin{b}.html").write_text(meshcat.StaticHtml())
             links.append(f"a throw into bin {b} (the bin's rim in green, the ball's flight in "
                          f"orange): [throw_bin{b}.html](throw_bin{b}.html)")
