@@ -1,46 +1,102 @@
 """The arm's tasks (Ch. 4, Sec. 4.3): closed loop, references, catching and throwing.
 
 - ``design_arm_controller``: Koopman-LQR (with its tip bowl) from training records;
+  ``design_arm_controllers`` for a sweep of parameter sets;
 - ``ArmLoop``, ``LoopRecord``, ``LoopRun``, ``run_loop``, ``run_loops``: the
   station in closed loop, one run or many in worker processes;
 - ``circle``, ``pointing``, ``moving_path``: tip references on the bowl;
+  ``settled_reach``: how far from its axis the arm reached in training;
+- measures of runs (``evaluation``): ``run_circle_grids`` -> ``CircleGrid``
+  of ``CircleRun``s (RMS per circle, worst cases, peak tip motion
+  ``TipMotion``, tip angle, LQR share),
+  ``pointing_error`` -> ``PointingError`` and ``fewest_within`` (steady
+  error and jitter at held targets), ``run_pointing_sweep`` ->
+  ``PointingSweep`` (against delays and training minutes), ``impulse_train`` ->
+  ``ImpulseTrain`` and ``impulse_recovery`` -> ``ImpulseRecovery``
+  (disturbance recovery), ``contact_fraction`` and
+  ``path_speed`` (moving targets), ``rms_error``, ``worst_case`` (diverged
+  runs count) and ``rises_with``;
 - catching: ``predict_pendulum``, ``intercept`` and the supervisor
   ``run_catch`` (``CatchSettings``, ``CatchTrial`` -> ``CatchResult``);
+  batches of random swings (``SwingSpread``, ``random_swing``,
+  ``catch_trials``) and their measures (``summarize_catches`` ->
+  ``CatchSummary``);
 - throwing: ``flight_time``, ``landing_point``, the CasADi planner
   ``plan_throw``, ``execute_throw`` and ``run_throw`` (``ThrowSettings``,
-  ``ThrowTrial`` -> ``ThrowResult``).
+  ``ThrowTrial`` -> ``ThrowResult``); batches (``throw_trials``), their
+  measures (``summarize_throws`` -> ``ThrowSummary``) and the bin's rim
+  (``bin_rim``);
+- Meshcat replays framed on the arm with their paths drawn: ``replay_tracking``,
+  ``replay_catch``, ``replay_throw``.
 """
 
 from controllers.arm_tasks.catch import (
     CatchResult,
     CatchSettings,
+    CatchSummary,
     CatchTrial,
+    SwingSpread,
+    catch_trials,
     intercept,
     predict_pendulum,
+    random_swing,
     run_catch,
+    summarize_catches,
 )
-from controllers.arm_tasks.design import design_arm_controller
+from controllers.arm_tasks.design import design_arm_controller, design_arm_controllers
+from controllers.arm_tasks.evaluation import (
+    CircleGrid,
+    CircleRun,
+    ImpulseRecovery,
+    ImpulseTrain,
+    PointingError,
+    PointingSweep,
+    TipMotion,
+    contact_fraction,
+    fewest_within,
+    impulse_recovery,
+    impulse_train,
+    path_speed,
+    pointing_error,
+    rises_with,
+    rms_error,
+    run_circle_grids,
+    run_pointing_sweep,
+    worst_case,
+)
 from controllers.arm_tasks.loop import ArmLoop, LoopRecord, LoopRun, run_loop, run_loops
-from controllers.arm_tasks.references import circle, moving_path, pointing
+from controllers.arm_tasks.references import circle, moving_path, pointing, settled_reach
+from controllers.arm_tasks.replay import replay_catch, replay_throw, replay_tracking
 from controllers.arm_tasks.throw import (
     ThrowAttempt,
     ThrowExecution,
     ThrowPlan,
     ThrowResult,
     ThrowSettings,
+    ThrowSummary,
     ThrowTrial,
+    bin_rim,
     execute_throw,
     flight_time,
     landing_point,
     plan_throw,
     run_throw,
+    summarize_throws,
+    throw_trials,
 )
 
 __all__ = [
-    "design_arm_controller",
+    "design_arm_controller", "design_arm_controllers",
+    "CircleGrid", "CircleRun", "ImpulseRecovery", "ImpulseTrain", "PointingError",
+    "PointingSweep", "TipMotion", "contact_fraction", "fewest_within", "impulse_recovery",
+    "impulse_train", "path_speed", "pointing_error", "rises_with", "rms_error",
+    "run_circle_grids", "run_pointing_sweep", "worst_case",
     "ArmLoop", "LoopRecord", "LoopRun", "run_loop", "run_loops",
-    "circle", "moving_path", "pointing",
-    "CatchResult", "CatchSettings", "CatchTrial", "intercept", "predict_pendulum", "run_catch",
-    "ThrowAttempt", "ThrowExecution", "ThrowPlan", "ThrowResult", "ThrowSettings", "ThrowTrial",
-    "execute_throw", "flight_time", "landing_point", "plan_throw", "run_throw",
+    "circle", "moving_path", "pointing", "settled_reach",
+    "CatchResult", "CatchSettings", "CatchSummary", "CatchTrial", "SwingSpread", "catch_trials",
+    "intercept", "predict_pendulum", "random_swing", "run_catch", "summarize_catches",
+    "ThrowAttempt", "ThrowExecution", "ThrowPlan", "ThrowResult", "ThrowSettings",
+    "ThrowSummary", "ThrowTrial", "bin_rim", "execute_throw", "flight_time", "landing_point",
+    "plan_throw", "run_throw", "summarize_throws", "throw_trials",
+    "replay_catch", "replay_throw", "replay_tracking",
 ]
