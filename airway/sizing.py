@@ -31,3 +31,36 @@ def coverage(itg_cm: np.ndarray, centers_cm, half_window_cm: float) -> float:
 def nearest_size(sizes: dict[str, float], itg_cm: float) -> str:
     """The size whose centre is closest to ``itg_cm``."""
     return min(sizes, key=lambda name: abs(sizes[name] - itg_cm))
+
+
+def spread_coverage(itg_cm: np.ndarray, spread_factors, half_window_cm: float,
+                    sizes: int = 3) -> np.ndarray:
+    """Coverage of re-tiled sizes as the ITG distribution is widened about its mean.
+
+    Args:
+        itg_cm: ITG draws (cm).
+        spread_factors: factors applied to each draw's distance from the mean.
+        half_window_cm: half width of a size's window (cm).
+        sizes: number of sizes tiled.
+
+    Returns:
+        An (n, 2) array: the spread's SD (cm) and the coverage of ``sizes``
+        windows tiled anew over the widened draws.
+    """
+    x = np.asarray(itg_cm, float)
+    mean = x.mean()
+    curve = []
+    for f in spread_factors:
+        scaled = mean + f * (x - mean)
+        curve.append((f * x.std(), coverage(scaled, tile_centers(scaled, half_window_cm, sizes),
+                                            half_window_cm)))
+    return np.array(curve)
+
+
+def largest_covered_sd(curve: np.ndarray, target: float) -> float:
+    """The largest SD (cm) of a ``spread_coverage`` curve whose coverage reaches ``target``.
+
+    NaN when no spread reaches it.
+    """
+    ok = curve[curve[:, 1] >= target, 0]
+    return float(ok.max()) if ok.size else float("nan")

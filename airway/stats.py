@@ -3,18 +3,29 @@
 Intervals (Wilson, Clopper-Pearson), logistic regression with a penalized
 fallback when outcomes separate, the weighted first-pass success of eq. 5.1,
 time-to-intubate exceedance (180 s and BMI-dependent safe apnoea), power and
-sample size for two proportions, and the paired McNemar test.
+sample size for two proportions, and the paired McNemar test; the literature
+anchors they are compared with (``load_anchors``).
 """
 
 import warnings
+from pathlib import Path
 
 import numpy as np
+import yaml
 from scipy import stats as sps
 from scipy.optimize import brentq
 from statsmodels.stats.contingency_tables import mcnemar
 from statsmodels.stats.proportion import power_proportions_2indep, proportion_confint
 
 from plants.common.validation import require_in_range, require_nonnegative
+
+ANCHORS = Path(__file__).parent / "params" / "anchors.yaml"
+
+
+def load_anchors(path: str | Path | None = None) -> dict:
+    """The literature anchors: setting shares and first-pass rates of eq. 5.1, traditional
+    intubation and the trial's traditional arm (``airway/params/anchors.yaml`` by default)."""
+    return yaml.safe_load(Path(path or ANCHORS).read_text())
 
 
 def wilson(successes: int, n: int, alpha: float = 0.05) -> tuple[float, float]:

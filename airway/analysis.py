@@ -1,0 +1,146 @@
+"""The sweeps of Ch. 5's success maps, subgroups and settings, and their analyses.
+
+``MAP_SWEEPS`` holds the five heat maps (size against ITG, placement scatter
+for both designs, tissue stiffness, airway condition), ``SUBGROUP_SWEEP`` the
+2^5 design behind the odds ratios, ``setting_sweep`` the sweep that stands for
+one clinical setting of eq. 5.1. ``run_named_sweep`` runs one of them through
+``airway.sweep`` into a folder keyed by its definition (so a finished sweep
+is read back, not rerun); ``subgroup_odds`` and ``setting_rate`` read the
+tables.
+"""
+
+import dataclasses as dc
+import time
+from pathlib import Path
+
+import numpy as np
+
+from airway import stats
+from airway.sweep import parse_sweep, run_sweep
+
+_SCALES = [0.5, 1.0, 2.0, 3.0, 4.0]
+_PROVIDERS = ["expert", "novice"]
+# name -> (base, factors) of each success map.
+MAP_SWEEPS = {
+    "size_vs_itg": ({"design": "design1", "specimen": "trucorp_normal"},
+                    {"size": ["small", "medium", "large"],
+                     "itg_cm": [float(x) for x in np.arange(8.0, 16.01, 1.0)]}),
+    "placement": ({"design": "design2"},
+                  {"placement_scale": _SCALES, "provider": _PROVIDERS}),
+    "placement_design1": ({"design": "design1", "specimen": "trucorp_normal"},
+                          {"placement_scale": _SCALES, "provider": _PROVIDERS}),
+    "tissue": ({"design": "design2"},
+               {"tongue_stiffness_scale": [0.5, 1.0, 2.0, 4.0],
+                "epiglottis_modulus_scale": [1.0, 10.0, 100.0, 1000.0]}),
+    "condition": ({"design": "design2"},
+                  {"condition": ["clean", "soiled"], "provider": _PROVIDERS,
+                   "friction_scale": [0.5, 1.0, 2.0]}),
+}
+SUBGROUPS = ("male", "tall", "high_bmi", "old", "soiled")
+# The subgroup odds ratios' sweep: design 2 over the 2^4 cadaver classes, clean and soiled.
+SUBGROUP_SWEEP = ({"design": "design2"},
+                  {"male": [True, False], "tall": [True, False], "high_bmi": [True, False],
+                   "old": [True, False], "condition": ["clean", "soiled"]})
+
+
+def setting_sweep(who: str, where: str) -> tuple[dict, dict]:
+    """Base and factors of the design-2 sweep that stands for a setting (provider, condition)."""
+    return ({"design": "design2", "provider": who, "condition": where},
+            {"specimen_type": ["full_body"]})
+
+
+@dc.dataclass
+class SweepRun:
+    """A sweep's table and the wall time it took.
+
+    Attributes:
+        table: one row per attempt (``airway.sweep.load_results``).
+        seconds: wall time of the run (s), cluster start and Parquet writes included.
+    """
+
+    table: object
+    seconds: float
+
+
+def run_named_sweep(name: str, base: dict, factors: dict, attempts_per_cell: int, seed: int,
+                    cache: Path, scheduler: str | None = None, workers: int | None = None,
+                    fidelity: str = "fast", batch_size: int = 200) -> SweepRun:
+    """Runs (or reads back) one sweep in ``cache/<name>-<definition hash>``.
+
+    Args:
+        name: the sweep's name (also its folder's prefix).
+        base: factor values held fixed.
+        factors: factor -> values of the grid.
+        attempts_per_cell: attempts per grid cell.
+        seed: the sweep's seed.
+        cache: folder holding the sweeps' result folders.
+        scheduler: address of a Dask scheduler (None: a LocalCluster).
+        workers: LocalCluster workers (None: one per core).
+        fidelity: ``"fast"`` (surrogate) or ``"drake"``.
+        batch_size: attempts per Dask task.
+    """
+    spec = parse_sweep(dict(name=name, fidelity=fidelity, attempts_per_cell=attempts_per_cell,
+                            batch_size=batch_size, seed=seed, base=base, factors=factors), name)
+    t0 = time.perf_counter()
+    table = run_sweep(spec, Path(cache) / f"{name}-{spec.definition_hash()}", scheduler, workers)
+    return SweepRun(table, time.perf_counter() - t0)
+
+
+@dc.dataclass
+class OddsFit:
+    """Odds ratios of first-pass success per subgroup.
+
+    Attributes:
+        ratios: subgroup -> (odds ratio, low, high) of the 95 % interval.
+        method: ``"logit"`` or the penalized fallback (``stats.logistic_odds_ratios``).
+        attempts: attempts fitted.
+    """
+
+    ratios: dict[str, tuple[float, float, float]]
+    method: str
+    attempts: int
+
+
+def subgroup_odds(table) -> OddsFit:
+    """Odds ratios of success on the ``SUBGROUPS`` flags of a ``SUBGROUP_SWEEP`` table."""
+    frame = table.assign(male=table["f_male"].astype(int), tall=table["f_tall"].astype(int),
+                         high_bmi=table["f_high_bmi"].astype(int),
+                         old=table["f_old"].astype(int),
+                         soiled=(table["f_condition"] == "soiled").astype(int),
+                         y=table["success"].astype(int))
+    fit = stats.logistic_odds_ratios(frame, "y", list(SUBGROUPS))
+    return OddsFit({k: fit[k] for k in SUBGROUPS}, fit["method"], len(frame))
+
+
+@dc.dataclass
+class SettingRate:
+    """First passes of one setting's sweep.
+
+    Attributes:
+        successes: successful attempts.
+        attempts: attempts.
+        interval: Wilson 95 % interval of the rate.
+        times_s: time to intubate of each success (s).
+        bmi: BMI of each success's patient (kg/m^2).
+    """
+
+    successes: int
+    attempts: int
+    interval: tuple[float, float]
+    times_s: np.ndarray
+    bmi: np.ndarray
+
+    @property
+    def rate(self) -> float:
+        """First-pass success."""
+        return self.successes / self.attempts
+
+
+def setting_rate(table) -> SettingRate:
+    """The ``SettingRate`` of a sweep table (at least one attempt)."""
+    k, n = int(table["success"].sum()), len(table)
+    if n == 0:
+        raise ValueError("table must hold at least one attempt, got 0 rows")
+    ok = table[table["success"]]
+    return SettingRate(k, n, stats.wilson(k, n), ok["time_to_intubate_s"].to_numpy(),
+                       ok["bmi"].to_numpy())

@@ -1,0 +1,298 @@
+"""Batches of first-pass attempts and their tallies (Sec. 5.2.2-5.2.4).
+
+An ``AttemptJob`` is one attempt as plain data (specimen, device, provider,
+condition, seed, fidelity and the labels its row carries), so a batch can run
+in worker processes (``plants.common.parallel.process_map(run_job, jobs)``).
+The builders here make the batches of the dissertation's experiments: the
+branch-window sweep of design 1, the five mannequins of Table 5.1 and the
+cadaver mix of Table 5.2 with both designs. The tallies turn the rows back
+into first-pass rates, failure-mode counts and the surrogate-vs-Drake
+confusion matrix.
+"""
+
+import dataclasses as dc
+
+import numpy as np
+
+from airway.anatomy import PopulationPriors, itg_estimate
+from airway.attempt import OUTCOMES, Condition, Provider, run_attempt
+from airway.device import Device, DeviceSet, make_device
+from airway.fast import fast_attempt
+from airway.sizing import nearest_size
+from airway.tissue import CadaverSet, Specimen, sample_cadaver
+
+FIDELITIES = ("drake", "fast")
+DESIGNS = ("design1", "design2")
+MANNEQUINS = ("trucorp_normal", "trucorp_difficult1", "trucorp_difficult2", "laerdal_normal",
+              "laerdal_difficult")
+# Successes out of 20 first passes per mannequin, Sec. 5.2.3.
+PAPER_MANNEQUIN = {"trucorp_normal": 20, "trucorp_difficult1": 19, "trucorp_difficult2": 18,
+                   "laerdal_normal": 18, "laerdal_difficult": 19}
+# A peak at or above this (kPa) counts as the 35 kPa pump at its limit.
+AT_LIMIT_KPA = 34.8
+
+
+@dc.dataclass
+class AttemptJob:
+    """One attempt as plain data.
+
+    Attributes:
+        specimen: the airway attempted.
+        device: the device and its size.
+        provider: who places it.
+        condition: clean or soiled airway.
+        seed: seed of the attempt's placement draws (SeedSequence or int).
+        fidelity: ``"drake"`` (``run_attempt``) or ``"fast"`` (the surrogate).
+        labels: columns copied into the attempt's row (group, specimen, design...).
+    """
+
+    specimen: Specimen
+    device: Device
+    provider: Provider
+    condition: Condition
+    seed: object
+    fidelity: str = "drake"
+    labels: dict = dc.field(default_factory=dict)
+
+    def __post_init__(self):
+        if self.fidelity not in FIDELITIES:
+            raise ValueError(f"fidelity must be one of {FIDELITIES}, got {self.fidelity!r}")
+
+
+def run_job(job: AttemptJob, **drake_options) -> dict:
+    """Runs one attempt: its labels and the ``Outcome`` fields in one row.
+
+    Args:
+        job: the attempt.
+        **drake_options: passed to ``run_attempt`` (``meshcat``, ``stages``) for
+            Drake jobs only.
+    """
+    if job.fidelity == "drake":
+        outcome = run_attempt(job.specimen, job.device, job.provider, job.condition, job.seed,
+                              **drake_options)
+    else:
+        outcome = fast_attempt(job.specimen, job.device, job.provider, job.condition, job.seed)
+    return dict(job.labels, **outcome.row())
+
+
+def seed_for(seed: int, *key: int) -> np.random.SeedSequence:
+    """The seed of one experiment's part: ``seed`` spawned at ``key``."""
+    return np.random.SeedSequence(seed, spawn_key=tuple(key))
+
+
+def window_jobs(mannequin: Specimen, devices: DeviceSet, who: Provider, where: Condition,
+                offsets_cm, seed: int) -> list[AttemptJob]:
+    """Design 1 with its size set ``offset`` cm from the mannequin's ITG, in Drake and surrogate.
+
+    Args:
+        mannequin: the specimen (its ``anatomy.itg_cm`` is the reference).
+        devices: the device set whose design 1 is probed.
+        who: the provider (usually with no placement scatter).
+        where: the airway condition.
+        offsets_cm: size minus ITG (cm), one Drake and one surrogate attempt each.
+        seed: the run's seed (each offset ``i`` draws from ``seed_for(seed, 1, i)``).
+
+    Returns:
+        Jobs labelled with ``offset`` (cm) and ``fidelity``.
+    """
+    jobs = []
+    for i, off in enumerate(offsets_cm):
+        d1 = dc.replace(devices.design1, sizes={"probe": mannequin.anatomy.itg_cm + off})
+        device = Device("design1", "probe", dc.replace(devices, design1=d1))
+        for fidelity in FIDELITIES:
+            jobs.append(AttemptJob(mannequin, device, who, where, seed_for(seed, 1, i), fidelity,
+                                   dict(offset=float(off), fidelity=fidelity)))
+    return jobs
+
+
+def window_half_width(rows: list[dict], step_cm: float) -> tuple[float, float]:
+    """Half width and centre (cm) of the offsets where the Drake attempts succeeded.
+
+    The half width is half the span of successful offsets plus one step (each
+    offset stands for a ``step_cm`` wide bin); with no success it is 0 and the
+    centre NaN.
+    """
+    good = np.array([r["offset"] for r in rows if r["fidelity"] == "drake" and r["success"]])
+    if not good.size:
+        return 0.0, float("nan")
+    return float((good.max() - good.min() + step_cm) / 2), float((good.max() + good.min()) / 2)
+
+
+def mannequin_jobs(mannequins: dict[str, Specimen], devices: DeviceSet, who: Provider,
+                   where: Condition, attempts: int, seed: int,
+                   names=MANNEQUINS) -> list[AttemptJob]:
+    """``attempts`` Drake first passes of design 1 on each mannequin, sized to its ITG.
+
+    Attempt ``k`` on mannequin ``m`` draws from ``seed_for(seed, 2, m, k)``; the
+    specimen carries ``attempt=k`` (the lubricant's state). Rows are labelled
+    group, specimen, design, size, attempt.
+    """
+    jobs = []
+    for m, name in enumerate(names):
+        man = mannequins[name]
+        size = nearest_size(devices.design1.sizes, man.anatomy.itg_cm)
+        device = make_device("design1", size, devices)
+        for k in range(attempts):
+            jobs.append(AttemptJob(dc.replace(man, attempt=k), device, who, where,
+                                   seed_for(seed, 2, m, k), "drake",
+                                   dict(group="mannequin", specimen=name, design="design1",
+                                        size=size, attempt=k)))
+    return jobs
+
+
+def cadaver_jobs(cadavers: CadaverSet, priors: PopulationPriors, devices: DeviceSet,
+                 who: Provider, where: Condition, specimens: dict[str, int],
+                 seed: int) -> list[AttemptJob]:
+    """One Drake first pass per design on cadavers drawn per specimen type.
+
+    Design 1 takes the size nearest the ITG estimated from the demographics
+    (a provider cannot measure it); design 2 has one size. Cadavers are drawn
+    from ``seed_for(seed, 3)`` in the order of ``specimens``; cadaver ``i``'s
+    attempts draw from ``seed_for(seed, 4, i)``.
+
+    Args:
+        specimens: specimen type -> number of cadavers.
+
+    Returns:
+        Two jobs per cadaver labelled group, specimen, kind, design, size,
+        attempt and itg_cm (cm).
+    """
+    rng = np.random.default_rng(seed_for(seed, 3))
+    jobs = []
+    index = 0
+    for kind, count in specimens.items():
+        for _ in range(count):
+            specimen = sample_cadaver(rng, kind, cadavers, name=f"{kind}_{index:02d}",
+                                      priors=priors)
+            size = nearest_size(devices.design1.sizes, itg_estimate(specimen.anatomy, priors))
+            for design in DESIGNS:
+                device = make_device(design, size if design == "design1" else None, devices)
+                jobs.append(AttemptJob(specimen, device, who, where, seed_for(seed, 4, index),
+                                       "drake", dict(group="cadaver", specimen=specimen.name,
+                                                     kind=kind, design=design, size=device.size,
+                                                     attempt=0,
+                                                     itg_cm=specimen.anatomy.itg_cm)))
+            index += 1
+    return jobs
+
+
+@dc.dataclass
+class Tally:
+    """First passes of one group of rows.
+
+    Attributes:
+        successes: successful attempts.
+        attempts: attempts.
+        modes: outcome (``airway.attempt.OUTCOMES``) -> count.
+    """
+
+    successes: int
+    attempts: int
+    modes: dict[str, int]
+
+    @property
+    def rate(self) -> float:
+        """First-pass success (NaN for no attempts)."""
+        return self.successes / self.attempts if self.attempts else float("nan")
+
+
+def tally(rows: list[dict], **where) -> Tally:
+    """The ``Tally`` of the rows whose columns equal ``where`` (e.g. ``design="design2"``)."""
+    sel = [r for r in rows if all(r.get(k) == v for k, v in where.items())]
+    return Tally(sum(bool(r["success"]) for r in sel), len(sel),
+                 {m: sum(r["failure_mode"] == m for r in sel) for m in OUTCOMES})
+
+
+@dc.dataclass
+class SuccessTimes:
+    """Times and pressures of successful attempts.
+
+    Attributes:
+        times_s: time to intubate of each success (s).
+        peak_pressure_kpa: peak pump pressure of each success (kPa).
+    """
+
+    times_s: np.ndarray
+    peak_pressure_kpa: np.ndarray
+
+    @property
+    def median_s(self) -> float:
+        """Median time to intubate (s), NaN without successes."""
+        return float(np.median(self.times_s)) if self.times_s.size else float("nan")
+
+    @property
+    def at_pump_limit(self) -> int:
+        """Successes whose peak pressure reached the pump's limit (``AT_LIMIT_KPA``)."""
+        return int(np.sum(self.peak_pressure_kpa >= AT_LIMIT_KPA))
+
+
+def success_times(rows: list[dict], **where) -> SuccessTimes:
+    """``SuccessTimes`` of the successful rows whose columns equal ``where``."""
+    ok = [r for r in rows if r["success"] and all(r.get(k) == v for k, v in where.items())]
+    return SuccessTimes(np.array([r["time_to_intubate_s"] for r in ok], float),
+                        np.array([r["peak_pressure_kpa"] for r in ok], float))
+
+
+def with_fidelity(jobs: list[AttemptJob], fidelity: str, seed=None) -> list[AttemptJob]:
+    """The same attempts at another fidelity (and, when given, another seed)."""
+    return [dc.replace(j, fidelity=fidelity, seed=j.seed if seed is None else seed)
+            for j in jobs]
+
+
+@dc.dataclass
+class Confusion:
+    """Failure modes of the same attempts in Drake (rows) and in the surrogate (columns).
+
+    Attributes:
+        matrix: counts, indexed like ``airway.attempt.OUTCOMES``.
+        binary_agreement: share of attempts where both agree on success vs failure.
+    """
+
+    matrix: np.ndarray
+    binary_agreement: float
+
+    @property
+    def agreement(self) -> float:
+        """Share of attempts with the same outcome (the diagonal)."""
+        return float(np.trace(self.matrix) / self.matrix.sum())
+
+
+def confusion(drake_rows: list[dict], fast_rows: list[dict]) -> Confusion:
+    """The ``Confusion`` of two row lists of the same attempts, in the same order."""
+    if len(drake_rows) != len(fast_rows) or not drake_rows:
+        raise ValueError(f"drake_rows and fast_rows must be equally long and not empty, got "
+                         f"{len(drake_rows)} and {len(fast_rows)}")
+    matrix = np.zeros((len(OUTCOMES), len(OUTCOMES)), int)
+    for a, b in zip(drake_rows, fast_rows):
+        matrix[OUTCOMES.index(a["failure_mode"]), OUTCOMES.index(b["failure_mode"])] += 1
+    binary = float(np.mean([a["success"] == b["success"] for a, b in zip(drake_rows, fast_rows)]))
+    return Confusion(matrix, binary)
+
+
+def example_job(jobs: list[AttemptJob], rows: list[dict], design: str,
+                success: bool) -> AttemptJob | None:
+    """An attempt of ``design`` with the wanted outcome and a Drake stage to show.
+
+    Rigid-tool failures (no growth) are skipped; cadavers come before
+    mannequins. None when the batch has none.
+    """
+    found = [(j, r) for j, r in zip(jobs, rows) if r["design"] == design
+             and r["success"] == success and r["growth_time_s"] > 0]
+    found.sort(key=lambda jr: jr[1]["group"] != "cadaver")
+    return found[0][0] if found else None
+
+
+def stiff_cord_failure(jobs: list[AttemptJob], rows: list[dict], design: str,
+                       factor: float = 50.0) -> AttemptJob | None:
+    """The first cadaver attempt of ``design`` with its vocal cords ``factor`` times stiffer.
+
+    A failure to show when a batch had none. None without a cadaver attempt.
+    """
+    job = next((j for j, r in zip(jobs, rows)
+                if r["design"] == design and r["group"] == "cadaver"), None)
+    if job is None:
+        return None
+    spec = job.specimen
+    tissue = dc.replace(spec.tissue,
+                        cord_stiffness_n_per_m=factor * spec.tissue.cord_stiffness_n_per_m)
+    return dc.replace(job, specimen=dc.replace(spec, tissue=tissue))
