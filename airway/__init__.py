@@ -16,13 +16,23 @@ Modules, from the patient to the sweep:
 * ``attempt``: ``run_attempt``, one first pass in Drake with its outcome read
   off the final state; providers and airway conditions.
 * ``fast``: the closed-form surrogate of ``run_attempt`` for large sweeps.
-* ``sizing``: size windows tiled over the ITG distribution.
+* ``batches``: attempts as plain data (``AttemptJob``, ``run_job``), the
+  branch-window, mannequin and cadaver batches, their tallies and the
+  surrogate-vs-Drake confusion matrix.
+* ``sizing``: size windows tiled over the ITG distribution, and their coverage
+  as the distribution widens.
 * ``sweep``: success-rate sweeps over factor grids on Dask, resumable, stored
   as Parquet shards (also ``python -m airway.sweep``).
-* ``stats``: binomial intervals, odds ratios, paired tests and power.
+* ``sweep_check``: a sweep killed and resumed, one worker against two.
+* ``analysis``: the sweeps of the success maps, subgroups and settings, the
+  subgroup odds ratios and the per-setting rates.
+* ``stats``: binomial intervals, odds ratios, paired tests and power; the
+  literature anchors.
+* ``trial``: the head-to-head cadaver trial of Sec. 5.2.6, emulated, replicated
+  and grown for power.
 
 Parameters are YAML files in ``airway/params`` loaded into dataclasses.
 """
 
-__all__ = ["anatomy", "attempt", "device", "fast", "geometry", "plant", "sizing", "stats",
-           "sweep", "tissue"]
+__all__ = ["analysis", "anatomy", "attempt", "batches", "device", "fast", "geometry", "plant",
+           "sizing", "stats", "sweep", "sweep_check", "tissue", "trial"]

@@ -9,7 +9,13 @@ from pydrake.systems.framework import DiagramBuilder
 from airway.anatomy import Anatomy, sample_itg
 from airway.geometry import airway_geometry, epiglottis_hinge_stiffness, pharyngeal_turn
 from airway.plant import airway_adder
-from airway.sizing import coverage, nearest_size, tile_centers
+from airway.sizing import (
+    coverage,
+    largest_covered_sd,
+    nearest_size,
+    spread_coverage,
+    tile_centers,
+)
 from airway.tissue import load_cadaver_set, load_mannequins, sample_cadaver
 from plants.vine.path import PathSection, PathSpec
 from plants.vine.plant import AddVineRobot, preformed_bends
@@ -82,6 +88,15 @@ def test_three_sizes_tile_the_prior():
     u = np.linspace(0.0, 10.0, 10001)
     assert coverage(u, [1.0], 1.0) == pytest.approx(0.2, abs=1e-3)
     assert nearest_size({"a": 10.0, "b": 12.0}, 11.2) == "b"
+
+
+def test_wider_spreads_lose_coverage():
+    itg = sample_itg(np.random.default_rng(0), 20000)
+    curve = spread_coverage(itg, [0.5, 1.0, 2.0], 1.5)
+    assert curve[:, 0] == pytest.approx(itg.std() * np.array([0.5, 1.0, 2.0]))
+    assert curve[0, 1] == 1.0 and curve[2, 1] < curve[1, 1] < 1.0
+    assert largest_covered_sd(curve, 0.995) == pytest.approx(curve[1, 0])
+    assert np.isnan(largest_covered_sd(curve, 1.1))
 
 
 def test_anatomy_defaults_lay_out():

@@ -57,3 +57,9 @@ def test_mcnemar_and_logistic_odds_ratios():
     fit = stats.logistic_odds_ratios(separated, "y", ["x"])
     assert fit["method"].startswith("ridge")
     assert fit["x"][0] > 1.0
+
+
+def test_anchors_hold_the_eq_5_1_shares():
+    a = stats.load_anchors()
+    assert sum(a["weights"].values()) == pytest.approx(1.0)
+    assert set(a["target_first_pass"]) == set(a["weights"])

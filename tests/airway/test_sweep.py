@@ -1,16 +1,11 @@
 """The sweep engine on Dask (loopback): invariance, resume after SIGKILL, retries."""
 
-import os
-import signal
-import subprocess
-import sys
-import time
 from pathlib import Path
 
 import pytest
-import yaml
 
-from airway.sweep import load_results, load_sweep, parse_sweep, run_sweep
+from airway.sweep import load_sweep, parse_sweep, run_sweep
+from airway.sweep_check import kill_and_resume
 
 TINY = dict(name="tiny", fidelity="fast", attempts_per_cell=30, batch_size=10, seed=3,
             base={"design": "design2"},
@@ -53,26 +48,11 @@ def test_one_and_two_workers_give_the_same_table(tmp_path):
 
 
 def test_a_killed_sweep_resumes_to_the_uninterrupted_table(tmp_path):
-    spec = TINY | {"attempts_per_cell": 400, "batch_size": 20}
-    path = tmp_path / "sweep.yaml"
-    path.write_text(yaml.safe_dump(spec))
-    killed = tmp_path / "killed"
-    proc = subprocess.Popen([sys.executable, "-m", "airway.sweep", str(path), "--out",
-                             str(killed), "--workers", "1"], start_new_session=True,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 120
-    while time.time() < deadline and len(list((killed / "shards").glob("part-*"))) < 3 \
-            if (killed / "shards").exists() else time.time() < deadline:
-        time.sleep(0.05)
-    os.killpg(proc.pid, signal.SIGKILL)
-    proc.wait()
-    partial = load_results(killed)
-    assert 0 < len(partial) < 1600, "the kill must land part way"
-    sweep = load_sweep(path)
-    resumed = run_sweep(sweep, killed, workers=1, progress=False)
-    whole = run_sweep(sweep, tmp_path / "whole", workers=1, progress=False)
-    assert len(resumed) == 1600 and resumed["id"].is_unique
-    assert comparable(resumed).equals(comparable(whole))
+    check = kill_and_resume(TINY | {"attempts_per_cell": 400, "batch_size": 20}, tmp_path)
+    assert check.attempts == 1600
+    assert 0 < check.on_disk_at_kill < 1600, "the kill must land part way"
+    assert check.lost == 0 and check.duplicates == 0
+    assert check.resumed_identical and check.workers_identical
 
 
 def test_a_worker_that_dies_mid_batch_is_retried(tmp_path):

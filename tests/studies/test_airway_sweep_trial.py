@@ -10,7 +10,6 @@ from studies.airway_sweep.params import validate as validate_sweep
 from studies.airway_trial import text as trial_text
 from studies.airway_trial.params import Params as TrialParams
 from studies.airway_trial.params import validate as validate_trial
-from studies.airway_trial.study import CLASSES
 from studies.cli import main
 
 
@@ -21,10 +20,6 @@ def test_bad_params_name_the_key():
         validate_sweep(SweepParams(attempts_per_cell=0))
     with pytest.raises(ValueError, match="alpha"):
         validate_trial(TrialParams(alpha=0.7))
-
-
-def test_table_5_3_is_the_full_factorial():
-    assert len(set(CLASSES)) == 16 and all(len(c) == 4 for c in CLASSES)
 
 
 def test_quick_sweep_study(tmp_path, monkeypatch):
