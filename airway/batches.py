@@ -296,3 +296,36 @@ def stiff_cord_failure(jobs: list[AttemptJob], rows: list[dict], design: str,
     tissue = dc.replace(spec.tissue,
                         cord_stiffness_n_per_m=factor * spec.tissue.cord_stiffness_n_per_m)
     return dc.replace(job, specimen=dc.replace(spec, tissue=tissue))
+
+
+@dc.dataclass
+class Example:
+    """An attempt picked to be shown.
+
+    Attributes:
+        design: ``"design1"`` or ``"design2"``.
+        success: the outcome it stands for.
+        job: the Drake attempt, None when the batch had none to show.
+        note: how the attempt was changed to give the outcome ("" when it was not).
+    """
+
+    design: str
+    success: bool
+    job: AttemptJob | None
+    note: str = ""
+
+
+def examples(jobs: list[AttemptJob], rows: list[dict], designs=DESIGNS) -> list[Example]:
+    """One success and one failure per design (``example_job``), in that order.
+
+    A design without a failure in the batch shows ``stiff_cord_failure``'s cadaver.
+    """
+    out = []
+    for design in designs:
+        for success in (True, False):
+            job, note = example_job(jobs, rows, design, success), ""
+            if job is None and not success:
+                job = stiff_cord_failure(jobs, rows, design)
+                note = " (its cords made 50x stiffer)" if job is not None else ""
+            out.append(Example(design, success, job, note))
+    return out

@@ -177,27 +177,22 @@ class _Run(Study):
         from pydrake.geometry import Meshcat
 
         links, panels, diagram = [], [], None
-        for design in batches.DESIGNS:
-            for want in (True, False):
-                pick, note = batches.example_job(self.jobs, self.rows, design, want), ""
-                if pick is None and not want:
-                    pick = batches.stiff_cord_failure(self.jobs, self.rows, design)
-                    note = " (its cords made 50x stiffer)"
-                if pick is None:
-                    links.append(f"{design}: no {'success' if want else 'failure'} to show")
-                    continue
-                stages = []
-                meshcat = Meshcat() if self.p.record else None
-                mode = batches.run_job(pick, meshcat=meshcat, stages=stages)["failure_mode"]
-                tag = f"{design}_{'success' if want else 'failure'}"
-                if meshcat is not None:
-                    (self.out_dir / f"{tag}.html").write_text(meshcat.StaticHtml())
-                    links.append(f"{design}, {mode} on {pick.specimen.name}{note}: "
-                                 f"[{tag}.html]({tag}.html)")
-                if stages:
-                    panels.append((stages[-1], f"{design}: {mode} ({pick.specimen.name})"))
-                if stages and design == "design1" and want and diagram is None:
-                    diagram = write_diagram(stages[-1].diagram, self.out_dir, "diagram")
+        for ex in batches.examples(self.jobs, self.rows):
+            tag = f"{ex.design}_{'success' if ex.success else 'failure'}"
+            if ex.job is None:
+                links.append(f"{ex.design}: no {'success' if ex.success else 'failure'} to show")
+                continue
+            stages = []
+            meshcat = Meshcat() if self.p.record else None
+            mode = batches.run_job(ex.job, meshcat=meshcat, stages=stages)["failure_mode"]
+            name = ex.job.specimen.name
+            if meshcat is not None:
+                (self.out_dir / f"{tag}.html").write_text(meshcat.StaticHtml())
+                links.append(f"{ex.design}, {mode} on {name}{ex.note}: [{tag}.html]({tag}.html)")
+            if stages:
+                panels.append((stages[-1], f"{ex.design}: {mode} ({name})"))
+            if stages and ex.design == "design1" and ex.success and diagram is None:
+                diagram = write_diagram(stages[-1].diagram, self.out_dir, "diagram")
         if panels:
             self.figures.append(figures.attempts_figure(self.out_dir, panels))
         text = "\n".join(f"- {line}" for line in links)

@@ -118,3 +118,16 @@ def test_examples_prefer_cadavers_and_skip_rigid_failures(devices):
     assert stiff.specimen.tissue.cord_stiffness_n_per_m == pytest.approx(
         50 * jobs[1].specimen.tissue.cord_stiffness_n_per_m)
     assert batches.stiff_cord_failure(jobs[:3], rows, "design2") is None
+
+
+def test_examples_show_a_success_and_a_failure_per_design(devices):
+    jobs = batches.mannequin_jobs(load_mannequins(), devices, STEADY, condition("clean"), 1, 0)
+    rows = [row(True, "success", design="design1", group="mannequin"),
+            row(True, "success", design="design1", group="cadaver")]
+    shown = batches.examples(jobs[:2], rows)
+    assert [(e.design, e.success) for e in shown] == [
+        ("design1", True), ("design1", False), ("design2", True), ("design2", False)]
+    assert shown[0].job is jobs[1] and shown[0].note == ""
+    assert shown[1].job.specimen.tissue.cord_stiffness_n_per_m > \
+        jobs[1].specimen.tissue.cord_stiffness_n_per_m and "stiffer" in shown[1].note
+    assert shown[2].job is None and shown[3].job is None and shown[3].note == ""
