@@ -144,3 +144,25 @@ def setting_rate(table) -> SettingRate:
     ok = table[table["success"]]
     return SettingRate(k, n, stats.wilson(k, n), ok["time_to_intubate_s"].to_numpy(),
                        ok["bmi"].to_numpy())
+
+
+@dc.dataclass
+class TimeRisk:
+    """How often successes take too long, pooled over settings.
+
+    Attributes:
+        times_s: time to intubate of every success (s).
+        over_limit: share of successes slower than the fixed limit.
+        over_safe_apnoea: share slower than the patient's BMI-dependent safe apnoea time.
+    """
+
+    times_s: np.ndarray
+    over_limit: float
+    over_safe_apnoea: float
+
+
+def time_risk(rates: list[SettingRate], limit_s: float) -> TimeRisk:
+    """The ``TimeRisk`` of the successes of ``rates`` against ``limit_s`` (s) and safe apnoea."""
+    t = np.concatenate([r.times_s for r in rates])
+    bmi = np.concatenate([r.bmi for r in rates])
+    return TimeRisk(t, stats.exceedance(t, limit_s), stats.exceedance(t, stats.safe_apnoea_s(bmi)))

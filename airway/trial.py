@@ -200,6 +200,39 @@ def replicate(trial: HeadToHeadTrial, seed: int, key: tuple, replicates: int, al
                                 copies), alpha) for r in bar]
 
 
+@dc.dataclass
+class PowerSummary:
+    """Replicated trials pooled.
+
+    Attributes:
+        power: share of trials that show the device better.
+        device_fps: mean device first-pass success.
+        trad_fps: mean traditional first-pass success.
+        gap_device_pp: mean expert minus novice first-pass success, device (percentage points).
+        gap_trad_pp: the same, traditional (percentage points).
+        replicates: trials pooled.
+    """
+
+    power: float
+    device_fps: float
+    trad_fps: float
+    gap_device_pp: float
+    gap_trad_pp: float
+    replicates: int
+
+
+def pool(runs: list[TrialSummary]) -> PowerSummary:
+    """The ``PowerSummary`` of replicated trials (at least one)."""
+    if not runs:
+        raise ValueError("runs must hold at least one trial, got none")
+    return PowerSummary(power=float(np.mean([r.shows_value for r in runs])),
+                        device_fps=float(np.mean([r.device_fps for r in runs])),
+                        trad_fps=float(np.mean([r.trad_fps for r in runs])),
+                        gap_device_pp=float(100 * np.mean([r.gap_device for r in runs])),
+                        gap_trad_pp=float(100 * np.mean([r.gap_trad for r in runs])),
+                        replicates=len(runs))
+
+
 def power_curve(trial: HeadToHeadTrial, seed: int, scale_factors, replicates: int,
                 alpha: float) -> np.ndarray:
     """Power of the paired test against trial size.

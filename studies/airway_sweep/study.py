@@ -5,8 +5,6 @@ import os
 import tempfile
 from pathlib import Path
 
-import numpy as np
-
 from airway import analysis, stats
 from airway.sweep_check import kill_and_resume, worker_speedup
 from studies.airway_sweep import figures
@@ -110,11 +108,10 @@ class _Run(Study):
         self.metric("device_weighted_fps", stats.weighted_fps(a["weights"], fps), "",
                     "design 2, population-weighted first-pass success (eq. 5.1's shares)",
                     f"by setting {', '.join(f'{k} {v:.3f}' for k, v in fps.items())}")
-        t = np.concatenate([r.times_s for r in rates.values()])
-        b = np.concatenate([r.bmi for r in rates.values()])
-        self.metric("p_time_over_180s", stats.exceedance(t, SLOW_S), "",
-                    f"successes slower than {SLOW_S:g} s", f"{t.size} successes over the settings")
-        self.metric("p_time_over_safe_apnoea", stats.exceedance(t, stats.safe_apnoea_s(b)), "",
+        risk = analysis.time_risk(list(rates.values()), SLOW_S)
+        self.metric("p_time_over_180s", risk.over_limit, "", f"successes slower than {SLOW_S:g} s",
+                    f"{risk.times_s.size} successes over the settings")
+        self.metric("p_time_over_safe_apnoea", risk.over_safe_apnoea, "",
                     "successes slower than the BMI-dependent safe apnoea time",
                     "Berthoud 1991: 595 s (BMI 25) to 196 s (BMI 45)")
         lines = ["| setting | stands for | device FPS (Wilson 95 %) | eq. 5.1 rate |",
@@ -123,7 +120,7 @@ class _Run(Study):
             f"- {k}: {v['value']:.3f} ({v['source']})" for k, v in a["traditional"].items()]
         self.sections.append(("Settings: the device against eq. 5.1 and traditional "
                               "intubation", "\n".join(lines)))
-        self.figures.append(figures.times_figure(self.out_dir, t, SLOW_S))
+        self.figures.append(figures.times_figure(self.out_dir, risk.times_s, SLOW_S))
 
     # ----------------------------------------------------------- engine checks
     def engine(self):

@@ -17,6 +17,7 @@ from airway.trial import (
     HeadToHeadTrial,
     arm_tallies,
     attempts_for_power,
+    pool,
     power_curve,
     replicate,
     summarize,
@@ -66,20 +67,16 @@ class _Run(Study):
     def power(self):
         p = self.p
         runs = replicate(self.trial, self.seed, (1,), p.replicates, p.alpha, progress=True)
-        self.metric("trial_power_32v32", float(np.mean([r.shows_value for r in runs])), "",
+        pooled = pool(runs)
+        self.metric("trial_power_32v32", pooled.power, "",
                     "power of the 32 + 32 trial to show the device better (McNemar, paired)",
                     f"{p.replicates} emulated trials, alpha {p.alpha}")
-        gap_t = [r.gap_trad * 100 for r in runs]
-        gap_d = [r.gap_device * 100 for r in runs]
-        self.metric("provider_gap_traditional_pp", float(100 * np.mean([r.gap_trad for r in runs])),
-                    "pp",
+        self.metric("provider_gap_traditional_pp", pooled.gap_trad_pp, "pp",
                     "anesthesiologist minus paramedic first-pass success, traditional", "")
-        self.metric("provider_gap_device_pp", float(100 * np.mean([r.gap_device for r in runs])),
-                    "pp",
+        self.metric("provider_gap_device_pp", pooled.gap_device_pp, "pp",
                     "anesthesiologist minus paramedic first-pass success, device",
                     "the expected value proposition: a gap that closes")
-        dev = np.mean([r.device_fps for r in runs])
-        trad = np.mean([r.trad_fps for r in runs])
+        dev, trad = pooled.device_fps, pooled.trad_fps
         self.metric("trial_power_independent_32v32",
                     stats.power_two_proportions(dev, trad, ATTEMPTS_PER_ARM, p.alpha), "",
                     "the same, for independent proportions at the mean rates (statsmodels)",
@@ -90,7 +87,9 @@ class _Run(Study):
                     f"sizes {curve[:, 0].astype(int).tolist()}, power "
                     f"{np.round(curve[:, 1], 2).tolist()}; independent-proportions "
                     f"formula: {stats.n_for_power(dev, trad, 0.8, p.alpha):.0f}")
-        self.figures.append(figures.trial_figure(self.out_dir, curve, gap_t, gap_d))
+        self.figures.append(figures.trial_figure(self.out_dir, curve,
+                                                 [r.gap_trad * 100 for r in runs],
+                                                 [r.gap_device * 100 for r in runs]))
 
 
 def _differences(state: _Run) -> str:

@@ -57,3 +57,13 @@ def test_a_named_sweep_is_read_back_from_its_folder(tmp_path):
     assert folder.name.startswith("tiny-")
     again = analysis.run_named_sweep(*args, workers=1)
     assert again.table.drop(columns="wall_s").equals(first.table.drop(columns="wall_s"))
+
+
+def test_time_risk_pools_the_settings():
+    fast = analysis.SettingRate(2, 2, (0.3, 1.0), np.array([60.0, 200.0]), np.array([25.0, 45.0]))
+    slow = analysis.SettingRate(1, 3, (0.0, 0.8), np.array([600.0]), np.array([25.0]))
+    risk = analysis.time_risk([fast, slow], 180.0)
+    assert risk.times_s.tolist() == [60.0, 200.0, 600.0]
+    assert risk.over_limit == pytest.approx(2 / 3)
+    # 200 s is past the 196 s safe apnoea at BMI 45, 600 s past the 595 s at BMI 25
+    assert risk.over_safe_apnoea == pytest.approx(2 / 3)

@@ -9,6 +9,7 @@ from airway.trial import (
     HeadToHeadTrial,
     arm_tallies,
     attempts_for_power,
+    pool,
     replicate,
     summarize,
 )
@@ -86,3 +87,17 @@ def test_attempts_for_power_is_the_first_size_above():
     curve = np.array([[32, 0.2], [64, 0.85], [96, 0.7], [128, 0.9]])
     assert attempts_for_power(curve, 0.8) == 64
     assert np.isnan(attempts_for_power(curve, 0.95))
+
+
+def test_pooled_replicates():
+    runs = [summarize([pair("expert", True, True)] * 10 + [pair("novice", True, False)] * 10,
+                      0.05),
+            summarize([pair("expert", False, True)] * 10 + [pair("novice", True, True)] * 10,
+                      0.05)]
+    pooled = pool(runs)
+    assert pooled.power == 0.5 and pooled.replicates == 2
+    assert pooled.device_fps == pytest.approx(0.75) and pooled.trad_fps == pytest.approx(0.75)
+    assert pooled.gap_trad_pp == pytest.approx(50.0)
+    assert pooled.gap_device_pp == pytest.approx(-50.0)
+    with pytest.raises(ValueError, match="at least one trial"):
+        pool([])
