@@ -64,9 +64,12 @@ def run_job(job: AttemptJob, **drake_options) -> dict:
 
     Args:
         job: the attempt.
-        **drake_options: passed to ``run_attempt`` (``meshcat``, ``stages``) for
-            Drake jobs only.
+        **drake_options: passed to ``run_attempt`` (``meshcat``, ``stages``); Drake
+            jobs only.
     """
+    if drake_options and job.fidelity != "drake":
+        raise ValueError(f"drake_options {sorted(drake_options)} need a drake job, got "
+                         f"fidelity {job.fidelity!r}")
     if job.fidelity == "drake":
         outcome = run_attempt(job.specimen, job.device, job.provider, job.condition, job.seed,
                               **drake_options)

@@ -25,6 +25,17 @@ from plants.common.validation import require_positive
 TIMING_COLUMNS = ["wall_s"]
 
 
+def resume_spec(attempts: int, seed: int, batch_size: int = 20) -> dict:
+    """The surrogate sweep of the kill-and-resume check, as plain data.
+
+    Design 2 over provider x condition (four cells), ``attempts // 4`` attempts
+    per cell, in batches of ``batch_size`` so that a kill lands between shards.
+    """
+    return dict(name="resume_check", fidelity="fast", attempts_per_cell=attempts // 4,
+                batch_size=batch_size, seed=seed, base={"design": "design2"},
+                factors={"provider": ["expert", "novice"], "condition": ["clean", "soiled"]})
+
+
 @dc.dataclass
 class ResumeCheck:
     """What a kill and a resume did to a sweep.

@@ -6,7 +6,7 @@ import tempfile
 from pathlib import Path
 
 from airway import analysis, stats
-from airway.sweep_check import kill_and_resume, worker_speedup
+from airway.sweep_check import kill_and_resume, resume_spec, worker_speedup
 from studies.airway_sweep import figures
 from studies.airway_sweep.params import Params, validate
 from studies.airway_sweep.text import differences
@@ -125,13 +125,10 @@ class _Run(Study):
     # ----------------------------------------------------------- engine checks
     def engine(self):
         p = self.p
-        spec = dict(name="resume_check", fidelity="fast", attempts_per_cell=p.resume_attempts // 4,
-                    batch_size=20, seed=self.seed, base={"design": "design2"},
-                    factors={"provider": ["expert", "novice"], "condition": ["clean", "soiled"]})
         # Scratch sweeps: a temporary folder, not the study's output (a folder there
         # could not replace the previous run's on publishing).
         with tempfile.TemporaryDirectory(prefix="airway-engine-") as work:
-            check = kill_and_resume(spec, Path(work))
+            check = kill_and_resume(resume_spec(p.resume_attempts, self.seed), Path(work))
             timings = worker_speedup(p.speedup_attempts, self.seed, Path(work), best_time)
         self.metric("resume_lost_attempts", check.lost, "",
                     "attempts lost by a SIGKILL part way and a resume",

@@ -38,6 +38,8 @@ def test_a_fast_job_is_the_surrogate_with_its_labels(devices):
     assert r["specimen"] == "trucorp_normal" and r["group"] == "mannequin"
     assert r["failure_mode"] == direct.failure_mode
     assert r["time_to_intubate_s"] == direct.time_to_intubate_s
+    with pytest.raises(ValueError, match="need a drake job"):
+        batches.run_job(fast, stages=[])
 
 
 def test_window_jobs_offset_the_size_from_the_itg(devices):

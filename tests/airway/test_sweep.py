@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 
 from airway.sweep import load_sweep, parse_sweep, run_sweep
-from airway.sweep_check import kill_and_resume
+from airway.sweep_check import kill_and_resume, resume_spec
 
 TINY = dict(name="tiny", fidelity="fast", attempts_per_cell=30, batch_size=10, seed=3,
             base={"design": "design2"},
@@ -48,7 +48,7 @@ def test_one_and_two_workers_give_the_same_table(tmp_path):
 
 
 def test_a_killed_sweep_resumes_to_the_uninterrupted_table(tmp_path):
-    check = kill_and_resume(TINY | {"attempts_per_cell": 400, "batch_size": 20}, tmp_path)
+    check = kill_and_resume(resume_spec(1600, seed=3), tmp_path)
     assert check.attempts == 1600
     assert 0 < check.on_disk_at_kill < 1600, "the kill must land part way"
     assert check.lost == 0 and check.duplicates == 0
