@@ -89,12 +89,19 @@ def test_membrane_stiffness_recovered_from_exact_data(axial, shear):
 @given(axial=st.floats(1e4, 5e4), shear=st.floats(200.0, 1500.0), seed=st.integers(0, 2**32 - 1))
 def test_membrane_fit_recovers_the_curve_from_noisy_data(axial, shear, seed):
     # With five lengths the two stiffnesses trade off (G t is known to about 5 % per
-    # 1 % noise, see ``relative_std``), but the fitted curve is recovered within 3 %.
+    # 1 % noise, see ``relative_std``), but the fitted curve is recovered. The fit
+    # minimises the relative residuals r = P / measured - 1 and the true curve is one
+    # candidate, so |r_fit| <= |r_true|; by the triangle inequality every point of the
+    # fitted curve then lies within 2 |r_true| of the true one (relative to the data).
+    # A fixed tolerance instead fails on the odd 3-sigma draw of the noise.
     rng = np.random.default_rng(seed)
     p = critical_pressure(0.012, LENGTHS, axial, shear)
     noisy = p * (1 + 0.01 * rng.standard_normal(p.shape))
     fit = fit_membrane_stiffness(0.012, LENGTHS, noisy)
-    np.testing.assert_allclose(fit.predicted, p, rtol=0.03)
+    r_true = np.linalg.norm(p / noisy - 1)
+    r_fit = np.linalg.norm(fit.predicted / noisy - 1)
+    assert r_fit <= r_true * (1 + 1e-9)
+    assert np.all(np.abs(fit.predicted - p) / noisy <= 2 * r_true + 1e-12)
     assert fit.relative_std[1] > fit.relative_std[0]
 
 
