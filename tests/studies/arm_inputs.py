@@ -1,21 +1,10 @@
 """Inputs shared by the arm studies' tests: a small third arm and a bad-input runner."""
 
 from studies.cli import main
+from tests.arm_files import small_arm
 
-# A small third arm (four segments, one antagonistic pair) in its own arms file.
-THIRD_ARM = """\
-robot3:
-  name: robot3
-  length_cm: 30.0
-  segment_count: 4
-  body_diameter_cm: 3.0
-  body_mass_g: 30.0
-  muscles:
-    - {angle_deg: 0.0, diameter_cm: 1.5}
-    - {angle_deg: 180.0, diameter_cm: 1.5}
-  antagonist_pairs: [[0, 1]]
-  muscle_force_factor: 0.3
-"""
+# The third arm of the arm studies' tests, in its own arms file.
+THIRD_ARM = small_arm("robot3")
 
 
 def bad_input(study, tmp_path, capsys, params_text, arms_text=None):

@@ -11,21 +11,9 @@ from plants.arm.params import (
     load_arms,
     short_name,
 )
+from tests.arm_files import small_arm
 
-# A small, quick arm: four segments, one antagonistic pair.
-SMALL_ARM = """\
-small:
-  name: small
-  length_cm: 30.0
-  segment_count: 4
-  body_diameter_cm: 3.0
-  body_mass_g: 30.0
-  muscles:
-    - {angle_deg: 0.0, diameter_cm: 1.5}
-    - {angle_deg: 180.0, diameter_cm: 1.5}
-  antagonist_pairs: [[0, 1]]
-  muscle_force_factor: 0.3
-"""
+SMALL_ARM = small_arm("small")
 
 
 @pytest.fixture
