@@ -12,7 +12,6 @@ the step taken, dimensionless) and App. A (percent of the arm length).
 
 import dataclasses as dc
 import sys
-import time
 import warnings
 
 import numpy as np
@@ -264,15 +263,3 @@ def relative_difference(A, B, model: KoopmanModel) -> float:
     """max(|A - A_m| / |A_m|, |B - B_m| / |B_m|) in Frobenius norms, against ``model``."""
     return float(max(np.linalg.norm(A - model.A) / np.linalg.norm(model.A),
                      np.linalg.norm(B - model.B) / np.linalg.norm(model.B)))
-
-
-def best_time(fn, repeats: int = 3):
-    """(shortest wall time in s of ``repeats`` calls of ``fn()``, the last result)."""
-    if repeats < 1:
-        raise ValueError(f"repeats must be >= 1, got {repeats}")
-    best = np.inf
-    for _ in range(repeats):
-        start = time.perf_counter()
-        result = fn()
-        best = min(best, time.perf_counter() - start)
-    return best, result

@@ -23,7 +23,6 @@ from controllers.koopman import (
     split_samples,
 )
 from controllers.koopman.evaluation import (
-    best_time,
     budget_sweep,
     check_reduced_model,
     first_within,
@@ -52,6 +51,7 @@ from studies.arm_koopman.figures import (
 from studies.arm_koopman.params import Params, validate
 from studies.arm_koopman.text import differences
 from studies.framework import Study, register
+from studies.timing import best_time
 
 NAME = "arm-koopman"
 
@@ -317,10 +317,12 @@ class _Run(Study):
                         "steps after the training minutes")
         samples = min(18000, self.r1_samples)
         data = split_samples(self.r1_train, samples)
-        fit_s = best_time(lambda: fit_quietly(data, obs, self.dt))[0]
+        fit_s = best_time(lambda: fit_quietly(data, obs, self.dt), repeats=3)
         self.metric("fit_time_s", fit_s, "s", f"HDMDc fit, {samples} samples, {obs.label()}",
                     "lifting and the SVD solve, best of 3")
-        pipe_s, model = best_time(lambda: model_pipeline(data, obs, self.dt))
+        models = []
+        pipe_s = best_time(lambda: models.append(model_pipeline(data, obs, self.dt)), repeats=3)
+        model = models[-1]
         self.metric("pipeline_time_s", pipe_s, "s",
                     "lift, fit, spectrum, static operator and LQR gain",
                     "Drake DiscreteTimeLinearQuadraticRegulator, Q = I, R = 3 I; best of 3")

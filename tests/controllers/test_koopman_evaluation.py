@@ -13,7 +13,6 @@ from controllers.koopman import (
     spectrum,
 )
 from controllers.koopman.evaluation import (
-    best_time,
     budget_sweep,
     check_reduced_model,
     first_within,
@@ -171,11 +170,3 @@ def test_fit_quietly_silences_only_the_rank_warning():
         warnings.simplefilter("error")
         model = fit_quietly([Episode(x, u)], Observables(0, 1), 0.1)
     assert model.info.rank < model.info.unknowns
-
-
-def test_best_time():
-    calls = []
-    seconds, result = best_time(lambda: calls.append(1) or len(calls), repeats=3)
-    assert result == 3 and seconds >= 0.0
-    with pytest.raises(ValueError, match="repeats"):
-        best_time(lambda: None, repeats=0)
