@@ -44,6 +44,7 @@ class Params:
     heatmap_orientations: int = 450
     vine_segments: list[int] = dc.field(default_factory=lambda: [30, 100])
     vine_sim_s: float = 1.0
+    vine_grow_kpa: float = 4.0
     arm_training_s: float = 30.0
     koopman_samples: int = 18000
     koopman_states: int = 45
@@ -65,6 +66,8 @@ def validate(params: Params) -> None:
         raise ValueError(f"arm_training_s must be > 0, got {params.arm_training_s}")
     if not params.vine_sim_s > 0:
         raise ValueError(f"vine_sim_s must be > 0, got {params.vine_sim_s}")
+    if not params.vine_grow_kpa > 0:
+        raise ValueError(f"vine_grow_kpa must be > 0, got {params.vine_grow_kpa}")
 
 
 def bench_entry(name: str):
@@ -148,10 +151,6 @@ def _orientation_heatmap(params: Params, quick: bool) -> dict[str, Metric]:
     }
 
 
-# The growth pressure of the vine plant's timing run, as in vine-sim's speed test.
-VINE_GROW_KPA = 4.0
-
-
 @bench_entry("vine_plant")
 def _vine_plant(params: Params, quick: bool) -> dict[str, Metric]:
     from plants.vine.body import load_calibrated_tail
@@ -163,7 +162,7 @@ def _vine_plant(params: Params, quick: bool) -> dict[str, Metric]:
     duration = params.vine_sim_s
     out = {}
     for count in params.vine_segments:
-        rtf = real_time_factor(robot, count, PegCourse(), VINE_GROW_KPA, duration)
+        rtf = real_time_factor(robot, count, PegCourse(), params.vine_grow_kpa, duration)
         out[f"vine_rtf_{count}_segments"] = Metric(
             rtf, "x real time", f"Drake vine plant, {count} segments, three pegs",
             f"{duration:g} s simulated, {robot.time_step_ms:g} ms SAP steps; the prototype in "
