@@ -359,7 +359,9 @@ class ThrowSummary:
         trials: throws in the batch.
         success_rate: share landed in the bin (NaN for an empty batch).
         failures: the distinct reasons of the misses, sorted.
-        landing_errors_m: each throw's last finite miss (m).
+        landing_errors_m: each throw's last miss (m), one per throw; inf for a throw
+            that never came down to the rim or made no plan, so a median over
+            them counts those as the worst misses rather than dropping them.
         plan_s: wall time of every plan made (s).
         iterations: corrections of each successful throw.
         statuses: IPOPT's return statuses over all plans, sorted.
@@ -373,18 +375,28 @@ class ThrowSummary:
     iterations: list[int]
     statuses: list[str]
 
+    @property
+    def never_landed(self) -> int:
+        """Throws whose ball never came down to the rim (or that made no plan)."""
+        return int(np.count_nonzero(~np.isfinite(self.landing_errors_m)))
+
+    @property
+    def median_landing_error_m(self) -> float:
+        """Median miss over all throws (m): inf when more than half never landed,
+        NaN for an empty batch."""
+        return float(np.median(self.landing_errors_m)) if self.landing_errors_m else np.nan
+
 
 def summarize_throws(results: list[ThrowResult]) -> ThrowSummary:
     """Success rate, misses, planning times and corrections of ``results``."""
     errors, plan_s, statuses = [], [], set()
     for r in results:
-        if r.attempts:
-            errors.append(r.attempts[-1].error)
-            plan_s += [a.plan_s for a in r.attempts]
-            statuses |= {a.status for a in r.attempts}
+        errors.append(r.attempts[-1].error if r.attempts else np.inf)
+        plan_s += [a.plan_s for a in r.attempts]
+        statuses |= {a.status for a in r.attempts}
     return ThrowSummary(len(results), float(np.mean([r.success for r in results])),
                         sorted({r.reason for r in results if not r.success}),
-                        [e for e in errors if np.isfinite(e)], plan_s,
+                        [float(e) if np.isfinite(e) else np.inf for e in errors], plan_s,
                         [r.iterations for r in results if r.success], sorted(statuses))
 
 

@@ -104,10 +104,13 @@ class _Run(Study):
                         f"radius {100 * p.bin_radius_m:g} cm, rim at z = {p.bin_height_m:g} m"
                         + (f"; failures: {'; '.join(s.failures)}" if s.failures else ""))
         s = summarize_throws(results)
-        self.metric("throw_landing_error_mm_median", 1000 * float(np.median(s.landing_errors_m))
-                    if s.landing_errors_m else None, "mm",
+        median = s.median_landing_error_m
+        self.metric("throw_landing_error_mm_median",
+                    1000 * median if np.isfinite(median) else None, "mm",
                     "median landing error after the last correction",
-                    "distance from the bin's centre at its rim height")
+                    "distance from the bin's centre at its rim height, over all "
+                    f"{s.trials} throws; {s.never_landed} never came down to the rim (counted "
+                    "as the worst misses)")
         self.metric("throw_optimization_s", float(np.median(s.plan_s)) if s.plan_s else None,
                     "s", "median time of one throw plan (all release steps tried)",
                     f"CasADi Opti with IPOPT, {p.horizon_steps} steps; statuses: "

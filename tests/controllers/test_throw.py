@@ -66,7 +66,10 @@ def test_throw_summary_and_the_bins_rim():
     ]
     s = summarize_throws(results)
     assert (s.trials, s.success_rate) == (3, pytest.approx(1 / 3))
-    assert s.landing_errors_m == [0.02] and s.plan_s == [0.5, 0.7, 0.4]
+    assert s.landing_errors_m == [0.02, np.inf, np.inf] and s.plan_s == [0.5, 0.7, 0.4]
+    # Two of three never landed: the median counts them as the worst misses.
+    assert s.never_landed == 2 and s.median_landing_error_m == np.inf
+    assert summarize_throws(results[:1] * 3 + results[1:]).median_landing_error_m == 0.02
     assert s.iterations == [1]
     assert s.statuses == ["Infeasible_Problem_Detected", "Solve_Succeeded"]
     assert s.failures == ["no plan", "the ball never came down to the bin's rim"]
