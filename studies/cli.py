@@ -132,6 +132,7 @@ def run_all(argv=None) -> int:
             study.validate(params)
             results.append(execute(study, params, quick=args.quick, seed=args.seed,
                                    out_dir=args.out / name))
+            print(f"{name}: done in {results[-1].elapsed_s / 60:.1f} min", file=sys.stderr)
             folders.append(name)
         except ValueError as err:
             failed.append(name)

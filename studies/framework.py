@@ -31,6 +31,7 @@ from __future__ import annotations
 import dataclasses as dc
 import importlib
 import sys
+import time
 from pathlib import Path
 from typing import Callable, ClassVar, Optional
 
@@ -123,6 +124,7 @@ class Study:
     @classmethod
     def compute(cls, params, *, quick: bool, seed: int, out_dir: Path) -> StudyResult:
         """Runs every part with ``params`` (shrunk once under ``quick``) into ``out_dir``."""
+        start = time.perf_counter()
         used = cls.shrink(params) if quick else params
         study = cls(used, quick, seed, out_dir)
         for part in tqdm(study.parts(), desc=cls.NAME, file=sys.stderr, leave=False,
@@ -135,7 +137,8 @@ class Study:
             study.sections.append((cls.DIFFERENCES_HEADING, text))
         return StudyResult(study=cls.NAME, title=cls.TITLE, quick=quick, seed=seed,
                            params=dc.asdict(used), metrics=study.metrics,
-                           figures=study.figures, sections=study.sections)
+                           figures=study.figures, sections=study.sections,
+                           elapsed_s=time.perf_counter() - start)
 
 
 def register(name: str):

@@ -79,6 +79,8 @@ class StudyResult:
     metrics: dict[str, Metric]
     figures: list[Figure] = dc.field(default_factory=list)
     sections: list[tuple[str, str]] = dc.field(default_factory=list)
+    # Wall time of the run (s), cached data included; None when not measured.
+    elapsed_s: float | None = None
 
 
 def load_dissertation_numbers(study: str) -> dict[str, dict]:
@@ -128,6 +130,7 @@ def summary_dict(result: StudyResult) -> dict:
         "study": result.study,
         "quick": result.quick,
         "seed": result.seed,
+        "elapsed_s": None if result.elapsed_s is None else round(result.elapsed_s, 1),
         "params": _plain(result.params),
         "metrics": {
             key: {
@@ -280,12 +283,13 @@ def _anchor(result: StudyResult) -> str:
 
 def summary_table(results: list[StudyResult], study_dirs: list[str]) -> str:
     """Markdown table: one row per study, its status counts and links."""
-    header = ["study", *STATUS_COLUMNS, "links"]
+    header = ["study", *STATUS_COLUMNS, "wall time", "links"]
     lines = ["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
     for result, folder in zip(results, study_dirs):
         counts = status_counts(result)
         links = f"[report.md]({folder}/report.md), [section](#{_anchor(result)})"
-        cells = [f"`{result.study}`", *(str(counts[c]) for c in STATUS_COLUMNS), links]
+        wall = "" if result.elapsed_s is None else f"{result.elapsed_s / 60:.1f} min"
+        cells = [f"`{result.study}`", *(str(counts[c]) for c in STATUS_COLUMNS), wall, links]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 

@@ -153,14 +153,16 @@ def test_index_opens_with_one_summary_table():
     from studies.report import summary_table
 
     other = StudyResult(study="other", title="Other", quick=True, seed=0, params={},
-                        metrics={"x": Metric(1.0, paper=1.0, status="calibrated")})
+                        metrics={"x": Metric(1.0, paper=1.0, status="calibrated")},
+                        elapsed_s=150.0)
     table = summary_table([status_result(), other], ["demo", "other"])
     lines = table.splitlines()
     assert lines[0] == ("| study | reproduced | calibrated | by construction | target | differs "
-                        "| not reproducible | no number in the text | links |")
-    assert lines[2] == ("| `demo` | 1 | 1 | 1 | 1 | 1 | 1 | 1 | [report.md](demo/report.md), "
+                        "| not reproducible | no number in the text | wall time | links |")
+    assert lines[2] == ("| `demo` | 1 | 1 | 1 | 1 | 1 | 1 | 1 |  | [report.md](demo/report.md), "
                         "[section](#study-demo) |")
     assert lines[3].startswith("| `other` | 0 | 1 | 0 |")
+    assert "| 2.5 min |" in lines[3]
     index = index_markdown([status_result(), other], ["demo", "other"])
     assert index.index(table) < index.index("## Demo")
     assert index.count("| study | reproduced |") == 1
