@@ -25,6 +25,8 @@ def finite(value) -> bool:
 
 def _fmt(value, spec: str) -> str:
     """``{{ x | fmt(".3g") }}``: Python's format mini-language."""
+    if isinstance(value, jinja2.Undefined):
+        value._fail_with_undefined_error()  # names the missing value
     return format(value, spec)
 
 
