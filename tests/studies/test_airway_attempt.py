@@ -69,3 +69,15 @@ def test_differences_state_the_measured_numbers():
     text = differences(BASE, Params())
     assert "+/-0.75 cm of its size's ITG" in text and "+/-0.9 cm" not in text
     assert "our rate is 0.00" in text and "our 1.00" in text
+
+
+def test_differences_render_without_metrics():
+    from studies.airway_attempt.text import differences
+
+    text = differences({}, Params())
+    for sentence in ("No offset of the sweep intubated", "This run has no mannequin rate.",
+                     "our rate is nan, not measured in this run.", "is not measured against",
+                     "This run had no mannequin success to count.",
+                     "design 2 had no cadaver success to time.", "- **Chain hand-over.**"):
+        assert sentence in text, sentence
+    assert len(text.splitlines()) == 8

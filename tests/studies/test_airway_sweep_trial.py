@@ -79,3 +79,23 @@ def test_differences_follow_the_metrics(study, key, value, before, after):
     contradicting = study.differences(dict(values, **{key: value}), params)
     assert before in ours and before not in contradicting
     assert after in contradicting and after not in ours
+
+
+def test_sweep_differences_render_without_metrics():
+    text = sweep_text.differences({}, SweepParams())
+    for sentence in ("This run has no weighted rate to set against the target.",
+                     "from nan clean to nan soiled: no loss",
+                     "(male, age, BMI) are not built in.\n",
+                     "by the machine's cores; it was not measured in this run."):
+        assert sentence in text, sentence
+    assert "Near 1" not in text and "Away from 1" not in text
+    assert len(text.splitlines()) == 5
+
+
+def test_trial_differences_render_without_metrics():
+    text = trial_text.differences({}, TrialParams())
+    for sentence in ("gives nan% against nan%: traditional tools ahead", "short of 80%.",
+                     "None of the sizes tried (up to 256 attempts per arm) reaches 80%.",
+                     "the gap does not narrow in this emulation."):
+        assert sentence in text, sentence
+    assert len(text.splitlines()) == 5

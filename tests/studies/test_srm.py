@@ -87,3 +87,15 @@ def test_differences_follow_the_numbers(quick_run, change, before, after):
     assert before in text and after not in text
     changed = differences({**_srm_values(quick_run), **change}, params)
     assert after in changed and before not in changed
+
+
+def test_differences_render_the_rare_branches(quick_run):
+    from studies.srm.text import differences
+
+    params = SrmParams()
+    params.tail.capstan_mu += 0.1
+    text = differences({**_srm_values(quick_run), "spool_length_m_42mm": 1.8,
+                        "spool_diameter_mm_for_2p4m": 48.0}, params)
+    for sentence in ("holds 1.80 m, in line with", "a shortfall of about 25 % in length",
+                     "these are the tail set in the parameters."):
+        assert sentence in text, sentence

@@ -155,3 +155,28 @@ def test_differences_need_the_derived_numbers():
     del values["scale_rows"]
     with pytest.raises(ValueError, match="scale_rows"):
         differences(values, VineEnvironmentParams())
+
+
+def test_differences_render_the_rare_branches():
+    from studies.vine_environment.text import differences
+
+    params = VineEnvironmentParams()
+    params.wrap_test.diameter_cm = 1.2
+    rows = _text_values()["scale_rows"]
+    text = differences({
+        **_text_values(), "wrap_scan_mu": [0.5, 0.6, 0.7], "axial_pcr_mape_measured": 9.0,
+        "scale_lowest_pressure_diameter_cm": None, "scale_4p86_bursts_at_first_buckle": None,
+        "scale_rows": [dict(r, completes=False) for r in rows],
+    }, params)
+    for sentence in ("The parameter file sets it to 1.20 cm", "No diameter in the scan reproduces",
+                     "fits only the measured row to 9.0 % MAPE",
+                     "(bursts); 2.4 cm: peak 26.0 kPa", "Here no robot completes; the text"):
+        assert sentence in text, sentence
+    assert "The burst strength is chosen" not in text
+    # The 1.62 and 2.4 cm robots at the peak ratio that equal burst fractions need.
+    level = [dict(rows[0], peak=24e3), dict(rows[1], peak=24e3 * 1.62 / 2.4), rows[2]]
+    text = differences({**_text_values(), "scale_rows": level}, params)
+    assert "need a peak ratio of 1.48, while our models give 1.48." in text
+    assert "would close it" not in text
+    low = [rows[0], dict(rows[1], peak=10e3), rows[2]]
+    assert "with a lower yield than" in differences({**_text_values(), "scale_rows": low}, params)

@@ -96,6 +96,19 @@ def test_differences_follow_the_numbers(quick_run, change, before, after):
     assert after in changed and before not in changed
 
 
+def test_differences_render_the_rare_branches(quick_run):
+    from studies.vine_sim.text import differences
+
+    params = study_class("vine-sim").default_params()
+    values = {**_values(quick_run), "transverse_agreement": 10, "srm_threshold_sim_kpa": 0.2}
+    raised = differences({**values, "transverse_agreement_thrust_corrected": 14}, params)
+    assert "in 10 of 16 grid cases; balancing eq. 2.5 with the net eversion thrust" in raised
+    assert "raises that to 14, so most of the difference" in raised
+    assert "% below eq. 3.9's" in raised
+    same = differences({**values, "transverse_agreement_thrust_corrected": 10}, params)
+    assert "cases; re-balancing eq. 2.5 for the net thrust does not change the count." in same
+
+
 def test_srm_travel_note_follows_eq_3_9():
     from studies.vine_sim.text import srm_travel_note
 
