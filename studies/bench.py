@@ -27,10 +27,11 @@ from plants.vine.path import (
     required_pressure,
 )
 from studies.framework import Study, register
-from studies.report import Metric
+from studies.report import Metric, format_value
 from studies.timing import best_time
 
 NAME = "bench"
+SAME_SIZE = "same size, not the same physics"
 
 _ENTRIES: dict[str, Callable] = {}
 
@@ -45,7 +46,8 @@ class Params:
     vine_segments: list[int] = dc.field(default_factory=lambda: [30, 100])
     vine_sim_s: float = 1.0
     vine_grow_kpa: float = 4.0
-    arm_training_s: float = 30.0
+    arm_training_s: float = 10.0
+    arm_peer_moment_fraction: float = 0.5
     koopman_samples: int = 18000
     koopman_states: int = 45
 
@@ -64,6 +66,9 @@ def validate(params: Params) -> None:
             raise ValueError(f"{key} must be an integer >= 1, got {getattr(params, key)}")
     if not params.arm_training_s > 0:
         raise ValueError(f"arm_training_s must be > 0, got {params.arm_training_s}")
+    if not 0.0 <= params.arm_peer_moment_fraction <= 1.0:
+        raise ValueError("arm_peer_moment_fraction must be within [0, 1], got "
+                         f"{params.arm_peer_moment_fraction}")
     if not params.vine_sim_s > 0:
         raise ValueError(f"vine_sim_s must be > 0, got {params.vine_sim_s}")
     if not params.vine_grow_kpa > 0:
@@ -170,28 +175,127 @@ def _vine_plant(params: Params, quick: bool) -> dict[str, Metric]:
     return out
 
 
+def cpu_and_wall(fn) -> tuple[float, float]:
+    """(process CPU seconds, wall seconds) of one call of ``fn``."""
+    cpu, wall = time.process_time(), time.perf_counter()
+    fn()
+    return time.process_time() - cpu, time.perf_counter() - wall
+
+
+def best_cpu_time(fn, repeats: int = 1) -> tuple[float, float]:
+    """(CPU s, wall s) of the call with the least process CPU time among ``repeats`` calls.
+
+    CPU time, not wall time: on shared cores other processes stretch the wall
+    time but not our own CPU time.
+    """
+    return min(cpu_and_wall(fn) for _ in range(max(1, repeats)))
+
+
+def _plant_only(arm, seconds: float, moment_fraction: float) -> tuple[float, float, np.ndarray]:
+    """(CPU s, wall s, tip position m) of the arm's MultibodyPlant stepped on its own.
+
+    The plant of ``AddPneumaticArm`` gets its own context with every input
+    fixed: straight rest targets for its joint PD actuators, zero actuation,
+    no spatial forces, and a constant generalized force bending each joint
+    toward +x by ``moment_fraction`` of the collapse moment. No Python system
+    runs during the stepping.
+    """
+    from pydrake.systems.analysis import Simulator
+    from pydrake.systems.framework import DiagramBuilder
+
+    from plants.arm.plant import AddPneumaticArm, collapse_moment
+
+    builder = DiagramBuilder()
+    handles = AddPneumaticArm(builder, arm)
+    diagram = builder.Build()  # owns the plant for as long as we step it
+    plant = handles.plant
+    context = plant.CreateDefaultContext()
+    actuated = plant.num_actuated_dofs()
+    plant.get_desired_state_input_port(handles.model).FixValue(context, np.zeros(2 * actuated))
+    plant.get_actuation_input_port().FixValue(context, np.zeros(actuated))
+    tau = np.zeros(plant.num_velocities())
+    for joint in handles.joints:
+        if joint.name().endswith("_y"):
+            # a rotation about -y swings the hanging body toward +x
+            tau[joint.velocity_start()] = -moment_fraction * collapse_moment(arm)
+    plant.get_applied_generalized_force_input_port().FixValue(context, tau)
+    simulator = Simulator(plant, context)
+    simulator.Initialize()
+    cpu, wall = cpu_and_wall(lambda: simulator.AdvanceTo(seconds))
+    tip = plant.EvalBodyPoseInWorld(context, handles.segments[-1]).multiply(
+        [0.0, 0.0, -arm.segment_length])
+    del diagram
+    return cpu, wall, tip
+
+
 @bench_entry("arm_plant")
 def _arm_plant(params: Params, quick: bool) -> dict[str, Metric]:
+    """Real-time factors of the full arm, its plant alone and the MuJoCo peer, alternating."""
+    from plants.arm import mujoco_peer
     from plants.arm.params import load_arm
     from plants.arm.sensors import MarkerParams
     from plants.arm.training import step_episode
 
+    hold = 2.0
+    steps = max(1, int(round(params.arm_training_s / hold)))
+    simulated = steps * hold
+    fraction = params.arm_peer_moment_fraction
+    arms = {name: load_arm(name) for name in ("robot1", "robot2")}
+    try:
+        peer = mujoco_peer.mujoco_model(arms["robot1"])
+    except ImportError as err:
+        peer, missing = None, str(err)
+    runs = {key: [] for key in (*arms, "plant_only", "mujoco")}
+    tips = {}
+    # Alternating, so that a change of load on the machine hits all of them alike.
+    for _ in range(max(1, params.repeats)):
+        for name, arm in arms.items():
+            runs[name].append(cpu_and_wall(lambda arm=arm: step_episode(
+                arm, MarkerParams(count=4), 0, steps, hold, 60.0, 0.5)))
+        *timing, tips["plant_only"] = _plant_only(arms["robot1"], simulated, fraction)
+        runs["plant_only"].append(tuple(timing))
+        if peer is not None:
+            run = mujoco_peer.step_response(arms["robot1"], simulated, fraction, peer)
+            runs["mujoco"].append((run.cpu_seconds, run.wall_seconds))
+            tips["mujoco"] = run.tip
+    best = {key: min(values) for key, values in runs.items() if values}
+    rtf = {key: simulated / cpu for key, (cpu, _) in best.items()}
+    repeats = f"best of {max(1, params.repeats)}, alternating"
+
+    def timed(key: str) -> str:
+        cpu, wall = best[key]
+        return f"{simulated:g} s simulated in {cpu:.2f} s CPU ({wall:.2f} s wall), {repeats}"
+
     out = {}
-    seconds = params.arm_training_s
-    for name in ("robot1", "robot2"):
-        arm = load_arm(name)
-        hold = 2.0
-        steps = max(1, int(round(seconds / hold)))
-        start = time.perf_counter()
-        step_episode(arm, MarkerParams(count=4), 0, steps, hold, 60.0, 0.5)
-        wall = time.perf_counter() - start
-        simulated = steps * hold
-        out[f"arm_rtf_{name}"] = Metric(simulated / wall, "x real time",
-                                        f"{name} under step inputs, 1 kHz SAP plant",
-                                        f"{simulated:g} s simulated")
-        out[f"arm_5min_training_s_{name}"] = Metric(
-            wall * 300.0 / simulated, "s", f"{name}: wall time for 5 minutes of training data",
-            f"scaled from {simulated:g} s simulated")
+    for name in arms:
+        out[f"arm_rtf_{name}"] = Metric(
+            rtf[name], "x real time", f"{name} under step inputs, the full arm (1 kHz SAP)",
+            timed(name) + "; through step_episode, station building included")
+    out["arm_rtf_plant_only_robot1"] = Metric(
+        rtf["plant_only"], "x real time", "robot1's MultibodyPlant alone, no Python systems",
+        timed("plant_only") + f"; constant generalized forces ({fraction:g} of the collapse "
+        "moment on every y joint)")
+    tip_note = "tips at the end (x, z) in m: plant alone ({:.3f}, {:.3f})".format(
+        *tips["plant_only"][[0, 2]])
+    if peer is None:
+        out["arm_rtf_mujoco_same_size"] = Metric(None, "x real time",
+                                                 "MuJoCo arm of robot1's size", missing)
+        out["arm_rtf_ratio_vs_mujoco"] = Metric(None, "", "robot1 RTF ours / MuJoCo", missing)
+    else:
+        tip_note += ", MuJoCo ({:.3f}, {:.3f})".format(*tips["mujoco"][[0, 2]])
+        out["arm_rtf_mujoco_same_size"] = Metric(
+            rtf["mujoco"], "x real time", "MuJoCo arm of robot1's size (plants.arm.mujoco_peer)",
+            f"{SAME_SIZE}: {peer.nbody - 1} bodies, {peer.njnt} hinges, {peer.ntendon} "
+            f"tendons, {1e3 * peer.opt.timestep:g} ms; " + timed("mujoco")
+            + f"; muscle 0 pulling for {fraction:g} of the collapse moment; " + tip_note)
+        out["arm_rtf_ratio_vs_mujoco"] = Metric(
+            rtf["robot1"] / rtf["mujoco"], "", "robot1 RTF ours / MuJoCo, same run",
+            f"{SAME_SIZE}; the plant alone / MuJoCo: {rtf['plant_only'] / rtf['mujoco']:.3g}")
+    for name in arms:
+        out[f"training_data_seconds_5min_{name}"] = Metric(
+            best[name][0] * 300.0 / simulated, "s",
+            f"{name}: CPU time for 5 minutes of training data",
+            f"scaled from {simulated:g} s simulated, {repeats}")
     return out
 
 
@@ -205,18 +309,58 @@ class Bench(Study):
 
     @staticmethod
     def shrink(params: Params) -> Params:
-        """``--quick``: one repeat and smaller workloads (entries shrink their fixed sizes)."""
+        """``--quick``: one repeat and smaller workloads (entries shrink their fixed sizes).
+
+        The Koopman fit keeps the bench size: its figures are quoted at that size.
+        """
         return dc.replace(params, repeats=1, composite_batch=params.composite_batch // 10,
                           heatmap_points=params.heatmap_points // 10,
                           vine_sim_s=params.vine_sim_s / 4,
-                          arm_training_s=params.arm_training_s / 6,
-                          koopman_samples=params.koopman_samples // 6)
+                          arm_training_s=params.arm_training_s / 2.5)
 
     def parts(self):
-        return [functools.partial(self._measure, entry) for entry in entries().values()]
+        return [functools.partial(self._measure, entry) for entry in entries().values()] + [
+            self._peer_table]
 
     def _measure(self, entry: Callable) -> None:
         self.metrics.update(entry(self.p, self.quick))
+
+    def _peer_table(self) -> None:
+        self.sections.append(("Ours against the peers", peer_table(self.metrics)))
+
+
+def peer_table(metrics: dict[str, Metric]) -> str:
+    """Markdown table ours | peer | ours / peer for the figures measured beside a peer."""
+
+    def value(key):
+        metric = metrics.get(key)
+        return None if metric is None else metric.value
+
+    rows = []
+    mujoco = value("arm_rtf_mujoco_same_size")
+    for label, key in (("Robot 1 under step inputs, full arm", "arm_rtf_robot1"),
+                       ("Robot 1's plant alone", "arm_rtf_plant_only_robot1")):
+        ours = value(key)
+        ratio = ours / mujoco if ours is not None and mujoco is not None else None
+        rows.append((f"{label} (x real time, CPU)", ours, "MuJoCo arm, same size", mujoco,
+                     ratio, f"{SAME_SIZE}; higher is faster"))
+    fit = value("fit_seconds_bench_size")
+    for name, label in (("pydmd", "PyDMD"), ("pykoop", "pykoop")):
+        ratio = value(f"fit_ratio_vs_{name}")
+        peer = fit / ratio if fit is not None and ratio else None
+        rows.append(("HDMDc fit at the bench size (s CPU, one BLAS thread)", fit,
+                     f"{label} DMDc", peer, ratio,
+                     "the same least-squares problem; lower is faster"))
+    lines = ["| figure | ours | peer | peer's figure | ours / peer | note |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    lines += [f"| {label} | {format_value(ours)} | {peer} | {format_value(theirs)} | "
+              f"{format_value(ratio, 3)} | {note} |"
+              for label, ours, peer, theirs, ratio, note in rows]
+    return "\n".join(lines) + (
+        "\n\nThe MuJoCo arm (`plants.arm.mujoco_peer`) has our segments, hinges, stiffness, "
+        "damping, masses, tendons and step, but MuJoCo's integrator, linear springs without "
+        f"the collapse moment and tendons pulled with a set tension: {SAME_SIZE}. "
+        "A peer that is not installed shows as —.")
 
 
 def _chain_data(samples: int, states: int, inputs: int, seed: int = 0):
@@ -238,6 +382,9 @@ def _chain_data(samples: int, states: int, inputs: int, seed: int = 0):
 
 @bench_entry("koopman_fit")
 def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
+    """Our HDMDc fit and its peers at the bench size, BLAS pinned to one thread."""
+    from threadpoolctl import threadpool_limits
+
     from controllers.koopman import Episode, Observables, fit_hdmdc, peers
     from controllers.koopman.pipeline import model_pipeline
 
@@ -245,30 +392,43 @@ def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
     episodes = [Episode(*_chain_data(samples, params.koopman_states, 3))]
     obs = Observables(delays=2)
     repeats = params.repeats
-    ours = best_time(lambda: fit_hdmdc(episodes, obs, 1 / 60), repeats)
+    lifted = obs.dimension(params.koopman_states)
     note = (f"{samples} samples, {params.koopman_states} states, 3 inputs, 2 delays "
-            f"({obs.dimension(params.koopman_states)} lifted states), synthetic chain data")
-    out = {
-        "koopman_fit_s": Metric(ours, "s", "our HDMDc fit (lift + SVD solve)", note),
-        "koopman_pipeline_s": Metric(
-            best_time(lambda: model_pipeline(episodes, obs, 1 / 60), repeats), "s",
-            "lift, fit, spectrum, static operator, LQR gain", note),
-        "koopman_fit_peak_memory_mb": Metric(
-            peak_memory(lambda: fit_hdmdc(episodes, obs, 1 / 60)) / 1e6, "MB",
-            "peak heap of one fit", note),
-    }
-    for name, peer in (("pydmd", peers.pydmd_ab), ("pykoop", peers.pykoop_ab)):
-        try:
-            seconds = best_time(lambda peer=peer: peer(episodes, obs), min(repeats, 2))
-        except ImportError:
-            out[f"koopman_fit_over_{name}"] = Metric(None, "", f"fit time ours / {name}",
-                                                     f"{name} is not installed")
-            continue
-        out[f"koopman_fit_over_{name}"] = Metric(
-            ours / seconds, "", f"fit time ours / {name} on the same data",
-            f"{name}: {seconds:.3f} s; " + ("given our lifted data (it has no delays with "
-                                             "control)" if name == "pydmd" else
-                                             "its own delay lifting"))
+            f"({lifted} lifted states, {lifted + 3} unknowns per row), synthetic chain data, "
+            f"one BLAS thread, process CPU time, best of {repeats}")
+    # One BLAS thread for ours and the peers alike: thread counts on shared
+    # cores move the ratios more than the methods do.
+    with threadpool_limits(limits=1):
+        ours, wall = best_cpu_time(lambda: fit_hdmdc(episodes, obs, 1 / 60), repeats)
+        info = fit_hdmdc(episodes, obs, 1 / 60).info
+        out = {
+            "fit_seconds_bench_size": Metric(ours, "s", "our HDMDc fit (lift + solve)",
+                                             f"{note}; {wall:.3f} s wall"),
+            "fit_path": Metric(getattr(info, "path", "svd"), "",
+                               "the solve our fit took (normal equations or SVD)",
+                               f"FitInfo.path; condition number {info.condition:.3g}"),
+            "koopman_pipeline_s": Metric(
+                best_time(lambda: model_pipeline(episodes, obs, 1 / 60), repeats), "s",
+                "lift, fit, spectrum, static operator, LQR gain", note.replace(
+                    "process CPU time", "wall time")),
+            "koopman_fit_peak_memory_mb": Metric(
+                peak_memory(lambda: fit_hdmdc(episodes, obs, 1 / 60)) / 1e6, "MB",
+                "peak heap of one fit", note),
+        }
+        for name, peer in (("pydmd", peers.pydmd_ab), ("pykoop", peers.pykoop_ab)):
+            key = f"fit_ratio_vs_{name}"
+            try:
+                seconds, _ = best_cpu_time(lambda peer=peer: peer(episodes, obs),
+                                           min(repeats, 2))
+            except ImportError:
+                out[key] = Metric(None, "", f"fit time ours / {name}",
+                                  f"{name} is not installed")
+                continue
+            out[key] = Metric(
+                ours / seconds, "", f"fit time ours / {name} on the same data, one BLAS thread",
+                f"{name}: {seconds:.3f} s CPU; " + ("given our lifted data (it has no delays "
+                                                    "with control)" if name == "pydmd" else
+                                                    "its own delay lifting"))
     return out
 
 
@@ -368,9 +528,10 @@ def _airway_attempts(params: Params, quick: bool) -> dict[str, Metric]:
         "airway_drake_attempts_per_s": Metric(
             drake_rate, "1/s", "Drake intubation attempts per second, one core",
             f"{drake_n} design-1 attempts in trucorp_normal (two stages each)"),
-        "airway_fast_attempts_per_s": Metric(
+        "surrogate_attempts_per_s": Metric(
             fast_rate, "1/s", "surrogate attempts per second, one core",
-            f"{fast_n} attempts; no peer library models this attempt"),
+            f"{fast_n} attempts, the surrogate's parameters loaded once and passed; no peer "
+            "library models this attempt"),
         "airway_fast_over_drake": Metric(
             fast_rate / drake_rate, "", "surrogate speed over the Drake attempt", ""),
         "airway_sweep_speedup_2_workers": Metric(

@@ -1,8 +1,11 @@
 import json
 import time
 
+import pytest
+
 from studies import bench
 from studies.cli import main
+from studies.report import Metric
 from studies.timing import best_time
 
 
@@ -22,16 +25,29 @@ def test_quick_bench(tmp_path):
     assert metrics["composite_vectorized_over_loop"]["value"] > 1
     assert metrics["composite_peak_memory_mb"]["value"] > 0
     assert metrics["vine_rtf_30_segments"]["value"] > metrics["vine_rtf_100_segments"]["value"]
-    assert metrics["arm_5min_training_s_robot1"]["value"] > 0
-    assert metrics["koopman_fit_s"]["value"] > 0 and metrics["koopman_pipeline_s"]["value"] > 0
+    assert metrics["training_data_seconds_5min_robot1"]["value"] > 0
+    for name in ("robot1", "robot2", "plant_only_robot1", "mujoco_same_size"):
+        assert metrics[f"arm_rtf_{name}"]["value"] > 0
+    # The plant alone runs without the Python muscles: it must beat the full arm.
+    assert metrics["arm_rtf_plant_only_robot1"]["value"] > metrics["arm_rtf_robot1"]["value"]
+    assert metrics["arm_rtf_ratio_vs_mujoco"]["value"] == pytest.approx(
+        metrics["arm_rtf_robot1"]["value"] / metrics["arm_rtf_mujoco_same_size"]["value"])
+    assert "same size, not the same physics" in metrics["arm_rtf_mujoco_same_size"]["note"]
+    assert metrics["fit_seconds_bench_size"]["value"] > 0
+    assert metrics["koopman_pipeline_s"]["value"] > 0
+    assert metrics["fit_path"]["value"] in ("normal", "svd")
     assert metrics["koopman_fit_peak_memory_mb"]["value"] > 0
-    assert metrics["koopman_fit_over_pydmd"]["value"] > 0
+    assert metrics["fit_ratio_vs_pydmd"]["value"] > 0
+    assert metrics["fit_ratio_vs_pykoop"]["value"] > 0
+    assert metrics["surrogate_attempts_per_s"]["value"] > 0
     assert metrics["koopman_lqr_update_us"]["value"] > 0
     assert metrics["koopman_lqr_closed_loop_rtf"]["value"] > 0
     assert 0 < metrics["throw_plan_s_18_steps"]["value"]
     # the surrogate exists to be much cheaper than the Drake attempt
     assert metrics["airway_fast_over_drake"]["value"] > 10
     assert metrics["airway_sweep_speedup_2_workers"]["value"] > 0
+    report = (out / "report.md").read_text()
+    assert "## Ours against the peers" in report and "MuJoCo arm, same size" in report
 
 
 def test_best_time_is_the_shortest_of_its_calls():
@@ -49,3 +65,21 @@ def test_best_time_is_the_shortest_of_its_calls():
 
 def test_peak_memory():
     assert bench.peak_memory(lambda: bytearray(10**6)) >= 10**6
+
+
+def test_peer_table_marks_a_missing_peer():
+    table = bench.peer_table({
+        "arm_rtf_robot1": Metric(2.0), "arm_rtf_plant_only_robot1": Metric(8.0),
+        "arm_rtf_mujoco_same_size": Metric(None), "fit_seconds_bench_size": Metric(0.4),
+        "fit_ratio_vs_pydmd": Metric(0.25), "fit_ratio_vs_pykoop": Metric(None)})
+    rows = {line.split(" | ")[2]: line for line in table.splitlines() if line.startswith("| ")}
+    assert "| 0.25 |" in rows["PyDMD DMDc"] and "| 1.6 |" in rows["PyDMD DMDc"]
+    assert rows["pykoop DMDc"].count("—") == 2
+    assert rows["MuJoCo arm, same size"].count("—") == 2
+    assert "same size, not the same physics" in table
+
+
+def test_cpu_time_is_the_process_time_of_the_fastest_call():
+    cpu, wall = bench.best_cpu_time(lambda: time.sleep(0.02), 2)
+    # sleeping costs wall time, not CPU time
+    assert wall >= 0.02 and cpu < wall
