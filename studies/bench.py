@@ -4,6 +4,13 @@ Entries register themselves with ``@bench_entry(name)``; each returns a dict
 of figures (seconds, memory, rates) and, where a peer implementation of the
 same computation exists, the ratio ours / peer measured side by side. Later
 issues add entries for their models here.
+
+Real-time factors and fit times are process CPU time (other processes on
+shared cores stretch wall time, not our CPU time), best of ``repeats``, with
+the wall time in the note; the Koopman fits run with BLAS on one thread.
+The peers: MuJoCo for the arm (``plants.arm.mujoco_peer``, an arm of the same
+size, not the same physics; optional, the ``bench`` extra), PyDMD and pykoop
+for the fit. The report ends with a table of ours against each peer.
 """
 
 

@@ -11,9 +11,11 @@
 - ``plants.arm.data``: ``StepTraining``, ``training_episodes`` and the episode cache;
 - ``plants.arm.calibration``: steady poses and the muscle force factor fit;
 - ``plants.arm.characterisation``: the steady poses of Fig. 4.1, the static map of
-  Fig. 4.8C, a step response and held steps for replays.
+  Fig. 4.8C, a step response and held steps for replays;
+- ``plants.arm.mujoco_peer``: a MuJoCo arm of the same size, the ``bench`` study's
+  speed peer (same size, not the same physics; needs the ``bench`` extra).
 """
 
 __all__ = ["params", "plant", "muscles", "sensors", "ball", "station", "simulation",
            "excitation", "training", "data", "calibration",
-           "characterisation"]
+           "characterisation", "mujoco_peer"]
