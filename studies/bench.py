@@ -214,7 +214,7 @@ def _plant_only(arm, seconds: float, moment_fraction: float) -> tuple[float, flo
 
     builder = DiagramBuilder()
     handles = AddPneumaticArm(builder, arm)
-    diagram = builder.Build()  # owns the plant for as long as we step it
+    _owner = builder.Build()  # the diagram owns the plant: keep it while we step
     plant = handles.plant
     context = plant.CreateDefaultContext()
     actuated = plant.num_actuated_dofs()
@@ -231,7 +231,6 @@ def _plant_only(arm, seconds: float, moment_fraction: float) -> tuple[float, flo
     cpu, wall = cpu_and_wall(lambda: simulator.AdvanceTo(seconds))
     tip = plant.EvalBodyPoseInWorld(context, handles.segments[-1]).multiply(
         [0.0, 0.0, -arm.segment_length])
-    del diagram
     return cpu, wall, tip
 
 
@@ -276,20 +275,21 @@ def _arm_plant(params: Params, quick: bool) -> dict[str, Metric]:
     out = {}
     for name in arms:
         out[f"arm_rtf_{name}"] = Metric(
-            rtf[name], "x real time", f"{name} under step inputs, the full arm (1 kHz SAP)",
+            rtf[name], "x real time",
+            f"{name} under step inputs, the full arm ({arms[name].time_step_ms:g} ms SAP)",
             timed(name) + "; through step_episode, station building included")
     out["arm_rtf_plant_only_robot1"] = Metric(
         rtf["plant_only"], "x real time", "robot1's MultibodyPlant alone, no Python systems",
         timed("plant_only") + f"; constant generalized forces ({fraction:g} of the collapse "
         "moment on every y joint)")
-    tip_note = "tips at the end (x, z) in m: plant alone ({:.3f}, {:.3f})".format(
-        *tips["plant_only"][[0, 2]])
     if peer is None:
         out["arm_rtf_mujoco_same_size"] = Metric(None, "x real time",
                                                  "MuJoCo arm of robot1's size", missing)
         out["arm_rtf_ratio_vs_mujoco"] = Metric(None, "", "robot1 RTF ours / MuJoCo", missing)
     else:
-        tip_note += ", MuJoCo ({:.3f}, {:.3f})".format(*tips["mujoco"][[0, 2]])
+        tip_note = ("tips at the end (x, z) in m: plant alone ({:.3f}, {:.3f}), MuJoCo "
+                    "({:.3f}, {:.3f})").format(*tips["plant_only"][[0, 2]],
+                                               *tips["mujoco"][[0, 2]])
         out["arm_rtf_mujoco_same_size"] = Metric(
             rtf["mujoco"], "x real time", "MuJoCo arm of robot1's size (plants.arm.mujoco_peer)",
             f"{SAME_SIZE}: {peer.nbody - 1} bodies, {peer.njnt} hinges, {peer.ntendon} "

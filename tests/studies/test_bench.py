@@ -1,4 +1,5 @@
 import json
+import sys
 import time
 
 import pytest
@@ -83,3 +84,19 @@ def test_cpu_time_is_the_process_time_of_the_fastest_call():
     cpu, wall = bench.best_cpu_time(lambda: time.sleep(0.02), 2)
     # sleeping costs wall time, not CPU time
     assert wall >= 0.02 and cpu < wall
+
+
+def test_arm_entry_without_mujoco_reports_no_peer(monkeypatch):
+    monkeypatch.setitem(sys.modules, "mujoco", None)  # import mujoco now fails
+    params = bench.Params(repeats=1, arm_training_s=2.0)
+    metrics = bench.entries()["arm_plant"](params, True)
+    assert metrics["arm_rtf_mujoco_same_size"].value is None
+    assert metrics["arm_rtf_ratio_vs_mujoco"].value is None
+    assert "pip install" in metrics["arm_rtf_ratio_vs_mujoco"].note
+    assert metrics["arm_rtf_plant_only_robot1"].value > 0
+    assert metrics["training_data_seconds_5min_robot2"].value > 0
+
+
+def test_validate_names_the_peer_moment_fraction():
+    with pytest.raises(ValueError, match="arm_peer_moment_fraction"):
+        bench.validate(bench.Params(arm_peer_moment_fraction=1.5))
