@@ -14,8 +14,10 @@ for the fit. The report ends with a table of ours against each peer.
 """
 
 
+import contextlib
 import dataclasses as dc
 import functools
+import importlib
 import os
 import time
 import tracemalloc
@@ -403,6 +405,12 @@ def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
     note = (f"{samples} samples, {params.koopman_states} states, 3 inputs, 2 delays "
             f"({lifted} lifted states, {lifted + 3} unknowns per row), synthetic chain data, "
             f"one BLAS thread, process CPU time, best of {repeats}")
+    # Loaded before the limits, so that they also cover the BLAS and OpenMP
+    # libraries these bring (SciPy's own OpenBLAS, libgomp), and so that an
+    # import (PyDMD's takes about 2 s) is not timed as a fit.
+    for library in ("scipy.linalg", "pydmd", "pykoop"):
+        with contextlib.suppress(ImportError):
+            importlib.import_module(library)
     # One BLAS thread for ours and the peers alike: thread counts on shared
     # cores move the ratios more than the methods do.
     with threadpool_limits(limits=1):
