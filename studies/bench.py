@@ -404,7 +404,8 @@ def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
     lifted = obs.dimension(params.koopman_states)
     note = (f"{samples} samples, {params.koopman_states} states, 3 inputs, 2 delays "
             f"({lifted} lifted states, {lifted + 3} unknowns per row), synthetic chain data, "
-            f"one BLAS thread, process CPU time, best of {repeats}")
+            "one BLAS thread")
+    best = f"best of {repeats}"
     # Loaded before the limits, so that they also cover the BLAS and OpenMP
     # libraries these bring (SciPy's own OpenBLAS, libgomp), and so that an
     # import (PyDMD's takes about 2 s) is not timed as a fit.
@@ -417,15 +418,15 @@ def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
         ours, wall = best_cpu_time(lambda: fit_hdmdc(episodes, obs, 1 / 60), repeats)
         info = fit_hdmdc(episodes, obs, 1 / 60).info
         out = {
-            "fit_seconds_bench_size": Metric(ours, "s", "our HDMDc fit (lift + solve)",
-                                             f"{note}; {wall:.3f} s wall"),
+            "fit_seconds_bench_size": Metric(
+                ours, "s", "our HDMDc fit (lift + solve)",
+                f"{note}; process CPU time, {best}; {wall:.3f} s wall"),
             "fit_path": Metric(getattr(info, "path", "svd"), "",
                                "the solve our fit took (normal equations or SVD)",
                                f"FitInfo.path; condition number {info.condition:.3g}"),
             "koopman_pipeline_s": Metric(
                 best_time(lambda: model_pipeline(episodes, obs, 1 / 60), repeats), "s",
-                "lift, fit, spectrum, static operator, LQR gain", note.replace(
-                    "process CPU time", "wall time")),
+                "lift, fit, spectrum, static operator, LQR gain", f"{note}; wall time, {best}"),
             "koopman_fit_peak_memory_mb": Metric(
                 peak_memory(lambda: fit_hdmdc(episodes, obs, 1 / 60)) / 1e6, "MB",
                 "peak heap of one fit", note),
@@ -433,17 +434,16 @@ def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
         for name, peer in (("pydmd", peers.pydmd_ab), ("pykoop", peers.pykoop_ab)):
             key = f"fit_ratio_vs_{name}"
             try:
-                seconds, _ = best_cpu_time(lambda peer=peer: peer(episodes, obs),
-                                           min(repeats, 2))
+                seconds, _ = best_cpu_time(lambda peer=peer: peer(episodes, obs), repeats)
             except ImportError:
                 out[key] = Metric(None, "", f"fit time ours / {name}",
                                   f"{name} is not installed")
                 continue
+            how = ("given our lifted data (it has no delays with control)" if name == "pydmd"
+                   else "its own delay lifting")
             out[key] = Metric(
                 ours / seconds, "", f"fit time ours / {name} on the same data, one BLAS thread",
-                f"{name}: {seconds:.3f} s CPU; " + ("given our lifted data (it has no delays "
-                                                    "with control)" if name == "pydmd" else
-                                                    "its own delay lifting"))
+                f"{name}: {seconds:.3f} s CPU, {best}; {how}")
     return out
 
 
