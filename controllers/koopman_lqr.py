@@ -254,9 +254,13 @@ class KoopmanLqrController(LeafSystem):
 
     The discrete state holds the delay buffer of measurements, the
     reference history, the tip-error integral, the outputs and a count of
-    clipped samples. Updates run every dt, ``offset_s`` after the sensor's
-    samples (so each update sees a fresh sample); the first update fills the
-    buffers with the first sample.
+    clipped samples. An initialization event lifts the measurement and the
+    reference at the initial time as if they had been held forever (each
+    repeated in every delay slot), zeroes the integral and the count and sets
+    the outputs to mid range. It is a discrete update, so in a Simulator it
+    sees a sensor whose own (unrestricted) initialization has already run
+    (``MarkerSensor``). Updates run every dt, ``offset_s`` after the sensor's
+    samples, so each update sees a fresh sample.
     """
 
     def __init__(self, design: KoopmanLqrDesign, offset_s: float = 1e-3):
@@ -266,16 +270,15 @@ class KoopmanLqrController(LeafSystem):
         self._n, self._m, self._p = model.state_dim, model.lifted_dim, model.input_dim
         self._d = model.observables.delays
         self._tip = design.reference_map.tip
+        self._low, self._high = design.params.duty_range
         self._markers = self.DeclareVectorInputPort("markers", self._n)
         self._reference = self.DeclareVectorInputPort("reference", 3)
         self._z = self.DeclareDiscreteState(self._m)
         self._zref = self.DeclareDiscreteState(self._m)
         self._integral = self.DeclareDiscreteState(2)
-        low, high = design.params.duty_range
-        mid = np.full(self._p, 0.5 * (low + high))
-        # Until the first update the valves sit at mid range.
-        self._out = self.DeclareDiscreteState(np.concatenate([mid, mid, np.zeros(self._p)]))
-        self._flags = self.DeclareDiscreteState(2)  # [initialized, clipped samples]
+        self._out = self.DeclareDiscreteState(self._mid_outputs())
+        self._clipped_samples = self.DeclareDiscreteState(1)
+        self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
         self.DeclarePeriodicDiscreteUpdateEvent(model.dt, offset_s, self._update)
         self.DeclareVectorOutputPort("duty", BasicVector(self._p),
                                      lambda c, o: self._slice(c, o, 0), {self.xd_ticket()})
@@ -283,14 +286,19 @@ class KoopmanLqrController(LeafSystem):
                                      lambda c, o: self._slice(c, o, 1), {self.xd_ticket()})
         self.DeclareVectorOutputPort("u_dynamic", BasicVector(self._p),
                                      lambda c, o: self._slice(c, o, 2), {self.xd_ticket()})
-        self._low, self._high = low, high
 
     @property
     def design(self) -> KoopmanLqrDesign:
         return self._design
 
     def clipped_count(self, context) -> int:
-        return int(context.get_discrete_state(self._flags).get_value()[1])
+        """Output samples clipped to the duty range since initialization (one per input)."""
+        return int(context.get_discrete_state(self._clipped_samples).get_value()[0])
+
+    def _mid_outputs(self) -> np.ndarray:
+        # duty and u_static at mid range, u_dynamic zero: the parts still sum to the duty.
+        mid = np.full(self._p, 0.5 * (self._low + self._high))
+        return np.concatenate([mid, mid, np.zeros(self._p)])
 
     def _slice(self, context, output, k):
         values = context.get_discrete_state(self._out).get_value()
@@ -308,28 +316,32 @@ class KoopmanLqrController(LeafSystem):
         clipped = int(np.count_nonzero((u < self._low) | (u > self._high)))
         return np.clip(u, self._low, self._high), u_static, u_dynamic, clipped
 
+    def _initialize(self, context, state):
+        x = self._markers.Eval(context)
+        x_ref = self._design.reference_map(self._reference.Eval(context))
+        state.set_value(self._z, np.tile(x, self._d + 1))
+        state.set_value(self._zref, np.tile(x_ref, self._d + 1))
+        state.set_value(self._integral, np.zeros(2))
+        state.set_value(self._out, self._mid_outputs())
+        state.set_value(self._clipped_samples, [0.0])
+
     def _update(self, context, state):
         x = self._markers.Eval(context)
         x_ref = self._design.reference_map(self._reference.Eval(context))
-        flags = context.get_discrete_state(self._flags).get_value().copy()
-        if flags[0] == 0:
-            z_old, zref_old = np.tile(x, self._d + 1), np.tile(x_ref, self._d + 1)
-            flags[0] = 1
-        else:
-            z_old = context.get_discrete_state(self._z).get_value()
-            zref_old = context.get_discrete_state(self._zref).get_value()
+        z_old = context.get_discrete_state(self._z).get_value()
         z = np.concatenate([x, z_old[:self._m - self._n]])
         z_settled = np.tile(x_ref, self._d + 1)
         if self._design.params.reference == "history":
+            zref_old = context.get_discrete_state(self._zref).get_value()
             z_ref = np.concatenate([x_ref, zref_old[:self._m - self._n]])
         else:
             z_ref = z_settled
         integral = context.get_discrete_state(self._integral).get_value() + (
             x[self._tip][:2] - x_ref[self._tip][:2])
         duty, u_static, u_dynamic, clipped = self.control(z, z_ref, z_settled, integral)
-        flags[1] += clipped
         state.set_value(self._z, z)
         state.set_value(self._zref, z_ref)
         state.set_value(self._integral, integral)
         state.set_value(self._out, np.concatenate([duty, u_static, u_dynamic]))
-        state.set_value(self._flags, flags)
+        state.set_value(self._clipped_samples,
+                        context.get_discrete_state(self._clipped_samples).get_value() + clipped)

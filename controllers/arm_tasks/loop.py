@@ -10,7 +10,7 @@ diverged run in its record instead of raising.
 import dataclasses as dc
 
 import numpy as np
-from pydrake.systems.analysis import Simulator
+from pydrake.systems.analysis import InitializeParams, Simulator
 
 from controllers.koopman_lqr import KoopmanLqrController, KoopmanLqrDesign
 from plants.arm.simulation import ArmSimulationError
@@ -95,9 +95,13 @@ class ArmLoop:
         return self.station.visualizer
 
     def set_ball(self, position, velocity=(0.0, 0.0, 0.0)) -> None:
-        """Places the ball (catch scene only) and re-initializes the simulator."""
+        """Places the ball (catch scene only) and re-initializes the simulator.
+
+        The initialization events are suppressed: the sensor and the controller
+        keep their state, so a ball placed mid-run does not restart the loop.
+        """
         set_ball(self.station, self.context, position, velocity)
-        self.simulator.Initialize()
+        self.simulator.Initialize(InitializeParams(suppress_initialization_events=True))
 
     def output(self, name: str) -> np.ndarray:
         """A copy of the diagram's output port ``name`` now."""
@@ -141,6 +145,10 @@ class ArmLoop:
                 self.diagram.GetInputPort("release").FixValue(self.context, [release[k]])
             if tip_force is not None:
                 self._tip_force.FixValue(self.context, tip_force[k])
+            if k == 0 and start == 0.0:
+                # A fresh loop starts from its first reference: the controller's
+                # initialization event lifts it as if it had been held before t = 0.
+                self.simulator.Initialize()
             t = start + (k + 1) * self.dt
             try:
                 self.simulator.AdvanceTo(t)

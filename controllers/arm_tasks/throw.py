@@ -21,6 +21,7 @@ import dataclasses as dc
 import time
 
 import numpy as np
+from pydrake.systems.analysis import InitializeParams
 
 from plants.arm.ball import BallParams
 from plants.arm.simulation import ArmSimulation
@@ -268,7 +269,8 @@ def execute_throw(arm, markers, settings: ThrowSettings, plan: ThrowPlan, seed: 
     release.FixValue(sim.context, [0.0])
     _settle(sim, arm, rate, settings.settle_s)
     set_ball(station, sim.context, sim.output("tip_state")[:3])
-    sim.simulator.Initialize()
+    # The settled arm and its sensor carry on: only the ball is new.
+    sim.simulator.Initialize(InitializeParams(suppress_initialization_events=True))
     if meshcat is not None:
         station.visualizer.StartRecording()
     record = sim.run(plan.inputs, rate)

@@ -65,6 +65,15 @@ class MarkerSensor(LeafSystem):
 
     Input port ``body_poses`` (the plant's). Output port ``markers``: the
     latest delivered sample, flattened (x1, y1, z1, x2, ...).
+
+    The discrete state is the delay line of the last ``latency_samples + 1``
+    samples. Its initialization event fills every slot with the true,
+    noise-free marker positions at the initial time, so the output is the
+    initial pose (not zeros) until the first sample is delivered. It is an
+    unrestricted update: the Simulator handles those before the discrete-update
+    initialization events, so a controller's initialization reads this pose.
+    It draws no noise, so the sample at t = k / rate carries the k-th draw of
+    the seeded generator.
     """
 
     def __init__(self, arm, markers: MarkerParams, segment_body_indices, seed: int = 0):
@@ -85,6 +94,7 @@ class MarkerSensor(LeafSystem):
                                                     AbstractValue.Make([RigidTransform()]))
         self._buffer = self.DeclareDiscreteState(size * (self._delay + 1))
         self._size = size
+        self.DeclareInitializationUnrestrictedUpdateEvent(self._fill)
         self.DeclarePeriodicDiscreteUpdateEvent(self.period, 0.0, self._sample)
         self.DeclareVectorOutputPort("markers", size, self._output,
                                      {self.xd_ticket()})
@@ -97,6 +107,10 @@ class MarkerSensor(LeafSystem):
         poses = self._poses.Eval(context)
         return np.concatenate([poses[b].multiply(p) for b, (_, p) in zip(self._bodies,
                                                                         self._points)])
+
+    def _fill(self, context, state):
+        state.get_mutable_discrete_state(self._buffer).SetFromVector(
+            np.tile(self.true_positions(context), self._delay + 1))
 
     def _sample(self, context, state):
         sample = self.true_positions(context) + self._noise * self._rng.standard_normal(self._size)

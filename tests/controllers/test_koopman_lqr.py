@@ -3,6 +3,9 @@ import dataclasses as dc
 import numpy as np
 import pytest
 import scipy.linalg
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource
 
 from controllers.arm_tasks import ArmLoop
 from controllers.koopman import Episode, KoopmanModel, Observables, from_arm_record
@@ -32,13 +35,25 @@ def hand_design(K=None, G=None, reference="history", duty_range=(0.3, 0.85)):
                             np.zeros((p, m)) if G is None else G, identity, 0.0, 0.9)
 
 
+def outputs(controller, context):
+    return {name: controller.GetOutputPort(name).Eval(context).copy()
+            for name in ("duty", "u_static", "u_dynamic")}
+
+
+def initialize(controller, context, markers, reference):
+    controller.GetInputPort("markers").FixValue(context, markers)
+    controller.GetInputPort("reference").FixValue(context, reference)
+    # The controller's initialization event, as Simulator.Initialize would run it.
+    controller.ExecuteInitializationEvents(context)
+    return outputs(controller, context)
+
+
 def step(controller, context, markers, reference):
     controller.GetInputPort("markers").FixValue(context, markers)
     controller.GetInputPort("reference").FixValue(context, reference)
     # The controller's one periodic update, as the simulator would run it.
     context.SetDiscreteState(controller.EvalUniquePeriodicDiscreteUpdate(context))
-    return {name: controller.GetOutputPort(name).Eval(context).copy()
-            for name in ("duty", "u_static", "u_dynamic")}
+    return outputs(controller, context)
 
 
 def test_reference_map_of_the_hand_design_is_the_identity_in_xy():
@@ -52,11 +67,12 @@ def test_delay_buffer_shifts_and_parts_sum_to_the_output():
     G = 0.05 * rng.normal(size=(2, 9))
     controller = KoopmanLqrController(hand_design(K, G, duty_range=(-1.0, 0.5)))
     context = controller.CreateDefaultContext()
-    # Before the first update the output sits at mid range.
-    np.testing.assert_allclose(controller.GetOutputPort("duty").Eval(context), -0.25)
     samples = [np.array([0.01 * k, 0.02, -0.4]) for k in range(4)]
     refs = [np.array([0.05, 0.01 * k, 0.0]) for k in range(4)]
-    for x, r in zip(samples, refs):
+    # Until the first update the output sits at mid range.
+    out = initialize(controller, context, samples[0], refs[0])
+    np.testing.assert_allclose(out["duty"], -0.25)
+    for x, r in zip(samples[1:], refs[1:]):
         out = step(controller, context, x, r)
     z = np.concatenate(samples[::-1][:3])          # [x_3, x_2, x_1]
     x_refs = [np.array([r[0], r[1], 0.0]) for r in refs]
@@ -67,13 +83,46 @@ def test_delay_buffer_shifts_and_parts_sum_to_the_output():
     np.testing.assert_allclose(out["duty"], out["u_static"] + out["u_dynamic"], atol=1e-12)
 
 
-def test_first_update_fills_the_buffer_and_tiled_reference():
-    controller = KoopmanLqrController(hand_design(reference="tiled"))
+@pytest.mark.parametrize("reference", ["history", "tiled"])
+def test_initialization_lifts_the_first_measurement_and_reference(reference):
+    controller = KoopmanLqrController(hand_design(reference=reference))
     context = controller.CreateDefaultContext()
-    step(controller, context, np.array([1.0, 2.0, 3.0]), np.array([0.1, 0.2, 0.0]))
+    out = initialize(controller, context, np.array([1.0, 2.0, 3.0]), np.array([0.1, 0.2, 0.0]))
     np.testing.assert_allclose(context.get_discrete_state(0).get_value(), np.tile([1, 2, 3], 3))
     np.testing.assert_allclose(context.get_discrete_state(1).get_value(),
                                np.tile([0.1, 0.2, 0.0], 3))
+    np.testing.assert_allclose(out["duty"], 0.575)
+    np.testing.assert_allclose(out["u_dynamic"], 0.0)
+    # The first update shifts the held measurement and reference into the delay slots.
+    step(controller, context, np.array([4.0, 5.0, 6.0]), np.array([0.3, 0.4, 0.0]))
+    np.testing.assert_allclose(context.get_discrete_state(0).get_value(),
+                               [4, 5, 6, 1, 2, 3, 1, 2, 3])
+    np.testing.assert_allclose(context.get_discrete_state(1).get_value(),
+                               [0.3, 0.4, 0, 0.1, 0.2, 0, 0.1, 0.2, 0] if reference == "history"
+                               else np.tile([0.3, 0.4, 0.0], 3))
+
+
+def test_simulator_initialize_runs_the_initialization_event():
+    # Default state is zeros and mid-range outputs: only the event puts the measurement in z.
+    controller = KoopmanLqrController(hand_design())
+    builder = DiagramBuilder()
+    builder.AddSystem(controller)
+    markers = builder.AddSystem(ConstantVectorSource([0.1, -0.2, -0.4]))
+    reference = builder.AddSystem(ConstantVectorSource([0.05, 0.03, -0.4]))
+    builder.Connect(markers.get_output_port(), controller.GetInputPort("markers"))
+    builder.Connect(reference.get_output_port(), controller.GetInputPort("reference"))
+    simulator = Simulator(builder.Build())
+    context = controller.GetMyMutableContextFromRoot(simulator.get_mutable_context())
+    context.SetDiscreteState(4, [7.0])
+    simulator.Initialize()
+    assert context.get_time() == 0.0
+    np.testing.assert_allclose(context.get_discrete_state(0).get_value(),
+                               np.tile([0.1, -0.2, -0.4], 3))
+    np.testing.assert_allclose(context.get_discrete_state(1).get_value(),
+                               np.tile([0.05, 0.03, 0.0], 3))
+    np.testing.assert_allclose(context.get_discrete_state(2).get_value(), 0.0)
+    np.testing.assert_allclose(controller.GetOutputPort("duty").Eval(context), 0.575)
+    assert controller.clipped_count(context) == 0
 
 
 def test_outputs_are_clipped_and_counted():
@@ -81,10 +130,16 @@ def test_outputs_are_clipped_and_counted():
     G[0, 0] = 100.0    # a huge pregain on the x coordinate
     controller = KoopmanLqrController(hand_design(G=G))
     context = controller.CreateDefaultContext()
+    initialize(controller, context, np.zeros(3), np.array([0.1, 0.0, 0.0]))
     out = step(controller, context, np.zeros(3), np.array([0.1, 0.0, 0.0]))
     assert out["duty"][0] == 0.85 and out["duty"][1] == 0.3
     assert out["u_static"][0] == pytest.approx(10.0)
     assert controller.clipped_count(context) == 2
+    step(controller, context, np.zeros(3), np.array([0.1, 0.0, 0.0]))
+    assert controller.clipped_count(context) == 4
+    # Initialization starts the count again.
+    controller.ExecuteInitializationEvents(context)
+    assert controller.clipped_count(context) == 0
 
 
 def test_drake_and_scipy_gains_agree():
@@ -154,6 +209,24 @@ def test_closed_loop_dimension_checks(arm_design):
         ArmLoop(arm, dc.replace(markers, count=5), design)
     with pytest.raises(ValueError, match="muscles"):
         ArmLoop(load_arm("robot2"), MarkerParams(count=4), design)
+
+
+def test_closed_loop_initializes_from_the_sensor_pose(arm_design):
+    arm, markers, design = arm_design
+    loop = ArmLoop(arm, markers, design, seed=4)
+    sensor = loop.station.sensor
+    pose = sensor.true_positions(sensor.GetMyContextFromRoot(loop.context))
+    context = loop.controller.GetMyContextFromRoot(loop.context)
+    # The sensor's initialization (unrestricted) ran before the controller's (discrete):
+    # the controller holds the noise-free initial pose, not the sensor's zero default.
+    assert np.linalg.norm(pose) > 0.1
+    np.testing.assert_array_equal(context.get_discrete_state(0).get_value(), np.tile(pose, 3))
+    np.testing.assert_array_equal(loop.output("duty"), np.mean(design.params.duty_range))
+    # A run from t = 0 re-initializes with its first reference row.
+    target = np.array([0.12, 0.05, -0.43])
+    loop.run(target[None])
+    z_ref = context.get_discrete_state(1).get_value()
+    np.testing.assert_allclose(z_ref[-design.model.state_dim:], design.reference_map(target))
 
 
 def test_closed_loop_holds_a_static_reference(arm_design):

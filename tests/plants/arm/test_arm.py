@@ -149,6 +149,40 @@ def test_sensor_samples_at_exactly_60_hz_with_latency():
     assert sensor.marker_count == 2
 
 
+def sensor_and_context(sim):
+    sensor = sim.station.sensor
+    return sensor, sensor.GetMyContextFromRoot(sim.context)
+
+
+def test_sensor_starts_from_the_true_initial_pose_in_every_latency_slot():
+    sim = ArmSimulation(ROBOT1, MarkerParams(count=3, latency_samples=2, noise_mm=0.5))
+    sensor, context = sensor_and_context(sim)
+    pose = sensor.true_positions(context)
+    assert np.linalg.norm(pose) > 0.1
+    # Noise-free: the initialization draws nothing from the noise generator.
+    np.testing.assert_array_equal(context.get_discrete_state(0).get_value(), np.tile(pose, 3))
+    np.testing.assert_array_equal(sim.output("markers"), pose)
+    # Two periods of latency: the first two outputs are still the initial pose.
+    record = sim.run(np.full((3, 4), 0.3), 60.0)
+    np.testing.assert_array_equal(record["markers"][:2], np.tile(pose, (2, 1)))
+    assert not np.array_equal(record["markers"][2], pose)
+
+
+def test_sensor_noise_is_the_seeded_sequence_at_each_sample_time():
+    seed, noise_mm, samples = 11, 0.5, 6
+    sim = ArmSimulation(ROBOT1, MarkerParams(count=3, noise_mm=noise_mm), seed=seed)
+    sensor, context = sensor_and_context(sim)
+    draws = np.random.default_rng(seed).standard_normal((samples, 9))
+    period = 1 / 60
+    for k in range(samples):
+        # The sample of t = k / rate reads the pose there and is delivered by the next period.
+        sim.simulator.AdvanceTo(k * period)
+        truth = sensor.true_positions(context)
+        sim.simulator.AdvanceTo((k + 1) * period)
+        np.testing.assert_allclose(sim.output("markers") - truth, noise_mm * 1e-3 * draws[k],
+                                   rtol=0, atol=1e-15)
+
+
 def test_same_seed_same_data():
     a = step_episode(ROBOT1, MarkerParams(count=2), seed=4, steps=2, hold_s=0.5, rate_hz=60.0,
                      settle_s=0.2)
