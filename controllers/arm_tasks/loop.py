@@ -113,6 +113,9 @@ class ArmLoop:
     def run(self, reference, tip_force=None, release=None, periods=None) -> LoopRecord:
         """Holds each row of ``reference`` for one period and records the loop.
 
+        A run from t = 0 first re-initializes the simulator with the first row
+        applied, so the controller starts as if that reference had always been held.
+
         Args:
             reference: (T, 3) tip reference, or a function ``f(k, loop) -> (3,)``
                 called each period (for references that react, such as a catch).
