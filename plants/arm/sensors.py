@@ -122,3 +122,16 @@ def tip_tangent_angle_deg(markers: np.ndarray) -> np.ndarray:
     tangent = p[:, -1] - p[:, -2]
     cos = -tangent[:, 2] / np.linalg.norm(tangent, axis=1)
     return np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+
+
+def validate_markers(m: MarkerParams, key: str = "markers") -> None:
+    """Raises ValueError naming ``key``'s field when a marker setting is out of its domain."""
+    if m.layout not in ("backbone", "muscles"):
+        raise ValueError(f"{key}.layout must be 'backbone' or 'muscles', got {m.layout!r}")
+    if int(m.count) != m.count or m.count < 1:
+        raise ValueError(f"{key}.count must be an integer >= 1, got {m.count!r}")
+    require_positive(f"{key}.rate_hz", m.rate_hz)
+    require_nonnegative(f"{key}.noise_mm", m.noise_mm)
+    if int(m.latency_samples) != m.latency_samples or m.latency_samples < 0:
+        raise ValueError(f"{key}.latency_samples must be an integer >= 0, "
+                         f"got {m.latency_samples!r}")

@@ -11,11 +11,15 @@ Modules, each imported on its own (``from plants.vine.body import EvertingBody``
 * ``membrane``: burst pressure and off-axis stiffness of a woven skin.
 * ``path``: the composite tortuous-path model (eq. 2.10), ``VineProperties``.
 * ``calibration``: fits to Tables 2.1 and 2.2.
+* ``closed_form_params``: the Ch. 2 bench data (yield pressure, wrap test, axial
+  buckling, the Fig. 2.5 grid) and the Sec. 2.5 design cases, as loaded from YAML.
 * ``design``: the Sec. 2.5 design insights on eq. 2.10 (``ScaledVine``, the fits
   carried to any diameter; path evaluation with the yield band, scale sweep,
   rolled vs inverted tail, fabric compliance).
 * ``srm``: the steering-reeling mechanism, eqs. 3.1-3.9, with the torque scaling,
   the Monte Carlo advance threshold and base reel vs SRM on a peg course.
+* ``srm_params``: ``SrmDesign``, the measured ``SrmContactData`` and the
+  ``PrpWorkspace`` map, as loaded from YAML.
 * ``kinematics``: PRP and n-obstacle kinematics and workspaces, eqs. 3.10-3.11,
   and orientation ranges over a grid.
 * ``plant_params``: ``VinePlantParams`` (an ``EvertingBody`` cut into Drake
@@ -28,10 +32,13 @@ Modules, each imported on its own (``from plants.vine.body import EvertingBody``
 * ``experiments``: the Drake experiments of Ch. 2-3 (growth-onset bisection,
   transverse grid, peg course and its capstan fit, SRM threshold, retraction, PRP
   poses, speed, the operating sequence and a Meshcat recording).
+* ``experiment_params``: the set-ups of those experiments (``WrapOnsetRun``,
+  ``TransverseRun``, ``PegCourseRun``, ...), as loaded from YAML.
 * ``visualization``: ``frame_scene``, the Meshcat camera on the robot.
 """
 
 __all__ = [
-    "body", "buckling", "calibration", "design", "eversion", "experiments", "kinematics",
-    "membrane", "path", "plant", "plant_params", "scenes", "simulation", "srm", "visualization",
+    "body", "buckling", "calibration", "closed_form_params", "design", "eversion",
+    "experiment_params", "experiments", "kinematics", "membrane", "path", "plant",
+    "plant_params", "scenes", "simulation", "srm", "srm_params", "visualization",
 ]

@@ -3,6 +3,8 @@
 import dataclasses as dc
 from typing import Optional
 
+from plants.common.validation import field, integer_at_least, validate_fields
+
 
 @dc.dataclass
 class Params:
@@ -18,24 +20,20 @@ class Params:
         speedup_attempts: Drake attempts timed on one and on two workers.
     """
 
-    attempts_per_cell: int = 300
-    setting_attempts: int = 2000
-    workers: Optional[int] = None
+    attempts_per_cell: int = field(300, check=integer_at_least(2))
+    setting_attempts: int = field(2000, check=integer_at_least(2))
+    workers: Optional[int] = field(None, check=integer_at_least(1))
     scheduler: Optional[str] = None
     settings: dict[str, list[str]] = dc.field(default_factory=lambda: {
         "or": ["expert", "clean"], "in_hospital": ["expert", "soiled"],
         "out_of_hospital": ["novice", "soiled"]})
-    resume_attempts: int = 2000
-    speedup_attempts: int = 16
+    resume_attempts: int = field(2000, check=integer_at_least(2))
+    speedup_attempts: int = field(16, check=integer_at_least(2))
 
 
 def validate(p: Params) -> None:
-    for key in ("attempts_per_cell", "setting_attempts", "resume_attempts", "speedup_attempts"):
-        value = getattr(p, key)
-        if int(value) != value or value < 2:
-            raise ValueError(f"{key} must be an integer >= 2, got {value!r}")
-    if p.workers is not None and p.workers < 1:
-        raise ValueError(f"workers must be >= 1 or null, got {p.workers!r}")
+    """Checks every parameter up front; errors name the YAML key, value and domain."""
+    validate_fields(p)
     if set(p.settings) != {"or", "in_hospital", "out_of_hospital"}:
         raise ValueError(f"settings must name or, in_hospital and out_of_hospital, got "
                          f"{sorted(p.settings)}")

@@ -2,6 +2,14 @@
 
 import dataclasses as dc
 
+from plants.common.validation import (
+    field,
+    in_range,
+    integer_at_least,
+    nonempty,
+    validate_fields,
+)
+
 
 @dc.dataclass
 class Params:
@@ -16,19 +24,14 @@ class Params:
         scale_replicates: trials per size on that curve.
     """
 
-    replicates: int = 400
-    max_attempts: int = 3
-    alpha: float = 0.05
-    scale_factors: list[int] = dc.field(default_factory=lambda: [1, 2, 3, 4, 6, 8])
-    scale_replicates: int = 150
+    replicates: int = field(400, check=integer_at_least(1))
+    max_attempts: int = field(3, check=integer_at_least(1))
+    alpha: float = field(0.05, check=in_range(0.0, 0.5, open_low=True))
+    scale_factors: list[int] = field(default_factory=lambda: [1, 2, 3, 4, 6, 8],
+                                     check=(nonempty, integer_at_least(1)))
+    scale_replicates: int = field(150, check=integer_at_least(1))
 
 
 def validate(p: Params) -> None:
-    for key in ("replicates", "max_attempts", "scale_replicates"):
-        value = getattr(p, key)
-        if int(value) != value or value < 1:
-            raise ValueError(f"{key} must be an integer >= 1, got {value!r}")
-    if not 0 < p.alpha < 0.5:
-        raise ValueError(f"alpha must lie in (0, 0.5), got {p.alpha!r}")
-    if not p.scale_factors or any(int(k) != k or k < 1 for k in p.scale_factors):
-        raise ValueError(f"scale_factors must be integers >= 1, got {p.scale_factors!r}")
+    """Checks every parameter up front; errors name the YAML key, value and domain."""
+    validate_fields(p)

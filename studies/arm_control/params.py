@@ -6,8 +6,16 @@ from typing import Optional
 from controllers.koopman_lqr import KoopmanLqrParams, validate_lqr_params
 from plants.arm.excitation import StepTraining, validate_step_training
 from plants.arm.params import load_arms
-from plants.arm.sensors import MarkerParams
-from plants.common.validation import require_nonnegative, require_positive
+from plants.arm.sensors import MarkerParams, validate_markers
+from plants.common.validation import (
+    field,
+    integer_at_least,
+    nonempty,
+    positive,
+    validate_fields,
+)
+
+POSITIVE_LIST = (nonempty, positive)
 
 
 @dc.dataclass
@@ -24,7 +32,7 @@ class Params:
 
     arms_file: Optional[str] = None
     arms: list[str] = dc.field(default_factory=lambda: ["robot1", "robot2"])
-    rate_hz: float = 60.0
+    rate_hz: float = field(60.0, check=positive)
     markers: dict[str, MarkerParams] = dc.field(default_factory=lambda: {
         "robot1": MarkerParams(), "robot2": MarkerParams(layout="muscles", count=5)})
     training: StepTraining = dc.field(default_factory=lambda: StepTraining(levels="pressure"))
@@ -32,48 +40,36 @@ class Params:
     dissertation: KoopmanLqrParams = dc.field(default_factory=lambda: KoopmanLqrParams(
         q_other=1.0, r=3.0, reference="tiled"))
     improved: KoopmanLqrParams = dc.field(default_factory=KoopmanLqrParams)
-    lqi_weight: float = 0.01
-    circle_radii_mm: Optional[list[float]] = dc.field(default_factory=lambda: [100, 180, 220])
-    circle_frequencies_hz: list[float] = dc.field(
-        default_factory=lambda: [0.1, 0.3, 0.5, 0.7, 0.9, 1.1])
-    circle_hold_s: float = 2.0
-    circle_min_s: float = 5.0
-    baseline_frequencies_hz: list[float] = dc.field(default_factory=lambda: [0.1, 0.5, 1.1])
-    pointing_targets: int = 6
-    pointing_radii_mm: Optional[list[float]] = dc.field(default_factory=lambda: [50, 200])
-    pointing_hold_s: float = 3.0
-    hold_jitter_mm: float = 2.0
-    sweep_delays: list[int] = dc.field(default_factory=lambda: [0, 1, 2, 3, 5])
-    sweep_minutes: list[float] = dc.field(default_factory=lambda: [1, 2, 5, 10])
-    disturbance_force_n: float = 3.0
-    disturbance_duration_s: float = 0.1
-    disturbance_gap_s: float = 3.0
-    recovery_tolerance_mm: float = 10.0
-    moving_speed_mps: float = 0.8
-    moving_duration_s: float = 15.0
-    contact_radius_mm: float = 30.0
-
-
-def _validate_markers(m: MarkerParams, key: str) -> None:
-    if m.layout not in ("backbone", "muscles"):
-        raise ValueError(f"{key}.layout must be 'backbone' or 'muscles', got {m.layout!r}")
-    if int(m.count) != m.count or m.count < 1:
-        raise ValueError(f"{key}.count must be an integer >= 1, got {m.count!r}")
-    require_positive(f"{key}.rate_hz", m.rate_hz)
-    require_nonnegative(f"{key}.noise_mm", m.noise_mm)
-    if int(m.latency_samples) != m.latency_samples or m.latency_samples < 0:
-        raise ValueError(f"{key}.latency_samples must be an integer >= 0, "
-                         f"got {m.latency_samples!r}")
+    lqi_weight: float = field(0.01, check=positive)
+    circle_radii_mm: Optional[list[float]] = field(default_factory=lambda: [100, 180, 220],
+                                                   check=POSITIVE_LIST)
+    circle_frequencies_hz: list[float] = field(
+        default_factory=lambda: [0.1, 0.3, 0.5, 0.7, 0.9, 1.1], check=POSITIVE_LIST)
+    circle_hold_s: float = field(2.0, check=positive)
+    circle_min_s: float = field(5.0, check=positive)
+    baseline_frequencies_hz: list[float] = field(default_factory=lambda: [0.1, 0.5, 1.1],
+                                                 check=POSITIVE_LIST)
+    pointing_targets: int = field(6, check=integer_at_least(1))
+    pointing_radii_mm: Optional[list[float]] = field(default_factory=lambda: [50, 200],
+                                                     check=POSITIVE_LIST)
+    pointing_hold_s: float = field(3.0, check=positive)
+    hold_jitter_mm: float = field(2.0, check=positive)
+    sweep_delays: list[int] = field(default_factory=lambda: [0, 1, 2, 3, 5],
+                                    check=(nonempty, integer_at_least(0)))
+    sweep_minutes: list[float] = field(default_factory=lambda: [1, 2, 5, 10],
+                                       check=POSITIVE_LIST)
+    disturbance_force_n: float = field(3.0, check=positive)
+    disturbance_duration_s: float = field(0.1, check=positive)
+    disturbance_gap_s: float = field(3.0, check=positive)
+    recovery_tolerance_mm: float = field(10.0, check=positive)
+    moving_speed_mps: float = field(0.8, check=positive)
+    moving_duration_s: float = field(15.0, check=positive)
+    contact_radius_mm: float = field(30.0, check=positive)
 
 
 def validate(params: Params) -> None:
     """Checks every parameter up front; errors name the YAML key, value and domain."""
-    for key in ("rate_hz", "lqi_weight", "circle_hold_s", "circle_min_s", "pointing_hold_s",
-                "hold_jitter_mm",
-                "disturbance_force_n", "disturbance_duration_s", "disturbance_gap_s",
-                "recovery_tolerance_mm", "moving_speed_mps", "moving_duration_s",
-                "contact_radius_mm"):
-        require_positive(key, getattr(params, key))
+    validate_fields(params)
     validate_step_training(params.training)
     t = params.training
     load_arms(params.arms, params.arms_file)
@@ -85,7 +81,7 @@ def validate(params: Params) -> None:
             raise ValueError(f"training_episodes.{name} must be an integer in [1, 8], "
                              f"got {count!r}")
         if name in params.markers:
-            _validate_markers(params.markers[name], f"markers.{name}")
+            validate_markers(params.markers[name], f"markers.{name}")
     main = params.arms[0]
 
     def budget(name):
@@ -98,21 +94,9 @@ def validate(params: Params) -> None:
         if minutes > budget(name) + 1e-9:
             raise ValueError(f"{key}.training_minutes must be <= {budget(name):g} (the "
                              f"training minutes simulated for {name}), got {minutes:g}")
-    for key in ("circle_radii_mm", "pointing_radii_mm"):
-        values = getattr(params, key)
-        if values is not None and (not values or min(values) <= 0):
-            raise ValueError(f"{key} must list positive values or be null, got {values}")
     if params.pointing_radii_mm is not None and len(params.pointing_radii_mm) != 2:
         raise ValueError(f"pointing_radii_mm must be [inner, outer], got "
                          f"{params.pointing_radii_mm}")
-    for key in ("circle_frequencies_hz", "baseline_frequencies_hz", "sweep_minutes"):
-        values = getattr(params, key)
-        if not values or min(values) <= 0:
-            raise ValueError(f"{key} must list positive values, got {values}")
     budget = budget(main)
     if max(params.sweep_minutes) > budget + 1e-9:
         raise ValueError(f"sweep_minutes must be <= {budget:g}, got {params.sweep_minutes}")
-    if not params.sweep_delays or min(params.sweep_delays) < 0:
-        raise ValueError(f"sweep_delays must list delays >= 0, got {params.sweep_delays}")
-    if params.pointing_targets < 1:
-        raise ValueError(f"pointing_targets must be >= 1, got {params.pointing_targets}")

@@ -5,8 +5,16 @@ from typing import Optional
 
 from plants.arm.excitation import StepTraining, validate_step_training
 from plants.arm.params import load_arms
-from plants.arm.sensors import MarkerParams
-from plants.common.validation import require_in_range, require_positive
+from plants.arm.sensors import MarkerParams, validate_markers
+from plants.common.validation import (
+    each,
+    field,
+    in_range,
+    integer_at_least,
+    nonempty,
+    positive,
+    validate_fields,
+)
 
 
 @dc.dataclass
@@ -26,38 +34,35 @@ class Params:
 
     arms_file: Optional[str] = None
     arms: list[str] = dc.field(default_factory=lambda: ["robot1", "robot2"])
-    rate_hz: float = 60.0
+    rate_hz: float = field(60.0, check=positive)
     markers: dict[str, MarkerParams] = dc.field(default_factory=lambda: {
         "robot1": MarkerParams(), "robot2": MarkerParams(layout="muscles", count=5)})
     training: StepTraining = dc.field(default_factory=StepTraining)
-    robot1_training_episodes: int = 2
-    robot2_training_episodes: int = 1
-    robot2_validation_s: float = 150.0
-    step_floor_mm: float = 2.0
-    sample_counts: list[int] = dc.field(default_factory=lambda: [1000, 4000, 18000])
-    monomial_orders: list[int] = dc.field(default_factory=lambda: [1, 2, 3, 4])
-    delays: list[int] = dc.field(default_factory=lambda: [0, 1, 2, 5, 10])
-    early_delays: int = 10
-    reduced_modes: int = 35
+    robot1_training_episodes: int = field(2, check=integer_at_least(1))
+    robot2_training_episodes: int = field(1, check=integer_at_least(1))
+    robot2_validation_s: float = field(150.0, check=positive)
+    step_floor_mm: float = field(2.0, check=positive)
+    sample_counts: list[int] = field(default_factory=lambda: [1000, 4000, 18000],
+                                     check=(nonempty, integer_at_least(1)))
+    monomial_orders: list[int] = field(default_factory=lambda: [1, 2, 3, 4],
+                                       check=(nonempty, integer_at_least(1)))
+    delays: list[int] = field(default_factory=lambda: [0, 1, 2, 5, 10],
+                              check=(nonempty, integer_at_least(0)))
+    early_delays: int = field(10, check=integer_at_least(0))
+    reduced_modes: int = field(35, check=integer_at_least(1))
     minutes: list[float] = dc.field(default_factory=lambda: [1, 2, 5, 10])
-    sweep_delays: list[int] = dc.field(default_factory=lambda: [0, 1, 2, 5, 10])
-    control_delays: int = 2
-    control_minutes: float = 5.0
-    converged_within: float = 0.05
-    circle_frequencies_hz: list[float] = dc.field(
-        default_factory=lambda: [0.1, 0.2, 0.4, 0.8, 1.0, 1.1])
-    circle_cycles: float = 2.0
-    circle_lead_s: float = 3.0
-    circle_amplitudes: dict[str, float] = dc.field(
-        default_factory=lambda: {"low": 0.08, "medium": 0.13, "high": 0.5})
-
-
-def _integers(key, values, low):
-    if not values:
-        raise ValueError(f"{key} must list at least one value")
-    for v in values:
-        if int(v) != v or v < low:
-            raise ValueError(f"{key} entries must be integers >= {low}, got {v!r}")
+    sweep_delays: list[int] = field(default_factory=lambda: [0, 1, 2, 5, 10],
+                                    check=(nonempty, integer_at_least(0)))
+    control_delays: int = field(2, check=integer_at_least(0))
+    control_minutes: float = field(5.0, check=positive)
+    converged_within: float = field(0.05, check=positive)
+    circle_frequencies_hz: list[float] = field(
+        default_factory=lambda: [0.1, 0.2, 0.4, 0.8, 1.0, 1.1], check=positive)
+    circle_cycles: float = field(2.0, check=positive)
+    circle_lead_s: float = field(3.0, check=in_range(0.0, 60.0))
+    circle_amplitudes: dict[str, float] = field(
+        default_factory=lambda: {"low": 0.08, "medium": 0.13, "high": 0.5},
+        check=(nonempty, each(in_range(1e-6, 1.0, closed_high=True))))
 
 
 def validate(params: Params) -> None:
@@ -69,21 +74,9 @@ def validate(params: Params) -> None:
     if not 1 <= len(params.arms) <= 2:
         raise ValueError(f"arms must name one or two arms (Robot 1's part, then Robot 2's), "
                          f"got {params.arms}")
-    for key in ("rate_hz", "robot2_validation_s", "step_floor_mm", "control_minutes",
-                "converged_within", "circle_cycles"):
-        require_positive(key, getattr(params, key))
-    require_in_range("circle_lead_s", params.circle_lead_s, 0.0, 60.0)
+    validate_fields(params)
     validate_step_training(params.training)
     t = params.training
-    _integers("robot1_training_episodes", [params.robot1_training_episodes], 1)
-    _integers("robot2_training_episodes", [params.robot2_training_episodes], 1)
-    _integers("sample_counts", params.sample_counts, 1)
-    _integers("monomial_orders", params.monomial_orders, 1)
-    _integers("delays", params.delays, 0)
-    _integers("sweep_delays", params.sweep_delays, 0)
-    _integers("early_delays", [params.early_delays], 0)
-    _integers("control_delays", [params.control_delays], 0)
-    _integers("reduced_modes", [params.reduced_modes], 1)
     if 1 not in params.monomial_orders:
         raise ValueError(f"monomial_orders must include 1 (the state-only model), "
                          f"got {params.monomial_orders}")
@@ -96,12 +89,6 @@ def validate(params: Params) -> None:
             if not 0 < v <= budget + 1e-9:
                 raise ValueError(f"{key} entries must lie in (0, {budget:g}] (the Robot 1 "
                                  f"training minutes), got {v!r}")
-    for f in params.circle_frequencies_hz:
-        require_positive("circle_frequencies_hz", f)
-    if not params.circle_amplitudes:
-        raise ValueError("circle_amplitudes must name at least one deflection level")
-    for level, a in params.circle_amplitudes.items():
-        require_in_range(f"circle_amplitudes.{level}", a, 1e-6, 1.0, closed_high=True)
     load_arms(params.arms, params.arms_file)
     for name in params.arms:
         if name not in params.markers:
@@ -110,6 +97,4 @@ def validate(params: Params) -> None:
         if m.rate_hz != params.rate_hz:
             raise ValueError(f"markers.{name}.rate_hz must equal rate_hz ({params.rate_hz:g}), "
                              f"got {m.rate_hz:g}")
-        if m.layout not in ("backbone", "muscles"):
-            raise ValueError(f"markers.{name}.layout must be 'backbone' or 'muscles', "
-                             f"got {m.layout!r}")
+        validate_markers(m, f"markers.{name}")

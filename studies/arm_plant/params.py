@@ -5,17 +5,25 @@ from typing import Optional
 
 from plants.arm.excitation import CO_CONTRACTION
 from plants.arm.params import load_arms
-from plants.arm.sensors import MarkerParams
-from plants.common.validation import require_positive
+from plants.arm.sensors import MarkerParams, validate_markers
+from plants.common.validation import (
+    field,
+    integer_at_least,
+    one_of,
+    positive,
+    validate_fields,
+)
 
 
 @dc.dataclass
 class Training:
-    steps: int = 50
-    hold_s: float = 6.0
+    """The step training of Sec. 4.3.5 (``steps`` holds of ``hold_s``) sampled at ``rate_hz``."""
+
+    steps: int = field(50, check=integer_at_least(1))
+    hold_s: float = field(6.0, check=positive)
     settle_s: float = 1.0
-    rate_hz: float = 60.0
-    co_contraction: str = "complementary"
+    rate_hz: float = field(60.0, check=positive)
+    co_contraction: str = field("complementary", check=one_of(*CO_CONTRACTION))
 
 
 @dc.dataclass
@@ -34,13 +42,13 @@ class Params:
     arms: list[str] = dc.field(default_factory=lambda: ["robot1", "robot2"])
     markers: dict[str, MarkerParams] = dc.field(default_factory=lambda: {
         "robot1": MarkerParams(), "robot2": MarkerParams(layout="muscles", count=5)})
-    settle_s: float = 4.0
-    static_map_points: int = 11
-    step_duration_s: float = 2.0
-    step_rate_hz: float = 500.0
+    settle_s: float = field(4.0, check=positive)
+    static_map_points: int = field(11, check=integer_at_least(3))
+    step_duration_s: float = field(2.0, check=positive)
+    step_rate_hz: float = field(500.0, check=positive)
     training: Training = dc.field(default_factory=Training)
-    gaussian_s: float = 20.0
-    recording_s: float = 3.0
+    gaussian_s: float = field(20.0, check=positive)
+    recording_s: float = field(3.0, check=positive)
 
 
 def validate(params: Params) -> None:
@@ -49,26 +57,11 @@ def validate(params: Params) -> None:
     The arms are loaded here, so a missing arms file, an arm it lacks or a key
     it should not have fails before any simulation.
     """
-    for key in ("settle_s", "step_duration_s", "step_rate_hz", "gaussian_s", "recording_s"):
-        require_positive(key, getattr(params, key))
-    if params.static_map_points < 3:
-        raise ValueError(f"static_map_points must be >= 3, got {params.static_map_points}")
+    validate_fields(params)
     t = params.training
-    if t.steps < 1:
-        raise ValueError(f"training.steps must be >= 1, got {t.steps}")
-    require_positive("training.hold_s", t.hold_s)
-    require_positive("training.rate_hz", t.rate_hz)
     if not 0 <= t.settle_s < t.hold_s:
         raise ValueError(f"training.settle_s must lie in [0, hold_s), got {t.settle_s}")
-    if t.co_contraction not in CO_CONTRACTION:
-        raise ValueError(f"training.co_contraction must be one of {CO_CONTRACTION}, "
-                         f"got {t.co_contraction!r}")
     load_arms(params.arms, params.arms_file)
     for name in params.arms:
-        if name not in params.markers:
-            continue
-        m = params.markers[name]
-        require_positive(f"markers.{name}.rate_hz", m.rate_hz)
-        if m.layout not in ("backbone", "muscles"):
-            raise ValueError(f"markers.{name}.layout must be 'backbone' or 'muscles', "
-                             f"got {m.layout!r}")
+        if name in params.markers:
+            validate_markers(params.markers[name], f"markers.{name}")

@@ -1,0 +1,153 @@
+"""Set-ups of the Drake experiments in ``plants.vine.experiments`` (Ch. 2-3), loaded from YAML.
+
+Each dataclass describes one experiment: the layout, the pressures and the
+durations or bisection settings its function takes; units are in the field
+names. Each declares its fields' domains (``plants.common.validation.field``);
+a ``validate_*`` function adds the checks that need the robot it runs on.
+"""
+
+import dataclasses as dc
+
+from plants.common.validation import (
+    field,
+    in_range,
+    integer_at_least,
+    nonnegative,
+    positive,
+    require_in_range,
+    require_positive,
+    validate_fields,
+)
+from plants.vine.scenes import (
+    PegCourse,
+    TransverseTest,
+    validate_peg_course,
+    validate_transverse_test,
+)
+
+
+@dc.dataclass
+class WrapOnsetRun:
+    """Growth onset with the body wrapped ``wraps_pi`` x pi around a cylinder (Table 2.1).
+
+    The onset is bisected in ``iterations`` runs of ``probe_s`` each.
+    """
+
+    cylinder_diameter_cm: float = field(9.25, check=positive)
+    wraps_pi: list[float] = field(default_factory=lambda: [0, 1, 2, 3, 4], check=nonnegative)
+    iterations: int = field(12, check=integer_at_least(1))
+    probe_s: float = field(0.2, check=positive)
+
+
+@dc.dataclass
+class TransverseRun(TransverseTest):
+    """The Fig. 2.5 grid run in Drake at one pressure for ``duration_s``."""
+
+    pressure_kpa: float = field(15.0, check=positive)
+    duration_s: float = field(0.3, check=positive)
+
+
+def validate_transverse_run(t: TransverseRun, yield_pressure_kpa: float,
+                            prefix: str = "transverse.") -> None:
+    """Raises ValueError naming the YAML key; the pressure must exceed the robot's yield."""
+    validate_fields(t, prefix)
+    if t.pressure_kpa <= yield_pressure_kpa:
+        raise ValueError(f"{prefix}pressure_kpa ({t.pressure_kpa}) must exceed the yield "
+                         f"pressure ({yield_pressure_kpa} kPa)")
+    validate_transverse_test(t, prefix)
+
+
+@dc.dataclass
+class PegCourseRun(PegCourse):
+    """The peg course with the onset bisection's settings (iterations of ``probe_s`` runs)."""
+
+    iterations: int = field(8, check=integer_at_least(1))
+    probe_s: float = field(0.2, check=positive)
+
+
+def validate_peg_course_run(course: PegCourseRun, prefix: str = "peg_course.") -> None:
+    """Raises ValueError naming the YAML key of a bad entry."""
+    validate_peg_course(course, prefix)
+    validate_fields(course, prefix)
+
+
+@dc.dataclass
+class SrmThresholdRun:
+    """The pressure ramp, with the reel locked, until the SRM moves on a straight body."""
+
+    body_length_cm: float = field(100.0, check=positive)
+    ramp_kpa_per_s: float = field(0.5, check=positive)
+    max_kpa: float = field(2.0, check=positive)
+
+
+@dc.dataclass
+class RetractionRun:
+    """Retraction of a body laid around ``pegs`` pegs of the peg course.
+
+    Attributes:
+        pressure_kpa: pressure held while retracting.
+        duration_s: how long the reel pulls.
+        pull_margin: reel pull over the eversion force.
+        pegs: pegs the body is laid around.
+    """
+
+    pressure_kpa: float = field(1.0, check=positive)
+    duration_s: float = field(10.0, check=positive)
+    pull_margin: float = field(3.0, check=in_range(1.0, 10.0))
+    pegs: int = field(2, check=integer_at_least(1))
+
+
+@dc.dataclass
+class WorkspaceRun:
+    """PRP poses in Drake: grow L1, bend the hinge, grow on (eq. 3.10).
+
+    Attributes:
+        samples: [L1_cm, hinge_deg] commands.
+        grow_kpa: growth pressure.
+        settle_s: settling time after the bend.
+        grow_s: growth time after it.
+    """
+
+    samples: list[list[float]] = dc.field(default_factory=list)
+    grow_kpa: float = field(0.40, check=positive)
+    settle_s: float = field(1.5, check=positive)
+    grow_s: float = field(3.0, check=positive)
+
+
+def validate_workspace_run(w: WorkspaceRun, hinge_limits_deg,
+                           prefix: str = "workspace.") -> None:
+    """Raises ValueError naming the YAML key; each hinge must lie within ``hinge_limits_deg``."""
+    validate_fields(w, prefix)
+    lower, upper = hinge_limits_deg
+    for i, sample in enumerate(w.samples):
+        if len(sample) != 2:
+            raise ValueError(f"{prefix}samples[{i}] needs [L1_cm, hinge_deg], got {sample}")
+        require_positive(f"{prefix}samples[{i}] L1_cm", sample[0])
+        require_in_range(f"{prefix}samples[{i}] hinge_deg", sample[1], lower, upper,
+                         closed_high=True)
+
+
+@dc.dataclass
+class AnchoredRun:
+    """Eq. 3.11 with one obstacle: a bend held by a peg while the SRM bends beyond it.
+
+    Attributes:
+        supported_cm: straight length before the peg.
+        support_deg: the bend at the peg.
+        free_cm: straight length after it.
+        hinge_deg: the SRM hinge command.
+        peg_radius_cm: the peg's radius.
+    """
+
+    supported_cm: float = field(40.0, check=positive)
+    support_deg: float = field(45.0, check=in_range(-120.0, 120.0, closed_high=True))
+    free_cm: float = field(20.0, check=positive)
+    hinge_deg: float = -60.0
+    peg_radius_cm: float = field(2.5, check=positive)
+
+
+def validate_anchored_run(a: AnchoredRun, hinge_limits_deg, prefix: str = "anchored.") -> None:
+    """Raises ValueError naming the YAML key; the hinge must lie within ``hinge_limits_deg``."""
+    validate_fields(a, prefix)
+    lower, upper = hinge_limits_deg
+    require_in_range(prefix + "hinge_deg", a.hinge_deg, lower, upper, closed_high=True)
