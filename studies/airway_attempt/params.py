@@ -2,6 +2,7 @@
 
 import dataclasses as dc
 
+from airway.tissue import SPECIMEN_TYPES
 from plants.common.validation import (
     each,
     field,
@@ -11,7 +12,8 @@ from plants.common.validation import (
     validate_fields,
 )
 
-SPECIMEN_TYPES = ("full_body", "bust", "head")
+# The cadaver types of airway.tissue (a mannequin is not a specimen of Table 5.2).
+CADAVER_TYPES = tuple(kind for kind in SPECIMEN_TYPES if kind != "mannequin")
 
 
 @dc.dataclass
@@ -53,9 +55,9 @@ def validate(p: Params) -> None:
     """Checks every parameter up front; errors name the YAML key, value and domain."""
     validate_fields(p)
     for kind in p.specimens:
-        if kind not in SPECIMEN_TYPES:
+        if kind not in CADAVER_TYPES:
             raise ValueError(f"specimens: unknown specimen type {kind!r}; allowed "
-                             f"{SPECIMEN_TYPES}")
+                             f"{CADAVER_TYPES}")
     if sum(p.specimens.values()) < 1:
         raise ValueError("specimens: give at least one cadaver")
     if len(p.window_sweep_cm) != 3 or not p.window_sweep_cm[0] < p.window_sweep_cm[1] \
