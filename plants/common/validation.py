@@ -98,7 +98,8 @@ def require_integer_at_least(name: str, value, low: int):
     if bad.any():
         if array.ndim == 0:
             raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
-        raise ValueError(f"{name} must be integers >= {low}, got {_first_bad(array, bad)!r}")
+        first = np.asarray(value)[bad].flat[0].item()  # as given: 2, not 2.0
+        raise ValueError(f"{name} must be integers >= {low}, got {first!r}")
     return value
 
 

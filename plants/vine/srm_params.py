@@ -9,6 +9,7 @@ its ``validate_*`` function checks those and the relations between fields.
 import dataclasses as dc
 
 from plants.common.validation import (
+    Check,
     field,
     in_range,
     integer_at_least,
@@ -80,17 +81,14 @@ class SrmContactData:
     monte_carlo_samples: int = field(20000, check=integer_at_least(100))
 
 
-def _pair(name: str, values, low: float, high: float) -> None:
-    if len(values) != 2:
-        raise ValueError(f"{name} needs two values, got {values!r}")
-    require_in_range(name, values, low, high, closed_high=True)
-    if not values[0] < values[1]:
-        raise ValueError(f"{name} must be increasing, got {values!r}")
-
-
-def _increasing_pair(low: float = -float("inf"), high: float = float("inf")):
+def _increasing_pair(low: float = -float("inf"), high: float = float("inf")) -> Check:
+    """[from, to] with ``low <= from < to <= high``."""
     def check(name, values):
-        _pair(name, values, low, high)
+        if len(values) != 2:
+            raise ValueError(f"{name} needs two values, got {values!r}")
+        require_in_range(name, values, low, high, closed_high=True)
+        if not values[0] < values[1]:
+            raise ValueError(f"{name} must be increasing, got {values!r}")
     return check
 
 
