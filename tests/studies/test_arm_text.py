@@ -217,3 +217,44 @@ def test_throw_follows_the_numbers():
 def test_empty_metrics_give_only_unconditional_bullets(text, params):
     out = text({}, params)
     assert "None" not in out and "nan" not in out
+
+
+# The templates: a name a template does not define raises (StrictUndefined), so
+# each test opens the branches that a metric the run did not produce takes.
+
+def _each_missing(base, *, nan=False):
+    """``base`` with each metric in turn left out, None (and NaN if ``nan``)."""
+    for key in base:
+        rest = {k: v for k, v in base.items() if k != key}
+        yield rest
+        yield {**rest, key: None}
+        if nan:
+            yield {**rest, key: float("nan")}
+
+
+def test_plant_template_renders_with_any_metric_missing(tmp_path):
+    arms = tmp_path / "arms.yaml"
+    arms.write_text("robot1:\n  name: robot1\n  segment_count: 4\n  valve: pressure\n"
+                    "  muscles: [{angle_deg: 0.0}]\n")
+    for params in (PlantParams(), PlantParams(arms_file=str(arms), arms=["robot1"])):
+        for values in _each_missing(PLANT):
+            assert "None" not in plant_text(values, params)
+
+
+def test_koopman_template_renders_with_any_metric_missing():
+    for values in _each_missing(KOOPMAN):
+        assert "None" not in koopman_text(values, KoopmanParams())
+
+
+def test_control_template_renders_with_any_metric_missing():
+    duty = dc.replace(ControlParams(), training=dc.replace(ControlParams().training,
+                                                           levels="duty"))
+    for params in (ControlParams(), duty):
+        for values in _each_missing(CONTROL, nan=True):
+            assert "None" not in control_text(values, params)
+
+
+def test_catch_template_renders_with_any_metric_missing():
+    for values in _each_missing(CATCH, nan=True):
+        text = catch_text(values, CatchParams())
+        assert "None" not in text and "nan" not in text
