@@ -121,7 +121,9 @@ class _Run(Study):
                 self.disturbance, *others, self.moving, self.recording]
 
     def differences(self) -> str:
-        return differences({k: m.value for k, m in self.metrics.items()}, self.p)
+        # The prose quotes the radii the circles ran on (null radii: the reach's fractions).
+        used = dc.replace(self.p, circle_radii_mm=self.radii_mm(self.main))
+        return differences({k: m.value for k, m in self.metrics.items()}, used)
 
     def metric(self, key, value, unit="", label="", note="", *, arm=None):
         """Records ``key`` under the arm's prefix (default: the first arm's)."""
