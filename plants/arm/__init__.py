@@ -2,6 +2,8 @@
 
 - ``plants.arm.params``: ``ArmParams`` and ``load_arm`` (``arms.yaml``);
 - ``plants.arm.plant``: ``AddPneumaticArm``, the Drake plant and its muscles;
+- ``plants.arm.muscles``: force law, valves, ``MuscleActuation`` (generalized forces)
+  and ``SpatialMuscleReference`` (the spatial-force reference);
 - ``plants.arm.sensors``: the motion-capture markers;
 - ``plants.arm.ball``: the ball, tip magnet and pendulum string;
 - ``plants.arm.station``: ``ArmScenario`` (``scenarios.yaml``),
@@ -11,9 +13,10 @@
 - ``plants.arm.data``: ``StepTraining``, ``training_episodes`` and the episode cache;
 - ``plants.arm.calibration``: steady poses and the muscle force factor fit;
 - ``plants.arm.characterisation``: the steady poses of Fig. 4.1, the static map of
-  Fig. 4.8C, a step response and held steps for replays.
+  Fig. 4.8C, a step response and held steps for replays;
+- ``plants.arm.speed``: timed step responses and the plant schedules they compare.
 """
 
 __all__ = ["params", "plant", "muscles", "sensors", "ball", "station", "simulation",
            "excitation", "training", "data", "calibration",
-           "characterisation"]
+           "characterisation", "speed"]

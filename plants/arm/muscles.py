@@ -37,6 +37,30 @@ Forces. A muscle runs along the body at a radius, through attachment points
 at the top of every segment and at the tip; between two successive points it
 pulls both with its tension, equal and opposite. A helical muscle's
 attachment angle turns along the body, so its pull also twists the arm.
+
+On the plant. ``MuscleActuation`` gives the muscles' generalized force in
+one numpy pass from the joint angles. By virtual work a muscle of tension T
+and path length L(q) exerts tau = -T dL/dq. The piece between the tops of
+segments k and k + 1 depends only on the joint angles q_{k+1} between them:
+in segment k's frame it is d = h + R(q_{k+1}) p_{k+1} - p_k (h the hinge
+point, p the attachment points in their segments), and for a joint with
+axis u through the hinge, d|d|/dq = u . ((R p_{k+1}) x d / |d|). So every
+joint's torque is local, with no chain kinematics and no Jacobian; only an
+external tip force needs the chain (``ChainKinematics``).
+``SpatialMuscleReference`` is the same force as ExternallyAppliedSpatialForce
+objects on the segments from the plant's body poses: slower, kept as an
+independent reference for the tests and the bench.
+
+Rates. At ``muscle_update_ms == time_step_ms`` the generalized force is
+computed from the current state at every plant step. At a slower update it
+is a discrete state held between updates (zero-order hold), and no Python
+runs at the plant steps in between. A held force computed from the state at
+t_k acts at the plant steps t_k + h, ..., t_k + T (T the update period, h
+the plant step), on average (T + h) / 2 later; the update evaluates the
+force at that mid-hold time, with the pressure advanced along its own lag
+(exact for the held duty) and the joint angles advanced by their rates. A
+settled arm (v = 0, pressures at their targets) feels exactly the
+full-rate force.
 """
 
 import numpy as np
@@ -120,29 +144,100 @@ def valve_pressure(duty, arm):
     return pressure_setpoint(duty, arm.duty_range, arm.muscle_pressure_max)
 
 
-class MuscleActuation(LeafSystem):
-    """Valve lag and muscle forces on the arm's segments.
+def _axis_rotations(axis: str, angles) -> np.ndarray:
+    """(S, 3, 3) rotations by ``angles`` (rad) about the unit axis ``axis`` (x, y or z)."""
+    i = "xyz".index(axis)
+    j, k = (i + 1) % 3, (i + 2) % 3
+    c, s = np.cos(angles), np.sin(angles)
+    out = np.zeros((len(angles), 3, 3))
+    out[:, i, i] = 1.0
+    out[:, j, j] = out[:, k, k] = c
+    out[:, j, k] = -s
+    out[:, k, j] = s
+    return out
 
-    Input ports:
-        duty: valve duty cycles, one per muscle (clipped to the duty range;
-            the number of clipped samples is counted).
-        body_poses: the plant's body poses.
-        tip_force: an external force (N, world frame) on the tip body.
-    Output ports:
-        spatial_forces: muscle pulls and the tip force, for the plant.
-        pressures: muscle pressures (Pa), the discrete state.
-        contractions: muscle contractions.
+
+class ChainKinematics:
+    """Segment frames and joint axes of the arm's serial chain, from the joint angles.
+
+    Segment i hangs from the bottom of segment i - 1 (the mount for i = 0)
+    through revolutes about its parent's axes in the order ``axes``; its frame
+    origin is at its top and its body axis along -z. This is the chain
+    ``plants.arm.plant`` builds, evaluated in numpy instead of through the
+    plant's body poses.
+
+    Args:
+        axes: the revolutes of each segment, in order from the parent (``"xy"``
+            or ``"xyz"``).
+        segment_length: length of each segment (m).
+        position_indices: (S, len(axes)) indices of those joints in the plant's q.
+    """
+
+    def __init__(self, axes, segment_length: float, position_indices):
+        self._axes = list(axes)
+        self._length = float(segment_length)
+        self._q = np.asarray(position_indices, dtype=int)
+        if self._q.ndim != 2 or self._q.shape[1] != len(self._axes):
+            raise ValueError(f"position_indices must have shape (segments, {len(self._axes)}), "
+                             f"got {self._q.shape}")
+        self._units = np.eye(3)[["xyz".index(a) for a in self._axes]]
+
+    @property
+    def position_indices(self) -> np.ndarray:
+        """(S, A) indices of the chain's joints in the plant's q."""
+        return self._q.copy()
+
+    def local_frames(self, q):
+        """Each segment's rotation from its parent (S, 3, 3) and joint axes in the parent (S, A, 3).
+
+        Args:
+            q: the plant's generalized positions (rad for the arm's joints).
+        """
+        angles = np.asarray(q, dtype=float)[self._q]
+        segments = len(angles)
+        axes = np.empty((segments, len(self._axes), 3))
+        local = None
+        for a, axis in enumerate(self._axes):
+            # A revolute's axis is fixed in the frame it rotates out of.
+            axes[:, a] = self._units[a] if local is None else local @ self._units[a]
+            turn = _axis_rotations(axis, angles[:, a])
+            local = turn if local is None else local @ turn
+        return local, axes
+
+    def frames(self, q):
+        """Rotations R_WS (S, 3, 3), origins p_WSo (S, 3) and joint axes (S, A, 3), world.
+
+        Args:
+            q: the plant's generalized positions (rad for the arm's joints).
+        """
+        local, axes = self.local_frames(q)
+        # R_i = L_0 L_1 ... L_i: a prefix product in log2(S) batched rounds.
+        rotations = local.copy()
+        shift = 1
+        while shift < len(local):
+            rotations[shift:] = rotations[:-shift] @ rotations[shift:]
+            shift *= 2
+        origins = np.zeros((len(local), 3))
+        origins[1:] = -self._length * np.cumsum(rotations[:-1, :, 2], axis=0)
+        parents = np.concatenate([np.eye(3)[None], rotations[:-1]])
+        return rotations, origins, np.einsum("sij,saj->sai", parents, axes)
+
+
+class _Muscles(LeafSystem):
+    """What both muscle-force paths share: valves, attachment geometry, force law.
+
+    Input ports ``duty`` (one per muscle) and ``tip_force`` (N, world, on the
+    tip point); discrete state: the muscle pressures (Pa) and a count of
+    clipped duty samples; output ``pressures``.
 
     Args:
         arm: the ArmParams.
-        segment_body_indices: body indices of the segments, mount to tip.
+        period_s: the valves' update period (s).
     """
 
-    def __init__(self, arm, segment_body_indices):
+    def __init__(self, arm, period_s: float):
         super().__init__()
         self._arm = arm
-        self._bodies = list(segment_body_indices)
-        self._body_ints = [int(b) for b in self._bodies]
         self._n = len(arm.muscles)
         count = arm.segment_count
         self._length = arm.segment_length
@@ -150,7 +245,6 @@ class MuscleActuation(LeafSystem):
         # for the last segment also at its bottom (the tip).
         s_top = np.arange(count) * self._length
         radius = arm.body_radius + np.array([m.diameter_cm for m in arm.muscles]) * 1e-2 / 2
-        self._radius = radius
         angles = np.array([[np.deg2rad(m.angle_deg + m.helix_deg * s / arm.length)
                             for s in np.append(s_top, arm.length)] for m in arm.muscles])
         self._points = radius[:, None, None] * np.stack([np.cos(angles), np.sin(angles),
@@ -160,25 +254,18 @@ class MuscleActuation(LeafSystem):
         straight = self._points.copy()
         straight[:, :, 2] = -np.append(s_top, arm.length)
         self._rest_length = np.linalg.norm(np.diff(straight, axis=1), axis=-1).sum(axis=1)
-        self._diameters = np.array([m.diameter_cm for m in arm.muscles]) * 1e-2
+        diameters = np.array([m.diameter_cm for m in arm.muscles]) * 1e-2
         theta = braid_angle(arm.muscle_max_contraction)
-        self._law = (arm.muscle_force_factor * np.pi * self._diameters**2 / 4.0,
+        self._law = (arm.muscle_force_factor * np.pi * diameters**2 / 4.0,
                      3.0 / np.tan(theta) ** 2, 1.0 / np.sin(theta) ** 2)
         self._owner = np.minimum(np.arange(count + 1), count - 1)
-        self._decay = np.exp(-arm.time_step_ms / arm.valve_time_constant_ms)
+        self._period = period_s
+        self._decay = np.exp(-1e3 * period_s / arm.valve_time_constant_ms)
         self._duty_port = self.DeclareVectorInputPort("duty", self._n)
-        self._poses_port = self.DeclareAbstractInputPort("body_poses",
-                                                         AbstractValue.Make([RigidTransform()]))
         self._tip_force_port = self.DeclareVectorInputPort("tip_force", 3)
         self._pressure = self.DeclareDiscreteState(self._n)
         self._clipped = self.DeclareDiscreteState(1)
-        self.DeclarePeriodicDiscreteUpdateEvent(arm.time_step_ms * 1e-3, 0.0, self._update)
-        self.DeclareAbstractOutputPort(
-            "spatial_forces", lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
-            self._calc_spatial_forces)
         self.DeclareStateOutputPort("pressures", self._pressure)
-        self.DeclareVectorOutputPort("contractions", BasicVector(self._n),
-                                     self._calc_contractions)
 
     @property
     def rest_lengths(self) -> np.ndarray:
@@ -195,17 +282,204 @@ class MuscleActuation(LeafSystem):
         """Sets the muscles' gauge pressures (Pa) in ``context``."""
         context.SetDiscreteState(self._pressure, np.asarray(pressures, dtype=float))
 
-    def _update(self, context, state):
+    def _valve_target(self, context):
+        """(steady pressures the valves drive toward, duty samples clipped)."""
         duty = self._duty_port.Eval(context)
         if not np.all(np.isfinite(duty)):
             raise ValueError(f"duty must be finite, got {duty!r}")
         low, high = self._arm.duty_range
         clipped = np.count_nonzero((duty < low) | (duty > high))
-        target = valve_pressure(np.clip(duty, low, high), self._arm)
+        return valve_pressure(np.clip(duty, low, high), self._arm), clipped
+
+    def _update_valves(self, context, state):
+        """Advances the pressures one update period along their first-order lag."""
+        target, clipped = self._valve_target(context)
         p = context.get_discrete_state(self._pressure).get_value()
         state.set_value(self._pressure, target + (p - target) * self._decay)
         count = context.get_discrete_state(self._clipped).get_value()
         state.set_value(self._clipped, count + clipped)
+
+    def _points_in_world(self, rotations, origins):
+        """Attachment offsets R p (M, S + 1, 3) from their segments' origins, and positions."""
+        owner = self._owner
+        offsets = np.einsum("kij,mkj->mki", rotations[owner], self._points)
+        return offsets, offsets + origins[owner][None]
+
+    def _pulls(self, world, pressure):
+        """Net muscle force on every attachment point (M, S + 1, 3), N, and the contractions.
+
+        Each piece between two points pulls both toward each other with the
+        muscle's tension.
+        """
+        pieces = np.diff(world, axis=1)
+        lengths = np.sqrt(np.einsum("mki,mki->mk", pieces, pieces))
+        contraction = 1.0 - lengths.sum(axis=1) / self._rest_length
+        tension = _tension(np.maximum(pressure, 0.0), contraction, *self._law)
+        pulls = tension[:, None, None] * pieces / lengths[..., None]
+        net = np.zeros_like(world)
+        net[:, :-1] += pulls
+        net[:, 1:] -= pulls
+        return net, contraction
+
+
+class MuscleActuation(_Muscles):
+    """Valve lag and the muscles' generalized forces on the arm's joints.
+
+    Input ports:
+        duty: valve duty cycles, one per muscle (clipped to the duty range;
+            the number of clipped samples is counted).
+        tip_force: an external force (N, world frame) on the tip point.
+        state: the plant's state [q, v].
+    Output ports:
+        generalized_force: muscle pulls and the tip force on the plant's
+            generalized velocities (N m for the arm's joints), for its
+            ``applied_generalized_force`` input.
+        pressures: muscle pressures (Pa), the discrete state.
+        contractions: muscle contractions.
+
+    At ``arm.muscle_update_ms == arm.time_step_ms`` the force is evaluated
+    from the current state at every plant step; at a slower update it is held
+    between updates (module docstring).
+
+    Args:
+        arm: the ArmParams.
+        kinematics: the arm's ChainKinematics.
+        velocity_indices: (S, joints per segment) indices of the arm's joints
+            in the plant's v, in the kinematics' order.
+        num_positions: size of the plant's q.
+        num_velocities: size of the plant's v.
+    """
+
+    def __init__(self, arm, kinematics: ChainKinematics, velocity_indices, num_positions: int,
+                 num_velocities: int):
+        held = arm.muscle_update_ms > arm.time_step_ms
+        super().__init__(arm, 1e-3 * (arm.muscle_update_ms if held else arm.time_step_ms))
+        self._kinematics = kinematics
+        self._v = np.asarray(velocity_indices, dtype=int)
+        self._q = kinematics.position_indices
+        self._nq, self._nv = num_positions, num_velocities
+        # Segment k's hinge to segment k + 1 is at (0, 0, -length); minus p_k.
+        self._hinge_to_top = (np.array([0.0, 0.0, -self._length])
+                              - self._points[:, :-2])
+        # The last piece runs within the last segment: a constant length.
+        self._last_piece = np.linalg.norm(self._points[:, -1] - self._points[:, -2], axis=-1)
+        self._state_port = self.DeclareVectorInputPort("state", num_positions + num_velocities)
+        if held:
+            # The held force stands for the steps t + h ... t + T: evaluate it mid-hold.
+            self._lead = 0.5e-3 * (arm.muscle_update_ms + arm.time_step_ms)
+            self._lead_decay = np.exp(-1e3 * self._lead / arm.valve_time_constant_ms)
+            self._force = self.DeclareDiscreteState(num_velocities)
+            self.DeclarePeriodicDiscreteUpdateEvent(self._period, 0.0, self._update_held)
+            self.DeclareInitializationDiscreteUpdateEvent(self._initialize_held)
+            self.DeclareStateOutputPort("generalized_force", self._force)
+        else:
+            self.DeclarePeriodicDiscreteUpdateEvent(self._period, 0.0, self._update_valves)
+            self.DeclareVectorOutputPort("generalized_force", num_velocities,
+                                         self._calc_generalized_force)
+        self.DeclareVectorOutputPort("contractions", BasicVector(self._n),
+                                     self._calc_contractions)
+
+    @property
+    def kinematics(self) -> ChainKinematics:
+        return self._kinematics
+
+    def generalized_forces(self, q, pressures, tip_force) -> np.ndarray:
+        """(nv,) generalized force of the muscles at ``pressures`` (Pa) and ``tip_force`` (N).
+
+        Args:
+            q: the plant's generalized positions.
+            pressures: muscle gauge pressures (Pa).
+            tip_force: external force on the tip point (N, world).
+        """
+        local, axes = self._kinematics.local_frames(q)
+        moved, pieces, lengths = self._pieces(local)
+        contraction = 1.0 - (lengths.sum(axis=1) + self._last_piece) / self._rest_length
+        tension = _tension(np.maximum(np.asarray(pressures, dtype=float), 0.0), contraction,
+                           *self._law)
+        # -sum_m T_m (R p) x d / |d|: the pull's moment about each hinge, parent frame.
+        moment = np.einsum("m,msk->sk", -tension,
+                           _cross(moved, pieces / lengths[..., None]))
+        tau = np.zeros(self._nv)
+        tau[self._v[1:]] = np.einsum("sak,sk->sa", axes[1:], moment)
+        tip_force = np.asarray(tip_force, dtype=float)
+        if np.any(tip_force):
+            rotations, origins, world_axes = self._kinematics.frames(q)
+            tip = origins[-1] - self._length * rotations[-1][:, 2]
+            tau[self._v] += np.einsum("sak,sk->sa", world_axes,
+                                      _cross(tip - origins, tip_force))
+        return tau
+
+    def _pieces(self, local):
+        """Joint-spanning pieces of every muscle in the upper segment's frame.
+
+        Returns:
+            R p_{k+1} (M, S - 1, 3), the pieces d (M, S - 1, 3) and their lengths
+            (M, S - 1), for the pieces from the top of segment k to the top of k + 1.
+        """
+        moved = np.einsum("sij,msj->msi", local[1:], self._points[:, 1:-1])
+        pieces = moved + self._hinge_to_top
+        return moved, pieces, np.sqrt(np.einsum("msi,msi->ms", pieces, pieces))
+
+    def _pressures(self, context):
+        return context.get_discrete_state(self._pressure).get_value()
+
+    def _calc_generalized_force(self, context, output):
+        x = self._state_port.Eval(context)
+        output.SetFromVector(self.generalized_forces(
+            x[:self._nq], self._pressures(context), self._tip_force_port.Eval(context)))
+
+    def _mid_hold_force(self, context, target):
+        """The force at the middle of the coming hold, from the state and valves now."""
+        x = self._state_port.Eval(context)
+        q = x[:self._nq].copy()
+        q[self._q] += self._lead * x[self._nq:][self._v]
+        pressure = target + (self._pressures(context) - target) * self._lead_decay
+        return self.generalized_forces(q, pressure, self._tip_force_port.Eval(context))
+
+    def _update_held(self, context, state):
+        target, _ = self._valve_target(context)
+        state.set_value(self._force, self._mid_hold_force(context, target))
+        self._update_valves(context, state)
+
+    def _initialize_held(self, context, state):
+        state.set_value(self._force, self._mid_hold_force(context, self._valve_target(context)[0]))
+
+    def _calc_contractions(self, context, output):
+        x = self._state_port.Eval(context)
+        lengths = self._pieces(self._kinematics.local_frames(x[:self._nq])[0])[2]
+        output.SetFromVector(1.0 - (lengths.sum(axis=1) + self._last_piece) / self._rest_length)
+
+
+class SpatialMuscleReference(_Muscles):
+    """Reference path of the muscle force: spatial forces on the segments from the body poses.
+
+    The same valves and force law as ``MuscleActuation`` at its full rate,
+    written as one ExternallyAppliedSpatialForce per segment from the plant's
+    body poses. It shares no kinematics with ``MuscleActuation``, so the
+    tests and the bench hold the two against each other; it is several times
+    slower and not used by the station.
+
+    Input ports ``duty``, ``tip_force`` and ``body_poses`` (the plant's);
+    output ports ``spatial_forces``, ``pressures`` and ``contractions``. The
+    valves update at the plant step ``arm.time_step_ms``.
+
+    Args:
+        arm: the ArmParams.
+        segment_body_indices: body indices of the segments, mount to tip.
+    """
+
+    def __init__(self, arm, segment_body_indices):
+        super().__init__(arm, 1e-3 * arm.time_step_ms)
+        self._bodies = list(segment_body_indices)
+        self._body_ints = [int(b) for b in self._bodies]
+        self._poses_port = self.DeclareAbstractInputPort("body_poses",
+                                                         AbstractValue.Make([RigidTransform()]))
+        self.DeclarePeriodicDiscreteUpdateEvent(self._period, 0.0, self._update_valves)
+        self.DeclareAbstractOutputPort(
+            "spatial_forces", lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
+            self._calc_spatial_forces)
+        self.DeclareVectorOutputPort("contractions", BasicVector(self._n),
+                                     self._calc_contractions)
 
     def _frames(self, context):
         """Rotations (S, 3, 3) and origins (S, 3) of the segments in the world."""
@@ -213,19 +487,9 @@ class MuscleActuation(LeafSystem):
         matrices = np.array([poses[b].GetAsMatrix34() for b in self._body_ints])
         return matrices[:, :, :3], matrices[:, :, 3]
 
-    def _geometry(self, context):
-        rotations, origins = self._frames(context)
-        owner = self._owner
-        # r_k = R_owner(k) p_k, the attachment point's offset from its segment's origin.
-        offsets = np.einsum("kij,mkj->mki", rotations[owner], self._points)
-        world = offsets + origins[owner][None]
-        pieces = np.diff(world, axis=1)
-        lengths = np.sqrt(np.einsum("mki,mki->mk", pieces, pieces))
-        contraction = 1.0 - lengths.sum(axis=1) / self._rest_length
-        return offsets, rotations, pieces, lengths, contraction
-
     def _calc_contractions(self, context, output):
-        output.SetFromVector(self._geometry(context)[4])
+        _, world = self._points_in_world(*self._frames(context))
+        output.SetFromVector(self._pulls(world, np.zeros(self._n))[1])
 
     def segment_wrenches(self, context):
         """(S, 6) wrenches [torque, force] (world frame, about each segment's origin).
@@ -233,13 +497,10 @@ class MuscleActuation(LeafSystem):
         Each muscle piece pulls its two end points toward each other; the
         external tip force acts at the tip.
         """
-        offsets, rotations, pieces, lengths, contraction = self._geometry(context)
+        rotations, origins = self._frames(context)
+        offsets, world = self._points_in_world(rotations, origins)
         pressure = context.get_discrete_state(self._pressure).get_value()
-        tension = _tension(np.maximum(pressure, 0.0), contraction, *self._law)
-        pulls = tension[:, None, None] * pieces / lengths[..., None]
-        net = np.zeros_like(offsets)
-        net[:, :-1] += pulls
-        net[:, 1:] -= pulls
+        net, _ = self._pulls(world, pressure)
         torques = _cross(offsets, net).sum(axis=0)
         forces = net.sum(axis=0)
         # Points 0..S-1 belong to segments 0..S-1; the last point (the tip) to S-1.

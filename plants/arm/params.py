@@ -17,6 +17,10 @@ from plants.common.validation import require_in_range, require_nonnegative, requ
 
 ARM_PARAMS_FILE = Path(__file__).parent / "arms.yaml"
 VALVES = ("flow_pair", "pressure")
+# Drake's discrete solvers that integrate the body's joint stiffness implicitly
+# (MultibodyPlantConfig.discrete_contact_approximation). TAMSI applies it
+# explicitly and diverges at the arms' stiffness (NaN within 2 s at 1 ms).
+CONTACT_APPROXIMATIONS = ("sap", "lagged", "similar")
 
 
 @dc.dataclass
@@ -70,6 +74,13 @@ class ArmParams:
         valve_time_constant_ms: first-order lag of each muscle's pressure.
         duty_range: [low, high] duty cycles of the valves' active region.
         time_step_ms: discrete step of the MultibodyPlant (SAP).
+        muscle_update_ms: period of the valves and of the muscles' force on
+            the plant: equal to ``time_step_ms`` (evaluated at every plant
+            step) or a whole multiple of it, at most half the valve time
+            constant (held between updates; see ``plants.arm.muscles``).
+        discrete_contact_approximation: Drake's discrete solver model, one of
+            ``CONTACT_APPROXIMATIONS`` (the arm has no contact; this picks how
+            SAP treats the joints' stiffness and damping).
     """
 
     name: str = "arm"
@@ -93,6 +104,8 @@ class ArmParams:
     valve_time_constant_ms: float = 10.0
     duty_range: list[float] = dc.field(default_factory=lambda: [0.3, 0.85])
     time_step_ms: float = 1.0
+    muscle_update_ms: float = 1.0
+    discrete_contact_approximation: str = "lagged"
 
     # SI views ----------------------------------------------------------
     @property
@@ -137,8 +150,19 @@ def validate_arm(p: ArmParams) -> None:
     for key in ("length_cm", "body_diameter_cm", "body_mass_g", "body_pressure_kpa",
                 "membrane_stiffness_n_per_m", "twist_membrane_stiffness_n_per_m",
                 "damping_ratio", "muscle_force_factor", "muscle_pressure_max_kpa",
-                "valve_time_constant_ms", "time_step_ms"):
+                "valve_time_constant_ms", "time_step_ms", "muscle_update_ms"):
         require_positive(key, getattr(p, key))
+    ratio = p.muscle_update_ms / p.time_step_ms
+    if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
+        raise ValueError(f"muscle_update_ms must be a whole multiple (>= 1) of time_step_ms = "
+                         f"{p.time_step_ms:g}, got {p.muscle_update_ms!r}")
+    if p.muscle_update_ms > p.time_step_ms and p.muscle_update_ms > p.valve_time_constant_ms / 2:
+        raise ValueError(f"muscle_update_ms must be at most half the valve time constant "
+                         f"({p.valve_time_constant_ms / 2:g} ms) to hold the muscle force, got "
+                         f"{p.muscle_update_ms!r}")
+    if p.discrete_contact_approximation not in CONTACT_APPROXIMATIONS:
+        raise ValueError(f"discrete_contact_approximation must be one of "
+                         f"{CONTACT_APPROXIMATIONS}, got {p.discrete_contact_approximation!r}")
     require_nonnegative("tip_mass_g", p.tip_mass_g)
     require_in_range("muscle_max_contraction", p.muscle_max_contraction, 0.01, 0.9)
     if not p.muscles:

@@ -12,7 +12,10 @@ at nearly constant moment. (The sigmoidal static map comes from the valves,
 see ``muscles``.) The
 structural damping is joint damping (implicit), set so the first bending
 mode has the arm's damping ratio.
-Muscles and valves are ``MuscleActuation``; markers are ``MarkerSensor``.
+Muscles and valves are ``MuscleActuation``, on the plant's applied
+generalized force; markers are ``MarkerSensor``. The arm has no collision
+geometry, so the plant skips sampling its output ports (the outputs are
+computed from the current state when read; nothing reads contact results).
 """
 
 import dataclasses as dc
@@ -35,10 +38,11 @@ from pydrake.multibody.tree import (
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
-from plants.arm.muscles import MuscleActuation
+from plants.arm.muscles import ChainKinematics, MuscleActuation, SpatialMuscleReference
 from plants.arm.params import ArmParams, validate_arm
 
 _AXES = {"x": [1.0, 0.0, 0.0], "y": [0.0, 1.0, 0.0], "z": [0.0, 0.0, 1.0]}
+MUSCLE_FORCE_PATHS = ("generalized", "spatial_reference")
 
 
 @dc.dataclass
@@ -50,7 +54,7 @@ class PneumaticArm:
     model: object
     segments: list
     joints: list
-    muscles: MuscleActuation
+    muscles: MuscleActuation | SpatialMuscleReference
     params: ArmParams
     extras: object = None
     force_inputs: list = dc.field(default_factory=list)
@@ -190,8 +194,15 @@ def first_mode(arm: ArmParams) -> tuple[float, float, float]:
     return float(omegas[0]), zeta, float(higher[0]) if higher.size else float("nan")
 
 
-def AddPneumaticArm(builder, arm: ArmParams, add_bodies=None,
-                    extra_force_inputs: int = 0) -> PneumaticArm:
+def arm_plant_config(arm: ArmParams) -> MultibodyPlantConfig:
+    """The arm's discrete plant: its step and solver, output ports not sampled."""
+    return MultibodyPlantConfig(time_step=arm.time_step_ms * 1e-3,
+                                discrete_contact_approximation=arm.discrete_contact_approximation,
+                                use_sampled_output_ports=False)
+
+
+def AddPneumaticArm(builder, arm: ArmParams, add_bodies=None, extra_force_inputs: int = 0,
+                    muscle_forces: str = "generalized") -> PneumaticArm:
     """Adds the arm, its muscles and its rest-state PD targets to ``builder``.
 
     The muscles' ``duty`` and ``tip_force`` inputs are left for the caller.
@@ -200,15 +211,18 @@ def AddPneumaticArm(builder, arm: ArmParams, add_bodies=None,
         add_bodies: optional ``f(plant)`` called before the plant is
             finalized, to add bodies of your own (a ball, say); what it returns
             is kept as ``PneumaticArm.extras``.
-        extra_force_inputs: how many more ExternallyAppliedSpatialForce
-            sources the plant takes besides the muscles; their input ports are
-            ``PneumaticArm.force_inputs``.
+        extra_force_inputs: how many ExternallyAppliedSpatialForce sources
+            the plant takes; their input ports are ``PneumaticArm.force_inputs``.
+        muscle_forces: ``generalized`` (``MuscleActuation``, the arm's model)
+            or ``spatial_reference`` (``SpatialMuscleReference`` at the plant
+            step, the slower reference the tests and the bench compare with).
     """
     validate_arm(arm)
+    if muscle_forces not in MUSCLE_FORCE_PATHS:
+        raise ValueError(f"muscle_forces must be one of {MUSCLE_FORCE_PATHS}, "
+                         f"got {muscle_forces!r}")
     damping = joint_damping_for(arm)
-    plant, scene_graph = AddMultibodyPlant(
-        MultibodyPlantConfig(time_step=arm.time_step_ms * 1e-3,
-                             discrete_contact_approximation="lagged"), builder)
+    plant, scene_graph = AddMultibodyPlant(arm_plant_config(arm), builder)
     model, segments, joints = _build_structure(plant, arm, damping)
     extras = add_bodies(plant) if add_bodies is not None else None
     plant.Finalize()
@@ -218,18 +232,31 @@ def AddPneumaticArm(builder, arm: ArmParams, add_bodies=None,
     builder.Connect(rest.get_output_port(), plant.get_desired_state_input_port(model))
     zero = builder.AddSystem(ConstantVectorSource(np.zeros(na)))
     builder.Connect(zero.get_output_port(), plant.get_actuation_input_port(model))
-    muscles = builder.AddSystem(MuscleActuation(arm, [b.index() for b in segments]))
-    muscles.set_name("muscles")
-    builder.Connect(plant.get_body_poses_output_port(), muscles.GetInputPort("body_poses"))
-    force_inputs = []
-    if extra_force_inputs > 0:
-        mux = builder.AddSystem(ExternallyAppliedSpatialForceMultiplexer(1 + extra_force_inputs))
-        mux.set_name("spatial_forces")
-        builder.Connect(muscles.GetOutputPort("spatial_forces"), mux.get_input_port(0))
-        builder.Connect(mux.get_output_port(), plant.get_applied_spatial_force_input_port())
-        force_inputs = [mux.get_input_port(i + 1) for i in range(extra_force_inputs)]
+    spatial = []
+    if muscle_forces == "generalized":
+        axes = _joint_axes(arm)
+        chain = [joints[i:i + len(axes)] for i in range(0, len(joints), len(axes))]
+        kinematics = ChainKinematics(axes, arm.segment_length,
+                                     [[j.position_start() for j in row] for row in chain])
+        muscles = builder.AddSystem(MuscleActuation(
+            arm, kinematics, [[j.velocity_start() for j in row] for row in chain],
+            plant.num_positions(), plant.num_velocities()))
+        builder.Connect(plant.get_state_output_port(), muscles.GetInputPort("state"))
+        builder.Connect(muscles.GetOutputPort("generalized_force"),
+                        plant.get_applied_generalized_force_input_port())
     else:
-        builder.Connect(muscles.GetOutputPort("spatial_forces"),
-                        plant.get_applied_spatial_force_input_port())
+        muscles = builder.AddSystem(SpatialMuscleReference(arm, [b.index() for b in segments]))
+        builder.Connect(plant.get_body_poses_output_port(), muscles.GetInputPort("body_poses"))
+        spatial.append(muscles.GetOutputPort("spatial_forces"))
+    muscles.set_name("muscles")
+    force_inputs = []
+    if spatial or extra_force_inputs > 0:
+        mux = builder.AddSystem(ExternallyAppliedSpatialForceMultiplexer(
+            len(spatial) + extra_force_inputs))
+        mux.set_name("spatial_forces")
+        for i, port in enumerate(spatial):
+            builder.Connect(port, mux.get_input_port(i))
+        builder.Connect(mux.get_output_port(), plant.get_applied_spatial_force_input_port())
+        force_inputs = [mux.get_input_port(len(spatial) + i) for i in range(extra_force_inputs)]
     return PneumaticArm(plant, scene_graph, model, segments, joints, muscles, arm, extras,
                         force_inputs)

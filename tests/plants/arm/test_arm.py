@@ -72,11 +72,11 @@ def test_valve_models_agree_at_the_ends_of_the_range():
 
 
 class ArmFixture:
-    def __init__(self, arm):
+    def __init__(self, arm, muscle_forces="spatial_reference"):
         builder = DiagramBuilder()
-        self.arm = AddPneumaticArm(builder, arm)
-        builder.ExportInput(self.arm.muscles.get_input_port(0), "duty")
-        builder.ExportInput(self.arm.muscles.get_input_port(2), "tip_force")
+        self.arm = AddPneumaticArm(builder, arm, muscle_forces=muscle_forces)
+        builder.ExportInput(self.arm.muscles.GetInputPort("duty"), "duty")
+        builder.ExportInput(self.arm.muscles.GetInputPort("tip_force"), "tip_force")
         self.diagram = builder.Build()
         self.context = self.diagram.CreateDefaultContext()
         self.muscle_context = self.arm.muscles.GetMyMutableContextFromRoot(self.context)
@@ -84,7 +84,7 @@ class ArmFixture:
         self.diagram.get_input_port(1).FixValue(self.context, np.zeros(3))
 
     def set_pressures(self, pressures):
-        self.muscle_context.SetDiscreteState(0, np.asarray(pressures, dtype=float))
+        self.arm.muscles.set_pressures(self.muscle_context, pressures)
 
     def wrenches(self):
         return self.arm.muscles.segment_wrenches(self.muscle_context)
@@ -99,8 +99,18 @@ def test_muscle_forces_are_internal_and_vanish_without_pressure():
     assert np.abs(w).max() > 1.0
     # Every piece pulls its two ends equally and oppositely: the forces sum to zero.
     np.testing.assert_allclose(w[:, 3:].sum(axis=0), 0.0, atol=1e-9)
-    forces = f.arm.muscles.get_output_port(0).Eval(f.muscle_context)
+    forces = f.arm.muscles.GetOutputPort("spatial_forces").Eval(f.muscle_context)
     assert len(forces) == ROBOT1.segment_count
+
+
+def test_muscle_forces_leave_the_mount_joints_unloaded():
+    # Internal forces: no torque on the whole arm about the mount.
+    f = ArmFixture(ROBOT1, "generalized")
+    f.set_pressures([1.5e5, 0, 4e4, 0])
+    tau = f.arm.muscles.GetOutputPort("generalized_force").Eval(f.muscle_context)
+    mount = [j.velocity_start() for j in f.arm.joints[:2]]
+    np.testing.assert_allclose(tau[mount], 0.0, atol=1e-12)
+    assert np.abs(tau).max() > 0.1
 
 
 def test_tip_force_reaches_the_tip_body():
