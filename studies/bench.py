@@ -378,3 +378,55 @@ def _airway_attempts(params: Params, quick: bool) -> dict[str, Metric]:
             f"{attempts} attempts in batches of 1, cluster start included; "
             f"{os.cpu_count()} cores"),
     }
+
+
+@bench_entry("arm_schedules")
+def _arm_schedules(params: Params, quick: bool) -> dict[str, Metric]:
+    """Robot 1's muscle-force paths and plant schedules against the 1 ms full-rate reference."""
+    from plants.arm.params import load_arm
+    from plants.arm.speed import (
+        CANDIDATES,
+        REFERENCE,
+        Schedule,
+        best_run,
+        compare_schedules,
+        tip_errors,
+    )
+
+    arm = load_arm("robot1")
+    duration, repeats = 2.0, params.repeats
+    reference = best_run(REFERENCE.apply(arm), repeats, duration_s=duration)
+    spatial = best_run(REFERENCE.apply(arm), repeats, duration_s=duration,
+                       muscle_forces="spatial_reference")
+    travel = np.linalg.norm(reference.tip - reference.tip[0], axis=1).max()
+    step = f"muscle 1 full step, {duration:g} s, tip travel {travel:.2f} m"
+    out = {
+        "arm_vectorized_tip_max_diff_m": Metric(
+            tip_errors(spatial, reference)[1], "m",
+            "Robot 1 tip: spatial-force muscles vs generalized forces, largest difference",
+            f"{step}; 1 ms full rate; CPU RTF {spatial.rtf_cpu:.2f} (spatial) vs "
+            f"{reference.rtf_cpu:.2f} (generalized)"),
+    }
+    adopted = Schedule.of(arm)
+    results = compare_schedules(arm, list(CANDIDATES) + [adopted], duration, repeats, reference)
+    for r in results[:-1]:
+        s = r.schedule
+        what = (f"{s.time_step_ms:g} ms {s.discrete_contact_approximation} plant, muscles every "
+                f"{s.muscle_update_ms:g} ms")
+        out[f"arm_rtf_schedule_{s.name}"] = Metric(
+            r.rtf_cpu, "x real time", f"Robot 1 plant and muscles, {what}",
+            f"process CPU time, best of {max(1, repeats)}; wall {r.rtf_wall:.2f}x; {step}")
+        out[f"arm_tip_rms_mm_schedule_{s.name}"] = Metric(
+            1e3 * r.tip_rms_m, "mm", f"Robot 1 tip RMS error vs 1 ms full rate, {what}",
+            f"largest {1e3 * r.tip_max_m:.2f} mm; {step}; sampled at 100 Hz")
+    mine = results[-1]
+    out["arm_step_ms_adopted"] = Metric(adopted.time_step_ms, "ms", "adopted plant step",
+                                        "arms.yaml time_step_ms")
+    out["arm_muscle_update_ms_adopted"] = Metric(adopted.muscle_update_ms, "ms",
+                                                 "adopted muscle and valve update",
+                                                 "arms.yaml muscle_update_ms; held between")
+    out["arm_adopted_tip_rms_error_mm"] = Metric(
+        1e3 * mine.tip_rms_m, "mm", "Robot 1 tip RMS error of the adopted schedule",
+        f"vs 1 ms full rate; largest {1e3 * mine.tip_max_m:.2f} mm; CPU RTF "
+        f"{mine.rtf_cpu:.2f}x (wall {mine.rtf_wall:.2f}x); {step}")
+    return out

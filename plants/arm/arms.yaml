@@ -35,7 +35,12 @@ robot2: &helical                 # the helical arm of Sec. 4.2.3, recycled as Ro
   exhaust_pressure_kpa: -80.0
   valve_time_constant_ms: 10.0   # Sec. 4.3.5: valves respond in under 10 ms
   duty_range: [0.3, 0.85]        # Sec. 4.2.4
-  time_step_ms: 1.0
+  # Chosen for speed (bench entry arm_schedules): a 2 ms plant step and the
+  # valves and muscle force updated every 4 ms, held in between, keep the tip
+  # of a 2 s full step within ~1.2 mm RMS of the 1 ms full-rate plant.
+  time_step_ms: 2.0
+  muscle_update_ms: 4.0
+  discrete_contact_approximation: lagged  # no contact: sap and similar give the same path
 
 robot1:
   <<: *helical

@@ -292,12 +292,19 @@ class _Muscles(LeafSystem):
         return valve_pressure(np.clip(duty, low, high), self._arm), clipped
 
     def _update_valves(self, context, state):
-        """Advances the pressures one update period along their first-order lag."""
+        self._advance_valves(context, state)
+
+    def _advance_valves(self, context, state):
+        """Advances the pressures one update period along their first-order lag.
+
+        Returns the valves' target pressures (Pa).
+        """
         target, clipped = self._valve_target(context)
         p = context.get_discrete_state(self._pressure).get_value()
         state.set_value(self._pressure, target + (p - target) * self._decay)
         count = context.get_discrete_state(self._clipped).get_value()
         state.set_value(self._clipped, count + clipped)
+        return target
 
     def _points_in_world(self, rotations, origins):
         """Attachment offsets R p (M, S + 1, 3) from their segments' origins, and positions."""
@@ -437,9 +444,9 @@ class MuscleActuation(_Muscles):
         return self.generalized_forces(q, pressure, self._tip_force_port.Eval(context))
 
     def _update_held(self, context, state):
-        target, _ = self._valve_target(context)
+        # The force reads the pressures in ``context``, from before this update.
+        target = self._advance_valves(context, state)
         state.set_value(self._force, self._mid_hold_force(context, target))
-        self._update_valves(context, state)
 
     def _initialize_held(self, context, state):
         state.set_value(self._force, self._mid_hold_force(context, self._valve_target(context)[0]))

@@ -121,6 +121,12 @@ class Schedule:
     muscle_update_ms: float
     discrete_contact_approximation: str = "lagged"
 
+    @classmethod
+    def of(cls, arm: ArmParams, name: str = "adopted") -> "Schedule":
+        """The schedule ``arm`` runs on (its arms-file fields)."""
+        return cls(name, arm.time_step_ms, arm.muscle_update_ms,
+                   arm.discrete_contact_approximation)
+
     def apply(self, arm: ArmParams) -> ArmParams:
         """``arm`` on this schedule (validated)."""
         scheduled = dc.replace(arm, time_step_ms=self.time_step_ms,
@@ -131,6 +137,18 @@ class Schedule:
 
 
 REFERENCE = Schedule("1ms_full_rate", 1.0, 1.0)
+# The schedules the bench compares (REFERENCE first, then cheaper ones). TAMSI
+# is not among them: it diverges on the arms' stiff joints (see params).
+CANDIDATES = (
+    REFERENCE,
+    Schedule("1ms_sap", 1.0, 1.0, "sap"),
+    Schedule("1ms_similar", 1.0, 1.0, "similar"),
+    Schedule("1ms_muscles_2ms", 1.0, 2.0),
+    Schedule("1ms_muscles_5ms", 1.0, 5.0),
+    Schedule("2ms_full_rate", 2.0, 2.0),
+    Schedule("2ms_muscles_4ms", 2.0, 4.0),
+    Schedule("2ms_muscles_4ms_sap", 2.0, 4.0, "sap"),
+)
 
 
 @dc.dataclass

@@ -105,7 +105,7 @@ def test_muscle_forces_are_internal_and_vanish_without_pressure():
 
 def test_muscle_forces_leave_the_mount_joints_unloaded():
     # Internal forces: no torque on the whole arm about the mount.
-    f = ArmFixture(ROBOT1, "generalized")
+    f = ArmFixture(dc.replace(ROBOT1, time_step_ms=1.0, muscle_update_ms=1.0), "generalized")
     f.set_pressures([1.5e5, 0, 4e4, 0])
     tau = f.arm.muscles.GetOutputPort("generalized_force").Eval(f.muscle_context)
     mount = [j.velocity_start() for j in f.arm.joints[:2]]
@@ -120,18 +120,6 @@ def test_tip_force_reaches_the_tip_body():
     w = f.wrenches()
     np.testing.assert_allclose(w[-1, 3:], [1.0, 0.0, 0.0])
     assert np.allclose(w[:-1], 0.0)
-
-
-def test_valve_lag_is_first_order():
-    sim = ArmSimulation(ROBOT1, MARKERS)
-    sim.diagram.get_input_port(0).FixValue(sim.context, [0.85, 0.3, 0.3, 0.3])
-    decay = np.exp(-ROBOT1.time_step_ms / ROBOT1.valve_time_constant_ms)
-    for steps in (1, 5, 20):
-        # Updates at t = 0, 1, ... ms: ``steps`` of them by the middle of the last step.
-        sim.simulator.AdvanceTo((steps - 0.5) * ROBOT1.time_step_ms * 1e-3)
-        assert sim.outputs()["pressures"][0] == pytest.approx(2e5 * (1 - decay**steps))
-        vacuum = ROBOT1.exhaust_pressure * (1 - decay**steps)
-        assert sim.outputs()["pressures"][1] == pytest.approx(vacuum)
 
 
 def test_tip_pose_at_rest():

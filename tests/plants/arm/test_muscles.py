@@ -13,7 +13,9 @@ from plants.arm.plant import AddPneumaticArm
 from plants.arm.sensors import MarkerParams
 from plants.arm.simulation import ArmSimulation
 
-ARMS = {name: load_arm(name) for name in ("robot1", "robot2")}
+# At full rate (muscles evaluated at every 1 ms step), as the reference runs.
+ARMS = {name: dc.replace(load_arm(name), time_step_ms=1.0, muscle_update_ms=1.0)
+        for name in ("robot1", "robot2")}
 
 
 class Muscles:

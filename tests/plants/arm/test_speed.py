@@ -10,7 +10,7 @@ from plants.arm.params import load_arm
 from plants.arm.sensors import MarkerParams
 from plants.arm.speed import REFERENCE, Schedule, compare_schedules, timed_step_response, tip_errors
 
-SMALL = dc.replace(load_arm("robot1"), segment_count=4)
+SMALL = REFERENCE.apply(dc.replace(load_arm("robot1"), segment_count=4))
 
 
 def test_the_spatial_reference_follows_the_same_path():
