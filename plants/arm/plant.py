@@ -5,13 +5,12 @@ x and y) and, for a helical arm, a twist revolute about the body axis. The
 pressurised fabric body gives each joint a stiffness EI / segment length in
 bending (EI = E t pi r^3 for a membrane tube) and GJ / segment length in
 twist, as implicit PD actuators toward straight, which SAP integrates stably
-at 1 ms even for light segments. An inflated tube cannot carry more than its
-collapse moment pi P r^3 (Comer and Levy 1963; eq. 2.4 of the vine chapter):
-the bending actuators' effort is capped there, so a body bent past it folds
-at nearly constant moment. (The sigmoidal static map comes from the valves,
-see ``muscles``.) The
-structural damping is joint damping (implicit), set so the first bending
-mode has the arm's damping ratio.
+at 1-2 ms steps even for light segments. An inflated tube cannot carry more
+than its collapse moment pi P r^3 (Comer and Levy 1963; eq. 2.4 of the vine
+chapter): the bending actuators' effort is capped there, so a body bent past
+it folds at nearly constant moment. (The sigmoidal static map comes from the
+valves, see ``muscles``.) The structural damping is joint damping
+(implicit), set so the first bending mode has the arm's damping ratio.
 Muscles and valves are ``MuscleActuation``, on the plant's applied
 generalized force; markers are ``MarkerSensor``. The arm has no collision
 geometry, so the plant skips sampling its output ports (the outputs are
