@@ -42,11 +42,13 @@ On the plant. ``MuscleActuation`` gives the muscles' generalized force in
 one numpy pass from the joint angles. By virtual work a muscle of tension T
 and path length L(q) exerts tau = -T dL/dq. The piece between the tops of
 segments k and k + 1 depends only on the joint angles q_{k+1} between them:
-in segment k's frame it is d = h + R(q_{k+1}) p_{k+1} - p_k (h the hinge
-point, p the attachment points in their segments), and for a joint with
-axis u through the hinge, d|d|/dq = u . ((R p_{k+1}) x d / |d|). So every
-joint's torque is local, with no chain kinematics and no Jacobian; only an
-external tip force needs the chain (``ChainKinematics``).
+in segment k's frame it is d = R(q_{k+1}) p_{k+1} + h_k, with p the
+attachment points in their segments and h_k = (0, 0, -l) - p_k (the hinge
+seen from p_k). For a joint with axis u through the hinge,
+d|d|/dq = u . ((R p) x d) / |d| = u . ((R p) x h_k) / |d|. So every joint's
+torque is local, with no chain kinematics and no Jacobian; R p and u are
+written out for the plant's revolutes about x, y (and z). Only an external
+tip force needs the whole chain (``ChainKinematics``).
 ``SpatialMuscleReference`` is the same force as ExternallyAppliedSpatialForce
 objects on the segments from the plant's body poses: slower, kept as an
 independent reference for the tests and the bench.
@@ -181,6 +183,11 @@ class ChainKinematics:
             raise ValueError(f"position_indices must have shape (segments, {len(self._axes)}), "
                              f"got {self._q.shape}")
         self._units = np.eye(3)[["xyz".index(a) for a in self._axes]]
+
+    @property
+    def axes(self) -> str:
+        """The revolutes of each segment, in order from the parent."""
+        return "".join(self._axes)
 
     @property
     def position_indices(self) -> np.ndarray:
@@ -359,15 +366,20 @@ class MuscleActuation(_Muscles):
 
     def __init__(self, arm, kinematics: ChainKinematics, velocity_indices, num_positions: int,
                  num_velocities: int):
+        if kinematics.axes not in ("xy", "xyz"):
+            raise ValueError(f"kinematics.axes must be 'xy' or 'xyz' (the arm's revolutes), "
+                             f"got {kinematics.axes!r}")
         held = arm.muscle_update_ms > arm.time_step_ms
         super().__init__(arm, 1e-3 * (arm.muscle_update_ms if held else arm.time_step_ms))
         self._kinematics = kinematics
+        self._twist = kinematics.axes == "xyz"
         self._v = np.asarray(velocity_indices, dtype=int)
         self._q = kinematics.position_indices
         self._nq, self._nv = num_positions, num_velocities
-        # Segment k's hinge to segment k + 1 is at (0, 0, -length); minus p_k.
-        self._hinge_to_top = (np.array([0.0, 0.0, -self._length])
-                              - self._points[:, :-2])
+        # Attachment points at the tops of segments 1 ... S - 1 (z = 0 in their
+        # frames), and h_k = (0, 0, -length) - p_k from each one above.
+        self._top = self._points[:, 1:-1, :2].transpose(2, 0, 1).copy()
+        self._hinge = (-self._points[:, :-2, 0], -self._points[:, :-2, 1], -self._length)
         # The last piece runs within the last segment: a constant length.
         self._last_piece = np.linalg.norm(self._points[:, -1] - self._points[:, -2], axis=-1)
         self._state_port = self.DeclareVectorInputPort("state", num_positions + num_velocities)
@@ -398,16 +410,26 @@ class MuscleActuation(_Muscles):
             pressures: muscle gauge pressures (Pa).
             tip_force: external force on the tip point (N, world).
         """
-        local, axes = self._kinematics.local_frames(q)
-        moved, pieces, lengths = self._pieces(local)
+        angles = np.asarray(q, dtype=float)[self._q[1:]]
+        c, s = np.cos(angles), np.sin(angles)
+        (mx, my, mz), lengths = self._pieces(c, s)
         contraction = 1.0 - (lengths.sum(axis=1) + self._last_piece) / self._rest_length
         tension = _tension(np.maximum(np.asarray(pressures, dtype=float), 0.0), contraction,
                            *self._law)
-        # -sum_m T_m (R p) x d / |d|: the pull's moment about each hinge, parent frame.
-        moment = np.einsum("m,msk->sk", -tension,
-                           _cross(moved, pieces / lengths[..., None]))
+        # C = -sum_m T_m (R p) x h / |d|, parent frame; tau = u . C for each joint.
+        weight = -tension[:, None] / lengths
+        hx, hy, hz = self._hinge
+        cx = (weight * (my * hz - mz * hy)).sum(axis=0)
+        cy = (weight * (mz * hx - mx * hz)).sum(axis=0)
+        cz = (weight * (mx * hy - my * hx)).sum(axis=0)
+        # Axes in the parent frame: x; R_x(q_x) y; R_x(q_x) R_y(q_y) z.
+        cos_x, sin_x, cos_y, sin_y = c[:, 0], s[:, 0], c[:, 1], s[:, 1]
         tau = np.zeros(self._nv)
-        tau[self._v[1:]] = np.einsum("sak,sk->sa", axes[1:], moment)
+        v = self._v[1:]
+        tau[v[:, 0]] = cx
+        tau[v[:, 1]] = cos_x * cy + sin_x * cz
+        if self._twist:
+            tau[v[:, 2]] = sin_y * cx - sin_x * cos_y * cy + cos_x * cos_y * cz
         tip_force = np.asarray(tip_force, dtype=float)
         if np.any(tip_force):
             rotations, origins, world_axes = self._kinematics.frames(q)
@@ -416,16 +438,27 @@ class MuscleActuation(_Muscles):
                                       _cross(tip - origins, tip_force))
         return tau
 
-    def _pieces(self, local):
-        """Joint-spanning pieces of every muscle in the upper segment's frame.
+    def _pieces(self, c, s):
+        """The joint-spanning pieces from the top of segment k to the top of k + 1.
+
+        Args:
+            c, s: cos and sin of the joint angles of segments 1 ... S - 1 (S - 1, A).
 
         Returns:
-            R p_{k+1} (M, S - 1, 3), the pieces d (M, S - 1, 3) and their lengths
-            (M, S - 1), for the pieces from the top of segment k to the top of k + 1.
+            R p_{k+1} as its x, y, z arrays (M, S - 1) in segment k's frame, and
+            the pieces' lengths |d| (M, S - 1).
         """
-        moved = np.einsum("sij,msj->msi", local[1:], self._points[:, 1:-1])
-        pieces = moved + self._hinge_to_top
-        return moved, pieces, np.sqrt(np.einsum("msi,msi->ms", pieces, pieces))
+        px, py = self._top
+        if self._twist:
+            px, py = px * c[:, 2] - py * s[:, 2], px * s[:, 2] + py * c[:, 2]
+        # R_x(q_x) R_y(q_y) (px, py, 0).
+        lift = px * s[:, 1]
+        mx = px * c[:, 1]
+        my = py * c[:, 0] + lift * s[:, 0]
+        mz = py * s[:, 0] - lift * c[:, 0]
+        hx, hy, hz = self._hinge
+        dx, dy, dz = mx + hx, my + hy, mz + hz
+        return (mx, my, mz), np.sqrt(dx * dx + dy * dy + dz * dz)
 
     def _pressures(self, context):
         return context.get_discrete_state(self._pressure).get_value()
@@ -453,7 +486,8 @@ class MuscleActuation(_Muscles):
 
     def _calc_contractions(self, context, output):
         x = self._state_port.Eval(context)
-        lengths = self._pieces(self._kinematics.local_frames(x[:self._nq])[0])[2]
+        angles = x[:self._nq][self._q[1:]]
+        lengths = self._pieces(np.cos(angles), np.sin(angles))[1]
         output.SetFromVector(1.0 - (lengths.sum(axis=1) + self._last_piece) / self._rest_length)
 
 

@@ -94,12 +94,13 @@ class ArmSimulation:
             if tip_force is not None:
                 self._tip_force.FixValue(self.context, tip_force[k])
             self._advance(start + (k + 1) * period)
-            out = self.outputs()
+            # Only the recorded ports: each evaluation of a pose output is Python work.
+            tip = self.output("tip_state")
             records["time"].append(self.context.get_time())
-            records["markers"].append(out["markers"])
-            records["pressures"].append(out["pressures"])
-            records["tip"].append(out["tip_state"][:3])
-            records["tip_velocity"].append(out["tip_state"][3:])
+            records["markers"].append(self.output("markers"))
+            records["pressures"].append(self.output("pressures"))
+            records["tip"].append(tip[:3])
+            records["tip_velocity"].append(tip[3:])
         result = {k: np.asarray(v) for k, v in records.items()}
         result["inputs"] = inputs
         return result
