@@ -70,7 +70,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform
 from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 
 from plants.common.validation import require_in_range, require_positive
 
@@ -270,6 +270,12 @@ class _Muscles(LeafSystem):
         self._decay = np.exp(-1e3 * period_s / arm.valve_time_constant_ms)
         self._duty_port = self.DeclareVectorInputPort("duty", self._n)
         self._tip_force_port = self.DeclareVectorInputPort("tip_force", 3)
+        # The duty is sampled (60 Hz) more slowly than the valves update: the
+        # target is recomputed only when the duty input changes.
+        producer = ValueProducer(allocate=lambda: AbstractValue.Make(np.zeros(self._n + 1)),
+                                 calc=self._calc_valve_target)
+        self._target = self.DeclareCacheEntry("valve_target", producer,
+                                              {self._duty_port.ticket()})
         self._pressure = self.DeclareDiscreteState(self._n)
         self._clipped = self.DeclareDiscreteState(1)
         self.DeclareStateOutputPort("pressures", self._pressure)
@@ -291,12 +297,16 @@ class _Muscles(LeafSystem):
 
     def _valve_target(self, context):
         """(steady pressures the valves drive toward, duty samples clipped)."""
+        value = self._target.Eval(context)
+        return value[:-1], value[-1]
+
+    def _calc_valve_target(self, context, value):
         duty = self._duty_port.Eval(context)
         if not np.all(np.isfinite(duty)):
             raise ValueError(f"duty must be finite, got {duty!r}")
         low, high = self._arm.duty_range
         clipped = np.count_nonzero((duty < low) | (duty > high))
-        return valve_pressure(np.clip(duty, low, high), self._arm), clipped
+        value.set_value(np.append(valve_pressure(np.clip(duty, low, high), self._arm), clipped))
 
     def _update_valves(self, context, state):
         self._advance_valves(context, state)
