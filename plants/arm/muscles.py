@@ -265,7 +265,6 @@ class _Muscles(LeafSystem):
         theta = braid_angle(arm.muscle_max_contraction)
         self._law = (arm.muscle_force_factor * np.pi * diameters**2 / 4.0,
                      3.0 / np.tan(theta) ** 2, 1.0 / np.sin(theta) ** 2)
-        self._owner = np.minimum(np.arange(count + 1), count - 1)
         self._period = period_s
         self._decay = np.exp(-1e3 * period_s / arm.valve_time_constant_ms)
         self._duty_port = self.DeclareVectorInputPort("duty", self._n)
@@ -322,28 +321,6 @@ class _Muscles(LeafSystem):
         count = context.get_discrete_state(self._clipped).get_value()
         state.set_value(self._clipped, count + clipped)
         return target
-
-    def _points_in_world(self, rotations, origins):
-        """Attachment offsets R p (M, S + 1, 3) from their segments' origins, and positions."""
-        owner = self._owner
-        offsets = np.einsum("kij,mkj->mki", rotations[owner], self._points)
-        return offsets, offsets + origins[owner][None]
-
-    def _pulls(self, world, pressure):
-        """Net muscle force on every attachment point (M, S + 1, 3), N, and the contractions.
-
-        Each piece between two points pulls both toward each other with the
-        muscle's tension.
-        """
-        pieces = np.diff(world, axis=1)
-        lengths = np.sqrt(np.einsum("mki,mki->mk", pieces, pieces))
-        contraction = 1.0 - lengths.sum(axis=1) / self._rest_length
-        tension = _tension(np.maximum(pressure, 0.0), contraction, *self._law)
-        pulls = tension[:, None, None] * pieces / lengths[..., None]
-        net = np.zeros_like(world)
-        net[:, :-1] += pulls
-        net[:, 1:] -= pulls
-        return net, contraction
 
 
 class MuscleActuation(_Muscles):
@@ -521,6 +498,8 @@ class SpatialMuscleReference(_Muscles):
 
     def __init__(self, arm, segment_body_indices):
         super().__init__(arm, 1e-3 * arm.time_step_ms)
+        count = arm.segment_count
+        self._owner = np.minimum(np.arange(count + 1), count - 1)  # segment of each point
         self._bodies = list(segment_body_indices)
         self._body_ints = [int(b) for b in self._bodies]
         self._poses_port = self.DeclareAbstractInputPort("body_poses",
@@ -531,6 +510,28 @@ class SpatialMuscleReference(_Muscles):
             self._calc_spatial_forces)
         self.DeclareVectorOutputPort("contractions", BasicVector(self._n),
                                      self._calc_contractions)
+
+    def _points_in_world(self, rotations, origins):
+        """Attachment offsets R p (M, S + 1, 3) from their segments' origins, and positions."""
+        owner = self._owner
+        offsets = np.einsum("kij,mkj->mki", rotations[owner], self._points)
+        return offsets, offsets + origins[owner][None]
+
+    def _pulls(self, world, pressure):
+        """Net muscle force on every attachment point (M, S + 1, 3), N, and the contractions.
+
+        Each piece between two points pulls both toward each other with the
+        muscle's tension.
+        """
+        pieces = np.diff(world, axis=1)
+        lengths = np.sqrt(np.einsum("mki,mki->mk", pieces, pieces))
+        contraction = 1.0 - lengths.sum(axis=1) / self._rest_length
+        tension = _tension(np.maximum(pressure, 0.0), contraction, *self._law)
+        pulls = tension[:, None, None] * pieces / lengths[..., None]
+        net = np.zeros_like(world)
+        net[:, :-1] += pulls
+        net[:, 1:] -= pulls
+        return net, contraction
 
     def _frames(self, context):
         """Rotations (S, 3, 3) and origins (S, 3) of the segments in the world."""
