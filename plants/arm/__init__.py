@@ -2,6 +2,8 @@
 
 - ``plants.arm.params``: ``ArmParams`` and ``load_arm`` (``arms.yaml``);
 - ``plants.arm.plant``: ``AddPneumaticArm``, the Drake plant and its muscles;
+- ``plants.arm.muscles``: force law, valves, ``MuscleActuation`` (generalized forces)
+  and ``SpatialMuscleReference`` (the spatial-force reference);
 - ``plants.arm.sensors``: the motion-capture markers;
 - ``plants.arm.ball``: the ball, tip magnet and pendulum string;
 - ``plants.arm.station``: ``ArmScenario`` (``scenarios.yaml``),
@@ -14,8 +16,9 @@
   Fig. 4.8C, a step response and held steps for replays;
 - ``plants.arm.mujoco_peer``: a MuJoCo arm of the same size, the ``bench`` study's
   speed peer (same size, not the same physics; needs the ``bench`` extra).
+- ``plants.arm.speed``: timed step responses and the plant schedules they compare.
 """
 
 __all__ = ["params", "plant", "muscles", "sensors", "ball", "station", "simulation",
            "excitation", "training", "data", "calibration",
-           "characterisation", "mujoco_peer"]
+           "characterisation", "mujoco_peer", "speed"]

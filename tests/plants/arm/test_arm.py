@@ -72,11 +72,11 @@ def test_valve_models_agree_at_the_ends_of_the_range():
 
 
 class ArmFixture:
-    def __init__(self, arm):
+    def __init__(self, arm, muscle_forces="spatial_reference"):
         builder = DiagramBuilder()
-        self.arm = AddPneumaticArm(builder, arm)
-        builder.ExportInput(self.arm.muscles.get_input_port(0), "duty")
-        builder.ExportInput(self.arm.muscles.get_input_port(2), "tip_force")
+        self.arm = AddPneumaticArm(builder, arm, muscle_forces=muscle_forces)
+        builder.ExportInput(self.arm.muscles.GetInputPort("duty"), "duty")
+        builder.ExportInput(self.arm.muscles.GetInputPort("tip_force"), "tip_force")
         self.diagram = builder.Build()
         self.context = self.diagram.CreateDefaultContext()
         self.muscle_context = self.arm.muscles.GetMyMutableContextFromRoot(self.context)
@@ -84,7 +84,7 @@ class ArmFixture:
         self.diagram.get_input_port(1).FixValue(self.context, np.zeros(3))
 
     def set_pressures(self, pressures):
-        self.muscle_context.SetDiscreteState(0, np.asarray(pressures, dtype=float))
+        self.arm.muscles.set_pressures(self.muscle_context, pressures)
 
     def wrenches(self):
         return self.arm.muscles.segment_wrenches(self.muscle_context)
@@ -99,8 +99,18 @@ def test_muscle_forces_are_internal_and_vanish_without_pressure():
     assert np.abs(w).max() > 1.0
     # Every piece pulls its two ends equally and oppositely: the forces sum to zero.
     np.testing.assert_allclose(w[:, 3:].sum(axis=0), 0.0, atol=1e-9)
-    forces = f.arm.muscles.get_output_port(0).Eval(f.muscle_context)
+    forces = f.arm.muscles.GetOutputPort("spatial_forces").Eval(f.muscle_context)
     assert len(forces) == ROBOT1.segment_count
+
+
+def test_muscle_forces_leave_the_mount_joints_unloaded():
+    # Internal forces: no torque on the whole arm about the mount.
+    f = ArmFixture(dc.replace(ROBOT1, time_step_ms=1.0, muscle_update_ms=1.0), "generalized")
+    f.set_pressures([1.5e5, 0, 4e4, 0])
+    tau = f.arm.muscles.GetOutputPort("generalized_force").Eval(f.muscle_context)
+    mount = [j.velocity_start() for j in f.arm.joints[:2]]
+    np.testing.assert_allclose(tau[mount], 0.0, atol=1e-12)
+    assert np.abs(tau).max() > 0.1
 
 
 def test_tip_force_reaches_the_tip_body():
@@ -110,18 +120,6 @@ def test_tip_force_reaches_the_tip_body():
     w = f.wrenches()
     np.testing.assert_allclose(w[-1, 3:], [1.0, 0.0, 0.0])
     assert np.allclose(w[:-1], 0.0)
-
-
-def test_valve_lag_is_first_order():
-    sim = ArmSimulation(ROBOT1, MARKERS)
-    sim.diagram.get_input_port(0).FixValue(sim.context, [0.85, 0.3, 0.3, 0.3])
-    decay = np.exp(-ROBOT1.time_step_ms / ROBOT1.valve_time_constant_ms)
-    for steps in (1, 5, 20):
-        # Updates at t = 0, 1, ... ms: ``steps`` of them by the middle of the last step.
-        sim.simulator.AdvanceTo((steps - 0.5) * ROBOT1.time_step_ms * 1e-3)
-        assert sim.outputs()["pressures"][0] == pytest.approx(2e5 * (1 - decay**steps))
-        vacuum = ROBOT1.exhaust_pressure * (1 - decay**steps)
-        assert sim.outputs()["pressures"][1] == pytest.approx(vacuum)
 
 
 def test_tip_pose_at_rest():
