@@ -37,7 +37,7 @@ from plants.vine.path import (
 )
 from studies.framework import Study, register
 from studies.report import Metric, format_value
-from studies.timing import best_time
+from studies.timing import best_cpu_time, best_time, cpu_and_wall
 
 NAME = "bench"
 SAME_SIZE = "same size, not the same physics"
@@ -184,64 +184,13 @@ def _vine_plant(params: Params, quick: bool) -> dict[str, Metric]:
     return out
 
 
-def cpu_and_wall(fn) -> tuple[float, float]:
-    """(process CPU seconds, wall seconds) of one call of ``fn``."""
-    cpu, wall = time.process_time(), time.perf_counter()
-    fn()
-    return time.process_time() - cpu, time.perf_counter() - wall
-
-
-def best_cpu_time(fn, repeats: int = 1) -> tuple[float, float]:
-    """(CPU s, wall s) of the call with the least process CPU time among ``repeats`` calls.
-
-    CPU time, not wall time: on shared cores other processes stretch the wall
-    time but not our own CPU time.
-    """
-    return min(cpu_and_wall(fn) for _ in range(max(1, repeats)))
-
-
-def _plant_only(arm, seconds: float, moment_fraction: float) -> tuple[float, float, np.ndarray]:
-    """(CPU s, wall s, tip position m) of the arm's MultibodyPlant stepped on its own.
-
-    The plant of ``AddPneumaticArm`` gets its own context with every input
-    fixed: straight rest targets for its joint PD actuators, zero actuation,
-    no spatial forces, and a constant generalized force bending each joint
-    toward +x by ``moment_fraction`` of the collapse moment. No Python system
-    runs during the stepping.
-    """
-    from pydrake.systems.analysis import Simulator
-    from pydrake.systems.framework import DiagramBuilder
-
-    from plants.arm.plant import AddPneumaticArm, collapse_moment
-
-    builder = DiagramBuilder()
-    handles = AddPneumaticArm(builder, arm)
-    _owner = builder.Build()  # the diagram owns the plant: keep it while we step
-    plant = handles.plant
-    context = plant.CreateDefaultContext()
-    actuated = plant.num_actuated_dofs()
-    plant.get_desired_state_input_port(handles.model).FixValue(context, np.zeros(2 * actuated))
-    plant.get_actuation_input_port().FixValue(context, np.zeros(actuated))
-    tau = np.zeros(plant.num_velocities())
-    for joint in handles.joints:
-        if joint.name().endswith("_y"):
-            # a rotation about -y swings the hanging body toward +x
-            tau[joint.velocity_start()] = -moment_fraction * collapse_moment(arm)
-    plant.get_applied_generalized_force_input_port().FixValue(context, tau)
-    simulator = Simulator(plant, context)
-    simulator.Initialize()
-    cpu, wall = cpu_and_wall(lambda: simulator.AdvanceTo(seconds))
-    tip = plant.EvalBodyPoseInWorld(context, handles.segments[-1]).multiply(
-        [0.0, 0.0, -arm.segment_length])
-    return cpu, wall, tip
-
-
 @bench_entry("arm_plant")
 def _arm_plant(params: Params, quick: bool) -> dict[str, Metric]:
     """Real-time factors of the full arm, its plant alone and the MuJoCo peer, alternating."""
     from plants.arm import mujoco_peer
     from plants.arm.params import load_arm
     from plants.arm.sensors import MarkerParams
+    from plants.arm.speed import timed_plant_only
     from plants.arm.training import step_episode
 
     hold = 2.0
@@ -260,7 +209,7 @@ def _arm_plant(params: Params, quick: bool) -> dict[str, Metric]:
         for name, arm in arms.items():
             runs[name].append(cpu_and_wall(lambda arm=arm: step_episode(
                 arm, MarkerParams(count=4), 0, steps, hold, 60.0, 0.5)))
-        *timing, tips["plant_only"] = _plant_only(arms["robot1"], simulated, fraction)
+        *timing, tips["plant_only"] = timed_plant_only(arms["robot1"], simulated, fraction)
         runs["plant_only"].append(tuple(timing))
         if peer is not None:
             run = mujoco_peer.step_response(arms["robot1"], simulated, fraction, peer)
@@ -278,7 +227,7 @@ def _arm_plant(params: Params, quick: bool) -> dict[str, Metric]:
     for name in arms:
         out[f"arm_rtf_{name}"] = Metric(
             rtf[name], "x real time",
-            f"{name} under step inputs, the full arm ({arms[name].time_step_ms:g} ms SAP)",
+            f"{name} under step inputs, the full arm ({arms[name].schedule})",
             timed(name) + "; through step_episode, station building included")
     out["arm_rtf_plant_only_robot1"] = Metric(
         rtf["plant_only"], "x real time", "robot1's MultibodyPlant alone, no Python systems",
@@ -372,23 +321,6 @@ def peer_table(metrics: dict[str, Metric]) -> str:
         "A peer that is not installed shows as —.")
 
 
-def _chain_data(samples: int, states: int, inputs: int, seed: int = 0):
-    """Held random steps through a damped chain with cubic springs, plus noise (benchmark data)."""
-    rng = np.random.default_rng(seed)
-    gain = rng.normal(size=(states, inputs)) / np.sqrt(inputs)
-    u = np.repeat(rng.uniform(0, 1, size=(samples // 60 + 1, inputs)), 60, axis=0)[:samples]
-    x = np.zeros((samples, states))
-    v = np.zeros(states)
-    for k in range(samples - 1):
-        force = -4 * x[k] - 2 * x[k] ** 3 - 0.4 * v + gain @ np.tanh(3 * (u[k] - 0.5))
-        force[1:] += 2 * (x[k, :-1] - x[k, 1:])
-        v = v + force / 60
-        x[k + 1] = x[k] + v / 60
-    step = np.arange(samples) // 60
-    settled = np.arange(samples) % 60 >= 40
-    return x + 2e-4 * rng.normal(size=x.shape), u, settled, step
-
-
 @bench_entry("koopman_fit")
 def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
     """Our HDMDc fit and its peers at the bench size, BLAS pinned to one thread."""
@@ -396,9 +328,10 @@ def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
 
     from controllers.koopman import Episode, Observables, fit_hdmdc, peers
     from controllers.koopman.pipeline import model_pipeline
+    from controllers.koopman.synthetic import chain_data
 
     samples = params.koopman_samples
-    episodes = [Episode(*_chain_data(samples, params.koopman_states, 3))]
+    episodes = [Episode(*chain_data(samples, params.koopman_states, 3))]
     obs = Observables(delays=2)
     repeats = params.repeats
     lifted = obs.dimension(params.koopman_states)
@@ -483,7 +416,7 @@ def _koopman_lqr(params: Params, quick: bool) -> dict[str, Metric]:
                                         "one controller update (lift, two products, clip)",
                                         note + "; the Drake discrete update, Python"),
         "koopman_lqr_closed_loop_rtf": Metric(hold_s / wall, "x real time",
-                                              "closed loop (plant at 1 kHz, controller 60 Hz)",
+                                              f"closed loop ({arm.schedule}, controller 60 Hz)",
                                               f"{hold_s:g} s static hold"),
     }
 

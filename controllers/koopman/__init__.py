@@ -6,10 +6,10 @@ reduced models, ``fit_static_operator`` the static pregain map.
 ``controllers.koopman.evaluation`` holds the evaluations of the dissertation's
 figures (error sweeps over samples, observables and delays, mode counts in a
 band, reduced-model and reconstruction checks); ``peers`` compares the fit
-with PyDMD and pykoop.
+with PyDMD and pykoop, and ``synthetic`` makes the benchmark's chain data.
 """
 
-from controllers.koopman import evaluation, peers
+from controllers.koopman import evaluation, peers, synthetic
 from controllers.koopman.episodes import (
     Episode,
     check_episodes,
@@ -37,8 +37,8 @@ from controllers.koopman.spectrum import (
 from controllers.koopman.static import StaticOperator, fit_static_operator, static_data
 
 __all__ = [
-    "evaluation", "peers", "Episode", "check_episodes", "from_arm_record", "skip_samples",
-    "split_samples",
+    "evaluation", "peers", "synthetic", "Episode", "check_episodes", "from_arm_record",
+    "skip_samples", "split_samples",
     "length_normalized_rms_pct", "step_normalized_rms",
     "FitInfo", "KoopmanModel", "RankDeficientWarning", "fit_hdmdc", "snapshot_matrices",
     "solve_least_squares", "Observables",

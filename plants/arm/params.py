@@ -139,6 +139,12 @@ class ArmParams:
         return self.muscle_pressure_max_kpa * KPA
 
     @property
+    def schedule(self) -> str:
+        """The plant's schedule in words, e.g. "2 ms lagged plant, muscles every 4 ms"."""
+        return (f"{self.time_step_ms:g} ms {self.discrete_contact_approximation} plant, "
+                f"muscles every {self.muscle_update_ms:g} ms")
+
+    @property
     def exhaust_pressure(self) -> float:
         return self.exhaust_pressure_kpa * KPA
 

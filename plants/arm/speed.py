@@ -7,8 +7,9 @@ range with the others at the floor, logs the plant state in C++ (a
 the process CPU time and wall time of the simulation. ``Schedule`` names a
 plant step, muscle update and discrete solver; ``compare_schedules`` runs each
 against the 1 ms full-rate reference and reports its real-time factor and tip
-error. The ``bench`` study orchestrates these; the numbers belong there, not
-in tests.
+error; ``timed_plant_only`` steps the MultibodyPlant with no Python system, the
+bound the full arm is measured against. The ``bench`` study orchestrates
+these; the numbers belong there, not in tests.
 """
 
 import dataclasses as dc
@@ -21,7 +22,7 @@ from pydrake.systems.primitives import LogVectorOutput
 
 from plants.arm.calibration import full_actuation
 from plants.arm.params import ArmParams, validate_arm
-from plants.arm.plant import AddPneumaticArm
+from plants.arm.plant import AddPneumaticArm, collapse_moment
 from plants.common.validation import require_positive
 
 
@@ -195,3 +196,37 @@ def compare_schedules(arm: ArmParams, schedules, duration_s: float = 2.0, repeat
         rms, peak = tip_errors(run, reference)
         out.append(ScheduleResult(schedule, run.rtf_cpu, run.rtf_wall, rms, peak))
     return out
+
+
+def timed_plant_only(arm: ArmParams, seconds: float,
+                     moment_fraction: float) -> tuple[float, float, np.ndarray]:
+    """(CPU s, wall s, tip position m) of the arm's MultibodyPlant stepped on its own.
+
+    The plant of ``AddPneumaticArm`` gets its own context with every input
+    fixed: straight rest targets for its joint PD actuators, zero actuation,
+    no spatial forces, and a constant generalized force bending each joint
+    toward +x by ``moment_fraction`` of the collapse moment. No Python system
+    runs during the stepping.
+    """
+    builder = DiagramBuilder()
+    handles = AddPneumaticArm(builder, arm)
+    _owner = builder.Build()  # the diagram owns the plant: keep it while we step
+    plant = handles.plant
+    context = plant.CreateDefaultContext()
+    actuated = plant.num_actuated_dofs()
+    plant.get_desired_state_input_port(handles.model).FixValue(context, np.zeros(2 * actuated))
+    plant.get_actuation_input_port().FixValue(context, np.zeros(actuated))
+    tau = np.zeros(plant.num_velocities())
+    for joint in handles.joints:
+        if joint.name().endswith("_y"):
+            # a rotation about -y swings the hanging body toward +x
+            tau[joint.velocity_start()] = -moment_fraction * collapse_moment(arm)
+    plant.get_applied_generalized_force_input_port().FixValue(context, tau)
+    simulator = Simulator(plant, context)
+    simulator.Initialize()
+    cpu, wall = time.process_time(), time.perf_counter()
+    simulator.AdvanceTo(seconds)
+    cpu, wall = time.process_time() - cpu, time.perf_counter() - wall
+    tip = plant.EvalBodyPoseInWorld(context, handles.segments[-1]).multiply(
+        [0.0, 0.0, -arm.segment_length])
+    return cpu, wall, tip

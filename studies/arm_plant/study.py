@@ -148,7 +148,7 @@ class _Run(Study):
                     f"{int(episode['settled'].sum())} settled); saved to training_{name}.npz")
         self.metric(f"rtf_{name}", simulated / seconds, "x real time",
                     f"{name} real-time factor during training",
-                    f"{arm.time_step_ms:g} ms SAP, muscles in Python")
+                    f"{arm.schedule}, muscles in Python")
         self.metric("training_clipped_inputs", int(episode["clipped"]), "",
                     "input samples outside the duty range (clipped)", "steps lie in the range")
         gauss_s = self.p.gaussian_s

@@ -12,7 +12,7 @@ from studies.timing import best_time
 
 def test_registry_has_the_composite_entry():
     assert {"composite_path", "orientation_heatmap", "vine_plant", "arm_plant",
-            "koopman_fit", "koopman_lqr", "throw_plan", "airway_attempts"} <= set(
+            "koopman_fit", "koopman_lqr", "throw_plan", "airway_attempts", "arm_schedules"} <= set(
         bench.entries())
 
 

@@ -49,3 +49,17 @@ def test_a_changed_schedule_is_a_new_episode_key():
                    dict(discrete_contact_approximation="sap")):
         keys.add(dc.replace(job, arm=dc.replace(SMALL, **change)).key())
     assert len(keys) == 4
+
+
+def test_the_plant_alone_bends_toward_plus_x_under_its_constant_moments():
+    from plants.arm.params import load_arm
+    from plants.arm.speed import timed_plant_only
+
+    arm = load_arm("robot1")
+    cpu, wall, tip = timed_plant_only(arm, 0.3, 0.5)
+    assert cpu > 0 and wall > 0
+    assert tip[0] > 0.01  # bent toward +x
+    assert tip[2] < 0  # still hanging below the base
+    # No moment: the arm hangs straight at its full length.
+    _, _, straight = timed_plant_only(arm, 0.3, 0.0)
+    assert abs(straight[0]) < 1e-6 and abs(straight[2] + arm.length) < 1e-3
