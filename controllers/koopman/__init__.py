@@ -25,6 +25,7 @@ from controllers.koopman.hdmdc import (
     fit_hdmdc,
     snapshot_matrices,
     solve_least_squares,
+    solve_normal_equations,
 )
 from controllers.koopman.observables import Observables
 from controllers.koopman.spectrum import (
@@ -41,7 +42,7 @@ __all__ = [
     "split_samples",
     "length_normalized_rms_pct", "step_normalized_rms",
     "FitInfo", "KoopmanModel", "RankDeficientWarning", "fit_hdmdc", "snapshot_matrices",
-    "solve_least_squares", "Observables",
+    "solve_least_squares", "solve_normal_equations", "Observables",
     "KoopmanSpectrum", "ReducedModel", "reduce_model", "select_modes", "spectrum",
     "StaticOperator", "fit_static_operator", "static_data",
 ]

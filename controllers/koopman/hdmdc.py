@@ -2,11 +2,17 @@
 
     [A B] = X_lift^+ [X_lift; U]^+                                  (4.24)
 
-solved through the SVD of the snapshot matrix [X_lift; U]. Nothing is
-truncated: singular values are dropped only below the numerical rank
-tolerance (numpy's pinv default, max(K, m + p) eps s_max), and when that
-happens the fit warns and reports the effective rank. An optional Tikhonov
-term lam ||[A B]||_F^2 turns 1 / s into s / (s^2 + lam).
+solved by the normal equations: a Cholesky factor of the Gram matrix
+Omega^T Omega of the snapshot matrix Omega = [X_lift; U] (about ten times
+cheaper than its SVD). Their solution loses about eps cond(Omega)^2 of
+relative accuracy, so when the Gram matrix's condition number exceeds
+``MAX_GRAM_CONDITION`` (or the factor fails) the fit takes the SVD of Omega
+instead. Nothing is truncated: on the SVD path singular values are dropped
+only below the numerical rank tolerance (numpy's pinv default,
+max(K, m + p) eps s_max), and when that happens the fit warns and reports
+the effective rank (the minimum-norm solution). An optional Tikhonov term
+lam ||[A B]||_F^2 turns 1 / s into s / (s^2 + lam), or the Gram matrix G into
+G + lam I.
 """
 
 import dataclasses as dc
@@ -16,9 +22,15 @@ import warnings
 from pathlib import Path
 
 import numpy as np
+import scipy.linalg
 
 from controllers.koopman.episodes import Episode, check_episodes
 from controllers.koopman.observables import Observables
+
+# Above this condition number of the Gram matrix its Cholesky solution keeps fewer than
+# about six significant digits (relative error ~ eps * condition); the fit takes the SVD.
+MAX_GRAM_CONDITION = 1e10
+PATHS = ("normal", "svd")
 
 
 class RankDeficientWarning(UserWarning):
@@ -36,9 +48,13 @@ class FitInfo:
         rank: its numerical rank.
         condition: s_max / s_min of the snapshot matrix (inf if rank deficient).
         effective_condition: s_max over the smallest singular value kept.
-        singular_values: all of them, largest first.
+        singular_values: all of them, largest first. On the normal path they
+            are the square roots of the Gram matrix's eigenvalues, the
+            smallest to about eps condition^2 relative (1e-6 at most there).
         tikhonov: the Tikhonov weight used.
         seconds: wall time of lifting and solving.
+        path: how it was solved: ``"normal"`` (Cholesky of the Gram matrix)
+            or ``"svd"`` (the SVD of the snapshot matrix).
     """
 
     samples: int
@@ -50,6 +66,11 @@ class FitInfo:
     singular_values: np.ndarray
     tikhonov: float
     seconds: float
+    path: str
+
+    def __post_init__(self):
+        if self.path not in PATHS:
+            raise ValueError(f"path must be one of {PATHS}, got {self.path!r}")
 
     def to_dict(self) -> dict:
         d = dc.asdict(self)
@@ -94,6 +115,50 @@ def solve_least_squares(omega: np.ndarray, target: np.ndarray, tikhonov: float =
         inverse[:rank] = 1.0 / s[:rank]
     X = right_t.T @ (inverse[:, None] * (left.T @ target))
     return X, rank, condition, s
+
+
+def solve_normal_equations(omega: np.ndarray, target: np.ndarray, tikhonov: float = 0.0,
+                           max_gram_condition: float = MAX_GRAM_CONDITION):
+    """Rows: X with omega @ X ~ target, by Cholesky of the Gram matrix, else by SVD.
+
+    The SVD (``solve_least_squares``) takes over when the Gram matrix
+    G = omega^T omega has an eigenvalue below the SVD's rank tolerance
+    squared (or not positive), its condition number exceeds
+    ``max_gram_condition`` or its Cholesky factor fails; a rank-deficient
+    omega thus always gets the SVD's minimum-norm solution. The decision is
+    made on the Gram matrix without the Tikhonov term, so the rank and
+    condition reported stay those of omega.
+
+    Args:
+        omega: (K, n) snapshot matrix.
+        target: (K, m) right-hand sides.
+        tikhonov: ridge weight lam >= 0, solved as (G + lam I) X = omega^T target.
+        max_gram_condition: largest condition number of G solved by Cholesky.
+
+    Returns:
+        (X (n, m), rank, condition of omega, its singular values largest first,
+        path ``"normal"`` or ``"svd"``).
+    """
+    if tikhonov < 0 or not np.isfinite(tikhonov):
+        raise ValueError(f"tikhonov must be finite and >= 0, got {tikhonov!r}")
+    if not max_gram_condition >= 1:
+        raise ValueError(f"max_gram_condition must be >= 1, got {max_gram_condition!r}")
+    gram = omega.T @ omega
+    # Eigenvalues of G are the singular values of omega squared: the condition
+    # number and FitInfo's spectrum for O(n^3) on n columns, no SVD of K rows.
+    eig = np.linalg.eigvalsh(gram)[::-1]
+    s = np.sqrt(np.clip(eig, 0.0, None))
+    tol = max(omega.shape) * np.finfo(float).eps * (s[0] if s.size else 0.0)
+    if s.size and s[-1] > tol and eig[0] <= max_gram_condition * eig[-1]:
+        try:
+            factor = scipy.linalg.cho_factor(gram + tikhonov * np.eye(len(gram)),
+                                             check_finite=False)
+        except np.linalg.LinAlgError:
+            return (*solve_least_squares(omega, target, tikhonov), "svd")
+        X = scipy.linalg.cho_solve(factor, omega.T @ target, check_finite=False)
+        # Every singular value is above the SVD's rank tolerance: full rank.
+        return X, len(s), float(s[0] / s[-1]), s, "normal"
+    return (*solve_least_squares(omega, target, tikhonov), "svd")
 
 
 @dc.dataclass
@@ -198,7 +263,7 @@ class KoopmanModel:
 
 def fit_hdmdc(episodes, observables: Observables, dt: float, tikhonov: float = 0.0,
               warn_rank: bool = True) -> KoopmanModel:
-    """Fits A and B (eq. 4.24) to the episodes' snapshot pairs.
+    """Fits A and B (eq. 4.24) to the episodes' snapshot pairs (``solve_normal_equations``).
 
     Args:
         episodes: list of Episode.
@@ -220,7 +285,7 @@ def fit_hdmdc(episodes, observables: Observables, dt: float, tikhonov: float = 0
     if K < unknowns:
         raise ValueError(f"{K} snapshot pairs are fewer than the {unknowns} unknowns per row "
                          f"(m + p = {m} + {U.shape[1]}); short by {unknowns - K}")
-    X, rank, condition, s = solve_least_squares(np.hstack([Z, U]), Zn, tikhonov)
+    X, rank, condition, s, path = solve_normal_equations(np.hstack([Z, U]), Zn, tikhonov)
     seconds = time.perf_counter() - start
     if rank < unknowns and warn_rank and tikhonov == 0:
         warnings.warn(f"snapshot matrix has rank {rank} of {unknowns}: {unknowns - rank} "
@@ -228,6 +293,6 @@ def fit_hdmdc(episodes, observables: Observables, dt: float, tikhonov: float = 0
                       RankDeficientWarning, stacklevel=2)
     effective = float(s[0] / s[rank - 1]) if rank else float("inf")
     info = FitInfo(K, len(episodes), unknowns, rank, condition, effective, s, float(tikhonov),
-                   seconds)
+                   seconds, path)
     return KoopmanModel(X[:m].T.copy(), X[m:].T.copy(), observables.output_matrix(
         episodes[0].state_dim), observables, float(dt), info)

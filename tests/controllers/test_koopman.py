@@ -3,6 +3,7 @@ import warnings
 
 import numpy as np
 import pytest
+import scipy.linalg
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -18,6 +19,8 @@ from controllers.koopman import (
     reduce_model,
     select_modes,
     snapshot_matrices,
+    solve_least_squares,
+    solve_normal_equations,
     spectrum,
     split_samples,
     step_normalized_rms,
@@ -230,7 +233,7 @@ def test_save_and_load(tmp_path):
     np.testing.assert_array_equal(loaded.A, model.A)
     np.testing.assert_array_equal(loaded.B, model.B)
     assert loaded.observables == model.observables and loaded.dt == 0.05
-    assert loaded.info.rank == model.info.rank
+    assert loaded.info.rank == model.info.rank and loaded.info.path == model.info.path
     np.testing.assert_array_equal(loaded.info.singular_values, model.info.singular_values)
 
 
@@ -247,6 +250,111 @@ def test_tikhonov_and_rank_reporting():
         model = fit_hdmdc(twin, Observables(delays=1), dt=0.1)
     assert model.info.rank == model.info.unknowns - 1
     assert model.info.condition == float("inf")
+
+
+def relative(X, reference):
+    return np.linalg.norm(X - reference) / np.linalg.norm(reference)
+
+
+def snapshot_problem(singular_values, rows=400, seed=0):
+    """(omega with exactly these singular values, target)."""
+    rng = np.random.default_rng(seed)
+    n = len(singular_values)
+    left = np.linalg.qr(rng.normal(size=(rows, n)))[0]
+    right = np.linalg.qr(rng.normal(size=(n, n)))[0]
+    omega = left @ np.diag(singular_values) @ right.T
+    return omega, omega @ rng.normal(size=(n, 5)) + 1e-3 * rng.normal(size=(rows, 5))
+
+
+def test_normal_equations_give_the_svd_fit_when_well_conditioned():
+    episodes = episodes_of(linear_system(8), count=4)
+    obs = Observables(delays=2, order=2)
+    model = fit_hdmdc(episodes, obs, dt=0.1)
+    assert model.info.path == "normal"
+    Z, Zn, U, _ = snapshot_matrices(episodes, obs)
+    X, rank, condition, s = solve_least_squares(np.hstack([Z, U]), Zn)
+    assert relative(model.A, X[:len(Z.T)].T) < 1e-6
+    assert relative(model.B, X[len(Z.T):].T) < 1e-6
+    # The info from the Gram matrix's eigenvalues is the SVD's.
+    assert model.info.rank == rank == model.info.unknowns
+    assert model.info.condition == pytest.approx(condition, rel=1e-6)
+    assert model.info.effective_condition == pytest.approx(condition, rel=1e-6)
+    np.testing.assert_allclose(model.info.singular_values, s, rtol=1e-6)
+    # The ridge too: (G + lam I) X = omega^T target is the SVD's s / (s^2 + lam).
+    ridge = fit_hdmdc(episodes, obs, dt=0.1, tikhonov=10.0)
+    X_ridge = solve_least_squares(np.hstack([Z, U]), Zn, 10.0)[0]
+    assert ridge.info.path == "normal" and relative(ridge.A, X_ridge[:len(Z.T)].T) < 1e-6
+
+
+def test_rank_deficient_fit_falls_back_to_the_minimum_norm_svd():
+    # Complementary antagonists, as in Robot 1: u3 = 1 - u1 and u4 = 1 - u2, so
+    # u1 - u2 + u3 - u4 = 0 on every sample and one input direction is unidentified.
+    system = linear_system(9, p=2)
+    episodes = []
+    for e in episodes_of(system):
+        u = 1 / (1 + np.exp(-e.inputs))
+        episodes.append(Episode(e.states, np.hstack([u, 1 - u]), name=e.name))
+    obs = Observables(delays=1)
+    with pytest.warns(RankDeficientWarning):
+        model = fit_hdmdc(episodes, obs, dt=0.1)
+    assert model.info.path == "svd"
+    assert model.info.rank == model.info.unknowns - 1 and model.info.condition == float("inf")
+    Z, Zn, U, _ = snapshot_matrices(episodes, obs)
+    X = solve_least_squares(np.hstack([Z, U]), Zn)[0]
+    np.testing.assert_array_equal(np.hstack([model.A, model.B]), X.T)
+    # Minimum norm: no part of B along the unidentified direction.
+    null = np.array([1.0, -1.0, 1.0, -1.0]) / 2
+    assert np.abs(model.B @ null).max() < 1e-9 * np.abs(model.B).max()
+
+
+def test_ill_conditioned_full_rank_problem_takes_the_svd():
+    # cond(omega) = 1e6, so cond(G) = 1e12: above the normal equations' limit.
+    omega, target = snapshot_problem(np.logspace(0, -6, 12))
+    X, rank, condition, s, path = solve_normal_equations(omega, target)
+    assert path == "svd" and rank == 12
+    assert condition == pytest.approx(1e6, rel=1e-6)
+    np.testing.assert_array_equal(X, solve_least_squares(omega, target)[0])
+    # The limit decides: just above cond(G) the same problem is solved by Cholesky,
+    # to the accuracy the normal equations have there (eps cond(G) ~ 1e-4).
+    X_normal, _, _, _, path = solve_normal_equations(omega, target, max_gram_condition=2e12)
+    assert path == "normal" and relative(X_normal, X) < 1e-3
+    # And a fit whose states differ in scale by 1e6 (units) does the same.
+    system = linear_system(10)
+    scale = np.array([1.0, 1.0, 1e-6])
+    episodes = [Episode(e.states * scale, e.inputs, name=e.name) for e in episodes_of(system)]
+    model = fit_hdmdc(episodes, Observables(delays=1), dt=0.1)
+    assert model.info.path == "svd" and model.info.rank == model.info.unknowns
+    A0, A1, B = system
+    np.testing.assert_allclose(model.B[:3] / scale[:, None], B, rtol=1e-6, atol=1e-9)
+
+
+def test_failed_cholesky_falls_back_to_the_svd(monkeypatch):
+    omega, target = snapshot_problem(np.logspace(0, -1, 6))
+    assert solve_normal_equations(omega, target)[-1] == "normal"
+
+    def fail(*args, **kwargs):
+        raise np.linalg.LinAlgError("not positive definite")
+
+    monkeypatch.setattr(scipy.linalg, "cho_factor", fail)
+    X, rank, _, _, path = solve_normal_equations(omega, target)
+    assert path == "svd" and rank == 6
+    np.testing.assert_array_equal(X, solve_least_squares(omega, target)[0])
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(tikhonov=-1.0), "tikhonov"),
+    (dict(max_gram_condition=0.5), "max_gram_condition"),
+])
+def test_normal_equations_reject_bad_settings(kwargs, match):
+    omega, target = snapshot_problem(np.ones(3))
+    with pytest.raises(ValueError, match=match):
+        solve_normal_equations(omega, target, **kwargs)
+
+
+def test_fit_info_names_its_path():
+    info = fit_hdmdc(episodes_of(linear_system()), Observables(delays=1), dt=0.1).info
+    with pytest.raises(ValueError, match="path"):
+        dc.replace(info, path="qr")
 
 
 def test_split_samples_budget():
