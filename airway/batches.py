@@ -11,13 +11,14 @@ confusion matrix.
 """
 
 import dataclasses as dc
+import functools
 
 import numpy as np
 
 from airway.anatomy import PopulationPriors, itg_estimate
 from airway.attempt import OUTCOMES, Condition, Provider, run_attempt
 from airway.device import Device, DeviceSet, make_device
-from airway.fast import fast_attempt
+from airway.fast import FastParams, fast_attempt, load_fast_params
 from airway.sizing import nearest_size
 from airway.tissue import CadaverSet, Specimen, sample_cadaver
 
@@ -59,6 +60,12 @@ class AttemptJob:
             raise ValueError(f"fidelity must be one of {FIDELITIES}, got {self.fidelity!r}")
 
 
+@functools.lru_cache(maxsize=None)
+def _fast_params() -> FastParams:
+    # the surrogate's constants, read once per process
+    return load_fast_params()
+
+
 def run_job(job: AttemptJob, **drake_options) -> dict:
     """Runs one attempt: its labels and the ``Outcome`` fields in one row.
 
@@ -74,7 +81,8 @@ def run_job(job: AttemptJob, **drake_options) -> dict:
         outcome = run_attempt(job.specimen, job.device, job.provider, job.condition, job.seed,
                               **drake_options)
     else:
-        outcome = fast_attempt(job.specimen, job.device, job.provider, job.condition, job.seed)
+        outcome = fast_attempt(job.specimen, job.device, job.provider, job.condition, job.seed,
+                               _fast_params())
     return dict(job.labels, **outcome.row())
 
 

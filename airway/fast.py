@@ -112,10 +112,13 @@ def _corner_incidence(g: AirwayGeometry, body, base_x: float, base_heading: floa
 
 
 def fast_attempt(specimen: Specimen, device: Device, who: Provider, where: Condition,
-                 seed, fast: FastParams | None = None) -> Outcome:
-    """The surrogate's outcome of the same attempt as ``run_attempt``."""
+                 seed, fast: FastParams) -> Outcome:
+    """The surrogate's outcome of the same attempt as ``run_attempt``.
+
+    ``fast`` is the surrogate's constants (``load_fast_params``), read once by
+    the caller: reading fast.yaml takes about three times as long as an attempt.
+    """
     wall0 = time.perf_counter()
-    fast = fast or load_fast_params()
     placement, tissue, g = prepare_attempt(specimen, who, where, seed)
     anatomy = specimen.anatomy
     limit = device.devices.pump.limit_kpa * KPA

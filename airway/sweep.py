@@ -25,14 +25,17 @@ file, then rename), so a killed run loses only batches in flight and a rerun
 finishes the rest. A batch whose worker dies is retried by Dask; ids are
 unique per shard and duplicates are dropped on reading, so a retry cannot
 double-count. A folder written by a different sweep definition is refused.
+While the cluster runs, Dask logs warnings and errors only (``quiet_dask_logs``).
 """
 
 import argparse
+import contextlib
 import dataclasses as dc
 import functools
 import hashlib
 import itertools
 import json
+import logging
 import os
 import sys
 import time
@@ -339,44 +342,74 @@ def done_ids(out_dir) -> set[str]:
 
 
 # -- running ----------------------------------------------------------------
+@contextlib.contextmanager
+def quiet_dask_logs():
+    """Holds the ``distributed`` loggers at WARNING: no INFO lines, warnings and errors kept.
+
+    Once anything has logged through the root logger (Drake's Meshcat does),
+    ``distributed`` adds no handler of its own and its INFO lines (scheduler,
+    nanny, worker and connection events, dozens per cluster) propagate to the
+    root handler, which LocalCluster's ``silence_logs`` does not reach. The
+    previous level comes back on exit.
+    """
+    import distributed  # noqa: F401  (its first import sets the loggers' levels)
+
+    logger = logging.getLogger("distributed")
+    level = logger.level
+    logger.setLevel(logging.WARNING)
+    try:
+        yield
+    finally:
+        logger.setLevel(level)
+
+
 def run_sweep(sweep: Sweep, out_dir, scheduler: str | None = None, workers: int | None = None,
               progress: bool = True):
     """Runs the attempts of ``sweep`` not yet in ``out_dir``; returns the whole table."""
-    from dask.distributed import Client, LocalCluster, as_completed
-    from tqdm import tqdm
-
     check_folder(sweep, out_dir)
     all_ids = attempt_ids(sweep)
     finished = done_ids(out_dir)
     todo = [i for i in all_ids if i not in finished]
     if todo:
         batches = [todo[k:k + sweep.batch_size] for k in range(0, len(todo), sweep.batch_size)]
-        if scheduler:
-            client, cluster = Client(scheduler), None
-        else:
-            cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
-                                   processes=True, dashboard_address=None,
-                                   silence_logs=40, env={"OMP_NUM_THREADS": "1"})
-            client = Client(cluster)
-        try:
-            plain = dc.asdict(sweep)
-            futures = [client.submit(run_batch, plain, batch, key=f"batch-{_hash(batch)}",
-                                     retries=3) for batch in batches]
-            bar = tqdm(total=len(all_ids), initial=len(finished), desc=f"sweep {sweep.name}",
-                       unit="attempt", file=sys.stderr, disable=None if progress else True)
-            wins, seen = 0, 0
-            for future, rows in as_completed(futures, with_results=True):
-                write_shard(out_dir, future.key.split("-", 1)[1], rows)
-                wins += sum(bool(r.get("success")) for r in rows)
-                seen += len(rows)
-                bar.update(len(rows))
-                bar.set_postfix(success=f"{wins / max(seen, 1):.3f}")
-            bar.close()
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+        with quiet_dask_logs():
+            _run_batches(sweep, out_dir, batches, len(all_ids), len(finished), scheduler,
+                         workers, progress)
     return load_results(out_dir)
+
+
+def _run_batches(sweep: Sweep, out_dir, batches: list[list[str]], total: int, finished: int,
+                 scheduler: str | None, workers: int | None, progress: bool):
+    """Submits ``batches`` to a Dask cluster and writes each one's shard as it lands."""
+    from dask.distributed import Client, LocalCluster, as_completed
+    from tqdm import tqdm
+
+    if scheduler:
+        client, cluster = Client(scheduler), None
+    else:
+        # One BLAS thread per worker process (OpenBLAS reads OMP_NUM_THREADS at start).
+        cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
+                               processes=True, dashboard_address=None,
+                               silence_logs=logging.WARNING, env={"OMP_NUM_THREADS": "1"})
+        client = Client(cluster)
+    try:
+        plain = dc.asdict(sweep)
+        futures = [client.submit(run_batch, plain, batch, key=f"batch-{_hash(batch)}",
+                                 retries=3) for batch in batches]
+        bar = tqdm(total=total, initial=finished, desc=f"sweep {sweep.name}",
+                   unit="attempt", file=sys.stderr, disable=None if progress else True)
+        wins, seen = 0, 0
+        for future, rows in as_completed(futures, with_results=True):
+            write_shard(out_dir, future.key.split("-", 1)[1], rows)
+            wins += sum(bool(r.get("success")) for r in rows)
+            seen += len(rows)
+            bar.update(len(rows))
+            bar.set_postfix(success=f"{wins / max(seen, 1):.3f}")
+        bar.close()
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
 
 
 def main(argv=None) -> int:

@@ -8,10 +8,16 @@ import pytest
 from airway.anatomy import Anatomy
 from airway.attempt import Provider, condition, provider, run_attempt
 from airway.device import Device, check_reach, load_devices, make_device, validate_devices
-from airway.fast import fast_attempt
+from airway.fast import fast_attempt, load_fast_params
 from airway.tissue import Specimen, Tissue, mannequin, sample_cadaver, tissue_at_attempt
 
 STEADY = Provider(depth_sd_cm=0.0, angle_sd_deg=0.0, seat_sd_cm=0.0)
+FAST = load_fast_params()
+
+
+def surrogate(specimen, device, who, where, seed):
+    """``fast_attempt`` with the default constants, called like ``run_attempt``."""
+    return fast_attempt(specimen, device, who, where, seed, FAST)
 
 
 @pytest.fixture(scope="module")
@@ -69,7 +75,7 @@ def test_mannequin_intubates_below_the_pump_limit_and_same_seed_same_outcome(dev
     assert a.success, a
     assert a.peak_pressure_kpa < devices.pump.limit_kpa - 1.0
     assert dc.replace(a, wall_s=0.0) == dc.replace(b, wall_s=0.0)
-    assert fast_attempt(spec, device, provider("expert"), condition("clean"), 7).success
+    assert surrogate(spec, device, provider("expert"), condition("clean"), 7).success
 
 
 def test_free_growth_runs_at_the_closed_form_pressure(devices):
@@ -102,7 +108,7 @@ def test_a_branch_outside_its_window_misses(devices):
     for offset in (-3.0, 2.5):
         device = sized(devices, spec.anatomy.itg_cm + offset)
         drake = run_attempt(spec, device, STEADY, condition("clean"), 0)
-        fast = fast_attempt(spec, device, STEADY, condition("clean"), 0)
+        fast = surrogate(spec, device, STEADY, condition("clean"), 0)
         assert not drake.success and not fast.success, (offset, drake, fast)
 
 
@@ -120,7 +126,7 @@ def test_an_epiglottis_stiffer_than_the_device_can_lift_stays_folded_down(device
     device = make_device("design2", None, devices)
     stiff = stiff_flap_cadaver(5000.0)
     soft = stiff_flap_cadaver(1.0)
-    for fn in (run_attempt, fast_attempt):
+    for fn in (run_attempt, surrogate):
         assert fn(stiff, device, STEADY, condition("clean"), 0).failure_mode == \
             "epiglottis_folded"
         assert fn(soft, device, STEADY, condition("clean"), 0).failure_mode != \
@@ -132,7 +138,7 @@ def test_design2_outside_the_throw_is_wrong_depth_in_both(devices):
     device = Device("design2", "one_size", dc.replace(devices, design2=d2))
     spec = stiff_flap_cadaver(1.0)
     assert run_attempt(spec, device, STEADY, condition("clean"), 0).failure_mode == "wrong_depth"
-    assert fast_attempt(spec, device, STEADY, condition("clean"), 0).failure_mode == "wrong_depth"
+    assert surrogate(spec, device, STEADY, condition("clean"), 0).failure_mode == "wrong_depth"
 
 
 def test_soiled_airway_raises_friction_and_locks_the_neck():

@@ -7,7 +7,7 @@ from airway import batches
 from airway.anatomy import load_population
 from airway.attempt import OUTCOMES, Provider, condition
 from airway.device import load_devices
-from airway.fast import fast_attempt
+from airway.fast import fast_attempt, load_fast_params
 from airway.tissue import load_cadaver_set, load_mannequins
 
 STEADY = Provider(depth_sd_cm=0.0, angle_sd_deg=0.0, seat_sd_cm=0.0)
@@ -34,7 +34,8 @@ def test_a_fast_job_is_the_surrogate_with_its_labels(devices):
                                  seed=5)[0]
     fast = batches.with_fidelity([job], "fast")[0]
     r = batches.run_job(fast)
-    direct = fast_attempt(job.specimen, job.device, job.provider, job.condition, job.seed)
+    direct = fast_attempt(job.specimen, job.device, job.provider, job.condition, job.seed,
+                          load_fast_params())
     assert r["specimen"] == "trucorp_normal" and r["group"] == "mannequin"
     assert r["failure_mode"] == direct.failure_mode
     assert r["time_to_intubate_s"] == direct.time_to_intubate_s

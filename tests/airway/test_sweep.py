@@ -1,10 +1,11 @@
 """The sweep engine on Dask (loopback): invariance, resume after SIGKILL, retries."""
 
+import logging
 from pathlib import Path
 
 import pytest
 
-from airway.sweep import load_sweep, parse_sweep, run_sweep
+from airway.sweep import load_sweep, parse_sweep, quiet_dask_logs, run_sweep
 from airway.sweep_check import kill_and_resume, resume_spec
 
 TINY = dict(name="tiny", fidelity="fast", attempts_per_cell=30, batch_size=10, seed=3,
@@ -36,6 +37,31 @@ def test_a_folder_of_another_sweep_is_refused(tmp_path):
               progress=False)
     with pytest.raises(ValueError, match="different sweep definition"):
         run_sweep(parse_sweep(TINY | {"attempts_per_cell": 6}), tmp_path, workers=1)
+
+
+def test_a_sweep_keeps_dask_warnings_but_not_its_info_lines(tmp_path, caplog, monkeypatch):
+    import distributed  # noqa: F401  (its first import sets the level restored below)
+
+    # The main job's situation: Drake has logged through the root logger first, so
+    # distributed's records propagate to the root handler instead of its own.
+    dask_log = logging.getLogger("distributed")
+    monkeypatch.setattr(dask_log, "handlers", [])
+    monkeypatch.setattr(dask_log, "propagate", True)
+    level = dask_log.level
+    caplog.set_level(logging.INFO)
+    logging.getLogger("distributed.scheduler").info("chatter before")
+    assert "chatter before" in caplog.messages
+    caplog.clear()
+    run_sweep(parse_sweep(TINY | {"attempts_per_cell": 2}), tmp_path, workers=1,
+              progress=False)
+    dask_records = [r for r in caplog.records if r.name.startswith("distributed")]
+    assert all(r.levelno >= logging.WARNING for r in dask_records), dask_records
+    with quiet_dask_logs():
+        logging.getLogger("distributed.scheduler").info("chatter")
+        logging.getLogger("distributed.nanny").warning("a real warning")
+        logging.getLogger("distributed.worker").error("a real error")
+    assert caplog.messages[-2:] == ["a real warning", "a real error"]
+    assert dask_log.level == level
 
 
 def test_one_and_two_workers_give_the_same_table(tmp_path):
