@@ -3,16 +3,17 @@
     [A B] = X_lift^+ [X_lift; U]^+                                  (4.24)
 
 solved by the normal equations: a Cholesky factor of the Gram matrix
-Omega^T Omega of the snapshot matrix Omega = [X_lift; U] (about ten times
-cheaper than its SVD). Their solution loses about eps cond(Omega)^2 of
-relative accuracy, so when the Gram matrix's condition number exceeds
-``MAX_GRAM_CONDITION`` (or the factor fails) the fit takes the SVD of Omega
-instead. Nothing is truncated: on the SVD path singular values are dropped
-only below the numerical rank tolerance (numpy's pinv default,
-max(K, m + p) eps s_max), and when that happens the fit warns and reports
-the effective rank (the minimum-norm solution). An optional Tikhonov term
-lam ||[A B]||_F^2 turns 1 / s into s / (s^2 + lam), or the Gram matrix G into
-G + lam I.
+Omega^T Omega of the snapshot matrix Omega = [X_lift; U], about seven times
+cheaper than its SVD at 18,000 x 141. Their solution loses about
+eps cond(Omega)^2 of relative accuracy, so when the Gram matrix's condition
+number exceeds ``MAX_GRAM_CONDITION`` (a rank-deficient Omega among them,
+e.g. Robot 1's complementary antagonists) or its factor fails, the fit takes
+the SVD of Omega instead. Nothing is truncated: on the SVD path singular
+values are dropped only below the numerical rank tolerance (numpy's pinv
+default, max(K, m + p) eps s_max), and when that happens the fit warns and
+reports the effective rank (the minimum-norm solution). An optional Tikhonov
+term lam ||[A B]||_F^2 turns 1 / s into s / (s^2 + lam), or the Gram matrix G
+into G + lam I.
 """
 
 import dataclasses as dc
@@ -28,7 +29,8 @@ from controllers.koopman.episodes import Episode, check_episodes
 from controllers.koopman.observables import Observables
 
 # Above this condition number of the Gram matrix its Cholesky solution keeps fewer than
-# about six significant digits (relative error ~ eps * condition); the fit takes the SVD.
+# about six significant digits (relative error ~ eps * condition, 2e-6 here); the fit
+# takes the SVD instead.
 MAX_GRAM_CONDITION = 1e10
 PATHS = ("normal", "svd")
 
@@ -50,7 +52,7 @@ class FitInfo:
         effective_condition: s_max over the smallest singular value kept.
         singular_values: all of them, largest first. On the normal path they
             are the square roots of the Gram matrix's eigenvalues, the
-            smallest to about eps condition^2 relative (1e-6 at most there).
+            smallest to about eps condition^2 relative (2e-6 at the limit).
         tikhonov: the Tikhonov weight used.
         seconds: wall time of lifting and solving.
         path: how it was solved: ``"normal"`` (Cholesky of the Gram matrix)
