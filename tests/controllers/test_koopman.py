@@ -286,6 +286,17 @@ def test_normal_equations_give_the_svd_fit_when_well_conditioned():
     assert ridge.info.path == "normal" and relative(ridge.A, X_ridge[:len(Z.T)].T) < 1e-6
 
 
+def test_refined_normal_equations_keep_the_svd_accuracy():
+    # cond(G) = 1e8: the plain Cholesky solve is off by about eps cond(G) ~ 3e-9,
+    # its refinement step brings it to the SVD's solution.
+    omega, target = snapshot_problem(np.logspace(0, -4, 12))
+    X, rank, condition, s, path = solve_normal_equations(omega, target)
+    assert path == "normal" and rank == 12
+    assert relative(X, solve_least_squares(omega, target)[0]) < 1e-10
+    assert condition == pytest.approx(1e4, rel=1e-6)
+    np.testing.assert_allclose(s, np.logspace(0, -4, 12), rtol=1e-6)
+
+
 def test_rank_deficient_fit_falls_back_to_the_minimum_norm_svd():
     # Complementary antagonists, as in Robot 1: u3 = 1 - u1 and u4 = 1 - u2, so
     # u1 - u2 + u3 - u4 = 0 on every sample and one input direction is unidentified.
