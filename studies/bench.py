@@ -354,7 +354,7 @@ def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
             "fit_seconds_bench_size": Metric(
                 ours, "s", "our HDMDc fit (lift + solve)",
                 f"{note}; process CPU time, {best}; {wall:.3f} s wall"),
-            "fit_path": Metric(getattr(info, "path", "svd"), "",
+            "fit_path": Metric(info.path, "",
                                "the solve our fit took (normal equations or SVD)",
                                f"FitInfo.path; condition number {info.condition:.3g}"),
             "koopman_pipeline_s": Metric(

@@ -18,6 +18,7 @@ from pathlib import Path
 
 from pydrake.common.yaml import yaml_load_typed
 
+from plants.common.parallel import single_blas_thread
 from studies.framework import Study, study_class, study_names
 from studies.report import StudyResult, index_html, index_markdown, write_atomic, write_result
 
@@ -153,6 +154,13 @@ def main(argv=None) -> int:
         print(usage)
         return 0 if argv else EXIT_BAD_INPUT
     command, rest = argv[0], argv[1:]
+    # One BLAS thread: the studies' matrices are small, and on shared cores a
+    # second OpenBLAS thread spins against the worker processes (arm-koopman
+    # --quick took 24 s wall instead of 5 s under load). numpy and scipy each
+    # bring an OpenBLAS; both are loaded first so that the limit covers them.
+    import scipy.linalg  # noqa: F401
+
+    single_blas_thread()
     if command == "list":
         for name in study_names():
             print(f"{name}\t{study_class(name).TITLE}")

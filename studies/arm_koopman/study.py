@@ -318,11 +318,12 @@ class _Run(Study):
         samples = min(18000, self.r1_samples)
         data = split_samples(self.r1_train, samples)
         fit_s = best_time(lambda: fit_quietly(data, obs, self.dt), repeats=3)
-        self.metric("fit_time_s", fit_s, "s", f"HDMDc fit, {samples} samples, {obs.label()}",
-                    "lifting and the SVD solve, best of 3")
         models = []
         pipe_s = best_time(lambda: models.append(model_pipeline(data, obs, self.dt)), repeats=3)
         model = models[-1]
+        solve = {"svd": "the SVD", "normal": "the normal equations"}[model.info.path]
+        self.metric("fit_time_s", fit_s, "s", f"HDMDc fit, {samples} samples, {obs.label()}",
+                    f"lifting and the solve by {solve}, best of 3")
         self.metric("pipeline_time_s", pipe_s, "s",
                     "lift, fit, spectrum, static operator and LQR gain",
                     "Drake DiscreteTimeLinearQuadraticRegulator, Q = I, R = 3 I; best of 3")
