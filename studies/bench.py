@@ -348,12 +348,14 @@ def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
     # One BLAS thread for ours and the peers alike: thread counts on shared
     # cores move the ratios more than the methods do.
     with threadpool_limits(limits=1):
-        ours, wall = best_cpu_time(lambda: fit_hdmdc(episodes, obs, 1 / 60), repeats)
+        # Every fit runs once untimed first: the first call of a process pays for
+        # its page faults (about 3x a later fit here), ours and the peers' alike.
         info = fit_hdmdc(episodes, obs, 1 / 60).info
+        ours, wall = best_cpu_time(lambda: fit_hdmdc(episodes, obs, 1 / 60), repeats)
         out = {
             "fit_seconds_bench_size": Metric(
                 ours, "s", "our HDMDc fit (lift + solve)",
-                f"{note}; process CPU time, {best}; {wall:.3f} s wall"),
+                f"{note}; process CPU time, {best} after one untimed fit; {wall:.3f} s wall"),
             "fit_path": Metric(info.path, "",
                                "the solve our fit took (normal equations or SVD)",
                                f"FitInfo.path; condition number {info.condition:.3g}"),
@@ -367,6 +369,7 @@ def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
         for name, peer in (("pydmd", peers.pydmd_ab), ("pykoop", peers.pykoop_ab)):
             key = f"fit_ratio_vs_{name}"
             try:
+                peer(episodes, obs)
                 seconds, _ = best_cpu_time(lambda peer=peer: peer(episodes, obs), repeats)
             except ImportError:
                 out[key] = Metric(None, "", f"fit time ours / {name}",
@@ -376,7 +379,7 @@ def _koopman_fit(params: Params, quick: bool) -> dict[str, Metric]:
                    else "its own delay lifting")
             out[key] = Metric(
                 ours / seconds, "", f"fit time ours / {name} on the same data, one BLAS thread",
-                f"{name}: {seconds:.3f} s CPU, {best}; {how}")
+                f"{name}: {seconds:.3f} s CPU, {best} after one untimed fit; {how}")
     return out
 
 
