@@ -47,9 +47,13 @@ srm:
   constant_curvature_max_orientations: {paper: 2, source: "Sec. 3.4.3 (near an obstacle)"}
 
 vine-sim:
-  srm_threshold_sim_kpa: {paper: 0.39, source: "Sec. 3.6.3, measured 0.39 +/- 0.04 (predicted 0.41)"}
-  retraction_srm_full_length: {paper: true, source: "Sec. 3.3, 3.7"}
-  retraction_base_reel_buckles: {paper: true, source: "Sec. 3.2 (ref. 68)"}
+  # The simulated SRM moves by eq. 3.9 as a rule (VineSimulation), and the tail's
+  # tension is eq. 3.1's capstan law of the joint angles (tail_friction_model:
+  # capstan), so these rows repeat the closed forms: by construction until the SRM
+  # is a body held by friction and the tail's friction comes from contact.
+  srm_threshold_sim_kpa: {paper: 0.39, source: "Sec. 3.6.3, measured 0.39 +/- 0.04 (predicted 0.41)", status: by construction}
+  retraction_srm_full_length: {paper: true, source: "Sec. 3.3, 3.7", status: by construction}
+  retraction_base_reel_buckles: {paper: true, source: "Sec. 3.2 (ref. 68)", status: by construction}
 
 arm-plant:
   # Each arm's muscle force factor is fitted to its stated curvature.

@@ -134,6 +134,10 @@ class _Run(Study):
         self.metric("peg_pressure_ratio_srm_630deg_sim", float(srm[-1] / srm[0]), "",
                     f"SRM, {np.rad2deg(angles[-1]):.0f} deg / 0 deg (simulated)",
                     f"closed form: {rows[-1]['srm_closed_kpa'] / rows[0]['srm_closed_kpa']:.3f}")
+        self.metric("tail_friction_model", "capstan", "",
+                    "how the simulated tail's friction arises",
+                    "the tail tension is C exp(mu_c sum|bend|) of the joint angles (eq. 3.1), not "
+                    "contact along the body: the peg-course and retraction rows repeat eq. 3.1")
         self.figure(figures.peg_course_figure(rows, self.srm.diameter_cm), "peg_course_sim.png",
                     "Fig. 3.6 analogue in Drake: base reel vs SRM")
 

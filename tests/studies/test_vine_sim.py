@@ -82,6 +82,8 @@ def _values(quick_run):
      "without a buckle"),
     (dict(srm_threshold_sim_kpa=0.6), "kPa, within", "above eq. 3.9's"),
     (dict(prp_tip_error_mm_max=40.0), "tip poses match", "tip poses differ from"),
+    (dict(tail_friction_model="contact"), "repeat eq. 3.1 (marked by construction)",
+     "keeps the tail off the bends, as in Fig. 3.6.\n- **SRM advance.**"),
 ])
 def test_differences_follow_the_numbers(quick_run, change, before, after):
 
