@@ -12,7 +12,7 @@ the ``srm`` and ``vine-sim`` studies apply them to their bodies.
 
 import dataclasses as dc
 from pathlib import Path
-from typing import Optional, TypeVar
+from typing import Iterable, Optional, TypeVar
 
 import numpy as np
 from pydrake.common.yaml import yaml_load_typed
@@ -25,6 +25,9 @@ from plants.vine.membrane import burst_pressure
 TAIL_FILE = Path(__file__).parent / "tail.yaml"
 
 Body = TypeVar("Body", bound="EvertingBody")
+
+# The body fields a ``CalibratedTail`` sets (Y from its yield force F_y / A).
+TAIL_FIELDS = ("capstan_mu", "hold_tension_n", "yield_pressure_kpa")
 
 
 @dc.dataclass
@@ -137,10 +140,23 @@ class CalibratedTail:
     yield_force_n: float = 1.0
     source: str = ""
 
-    def apply(self, body: Body) -> Body:
-        """``body`` with this tail and the yield pressure F_y / A of its own diameter."""
-        return dc.replace(body, capstan_mu=self.capstan_mu, hold_tension_n=self.hold_tension_n,
-                          yield_pressure_kpa=self.yield_force_n / body.area / KPA)
+    def apply(self, body: Body, keep: Iterable[str] = ()) -> Body:
+        """``body`` with this tail and the yield pressure F_y / A of its own diameter.
+
+        Args:
+            body: the body to give the tail.
+            keep: names from ``TAIL_FIELDS`` whose values ``body`` keeps (ones a
+                user set explicitly, say); the tail replaces the others.
+
+        Raises:
+            ValueError: ``keep`` names a field that is not in ``TAIL_FIELDS``.
+        """
+        keep = set(keep)
+        if not keep <= set(TAIL_FIELDS):
+            raise ValueError(f"keep must name fields of {TAIL_FIELDS}, got {sorted(keep)}")
+        tail = dict(capstan_mu=self.capstan_mu, hold_tension_n=self.hold_tension_n,
+                    yield_pressure_kpa=self.yield_force_n / body.area / KPA)
+        return dc.replace(body, **{k: v for k, v in tail.items() if k not in keep})
 
 
 def validate_tail(tail: CalibratedTail, prefix: str = "tail.") -> None:

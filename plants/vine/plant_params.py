@@ -9,6 +9,7 @@ from pydrake.common.yaml import yaml_load, yaml_load_typed
 
 from plants.common.units import CM, KPA
 from plants.common.validation import (
+    require_finite,
     require_friction,
     require_in_range,
     require_nonnegative,
@@ -111,16 +112,26 @@ class VinePlantParams(EvertingBody):
 
 
 def load_vine_robot(name: str, filename: str | Path | None = None) -> VinePlantParams:
-    """The named robot of ``filename`` (default: the package's ``robots.yaml``).
+    """The named robot of ``filename`` (default: the package's ``robots.yaml``), checked.
 
     Raises:
-        ValueError: ``name`` is not in the file; the message lists the names.
+        ValueError: ``name`` is not in the file (the message lists the names),
+            the entry has a key ``VinePlantParams`` does not know, or a value
+            fails ``validate_plant_params`` (the message names ``name.key``).
     """
     filename = str(filename or ROBOTS_FILE)
     names = sorted(yaml_load(filename=filename))
     if name not in names:
         raise ValueError(f"robot {name!r} is not in {filename}; it has {names}")
-    return yaml_load_typed(schema=VinePlantParams, filename=filename, child_name=name)
+    try:
+        robot = yaml_load_typed(schema=VinePlantParams, filename=filename, child_name=name)
+    except RuntimeError as err:   # pydrake's message for unknown keys and wrong types
+        raise ValueError(f"{filename}: robot {name!r}: {err}") from None
+    try:
+        validate_plant_params(robot)
+    except ValueError as err:
+        raise ValueError(f"{filename}: {name}.{err}") from None
+    return robot
 
 
 @dc.dataclass
@@ -233,8 +244,91 @@ def validate_plant_params(p: VinePlantParams) -> None:
         raise ValueError(f"srm.hinge_limits_deg are inverted: {s.hinge_limits_deg!r}")
 
 
+def load_scenario(filename: str | Path, robot: VinePlantParams | None = None, *,
+                  min_commands: int = 1) -> Scenario:
+    """The ``Scenario`` of a YAML file, checked before anything is simulated.
+
+    Args:
+        filename: the scenario's YAML (the fields of ``Scenario``).
+        robot: the robot that will run it; None checks only what needs no
+            robot (the robot-dependent checks then wait for ``VineSimulation``).
+        min_commands: fewest commands the caller needs (an operating sequence
+            needs at least one; 0 accepts a scene without commands).
+
+    Raises:
+        ValueError: the file has a key ``Scenario`` does not know or a value
+            of the wrong type, fewer than ``min_commands`` commands, or an
+            entry that ``check_scenario`` (or ``validate_scenario`` with
+            ``robot``) refuses; the message starts with the file's name.
+    """
+    try:
+        scenario = yaml_load_typed(schema=Scenario, filename=str(filename))
+    except RuntimeError as err:   # pydrake's message for unknown keys and wrong types
+        raise ValueError(f"{filename}: {' '.join(str(err).split())}") from None
+    try:
+        if len(scenario.commands) < min_commands:
+            raise ValueError(f"commands needs at least {min_commands} step(s), got "
+                             f"{len(scenario.commands)}")
+        if robot is None:
+            check_scenario(scenario)
+        else:
+            validate_scenario(scenario, robot)
+    except ValueError as err:
+        raise ValueError(f"{filename}: {err}") from None
+    return scenario
+
+
+def check_scenario(scenario: Scenario) -> None:
+    """Raises ValueError naming the field for a scenario entry that is bad for any robot.
+
+    Every number must be finite; pressures >= 0, durations > 0, pegs and
+    boxes of positive size; reel modes and obstacle kinds from their lists;
+    the paths must compile.
+    """
+    for key in ("initial_path", "preformed_path"):
+        spec = getattr(scenario, key)
+        if spec is None:
+            continue
+        try:
+            compile_path(spec)
+        except ValueError as err:
+            raise ValueError(f"{key}: {err}") from None
+    for key in ("base_x_cm", "base_y_cm", "base_heading_deg"):
+        require_finite(key, getattr(scenario, key))
+    if scenario.srm_position_cm is not None:
+        require_nonnegative("srm_position_cm", scenario.srm_position_cm)
+    if int(scenario.clamped_bends) != scenario.clamped_bends or scenario.clamped_bends < 0:
+        raise ValueError(f"clamped_bends must be an integer >= 0, got {scenario.clamped_bends!r}")
+    for i, obstacle in enumerate(scenario.obstacles):
+        where = f"obstacles[{i}]"
+        if obstacle.kind not in OBSTACLE_KINDS:
+            raise ValueError(f"{where}.kind must be one of {OBSTACLE_KINDS}, got {obstacle.kind!r}")
+        for key in ("x_cm", "y_cm", "angle_deg"):
+            require_finite(f"{where}.{key}", getattr(obstacle, key))
+        if obstacle.kind == "peg":
+            require_positive(f"{where}.radius_cm", obstacle.radius_cm)
+        else:
+            if len(obstacle.size_cm) != 2:
+                raise ValueError(f"{where}.size_cm needs [length, width], got {obstacle.size_cm}")
+            require_positive(f"{where}.size_cm", obstacle.size_cm)
+    for i, command in enumerate(scenario.commands):
+        where = f"commands[{i}]"
+        require_positive(f"{where}.duration_s", command.duration_s)
+        require_nonnegative(f"{where}.pressure_kpa", command.pressure_kpa)
+        if command.reel not in REEL_MODES:
+            raise ValueError(f"{where}.reel must be one of {REEL_MODES}, got {command.reel!r}")
+        if command.hinge_deg is not None:
+            require_finite(f"{where}.hinge_deg", command.hinge_deg)
+
+
 def validate_scenario(scenario: Scenario, p: VinePlantParams) -> None:
-    """Raises ValueError naming the field for any bad scenario entry."""
+    """Raises ValueError naming the field for any bad scenario entry, or one ``p`` cannot run.
+
+    ``check_scenario``'s checks, then the robot's: the initial path fits its
+    segments, no obstacle overlaps the base, hinge commands lie within the
+    SRM's limits and only an SRM robot gets them.
+    """
+    check_scenario(scenario)
     total = p.segment_count * p.segment_length
     if scenario.initial_path is not None:
         geometry = compile_path(scenario.initial_path)
@@ -242,21 +336,9 @@ def validate_scenario(scenario: Scenario, p: VinePlantParams) -> None:
             raise ValueError(
                 f"initial_path is {geometry.length / CM:.1f} cm long but the robot has only "
                 f"{total / CM:.1f} cm of segments (segment_count x segment_length_cm)")
-    if scenario.srm_position_cm is not None:
-        require_nonnegative("srm_position_cm", scenario.srm_position_cm)
-    if int(scenario.clamped_bends) != scenario.clamped_bends or scenario.clamped_bends < 0:
-        raise ValueError(f"clamped_bends must be an integer >= 0, got {scenario.clamped_bends!r}")
     base = np.array([scenario.base_x_cm, scenario.base_y_cm]) * CM
     for i, obstacle in enumerate(scenario.obstacles):
         where = f"obstacles[{i}]"
-        if obstacle.kind not in OBSTACLE_KINDS:
-            raise ValueError(f"{where}.kind must be one of {OBSTACLE_KINDS}, got {obstacle.kind!r}")
-        if obstacle.kind == "peg":
-            require_positive(f"{where}.radius_cm", obstacle.radius_cm)
-        else:
-            if len(obstacle.size_cm) != 2:
-                raise ValueError(f"{where}.size_cm needs [length, width], got {obstacle.size_cm}")
-            require_positive(f"{where}.size_cm", obstacle.size_cm)
         gap = obstacle_distance(obstacle, base)
         if gap < p.radius:
             raise ValueError(
@@ -265,10 +347,6 @@ def validate_scenario(scenario: Scenario, p: VinePlantParams) -> None:
     lower, upper = p.srm.hinge_limits_deg
     for i, command in enumerate(scenario.commands):
         where = f"commands[{i}]"
-        require_positive(f"{where}.duration_s", command.duration_s)
-        require_nonnegative(f"{where}.pressure_kpa", command.pressure_kpa)
-        if command.reel not in REEL_MODES:
-            raise ValueError(f"{where}.reel must be one of {REEL_MODES}, got {command.reel!r}")
         if command.hinge_deg is None:
             continue
         if not lower <= command.hinge_deg <= upper:

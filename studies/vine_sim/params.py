@@ -1,6 +1,7 @@
 """Parameters of the ``vine-sim`` study, as loaded from YAML (units in the names)."""
 
 import dataclasses as dc
+from pathlib import Path
 
 from plants.common.validation import (
     field,
@@ -9,7 +10,7 @@ from plants.common.validation import (
     positive,
     validate_fields,
 )
-from plants.vine.body import CalibratedTail, load_calibrated_tail, validate_tail
+from plants.vine.body import TAIL_FIELDS, CalibratedTail, load_calibrated_tail, validate_tail
 from plants.vine.experiment_params import (
     AnchoredRun,
     PegCourseRun,
@@ -23,7 +24,19 @@ from plants.vine.experiment_params import (
     validate_transverse_run,
     validate_workspace_run,
 )
-from plants.vine.plant_params import VinePlantParams, load_vine_robot, validate_plant_params
+from plants.vine.plant_params import (
+    Scenario,
+    VinePlantParams,
+    load_scenario,
+    load_vine_robot,
+    validate_plant_params,
+)
+from studies.framework import PARAMS_DIR
+
+# The robots.yaml entry behind each robot field of Params.
+ROBOT_ENTRIES = {"ldpe_robot": "ldpe", "srm_robot": "srm"}
+# The Fig. 3.2 metrics read the ends of the first two commands.
+SEQUENCE_MIN_COMMANDS = 2
 
 
 @dc.dataclass
@@ -47,6 +60,33 @@ class Recording:
 
 @dc.dataclass
 class Params:
+    """The ``vine-sim`` parameters: the robots, their tail and each experiment's settings.
+
+    Which robot values a run uses (``robots``): every value of ``ldpe_robot``
+    and ``srm_robot`` as given, except that with
+    ``tail_constants_from_chapter2`` the calibrated ``tail`` supplies the
+    three tail fields (``capstan_mu``, ``hold_tension_n`` and
+    ``yield_pressure_kpa`` = ``tail.yield_force_n`` / A at the robot's own
+    diameter) wherever they still hold their ``plants/vine/robots.yaml``
+    value. A tail field set to any other value (in vine_sim.yaml or
+    ``--params``) is the user's and wins over the calibrated one; a value
+    equal to robots.yaml's is robots.yaml's estimate and gives way like it.
+    Refused (``validate``): a ``tail:`` that differs from tail.yaml while
+    ``tail_constants_from_chapter2`` is false (no robot would use it), an
+    ``srm_robot`` whose reel is not ``srm``, and a ``sequence_scenario`` file
+    that does not load or check (unknown keys, negative or non-finite
+    numbers, fewer than two commands, a shape the SRM robot cannot take):
+    all before anything is simulated.
+
+    Attributes:
+        tail_constants_from_chapter2: give the robots the calibrated tail.
+        tail: the calibrated tail (default ``plants/vine/tail.yaml``).
+        sequence_scenario: the Fig. 3.2 ``Scenario`` YAML, relative to
+            ``studies/params/`` unless absolute.
+        ldpe_robot, srm_robot: the robots (default: robots.yaml's ``ldpe``
+            and ``srm``).
+    """
+
     tail_constants_from_chapter2: bool = True
     tail: CalibratedTail = dc.field(default_factory=load_calibrated_tail)
     sequence_scenario: str = field("vine_scenarios/fig3_2_sequence.yaml", check=nonempty)
@@ -63,17 +103,52 @@ class Params:
     recording: Recording = dc.field(default_factory=Recording)
 
 
+def _user_tail_fields(params: Params, name: str) -> list[str]:
+    """The tail fields of robot ``name`` whose values differ from its robots.yaml entry."""
+    robot, entry = getattr(params, name), load_vine_robot(ROBOT_ENTRIES[name])
+    return [key for key in TAIL_FIELDS if getattr(robot, key) != getattr(entry, key)]
+
+
+def robots(params: Params) -> tuple[VinePlantParams, VinePlantParams]:
+    """The LDPE and SRM robots the experiments run, by the rule in ``Params``' docstring."""
+    if not params.tail_constants_from_chapter2:
+        return params.ldpe_robot, params.srm_robot
+    ldpe, srm = (params.tail.apply(getattr(params, name), keep=_user_tail_fields(params, name))
+                 for name in ROBOT_ENTRIES)
+    return ldpe, srm
+
+
+def scenario_path(params: Params) -> Path:
+    """The file of ``params.sequence_scenario``."""
+    path = Path(params.sequence_scenario)
+    return path if path.is_absolute() else PARAMS_DIR / path
+
+
+def load_sequence(params: Params, robot: VinePlantParams) -> Scenario:
+    """The Fig. 3.2 sequence, checked for ``robot`` (the SRM robot) as it loads."""
+    try:
+        return load_scenario(scenario_path(params), robot, min_commands=SEQUENCE_MIN_COMMANDS)
+    except ValueError as err:
+        raise ValueError(f"sequence_scenario {err}") from None
+
+
 def validate(params: Params) -> None:
     """Checks every parameter up front; errors name the YAML key, value and domain."""
     validate_tail(params.tail)
-    for name in ("ldpe_robot", "srm_robot"):
+    if not params.tail_constants_from_chapter2 and params.tail != load_calibrated_tail():
+        raise ValueError(f"tail is set ({dc.asdict(params.tail)}) but "
+                         "tail_constants_from_chapter2 is false, so no robot would use it: "
+                         "drop the tail: section or set tail_constants_from_chapter2: true")
+    for name in ROBOT_ENTRIES:
         try:
             validate_plant_params(getattr(params, name))
         except ValueError as err:
             raise ValueError(f"{name}.{err}") from None
     if params.srm_robot.reel != "srm":
         raise ValueError(f"srm_robot.reel must be 'srm', got {params.srm_robot.reel!r}")
-    validate_transverse_run(params.transverse, params.ldpe_robot.yield_pressure_kpa)
+    ldpe, srm = robots(params)
+    validate_transverse_run(params.transverse, ldpe.yield_pressure_kpa)
+    load_sequence(params, srm)
     validate_peg_course_run(params.peg_course)
     hinge_limits = params.srm_robot.srm.hinge_limits_deg
     validate_workspace_run(params.workspace, hinge_limits)

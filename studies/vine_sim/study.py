@@ -13,7 +13,6 @@ import dataclasses as dc
 from pathlib import Path
 
 import numpy as np
-from pydrake.common.yaml import yaml_load_typed
 
 from plants.vine import experiments as ex
 from plants.vine.plant_params import Scenario, VinePlantParams
@@ -21,26 +20,14 @@ from plants.vine.scenes import peg_scenario
 from studies.framework import Study, register
 from studies.plotting import save, write_diagram
 from studies.vine_sim import figures, text
-from studies.vine_sim.params import Params, validate
+from studies.vine_sim.params import Params, load_sequence, robots, validate
 
-PARAMS_DIR = Path(__file__).parents[1] / "params"
 NAME = "vine-sim"
 
 
-def robots(params: Params) -> tuple[VinePlantParams, VinePlantParams]:
-    """The two robots, with the calibrated tail (``params.tail``) when asked for."""
-    ldpe, srm = params.ldpe_robot, params.srm_robot
-    if params.tail_constants_from_chapter2:
-        ldpe, srm = params.tail.apply(ldpe), params.tail.apply(srm)
-    return ldpe, srm
-
-
-def sequence_scenario(params: Params, quick: bool) -> Scenario:
+def sequence_scenario(params: Params, robot: VinePlantParams, quick: bool) -> Scenario:
     """The Fig. 3.2 operating sequence from its YAML (a quarter of each step when quick)."""
-    path = Path(params.sequence_scenario)
-    if not path.is_absolute():
-        path = PARAMS_DIR / path
-    scenario = yaml_load_typed(schema=Scenario, filename=str(path))
+    scenario = load_sequence(params, robot)
     if quick:
         scenario = dc.replace(scenario, commands=[
             dc.replace(c, duration_s=c.duration_s / 4) for c in scenario.commands])
@@ -196,7 +183,7 @@ class _Run(Study):
                     "Simulated PRP poses vs eq. 3.10")
 
     def sequence(self):
-        scenario = sequence_scenario(self.p, self.quick)
+        scenario = sequence_scenario(self.p, self.srm, self.quick)
         run = ex.run_sequence(self.srm, scenario)
         log, index = run.log, run.end_index
         travel = 100 * float(log["srm_front"][index[1]] - log["srm_front"][index[0]])
