@@ -2,9 +2,12 @@
 # closed forms of Ch. 2-3. Units are in the key names.
 
 # true: give both robots the calibrated tail (mu_c, C and the yield force
-# F_y, as Y = F_y / A), overriding their values below. The tail defaults to
-# plants/vine/tail.yaml (the Ch. 2 wrap-test fit); a `tail:` section with
-# capstan_mu, hold_tension_n and yield_force_n overrides it.
+# F_y, as Y = F_y / A), in place of robots.yaml's values of capstan_mu,
+# hold_tension_n and yield_pressure_kpa; one of those you set to another value
+# in a robot section (below or in --params) is used instead. The tail defaults
+# to plants/vine/tail.yaml (the Ch. 2 wrap-test fit); a `tail:` section with
+# capstan_mu, hold_tension_n and yield_force_n overrides it (refused when this
+# is false: no robot would use it).
 tail_constants_from_chapter2: true
 
 # The Fig. 3.2 operating sequence (a Scenario YAML), relative to studies/params/.
