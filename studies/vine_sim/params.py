@@ -37,6 +37,10 @@ from studies.framework import PARAMS_DIR
 ROBOT_ENTRIES = {"ldpe_robot": "ldpe", "srm_robot": "srm"}
 # The Fig. 3.2 metrics read the ends of the first two commands.
 SEQUENCE_MIN_COMMANDS = 2
+# Robot fields no part reads: the LDPE robot (Ch. 2) only grows, with a base
+# reel and no SRM (growth onset, the transverse grid, speed), so its reel's
+# pull and the SRM are never used. Revisit when a part gives it more to do.
+UNREAD_FIELDS = {"ldpe_robot": ("srm", "base_pull_n", "retraction_margin")}
 
 
 @dc.dataclass
@@ -71,12 +75,23 @@ class Params:
     value. A tail field set to any other value (in vine_sim.yaml or
     ``--params``) is the user's and wins over the calibrated one; a value
     equal to robots.yaml's is robots.yaml's estimate and gives way like it.
-    Refused (``validate``): a ``tail:`` that differs from tail.yaml while
-    ``tail_constants_from_chapter2`` is false (no robot would use it), an
-    ``srm_robot`` whose reel is not ``srm``, and a ``sequence_scenario`` file
-    that does not load or check (unknown keys, negative or non-finite
-    numbers, fewer than two commands, a shape the SRM robot cannot take):
-    all before anything is simulated.
+
+    A few parts set one robot value for their own runs, from their own
+    settings: the transverse grid and retraction build the plant at their
+    test pressure (``wrinkling_pressure_kpa``), retraction pulls with
+    ``retraction.pull_margin`` (``retraction_margin``), ``speed`` sets
+    ``segment_count``, and the base-reel robot of the peg course and of
+    retraction is ``srm_robot`` with ``reel: base``. Each of those robot
+    values is still used by the other parts.
+
+    Refused by ``validate``, before anything is simulated: a ``tail:`` that
+    differs from tail.yaml while ``tail_constants_from_chapter2`` is false
+    (no robot would use it); an ``srm_robot`` whose reel is not ``srm``; an
+    ``ldpe_robot`` whose reel is not ``base`` or whose ``UNREAD_FIELDS``
+    differ from robots.yaml (no part reads them); a ``sequence_scenario``
+    file that does not load or check (unknown keys, negative or non-finite
+    numbers, fewer than two commands, a shape or hinge command the SRM
+    robot cannot take).
 
     Attributes:
         tail_constants_from_chapter2: give the robots the calibrated tail.
@@ -101,6 +116,15 @@ class Params:
     anchored: AnchoredRun = dc.field(default_factory=AnchoredRun)
     speed: Speed = dc.field(default_factory=Speed)
     recording: Recording = dc.field(default_factory=Recording)
+
+
+def _changed(value, entry, key: str) -> list[tuple[str, object]]:
+    """(dotted key, value) of each leaf of ``value`` that differs from ``entry``'s."""
+    if not dc.is_dataclass(value):
+        return [] if value == entry else [(key, value)]
+    return [item for f in dc.fields(value)
+            for item in _changed(getattr(value, f.name), getattr(entry, f.name),
+                                 f"{key}.{f.name}")]
 
 
 def _user_tail_fields(params: Params, name: str) -> list[str]:
@@ -146,6 +170,19 @@ def validate(params: Params) -> None:
             raise ValueError(f"{name}.{err}") from None
     if params.srm_robot.reel != "srm":
         raise ValueError(f"srm_robot.reel must be 'srm', got {params.srm_robot.reel!r}")
+    if params.ldpe_robot.reel != "base":
+        raise ValueError("ldpe_robot.reel must be 'base' (the Ch. 2 robot has no SRM), got "
+                         f"{params.ldpe_robot.reel!r}")
+    for name, keys in UNREAD_FIELDS.items():
+        robot, entry = getattr(params, name), load_vine_robot(ROBOT_ENTRIES[name])
+        changed = [item for key in keys
+                   for item in _changed(getattr(robot, key), getattr(entry, key),
+                                        f"{name}.{key}")]
+        if changed:
+            dotted, value = changed[0]
+            raise ValueError(
+                f"{dotted} = {value!r} would not be used: no vine-sim part retracts or steers "
+                "the LDPE robot (it only grows, with a base reel); set it on srm_robot instead")
     ldpe, srm = robots(params)
     validate_transverse_run(params.transverse, ldpe.yield_pressure_kpa)
     load_sequence(params, srm)

@@ -110,6 +110,20 @@ def test_unused_tail_is_refused(tmp_path, no_simulation, capsys):
     assert not out.exists() and not no_simulation
 
 
+@pytest.mark.parametrize("robot, message", [
+    ("{srm: {motor_torque_nm: 3.0}}", "ldpe_robot.srm.motor_torque_nm = 3.0 would not be used"),
+    ("{base_pull_n: 5.0}", "ldpe_robot.base_pull_n = 5.0 would not be used"),
+    ("{reel: srm}", "ldpe_robot.reel must be 'base'"),
+    ("{yield_pressure_kpa: 16.0}", r"transverse.pressure_kpa \(15.0\) must exceed the yield"),
+])
+def test_unread_or_unfit_ldpe_values_are_refused(tmp_path, no_simulation, capsys, robot,
+                                                   message):
+    code, out = _run(tmp_path, f"ldpe_robot: {robot}\n")
+    assert code == EXIT_BAD_INPUT
+    assert re.search(message, capsys.readouterr().err)
+    assert not out.exists() and not no_simulation
+
+
 def _bad_sequence(tmp_path: Path, old: str, new: str) -> Path:
     text = SEQUENCE.read_text()
     assert old in text
