@@ -159,9 +159,12 @@ def load_sequence(params: Params, robot: VinePlantParams) -> Scenario:
 def validate(params: Params) -> None:
     """Checks every parameter up front; errors name the YAML key, value and domain."""
     validate_tail(params.tail)
-    if not params.tail_constants_from_chapter2 and params.tail != load_calibrated_tail():
-        raise ValueError(f"tail is set ({dc.asdict(params.tail)}) but "
-                         "tail_constants_from_chapter2 is false, so no robot would use it: "
+    unused_tail = ([] if params.tail_constants_from_chapter2
+                   else _changed(params.tail, load_calibrated_tail(), "tail"))
+    if unused_tail:
+        dotted, value = unused_tail[0]
+        raise ValueError(f"{dotted} = {value!r} would not be used: "
+                         "tail_constants_from_chapter2 is false, so no robot takes the tail; "
                          "drop the tail: section or set tail_constants_from_chapter2: true")
     for name in ROBOT_ENTRIES:
         try:

@@ -106,7 +106,8 @@ def test_unused_tail_is_refused(tmp_path, no_simulation, capsys):
     code, out = _run(tmp_path, "tail_constants_from_chapter2: false\n"
                                "tail: {capstan_mu: 0.3}\n")
     assert code == EXIT_BAD_INPUT
-    assert "tail_constants_from_chapter2 is false" in capsys.readouterr().err
+    assert ("tail.capstan_mu = 0.3 would not be used: tail_constants_from_chapter2 is false"
+            in capsys.readouterr().err)
     assert not out.exists() and not no_simulation
 
 
