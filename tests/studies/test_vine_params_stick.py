@@ -177,3 +177,19 @@ def test_sequence_needs_two_commands(tmp_path, no_simulation, capsys):
     assert code == EXIT_BAD_INPUT
     assert "at least 2" in capsys.readouterr().err
     assert not no_simulation
+
+
+def test_srm_tail_from_params_is_used(tmp_path):
+    """srm shares the calibrated tail: a tail: block reaches its peg-course eq. 3.1."""
+    params = tmp_path / "params.yaml"
+    params.write_text("tail: {capstan_mu: 0.3, hold_tension_n: 0.2, yield_force_n: 2.0}\n")
+    ratios = []
+    for name, given in (("default", []), ("tail", ["--params", str(params)])):
+        out = tmp_path / name
+        assert main(["run", "srm", "--quick", *given, "--out", str(out)]) == 0
+        summary = json.loads((out / "summary.json").read_text())
+        ratios.append(summary["metrics"]["peg_pressure_ratio_base_630deg"])
+    assert summary["params"]["tail"]["capstan_mu"] == 0.3
+    assert ratios[1]["note"].startswith("mu_c = 0.300, C = 0.200 N, yield force 2.00 N")
+    # A larger mu_c makes the base reel's pressure climb faster over the bends.
+    assert ratios[1]["value"] > ratios[0]["value"]
