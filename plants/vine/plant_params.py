@@ -174,6 +174,9 @@ class Command:
 class Scenario:
     """Where the robot starts, what it meets and what it is told to do.
 
+    Read a scenario file with ``load_scenario``, which checks it as it loads;
+    ``VineSimulation`` checks it again against its robot (``validate_scenario``).
+
     Attributes:
         base_x_cm, base_y_cm, base_heading_deg: the base pose.
         initial_path: shape of the body already grown (None: nothing grown).
