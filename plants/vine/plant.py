@@ -10,7 +10,12 @@ and frees the next, so grown skin stays still as in eversion.
 Forces (``VineActuation``):
 
 * bend joints: an implicit PD toward straight with stiffness EI / segment
-  length, its torque capped at the wrinkling moment pi P r^3 (eq. 2.4);
+  length, its torque capped at the wrinkling moment pi P r^3 (eq. 2.4) of
+  the live internal pressure P. Drake 1.51 keeps an actuator's effort limit
+  in the model, not the context, so ``VineRobot.set_wrinkling_pressure``
+  rewrites the limits when the pressure changes (``VineSimulation`` does so
+  in ``set_pressure``); SAP reads them every step and clamps the whole PD
+  torque, damping included, implicitly;
 * growth: P A - Y A - T_tail on the tip growth joint, with joint damping
   A / phi so that the tip speed is phi (P - P_thr) (eq. 2.1, n = 1). The tail
   tension follows the capstan law over the live bend angles that the tail
@@ -78,6 +83,21 @@ class VineRobot:
     actuation: "VineActuation"
     params: VinePlantParams
     extras: object = None
+    bend_actuators: list = dc.field(default_factory=list)
+
+    def set_wrinkling_pressure(self, pressure: float) -> None:
+        """Caps every bend joint's torque at pi P r^3 (eq. 2.4) of ``pressure`` (Pa).
+
+        The limits belong to the plant, not to a context, so every context of
+        this plant sees them. Call it whenever the body's pressure changes.
+        Drake needs a positive limit; an empty body (P = 0) gets the
+        smallest positive double, i.e. no bending moment.
+        """
+        if not np.isfinite(pressure) or pressure < 0:
+            raise ValueError(f"pressure must be finite and >= 0 (Pa), got {pressure!r}")
+        moment = max(np.pi * pressure * self.params.radius**3, np.finfo(float).tiny)
+        for actuator in self.bend_actuators:
+            actuator.set_effort_limit(moment)
 
 
 class VineActuation(LeafSystem):
@@ -295,7 +315,7 @@ def AddVineRobot(builder, params: VinePlantParams, scenario: Scenario,
     length = p.segment_length
     kp = p.bending_stiffness_n_m2 / length
     growth_damping = p.area / p.extensibility
-    bend_joints, grow_joints, bodies, geometries = [], [], [], []
+    bend_joints, grow_joints, bodies, geometries, actuators = [], [], [], [], []
     for i in range(p.segment_count):
         hinge = plant.AddRigidBody(f"hinge_{i}", model,
                                    SpatialInertia.SolidSphereWithMass(0.01 * mass, p.radius / 2))
@@ -305,6 +325,7 @@ def AddVineRobot(builder, params: VinePlantParams, scenario: Scenario,
         grow = plant.AddJoint(PrismaticJoint(f"grow_{i}", hinge.body_frame(), body.body_frame(),
                                              [1, 0, 0], pos_lower_limit=0.0,
                                              pos_upper_limit=length, damping=growth_damping))
+        # The cap at wrinkling_pressure_kpa until the pressure is first set.
         actuator = plant.AddJointActuator(f"bend_{i}", bend, effort_limit=p.wrinkling_moment)
         # Damp each bend for the whole chain beyond it, straight and full: a
         # joint near the base swings everything distal of it.
@@ -316,6 +337,7 @@ def AddVineRobot(builder, params: VinePlantParams, scenario: Scenario,
         plant.RegisterVisualGeometry(body, RigidTransform(), Sphere(p.radius), f"segment_{i}",
                                      np.array([0.9, 0.75, 0.4, 0.8]))
         bend_joints.append(bend)
+        actuators.append(actuator)
         grow_joints.append(grow)
         bodies.append(body)
         parent = body.body_frame()
@@ -345,4 +367,4 @@ def AddVineRobot(builder, params: VinePlantParams, scenario: Scenario,
     if hasattr(extras, "connect"):
         extras.connect(builder)
     return VineRobot(plant, scene_graph, model, bend_joints, grow_joints, bodies, actuation, p,
-                     extras)
+                     extras, actuators)

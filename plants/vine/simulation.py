@@ -140,6 +140,8 @@ class VineSimulation:
             raise ValueError(f"pressure_kpa must be finite and >= 0, got {pressure_kpa!r}")
         self._pressure = pressure_kpa * KPA
         self.diagram.get_input_port(0).FixValue(self.context, [self._pressure])
+        # The bend cap pi P r^3 follows the same internal pressure (eq. 2.4).
+        self.robot.set_wrinkling_pressure(self._pressure)
 
     def set_reel(self, mode: str) -> None:
         if mode not in REEL_CODES:
