@@ -11,6 +11,7 @@ import time
 import numpy as np
 
 from plants.common.units import CM, KPA
+from plants.common.validation import require_positive
 from plants.vine.buckling import theta_min
 from plants.vine.kinematics import chain_tip
 from plants.vine.path import PathSection, PathSpec, compile_path
@@ -343,28 +344,34 @@ def record_growth(robot: VinePlantParams, scenario: Scenario, meshcat, pressure_
     return sim
 
 
-def wrinkling_moment_under_pressure_drop(robot: VinePlantParams, length_cm: float,
-                                         turn_deg: float, pressure_kpa: float,
-                                         hold_s: float) -> dict:
+def wrinkling_moment_under_pressure_drop(robot: VinePlantParams, pressure_kpa: float,
+                                         length_cm: float = 10.0, turn_deg: float = 60.0,
+                                         hold_s: float = 0.1) -> dict:
     """Largest bend moment the body carries before and after its pressure halves (eq. 2.4).
 
     The body is made with a curl of ``turn_deg`` over ``length_cm`` (its rest
-    shape) but laid straight against a wall on the curl's side, so every
-    bend joint asks for far more than pi P r^3 and the wall holds it. The
-    reel is locked; the pressure is ``pressure_kpa`` for ``hold_s`` and then
-    half of it for ``hold_s``. The moments are the plant's net actuation of
-    the bend joints (the implicit PD after its effort limit), sampled every
-    chunk.
+    shape) but laid straight beside a wall on the curl's side. Curling into
+    the wall, it folds: the base joint is bent back far past pi P r^3 / k
+    and the wall holds the fold, so the joints stay overloaded. The reel is
+    locked; the pressure is ``pressure_kpa`` for ``hold_s`` and then half of
+    it for ``hold_s``. The moments are the plant's net actuation of the bend
+    joints (the implicit PD after its effort limit), sampled every chunk.
 
     Returns:
         ``full_nm`` and ``half_nm``: the largest bend moment (N m) in each
         phase; ``ratio``: half over full; ``eq24_full_nm``: pi P r^3 at
-        ``pressure_kpa``; ``largest_demand_nm``: the PD's uncapped spring
-        torque EI / l |rest bend| at the most curled joint.
+        ``pressure_kpa``; ``largest_demand_nm``: the largest spring torque
+        EI / l |rest - bend| that the PD would apply uncapped, at the end.
     """
+    for name, value in (("pressure_kpa", pressure_kpa), ("length_cm", length_cm),
+                        ("hold_s", hold_s)):
+        require_positive(name, value)
+    if turn_deg == 0:
+        raise ValueError("turn_deg must be nonzero (the curl that overloads the joints), got 0")
     wall_thickness_cm = 2.0
+    side = np.sign(turn_deg)  # the wall stands on the side the body curls to
     wall = Obstacle(kind="box", x_cm=length_cm / 2,
-                    y_cm=robot.diameter_cm / 2 + 0.05 + wall_thickness_cm / 2,
+                    y_cm=side * (robot.diameter_cm / 2 + 0.05 + wall_thickness_cm / 2),
                     size_cm=[2.0 * length_cm, wall_thickness_cm])
     # Half a segment straight, then the curl: every joint past the first is bent at rest.
     lead_cm = robot.segment_length_cm / 2
@@ -380,13 +387,15 @@ def wrinkling_moment_under_pressure_drop(robot: VinePlantParams, length_cm: floa
     for pressure in (pressure_kpa, pressure_kpa / 2):
         sim.set_pressure(pressure)
         peak = 0.0
-        for _ in range(int(round(hold_s / sim.chunk_s))):
+        for _ in range(max(1, int(round(hold_s / sim.chunk_s)))):
             sim.advance(sim.chunk_s)
             moments = plant.get_net_actuation_output_port().Eval(context)[bends]
             peak = max(peak, float(np.abs(moments[: sim.tip + 1]).max()))
         peaks.append(peak)
-    rest = np.abs(sim.robot.actuation.get_output_port(2).Eval(sim.actuation_context))
+    rest = sim.robot.actuation.get_output_port(2).Eval(sim.actuation_context)
+    grown = slice(0, sim.tip + 1)
+    error = np.abs(rest[: robot.segment_count] - sim.bend_angles())[grown]
     return dict(full_nm=peaks[0], half_nm=peaks[1], ratio=peaks[1] / peaks[0],
                 eq24_full_nm=float(np.pi * pressure_kpa * KPA * robot.radius**3),
                 largest_demand_nm=float(robot.bending_stiffness_n_m2 / robot.segment_length
-                                        * rest[: robot.segment_count].max()))
+                                        * error.max()))

@@ -50,6 +50,7 @@ vine-sim:
   srm_threshold_sim_kpa: {paper: 0.39, source: "Sec. 3.6.3, measured 0.39 +/- 0.04 (predicted 0.41)"}
   retraction_srm_full_length: {paper: true, source: "Sec. 3.3, 3.7"}
   retraction_base_reel_buckles: {paper: true, source: "Sec. 3.2 (ref. 68)"}
+  wrinkling_moment_ratio_half_pressure: {paper: 0.5, source: "eq. 2.4 (M = pi P R^3, linear in P)", status: by construction}  # the cap is the model's effort limit; the run reads it back
 
 arm-plant:
   # Each arm's muscle force factor is fitted to its stated curvature.

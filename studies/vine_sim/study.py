@@ -56,7 +56,7 @@ class _Run(Study):
     TITLE = "Drake vine robot with SRM against the closed forms (Ch. 2-3)"
     Params = Params
     PARTS = ("wrap", "transverse", "peg_course", "srm_threshold", "retraction", "workspace",
-             "sequence", "speed", "recording")
+             "wrinkling", "sequence", "speed", "recording")
     validate = staticmethod(validate)
 
     @staticmethod
@@ -113,6 +113,17 @@ class _Run(Study):
                     "eq. 2.5 balanced with the net eversion force P A - Y A - C as the thrust")
         self.figure(figures.transverse_figure(rows, self.ldpe, t.free_length_cm),
                     "transverse_sim.png", "Fig. 2.5 analogue: simulated buckles vs eq. 2.6")
+
+    def wrinkling(self):
+        robot = self.ldpe
+        full = robot.wrinkling_pressure_kpa
+        r = ex.wrinkling_moment_under_pressure_drop(robot, full)
+        self.metric("wrinkling_moment_ratio_half_pressure", r["ratio"], "",
+                    "largest simulated bend moment after the pressure halves, over before",
+                    f"{full:g} then {full / 2:g} kPa, reel locked, a curled body folded against "
+                    f"a wall; {1e3 * r['full_nm']:.1f} mN m before, eq. 2.4 pi P r^3 = "
+                    f"{1e3 * r['eq24_full_nm']:.1f} mN m; the joints ask for up to "
+                    f"{1e3 * r['largest_demand_nm']:.0f} mN m uncapped")
 
     def peg_course(self):
         pc = self.p.peg_course

@@ -82,6 +82,8 @@ def _values(quick_run):
      "without a buckle"),
     (dict(srm_threshold_sim_kpa=0.6), "kPa, within", "above eq. 3.9's"),
     (dict(prp_tip_error_mm_max=40.0), "tip poses match", "tip poses differ from"),
+    (dict(wrinkling_moment_ratio_half_pressure=1.0), "the cap follows the live pressure",
+     "not eq. 2.4's 0.5"),
 ])
 def test_differences_follow_the_numbers(quick_run, change, before, after):
 
