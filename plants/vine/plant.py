@@ -292,7 +292,9 @@ def AddVineRobot(builder, params: VinePlantParams, scenario: Scenario,
     """Adds the vine robot, its obstacles and its actuation to ``builder``.
 
     Connects the actuation system's outputs to the plant; its ``pressure``
-    input is left for the caller to connect or export.
+    input is left for the caller to connect or export. The bend caps start
+    at ``wrinkling_pressure_kpa``; a caller that changes the pressure calls
+    ``VineRobot.set_wrinkling_pressure`` with it, as ``VineSimulation`` does.
 
     Args:
         add_bodies: optional ``f(plant, builder)`` called before the plant is

@@ -39,6 +39,9 @@ def test_set_pressure_moves_every_bend_cap():
     limits = [a.effort_limit() for a in sim.robot.bend_actuators]
     assert len(limits) == ROBOT.segment_count
     np.testing.assert_allclose(limits, np.pi * 4.0 * KPA * ROBOT.radius**3, rtol=1e-12)
+    # At the robot's wrinkling pressure the cap is the one it was built with.
+    sim.set_pressure(ROBOT.wrinkling_pressure_kpa)
+    assert sim.robot.bend_actuators[-1].effort_limit() == pytest.approx(ROBOT.wrinkling_moment)
     # An empty body carries no moment (Drake wants the limit positive).
     sim.set_pressure(0.0)
     assert 0.0 < sim.robot.bend_actuators[0].effort_limit() < 1e-300
