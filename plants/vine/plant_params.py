@@ -71,8 +71,9 @@ class VinePlantParams(EvertingBody):
         bend_damping_ratio: damping of each bend joint relative to critical
             for the inertia of the full chain beyond it.
         wrinkling_pressure_kpa: pressure of the wrinkling-moment cap pi P r^3
-            (eq. 2.4). Drake's actuator limits are fixed at build time, so the
-            cap uses this pressure; build a plant per operating pressure.
+            (eq. 2.4) until a pressure is first set: ``VineSimulation.set_pressure``
+            moves the cap with the live internal pressure
+            (``VineRobot.set_wrinkling_pressure``).
         wall_friction: Coulomb friction between the body and obstacles.
         contact_stiffness_n_per_m: point-contact stiffness of body-obstacle
             contact (an inflated body is stiff against a local dent).

@@ -54,6 +54,7 @@ vine-sim:
   srm_threshold_sim_kpa: {paper: 0.39, source: "Sec. 3.6.3, measured 0.39 +/- 0.04 (predicted 0.41)", status: by construction}
   retraction_srm_full_length: {paper: true, source: "Sec. 3.3, 3.7", status: by construction}
   retraction_base_reel_buckles: {paper: true, source: "Sec. 3.2 (ref. 68)", status: by construction}
+  wrinkling_moment_ratio_half_pressure: {paper: 0.5, source: "eq. 2.4 (M = pi P R^3, linear in P)", status: by construction}  # the cap is the model's effort limit; the run reads it back
 
 arm-plant:
   # Each arm's muscle force factor is fitted to its stated curvature.

@@ -84,6 +84,8 @@ def _values(quick_run):
     (dict(prp_tip_error_mm_max=40.0), "tip poses match", "tip poses differ from"),
     (dict(tail_friction_model="contact"), "repeat eq. 3.1 (marked by construction)",
      "keeps the tail off the bends, as in Fig. 3.6.\n- **SRM advance.**"),
+    (dict(wrinkling_moment_ratio_half_pressure=1.0), "the cap follows the live pressure",
+     "not eq. 2.4's 0.5"),
 ])
 def test_differences_follow_the_numbers(quick_run, change, before, after):
 
