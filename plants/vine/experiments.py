@@ -14,7 +14,7 @@ from plants.common.units import CM, KPA
 from plants.vine.buckling import theta_min
 from plants.vine.kinematics import chain_tip
 from plants.vine.path import compile_path
-from plants.vine.plant_params import Scenario, VinePlantParams
+from plants.vine.plant_params import Scenario, VinePlantParams, obstacle_distance
 from plants.vine.scenes import (
     PegCourse,
     TransverseTest,
@@ -300,22 +300,99 @@ class SequenceRun:
     """A scenario's commands run one after the other.
 
     Attributes:
-        log: the simulation log as arrays (``VineSimulation.run().arrays()``).
+        log: the simulation log as arrays (``VineSimulation.log.arrays()``).
         command_ends: time (s) at which each command ends.
         end_index: log sample at each command's end.
+        peak_contact_n: per obstacle, the largest total contact force (N) the
+            body put on it over the run, sampled every chunk; 0 when the
+            body never touched it.
+        shape: (tip + 1, 2) positions (m) of the grown segments at the end.
     """
 
     log: dict
     command_ends: np.ndarray
     end_index: list[int]
+    peak_contact_n: list[float]
+    shape: np.ndarray
 
 
-def run_sequence(robot: VinePlantParams, scenario: Scenario) -> SequenceRun:
-    """Run ``scenario`` (e.g. the Fig. 3.2 operating sequence) and index its command ends."""
-    log = VineSimulation(robot, scenario, chunk_s=0.01).run().arrays()
+def obstacle_contact_forces(sim: VineSimulation) -> np.ndarray:
+    """Total contact force (N) between the body and each obstacle, now.
+
+    Read off the plant's contact results. The segments not yet grown sit
+    stacked at the tip, so a tip pressing on an obstacle shares its force
+    among all of them: the force is summed over every segment.
+    """
+    inspector = sim.robot.scene_graph.model_inspector()
+    names = [f"obstacle_{i}_{o.kind}" for i, o in enumerate(sim.scenario.obstacles)]
+    body = {g for segment in sim.robot.segment_bodies
+            for g in sim.plant.GetCollisionGeometriesForBody(segment)}
+    forces = np.zeros(len(names))
+    results = sim.plant.get_contact_results_output_port().Eval(sim.plant_context)
+    for i in range(results.num_point_pair_contacts()):
+        info = results.point_pair_contact_info(i)
+        pair = info.point_pair()
+        for mine, other in ((pair.id_A, pair.id_B), (pair.id_B, pair.id_A)):
+            name = inspector.GetName(other)
+            if mine in body and name in names:
+                forces[names.index(name)] += float(np.linalg.norm(info.contact_force()))
+    return forces
+
+
+def centreline_clearance(scenario: Scenario, shape, obstacles, step_m: float = 1e-3) -> float:
+    """Smallest distance (m) from a body's centreline to the obstacles' surfaces.
+
+    Args:
+        scenario: the scene; its base is where the centreline starts.
+        shape: (n, 2) segment ends (m), as ``VineSimulation.segment_positions``.
+        obstacles: the ``Obstacle`` list to measure against.
+        step_m: spacing of the points sampled along each straight piece.
+
+    Returns:
+        The clearance; 0 when the centreline passes through an obstacle (a
+        body that tunnelled through a wall), inf without obstacles.
+    """
+    base = np.array([[scenario.base_x_cm, scenario.base_y_cm]]) * CM
+    points = np.vstack([base, np.asarray(shape, dtype=float)])
+    samples = [base]
+    for a, b in zip(points[:-1], points[1:]):
+        count = max(int(np.ceil(np.linalg.norm(b - a) / step_m)), 1)
+        samples.append(a + np.outer(np.arange(1, count + 1) / count, b - a))
+    line = np.vstack(samples)
+    return min((obstacle_distance(o, p) for o in obstacles for p in line), default=np.inf)
+
+
+def run_sequence(robot: VinePlantParams, scenario: Scenario, meshcat=None) -> SequenceRun:
+    """Run ``scenario``'s commands (e.g. Fig. 3.2's), watching the body's contacts.
+
+    Args:
+        robot: the robot.
+        scenario: its scene and commands.
+        meshcat: optional ``pydrake.geometry.Meshcat``; the run is recorded
+            in it (framed on the scene) and the recording published.
+    """
+    sim = VineSimulation(robot, scenario, meshcat=meshcat, chunk_s=0.01)
+    if meshcat is not None:
+        frame_scene(meshcat, scenario)
+        sim.visualizer.StartRecording()
+    peak = np.zeros(len(scenario.obstacles))
+    for command in scenario.commands:
+        sim.set_pressure(command.pressure_kpa)
+        sim.set_reel(command.reel)
+        if robot.reel == "srm":
+            sim.set_hinge(command.hinge_deg)
+        end = sim.context.get_time() + command.duration_s
+        while sim.context.get_time() < end - 1e-9:
+            sim.advance(min(sim.chunk_s, end - sim.context.get_time()))
+            peak = np.maximum(peak, obstacle_contact_forces(sim))
+    if meshcat is not None:
+        sim.visualizer.StopRecording()
+        sim.visualizer.PublishRecording()
+    log = sim.log.arrays()
     ends = np.cumsum([c.duration_s for c in scenario.commands])
     index = [int(np.searchsorted(log["time"], t - 1e-9)) for t in ends]
-    return SequenceRun(log=log, command_ends=ends, end_index=index)
+    return SequenceRun(log=log, command_ends=ends, end_index=index,
+                       peak_contact_n=[float(f) for f in peak], shape=sim.segment_positions())
 
 
 def record_growth(robot: VinePlantParams, scenario: Scenario, meshcat, pressure_kpa: float,

@@ -50,6 +50,7 @@ class Params:
     tail_constants_from_chapter2: bool = True
     tail: CalibratedTail = dc.field(default_factory=load_calibrated_tail)
     sequence_scenario: str = field("vine_scenarios/fig3_2_sequence.yaml", check=nonempty)
+    navigation_scenario: str = field("vine_scenarios/fig3_1_navigation.yaml", check=nonempty)
     ldpe_robot: VinePlantParams = dc.field(default_factory=lambda: load_vine_robot("ldpe"))
     srm_robot: VinePlantParams = dc.field(default_factory=lambda: load_vine_robot("srm"))
     wrap: WrapOnsetRun = dc.field(default_factory=WrapOnsetRun)

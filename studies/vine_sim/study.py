@@ -35,16 +35,16 @@ def robots(params: Params) -> tuple[VinePlantParams, VinePlantParams]:
     return ldpe, srm
 
 
-def sequence_scenario(params: Params, quick: bool) -> Scenario:
-    """The Fig. 3.2 operating sequence from its YAML (a quarter of each step when quick)."""
-    path = Path(params.sequence_scenario)
+def sequence_scenario(filename: str) -> Scenario:
+    """A scenario YAML with its operating sequence, relative to ``studies/params/``.
+
+    The Fig. 3.2 and Fig. 3.1 courses are laid short enough that ``--quick``
+    runs them whole: a shortened run would stop before the pegs.
+    """
+    path = Path(filename)
     if not path.is_absolute():
         path = PARAMS_DIR / path
-    scenario = yaml_load_typed(schema=Scenario, filename=str(path))
-    if quick:
-        scenario = dc.replace(scenario, commands=[
-            dc.replace(c, duration_s=c.duration_s / 4) for c in scenario.commands])
-    return scenario
+    return yaml_load_typed(schema=Scenario, filename=str(path))
 
 
 @register(NAME)
@@ -56,7 +56,7 @@ class _Run(Study):
     TITLE = "Drake vine robot with SRM against the closed forms (Ch. 2-3)"
     Params = Params
     PARTS = ("wrap", "transverse", "peg_course", "srm_threshold", "retraction", "workspace",
-             "sequence", "speed", "recording")
+             "sequence", "navigation", "speed", "recording")
     validate = staticmethod(validate)
 
     @staticmethod
@@ -196,18 +196,48 @@ class _Run(Study):
                     "Simulated PRP poses vs eq. 3.10")
 
     def sequence(self):
-        scenario = sequence_scenario(self.p, self.quick)
+        scenario = sequence_scenario(self.p.sequence_scenario)
         run = ex.run_sequence(self.srm, scenario)
         log, index = run.log, run.end_index
         travel = 100 * float(log["srm_front"][index[1]] - log["srm_front"][index[0]])
         self.metric("sequence_lengths_cm", [100 * log["length"][i] for i in index], "cm",
                     "everted length at the end of each command (Fig. 3.2 sequence)",
-                    "grow, advance the SRM, bend, grow past the peg, retract")
+                    "grow into a peg, advance the SRM, bend, grow to the next peg, retract")
         self.metric("sequence_srm_travel_cm", travel, "cm",
                     "SRM travel while the reel is locked at high pressure",
                     text.srm_travel_note(travel, scenario.commands[1].pressure_kpa, self.srm))
+        pegs = [f for o, f in zip(scenario.obstacles, run.peak_contact_n) if o.kind == "peg"]
+        self.metric("sequence_reaches_pegs", bool(pegs) and min(pegs) > 0, "",
+                    "the simulated body touched every peg of the Fig. 3.2 course",
+                    "largest contact force per peg: "
+                    + ", ".join(f"{1e3 * f:.1f} mN" for f in pegs))
         self.figure(figures.sequence_figure(log, run.command_ends, scenario), "sequence.png",
                     "Fig. 3.2 operating sequence run from its YAML")
+
+    def navigation(self):
+        from pydrake.geometry import Meshcat
+
+        scenario = sequence_scenario(self.p.navigation_scenario)
+        meshcat = Meshcat()
+        run = ex.run_sequence(self.srm, scenario, meshcat)
+        (self.out_dir / "navigation_replay.html").write_text(meshcat.StaticHtml())
+        # The target is the scenario's last obstacle, beyond the walls: pressing
+        # on it with a centreline that crosses no wall means the robot went
+        # through the opening.
+        *walls, goal = scenario.obstacles
+        clear = ex.centreline_clearance(scenario, run.shape, walls)
+        reached = run.peak_contact_n[-1] > 0 and clear > 0
+        tip = run.log["tip_xy"][-1]
+        self.metric("navigation_reaches_goal", bool(reached), "",
+                    "the simulated robot turned through the opening and pressed on its target "
+                    "(Fig. 3.1 B-D)",
+                    f"largest force on the target {1e3 * run.peak_contact_n[-1]:.1f} mN; tip "
+                    f"ends at ({100 * tip[0]:.1f}, {100 * tip[1]:.1f}) cm, target at "
+                    f"({goal.x_cm:g}, {goal.y_cm:g}) cm; the centreline comes within "
+                    f"{100 * clear:.1f} cm of a wall")
+        self.sections.append(("Fig. 3.1 replay", (
+            "- Meshcat replay of the SRM robot turning through an opening to its target: "
+            "[navigation_replay.html](navigation_replay.html).")))
 
     def speed(self):
         sp = self.p.speed

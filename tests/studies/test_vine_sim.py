@@ -124,3 +124,37 @@ def test_report_has_the_generated_differences(quick_run):
     report = (out / "report.md").read_text()
     assert "Where the Drake robot departs from the closed forms" in report
     assert "- **Peg course.**" in report
+
+
+def test_operating_sequence_and_navigation_reach_their_targets(quick_run):
+    import base64
+    import re
+
+    out, summary = quick_run
+    m = summary["metrics"]
+    assert m["sequence_reaches_pegs"]["value"] is True
+    assert m["navigation_reaches_goal"]["value"] is True
+    # The body does not stall before the bend: the SRM is carried to the tip.
+    assert m["sequence_srm_travel_cm"]["value"] > 1.0
+    html = (out / "navigation_replay.html").read_text()
+    messages = b"".join(base64.b64decode(chunk)
+                        for chunk in re.findall(r"base64,([A-Za-z0-9+/=]+)", html))
+    for name in (b"/Cameras/default", b"obstacle_0_box", b"obstacle_2_peg"):
+        assert name in messages, name
+
+
+@pytest.mark.parametrize("key, reached, missed", [
+    ("sequence_reaches_pegs", "touches every peg of its course",
+     "does not reach every peg of its course"),
+    ("navigation_reaches_goal", "turns through the opening in the wall and presses on its target",
+     "does not get through the opening in the wall to its target"),
+])
+def test_differences_say_whether_the_targets_were_reached(quick_run, key, reached, missed):
+    from studies.vine_sim.text import differences
+
+    params = study_class("vine-sim").default_params()
+    values = _values(quick_run)
+    text = differences({**values, key: True}, params)
+    assert reached in text and missed not in text
+    text = differences({**values, key: False}, params)
+    assert missed in text and reached not in text

@@ -24,3 +24,40 @@ def test_capstan_fit_rejects_pressures_at_or_below_yield():
         fit_capstan([0.0, 1.0, 2.0], [2.0, 1.5, 3.0], 1.5)
     with pytest.raises(ValueError, match="at least 3"):
         fit_capstan([0.0, 1.0], [2.0, 3.0], 1.5)
+
+
+def test_contact_force_on_a_peg_is_the_stalled_growth_force():
+    import dataclasses as dc
+
+    from plants.vine.body import load_calibrated_tail
+    from plants.vine.experiments import obstacle_contact_forces
+    from plants.vine.plant_params import Obstacle, load_vine_robot
+    from plants.vine.scenes import straight_scenario
+    from plants.vine.simulation import VineSimulation
+
+    robot = dc.replace(load_calibrated_tail().apply(load_vine_robot("srm")), reel="base")
+    ahead = Obstacle(kind="peg", x_cm=28.0, y_cm=0.0, radius_cm=2.5)
+    aside = Obstacle(kind="peg", x_cm=15.0, y_cm=12.0, radius_cm=2.5)
+    sim = VineSimulation(robot, straight_scenario(20.0, obstacles=[ahead, aside]), chunk_s=0.01)
+    sim.set_pressure(0.6)
+    sim.set_reel("out")
+    assert np.all(obstacle_contact_forces(sim) == 0.0)
+    sim.advance(0.5)
+    forces = obstacle_contact_forces(sim)
+    # The tip stalls on the peg ahead: the peg carries the whole net eversion force.
+    assert forces[0] == pytest.approx(sim.net_growth_force(), rel=0.02)
+    assert forces[1] == 0.0
+
+
+def test_centreline_clearance_sees_a_body_through_a_wall():
+    from plants.vine.experiments import centreline_clearance
+    from plants.vine.plant_params import Obstacle, Scenario
+
+    wall = Obstacle(kind="box", x_cm=10.0, y_cm=0.0, size_cm=[2.0, 20.0])
+    beside = Obstacle(kind="peg", x_cm=5.0, y_cm=8.0, radius_cm=2.0)
+    scenario = Scenario(base_x_cm=0.0, base_y_cm=0.0)
+    # Segment ends on both sides of the wall: only the joining line crosses it.
+    through = np.array([[0.05, 0.0], [0.15, 0.0]])
+    assert centreline_clearance(scenario, through, [wall]) == 0.0
+    assert centreline_clearance(scenario, through, [beside]) == pytest.approx(0.06, abs=1e-3)
+    assert centreline_clearance(scenario, through, []) == np.inf
