@@ -316,27 +316,40 @@ class SequenceRun:
     shape: np.ndarray
 
 
-def obstacle_contact_forces(sim: VineSimulation) -> np.ndarray:
-    """Total contact force (N) between the body and each obstacle, now.
+class ObstacleContacts:
+    """Contact forces between a simulated body and each obstacle of its scene.
 
     Read off the plant's contact results. The segments not yet grown sit
     stacked at the tip, so a tip pressing on an obstacle shares its force
     among all of them: the force is summed over every segment.
+
+    Args:
+        sim: the simulation to watch.
     """
-    inspector = sim.robot.scene_graph.model_inspector()
-    names = [f"obstacle_{i}_{o.kind}" for i, o in enumerate(sim.scenario.obstacles)]
-    body = {g for segment in sim.robot.segment_bodies
-            for g in sim.plant.GetCollisionGeometriesForBody(segment)}
-    forces = np.zeros(len(names))
-    results = sim.plant.get_contact_results_output_port().Eval(sim.plant_context)
-    for i in range(results.num_point_pair_contacts()):
-        info = results.point_pair_contact_info(i)
-        pair = info.point_pair()
-        for mine, other in ((pair.id_A, pair.id_B), (pair.id_B, pair.id_A)):
-            name = inspector.GetName(other)
-            if mine in body and name in names:
-                forces[names.index(name)] += float(np.linalg.norm(info.contact_force()))
-    return forces
+
+    def __init__(self, sim: VineSimulation):
+        self._sim = sim
+        inspector = sim.robot.scene_graph.model_inspector()
+        names = {f"obstacle_{i}_{o.kind}": i for i, o in enumerate(sim.scenario.obstacles)}
+        world = sim.plant.GetCollisionGeometriesForBody(sim.plant.world_body())
+        self._obstacle = {g: names[inspector.GetName(g)] for g in world
+                          if inspector.GetName(g) in names}
+        self._body = {g for segment in sim.robot.segment_bodies
+                      for g in sim.plant.GetCollisionGeometriesForBody(segment)}
+        self._count = len(names)
+
+    def forces(self) -> np.ndarray:
+        """Total contact force (N) on each obstacle now."""
+        sim = self._sim
+        forces = np.zeros(self._count)
+        results = sim.plant.get_contact_results_output_port().Eval(sim.plant_context)
+        for i in range(results.num_point_pair_contacts()):
+            info = results.point_pair_contact_info(i)
+            pair = info.point_pair()
+            for mine, other in ((pair.id_A, pair.id_B), (pair.id_B, pair.id_A)):
+                if mine in self._body and other in self._obstacle:
+                    forces[self._obstacle[other]] += float(np.linalg.norm(info.contact_force()))
+        return forces
 
 
 def centreline_clearance(scenario: Scenario, shape, obstacles, step_m: float = 1e-3) -> float:
@@ -375,6 +388,7 @@ def run_sequence(robot: VinePlantParams, scenario: Scenario, meshcat=None) -> Se
     if meshcat is not None:
         frame_scene(meshcat, scenario)
         sim.visualizer.StartRecording()
+    contacts = ObstacleContacts(sim)
     peak = np.zeros(len(scenario.obstacles))
     for command in scenario.commands:
         sim.set_pressure(command.pressure_kpa)
@@ -384,7 +398,7 @@ def run_sequence(robot: VinePlantParams, scenario: Scenario, meshcat=None) -> Se
         end = sim.context.get_time() + command.duration_s
         while sim.context.get_time() < end - 1e-9:
             sim.advance(min(sim.chunk_s, end - sim.context.get_time()))
-            peak = np.maximum(peak, obstacle_contact_forces(sim))
+            peak = np.maximum(peak, contacts.forces())
     if meshcat is not None:
         sim.visualizer.StopRecording()
         sim.visualizer.PublishRecording()

@@ -30,7 +30,7 @@ def test_contact_force_on_a_peg_is_the_stalled_growth_force():
     import dataclasses as dc
 
     from plants.vine.body import load_calibrated_tail
-    from plants.vine.experiments import obstacle_contact_forces
+    from plants.vine.experiments import ObstacleContacts
     from plants.vine.plant_params import Obstacle, load_vine_robot
     from plants.vine.scenes import straight_scenario
     from plants.vine.simulation import VineSimulation
@@ -39,11 +39,12 @@ def test_contact_force_on_a_peg_is_the_stalled_growth_force():
     ahead = Obstacle(kind="peg", x_cm=28.0, y_cm=0.0, radius_cm=2.5)
     aside = Obstacle(kind="peg", x_cm=15.0, y_cm=12.0, radius_cm=2.5)
     sim = VineSimulation(robot, straight_scenario(20.0, obstacles=[ahead, aside]), chunk_s=0.01)
+    contacts = ObstacleContacts(sim)
     sim.set_pressure(0.6)
     sim.set_reel("out")
-    assert np.all(obstacle_contact_forces(sim) == 0.0)
+    assert np.all(contacts.forces() == 0.0)
     sim.advance(0.5)
-    forces = obstacle_contact_forces(sim)
+    forces = contacts.forces()
     # The tip stalls on the peg ahead: the peg carries the whole net eversion force.
     assert forces[0] == pytest.approx(sim.net_growth_force(), rel=0.02)
     assert forces[1] == 0.0
