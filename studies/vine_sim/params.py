@@ -105,6 +105,7 @@ class Params:
     tail_constants_from_chapter2: bool = True
     tail: CalibratedTail = dc.field(default_factory=load_calibrated_tail)
     sequence_scenario: str = field("vine_scenarios/fig3_2_sequence.yaml", check=nonempty)
+    navigation_scenario: str = field("vine_scenarios/fig3_1_navigation.yaml", check=nonempty)
     ldpe_robot: VinePlantParams = dc.field(default_factory=lambda: load_vine_robot("ldpe"))
     srm_robot: VinePlantParams = dc.field(default_factory=lambda: load_vine_robot("srm"))
     wrap: WrapOnsetRun = dc.field(default_factory=WrapOnsetRun)
@@ -142,18 +143,24 @@ def robots(params: Params) -> tuple[VinePlantParams, VinePlantParams]:
     return ldpe, srm
 
 
-def scenario_path(params: Params) -> Path:
-    """The file of ``params.sequence_scenario``."""
-    path = Path(params.sequence_scenario)
+# The parameters that name a scenario file: the Fig. 3.2 sequence and the Fig. 3.1 course.
+SCENARIO_KEYS = ("sequence_scenario", "navigation_scenario")
+
+
+def scenario_path(params: Params, key: str = "sequence_scenario") -> Path:
+    """The file that ``params.<key>`` names (relative paths from ``studies/params/``)."""
+    path = Path(getattr(params, key))
     return path if path.is_absolute() else PARAMS_DIR / path
 
 
-def load_sequence(params: Params, robot: VinePlantParams) -> Scenario:
-    """The Fig. 3.2 sequence, checked for ``robot`` (the SRM robot) as it loads."""
+def load_sequence(params: Params, robot: VinePlantParams,
+                  key: str = "sequence_scenario") -> Scenario:
+    """The scenario of ``params.<key>``, checked for ``robot`` (the SRM robot) as it loads."""
     try:
-        return load_scenario(scenario_path(params), robot, min_commands=SEQUENCE_MIN_COMMANDS)
+        return load_scenario(scenario_path(params, key), robot,
+                             min_commands=SEQUENCE_MIN_COMMANDS)
     except ValueError as err:
-        raise ValueError(f"sequence_scenario {err}") from None
+        raise ValueError(f"{key} {err}") from None
 
 
 def validate(params: Params) -> None:
@@ -188,7 +195,8 @@ def validate(params: Params) -> None:
                 "the LDPE robot (it only grows, with a base reel); set it on srm_robot instead")
     ldpe, srm = robots(params)
     validate_transverse_run(params.transverse, ldpe.yield_pressure_kpa)
-    load_sequence(params, srm)
+    for key in SCENARIO_KEYS:
+        load_sequence(params, srm, key)
     validate_peg_course_run(params.peg_course)
     hinge_limits = params.srm_robot.srm.hinge_limits_deg
     validate_workspace_run(params.workspace, hinge_limits)

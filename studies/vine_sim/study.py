@@ -3,8 +3,11 @@
 Growth onset while wrapped around a cylinder (Table 2.1 setup), transverse
 buckling on the Fig. 2.5 grid, the serpentine peg course with a base reel and
 with an SRM (Fig. 3.6), the SRM's advance threshold (eq. 3.9), retraction
-with an SRM and with a base reel, and tip poses against the PRP kinematics
-(eq. 3.10). It also saves a Meshcat replay of the peg course and the diagram.
+with an SRM and with a base reel, tip poses against the PRP kinematics
+(eq. 3.10), the wrinkling cap under a pressure drop (eq. 2.4), the Fig. 3.2
+operating sequence and the Fig. 3.1 navigation past a wall, both run from
+their scenario files. It also saves Meshcat replays of the peg course and the
+navigation, and the diagram.
 The experiments are ``plants.vine.experiments``; each part here turns their
 numbers into metrics and hands them to a figure function of its own.
 """
@@ -15,7 +18,6 @@ from pathlib import Path
 import numpy as np
 
 from plants.vine import experiments as ex
-from plants.vine.plant_params import Scenario, VinePlantParams
 from plants.vine.scenes import peg_scenario
 from studies.framework import Study, register
 from studies.plotting import save, write_diagram
@@ -23,15 +25,6 @@ from studies.vine_sim import figures, text
 from studies.vine_sim.params import Params, load_sequence, robots, validate
 
 NAME = "vine-sim"
-
-
-def sequence_scenario(params: Params, robot: VinePlantParams, quick: bool) -> Scenario:
-    """The Fig. 3.2 operating sequence from its YAML (a quarter of each step when quick)."""
-    scenario = load_sequence(params, robot)
-    if quick:
-        scenario = dc.replace(scenario, commands=[
-            dc.replace(c, duration_s=c.duration_s / 4) for c in scenario.commands])
-    return scenario
 
 
 @register(NAME)
@@ -43,7 +36,7 @@ class _Run(Study):
     TITLE = "Drake vine robot with SRM against the closed forms (Ch. 2-3)"
     Params = Params
     PARTS = ("wrap", "transverse", "peg_course", "srm_threshold", "retraction", "workspace",
-             "wrinkling", "sequence", "speed", "recording")
+             "wrinkling", "sequence", "navigation", "speed", "recording")
     validate = staticmethod(validate)
 
     @staticmethod
@@ -198,18 +191,48 @@ class _Run(Study):
                     "Simulated PRP poses vs eq. 3.10")
 
     def sequence(self):
-        scenario = sequence_scenario(self.p, self.srm, self.quick)
+        scenario = load_sequence(self.p, self.srm)
         run = ex.run_sequence(self.srm, scenario)
         log, index = run.log, run.end_index
         travel = 100 * float(log["srm_front"][index[1]] - log["srm_front"][index[0]])
         self.metric("sequence_lengths_cm", [100 * log["length"][i] for i in index], "cm",
                     "everted length at the end of each command (Fig. 3.2 sequence)",
-                    "grow, advance the SRM, bend, grow past the peg, retract")
+                    "grow into a peg, advance the SRM, bend, grow to the next peg, retract")
         self.metric("sequence_srm_travel_cm", travel, "cm",
                     "SRM travel while the reel is locked at high pressure",
                     text.srm_travel_note(travel, scenario.commands[1].pressure_kpa, self.srm))
+        pegs = [f for o, f in zip(scenario.obstacles, run.peak_contact_n) if o.kind == "peg"]
+        self.metric("sequence_reaches_pegs", bool(pegs) and min(pegs) > 0, "",
+                    "the simulated body touched every peg of the Fig. 3.2 course",
+                    "largest contact force per peg: "
+                    + ", ".join(f"{1e3 * f:.1f} mN" for f in pegs))
         self.figure(figures.sequence_figure(log, run.command_ends, scenario), "sequence.png",
                     "Fig. 3.2 operating sequence run from its YAML")
+
+    def navigation(self):
+        from pydrake.geometry import Meshcat
+
+        scenario = load_sequence(self.p, self.srm, "navigation_scenario")
+        meshcat = Meshcat()
+        run = ex.run_sequence(self.srm, scenario, meshcat)
+        (self.out_dir / "navigation_replay.html").write_text(meshcat.StaticHtml())
+        # The target is the scenario's last obstacle, beyond the walls: pressing
+        # on it with a centreline that crosses no wall means the robot went
+        # through the opening.
+        *walls, goal = scenario.obstacles
+        clear = ex.centreline_clearance(scenario, run.shape, walls)
+        reached = run.peak_contact_n[-1] > 0 and clear > 0
+        tip = run.log["tip_xy"][-1]
+        self.metric("navigation_reaches_goal", bool(reached), "",
+                    "the simulated robot turned through the opening and pressed on its target "
+                    "(Fig. 3.1 B-D)",
+                    f"largest force on the target {1e3 * run.peak_contact_n[-1]:.1f} mN; tip "
+                    f"ends at ({100 * tip[0]:.1f}, {100 * tip[1]:.1f}) cm, target at "
+                    f"({goal.x_cm:g}, {goal.y_cm:g}) cm; the centreline comes within "
+                    f"{100 * clear:.1f} cm of a wall")
+        self.sections.append(("Fig. 3.1 replay", (
+            "- Meshcat replay of the SRM robot turning through an opening to its target: "
+            "[navigation_replay.html](navigation_replay.html).")))
 
     def speed(self):
         sp = self.p.speed
