@@ -136,7 +136,7 @@ def _bad_sequence(tmp_path: Path, old: str, new: str) -> Path:
 @pytest.mark.parametrize("old, new, message", [
     ("pressure_kpa: 0.80", "pressure_kpa: -0.80", r"commands\[1\]\.pressure_kpa.*-0\.8"),
     ("pressure_kpa: 0.80", "pressure_kpa: .nan", r"commands\[1\]\.pressure_kpa.*nan"),
-    ("duration_s: 3.0", "duration_s: 0.0", r"commands\[1\]\.duration_s"),
+    ("duration_s: 1.5", "duration_s: 0.0", r"commands\[1\]\.duration_s"),
     ("reel: lock}", "reel: hold}", r"commands\[1\]\.reel.*hold"),
     ("srm_position_cm: 30.0", "srm_position_cm: 30.0\nsrm_speed: 1.0", "srm_speed"),
     ("hinge_deg: 60.0}", "hinge_deg: 160.0}", r"commands\[2\]\.hinge_deg.*160"),
@@ -193,3 +193,16 @@ def test_srm_tail_from_params_is_used(tmp_path):
     assert ratios[1]["note"].startswith("mu_c = 0.300, C = 0.200 N, yield force 2.00 N")
     # A larger mu_c makes the base reel's pressure climb faster over the bends.
     assert ratios[1]["value"] > ratios[0]["value"]
+
+
+def test_a_bad_navigation_scenario_fails_before_any_simulation(tmp_path, no_simulation, capsys):
+    navigation = SEQUENCE.with_name("fig3_1_navigation.yaml")
+    text = navigation.read_text()
+    assert "pressure_kpa: 0.42" in text
+    path = tmp_path / "navigation.yaml"
+    path.write_text(text.replace("pressure_kpa: 0.42", "pressure_kpa: -0.42", 1))
+    code, out = _run(tmp_path, f"navigation_scenario: {path}\n")
+    assert code == EXIT_BAD_INPUT
+    err = capsys.readouterr().err
+    assert "navigation_scenario" in err and re.search(r"commands\[1\]\.pressure_kpa.*-0\.42", err)
+    assert not out.exists() and not no_simulation
