@@ -13,7 +13,7 @@ from pathlib import Path
 
 import jinja2
 
-__all__ = ["finite", "reflow", "render"]
+__all__ = ["finite", "number", "reflow", "render"]
 
 _ROOT = Path(__file__).parent
 
@@ -62,10 +62,21 @@ def reflow(text: str) -> str:
     return "\n".join(lines).strip()
 
 
+def number(values: dict, key: str) -> float:
+    """``values[key]`` as a float; NaN when the key is missing or its value is None."""
+    value = values.get(key)
+    return float("nan") if value is None else float(value)
+
+
 def render(template: str, **context) -> str:
     """Renders ``template`` (a path under ``studies/``) with ``context`` and reflows it.
 
+    With a ``values`` dict (metric key -> value) in the context, the template
+    also gets ``value(key)``: that metric as a float, NaN when it is missing
+    or None, so that a comparison on a metric the run did not produce is false.
     An undefined name raises ``jinja2.UndefinedError``: a template never prints
     an empty hole where a value was meant to be.
     """
+    if "values" in context:
+        context.setdefault("value", lambda key: number(context["values"], key))
     return reflow(_ENV.get_template(template).render(**context))

@@ -130,11 +130,16 @@ def srm_contact(robot: VinePlantParams) -> SrmContact:
     return SrmContact(robot.srm.friction_force_n, robot.srm.inversion_force_n)
 
 
+# The SRM threshold ramp raises the pressure once per chunk of this length (s), so
+# the threshold it finds is resolved to ramp rate x this.
+SRM_THRESHOLD_CHUNK_S = 0.01
+
+
 def srm_threshold(robot: VinePlantParams, length_cm: float, ramp_kpa_per_s: float,
                   max_kpa: float) -> dict:
     """Raise the pressure with the reel locked until the SRM starts to move."""
     sim = VineSimulation(robot, straight_scenario(length_cm, srm_position_cm=length_cm / 2),
-                         chunk_s=0.01)
+                         chunk_s=SRM_THRESHOLD_CHUNK_S)
     sim.set_reel("lock")
     start = sim.srm_front
     pressure = 0.0

@@ -5,14 +5,7 @@ from studies.airway_trial.params import Params
 from studies.prose import render
 
 
-def _value(values: dict, key: str) -> float:
-    """The metric's value as a float; NaN when it is missing or None."""
-    value = values.get(key)
-    return float("nan") if value is None else float(value)
-
-
 def differences(values: dict, params: Params) -> str:
     """Markdown bullets of how an airway-trial run (``values``: metric key -> value; ``params``
     after ``--quick``) differs from the dissertation, each comparison chosen by its numbers."""
-    return render("airway_trial/differences.md.j2", values=values, params=params,
-                  value=lambda key: _value(values, key))
+    return render("airway_trial/differences.md.j2", values=values, params=params)

@@ -3,6 +3,7 @@ we differ" words in ``differences.md.j2``, each outcome chosen by a condition on
 the number it sits beside."""
 
 from plants.common.units import KPA
+from plants.vine.experiments import SRM_THRESHOLD_CHUNK_S
 from plants.vine.plant_params import VinePlantParams
 from plants.vine.srm import SrmContact, SrmRegime
 from studies.prose import render
@@ -44,4 +45,5 @@ def differences(values: dict, params) -> str:
         params: the run's ``studies.vine_sim.Params``.
     """
     return render("vine_sim/differences.md.j2", values=values, params=params,
-                  eq39_threshold_kpa=_advance_threshold_kpa(params.srm_robot))
+                  eq39_threshold_kpa=_advance_threshold_kpa(params.srm_robot),
+                  ramp_step_kpa=params.srm_threshold.ramp_kpa_per_s * SRM_THRESHOLD_CHUNK_S)

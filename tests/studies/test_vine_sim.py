@@ -81,6 +81,8 @@ def _values(quick_run):
     (dict(retraction_base_reel_buckles=False), "a base reel buckles the bent body",
      "without a buckle"),
     (dict(srm_threshold_sim_kpa=0.6), "kPa, within", "above eq. 3.9's"),
+    (dict(srm_threshold_sim_kpa=0.6), "so the gap is the pressure ramp's step",
+     "the rule did not act"),
     (dict(prp_tip_error_mm_max=40.0), "tip poses match", "tip poses differ from"),
     (dict(tail_friction_model="contact"), "repeat eq. 3.1 (marked by construction)",
      "keeps the tail off the bends, as in Fig. 3.6.\n- **SRM advance.**"),
