@@ -33,9 +33,9 @@ into the vallecula, where pressing the glossoepiglottic fold lifts the
 epiglottis (or, arriving behind the flap, folds it down). Where the
 introducer seated, whether the assembly ended on the fold and the flap's
 tilt are read off that simulation; the tongue keeps its preload and
-stiffness throughout. A flap whose tip, as left, leaves less than the
-sheath's width to the posterior wall stays over the inlet; otherwise the
-sheath grows in Drake past the seated tools and the tissue as they left it.
+stiffness throughout. The sheath then grows in Drake from under the flap's
+hinge past the seated tools and the tissue as they left it; whether it gets
+by the flap into the trachea is read off that growth.
 
 Time to intubate (Sec. 5.2.6: from entering the airway to the final forward
 motion of the tube) = the provider's handling time + simulated growth time
@@ -237,11 +237,17 @@ def _pump(sim: VineSimulation, body_length: float, area: float, pump) -> StageRe
     dP/dt = (Q - A v) (P_atm + P) / V (isothermal, V = dead volume + A L),
     capped at the pump's limit. A chunk ends early when the tip segment is
     about to fill, so a full segment hands over to the next without idling.
+    The body has stalled when, with the pump at its limit for ``_STALL_S``,
+    it grew less than ``_STALL_SPEED`` times that long.
     """
     limit = pump.limit_kpa * KPA
     flow = pump.flow_cm3_per_s * 1e-6
-    pressure, stall, peak_force, peak_pressure, speed = 0.0, 0.0, 0.0, 0.0, 0.0
+    pressure, peak_force, peak_pressure, speed = 0.0, 0.0, 0.0, 0.0
     length = sim.length()
+    # The stall window: when the pump reached its limit, and the length then. A
+    # body pressing on tissue jitters by a millimetre per chunk, so the stall is
+    # judged on its net growth over the window, not on a chunk's speed.
+    limit_since, length_then = None, length
     seg = sim.params.segment_length
     step = sim.params.time_step_ms * 1e-3
     t0 = sim.context.get_time()
@@ -268,9 +274,14 @@ def _pump(sim: VineSimulation, body_length: float, area: float, pump) -> StageRe
         elapsed = sim.context.get_time() - t0
         if length >= body_length - 0.3 * seg:
             return StageResult(sim, True, False, False, elapsed, peak_pressure, peak_force)
-        stall = stall + dt if (pressure >= limit - 0.2 * KPA and speed < _STALL_SPEED) else 0.0
-        if stall >= _STALL_S:
-            return StageResult(sim, False, True, False, elapsed, peak_pressure, peak_force)
+        if pressure < limit - 0.2 * KPA:
+            limit_since = None
+        elif limit_since is None:
+            limit_since, length_then = elapsed, length
+        elif elapsed - limit_since >= _STALL_S:
+            if length - length_then < _STALL_SPEED * (elapsed - limit_since):
+                return StageResult(sim, False, True, False, elapsed, peak_pressure, peak_force)
+            limit_since, length_then = elapsed, length
         if elapsed >= _STAGE_TIMEOUT_S:
             return StageResult(sim, False, False, True, elapsed, peak_pressure, peak_force)
 
@@ -656,12 +667,9 @@ def _design2(specimen, device, tissue, g, placement, extra, wall0, meshcat, stag
         a, b = g.local(seat.tips[1])
         return _outcome("wrong_depth", {"tilt": seat.tilt, "a": a, "b": b}, extra, 0.0, 0.0,
                         0.0, wall0, **design2)
-    # The snap swings the sheath's exit from the vallecula round the flap's
-    # tip to under the flap: it needs the sheath's width between the tip, as
-    # the assembly left it, and the posterior wall. Otherwise the flap stays
-    # over the inlet.
-    if tip[1] < 2 * sheath.radius:
-        return _outcome("epiglottis_folded", info, extra, 0.0, 0.0, 0.0, wall0, **design2)
+    # The snap puts the sheath's exit under the flap's hinge; whether the sheath
+    # then gets past the flap, as the assembly left it, into the inlet is the
+    # growth stage's to find.
     up, post = np.asarray(d.sheath_offset_cm) * CM
     b_base = float(np.clip(g.b_hinge - post, sheath.radius + 0.05 * CM,
                            g.b_hinge - sheath.radius))

@@ -173,22 +173,29 @@ def mannequin_jobs(mannequins: dict[str, Specimen], devices: DeviceSet, who: Pro
 
 def cadaver_jobs(cadavers: CadaverSet, priors: PopulationPriors, devices: DeviceSet,
                  who: Provider, where: Condition, specimens: dict[str, int],
-                 seed: int) -> list[AttemptJob]:
+                 seed: int, designs=DESIGNS, key: int = 3,
+                 group: str = "cadaver") -> list[AttemptJob]:
     """One Drake first pass per design on cadavers drawn per specimen type.
 
     Design 1 takes the size nearest the ITG estimated from the demographics
     (a provider cannot measure it); design 2 has one size. Cadavers are drawn
-    from ``seed_for(seed, 3)`` in the order of ``specimens``; cadaver ``i``'s
-    attempts draw from ``seed_for(seed, 4, i)``.
+    from ``seed_for(seed, key)`` in the order of ``specimens``; cadaver ``i``'s
+    attempts draw from ``seed_for(seed, key + 1, i)``.
 
     Args:
         specimens: specimen type -> number of cadavers.
+        designs: the designs tried on every cadaver.
+        key: the draw's key (3: Table 5.2's draw; another key, another set).
+        group: the rows' ``group`` label.
 
     Returns:
-        Two jobs per cadaver labelled group, specimen, kind, design, size,
-        attempt and itg_cm (cm).
+        One job per cadaver and design labelled group, specimen, kind, design,
+        size, attempt and itg_cm (cm).
     """
-    rng = np.random.default_rng(seed_for(seed, 3))
+    unknown = [d for d in designs if d not in DESIGNS]
+    if unknown or not designs:
+        raise ValueError(f"designs must be a non-empty subset of {DESIGNS}, got {designs!r}")
+    rng = np.random.default_rng(seed_for(seed, key))
     jobs = []
     index = 0
     for kind, count in specimens.items():
@@ -196,15 +203,50 @@ def cadaver_jobs(cadavers: CadaverSet, priors: PopulationPriors, devices: Device
             specimen = sample_cadaver(rng, kind, cadavers, name=f"{kind}_{index:02d}",
                                       priors=priors)
             size = nearest_size(devices.design1.sizes, itg_estimate(specimen.anatomy, priors))
-            for design in DESIGNS:
+            for design in designs:
                 device = make_device(design, size if design == "design1" else None, devices)
-                jobs.append(AttemptJob(specimen, device, who, where, seed_for(seed, 4, index),
-                                       "drake", dict(group="cadaver", specimen=specimen.name,
-                                                     kind=kind, design=design, size=device.size,
-                                                     attempt=0,
-                                                     itg_cm=specimen.anatomy.itg_cm)))
+                jobs.append(AttemptJob(specimen, device, who, where,
+                                       seed_for(seed, key + 1, index), "drake",
+                                       dict(group=group, specimen=specimen.name, kind=kind,
+                                            design=design, size=device.size, attempt=0,
+                                            itg_cm=specimen.anatomy.itg_cm)))
             index += 1
     return jobs
+
+
+def scale_mix(mix: dict[str, int], total: int) -> dict[str, int]:
+    """``mix``'s proportions scaled to ``total`` (largest remainders; the sum is ``total``)."""
+    weight = sum(mix.values())
+    if weight < 1 or total < 0 or int(total) != total:
+        raise ValueError(f"scale_mix needs a mix with a positive sum and an integer total >= 0, "
+                         f"got {mix!r} and {total!r}")
+    exact = {k: total * v / weight for k, v in mix.items()}
+    out = {k: int(np.floor(x)) for k, x in exact.items()}
+    order = sorted(exact, key=lambda k: exact[k] - out[k], reverse=True)
+    for k in order[: total - sum(out.values())]:
+        out[k] += 1
+    return out
+
+
+def subsample_rates(rows: list[dict], mix: dict[str, int], draws: int,
+                    rng: np.random.Generator) -> np.ndarray:
+    """First-pass rates of ``draws`` subsets drawn (without replacement, per kind) in ``mix``.
+
+    How much one experiment of ``sum(mix)`` specimens varies: each subset takes
+    ``mix[kind]`` of the scored rows of each kind.
+    """
+    by_kind = {k: [r["success"] for r in rows if r["kind"] == k and check_category(r) in OUTCOMES]
+               for k in mix}
+    for kind, n in mix.items():
+        if len(by_kind[kind]) < n:
+            raise ValueError(f"subsample_rates: {len(by_kind[kind])} scored rows of {kind!r}, "
+                             f"fewer than the {n} a subset takes")
+    rates = np.empty(draws)
+    for i in range(draws):
+        picked = [x for k, n in mix.items()
+                  for x in rng.choice(by_kind[k], size=n, replace=False)]
+        rates[i] = np.mean(picked)
+    return rates
 
 
 @dc.dataclass

@@ -25,6 +25,8 @@ class Params:
         mannequin_provider, cadaver_provider: skill level (providers.yaml).
         specimens: cadavers per specimen type (Table 5.2: 22 full bodies by
             its dated rows, 3 busts, 6 heads).
+        design2_specimens: cadavers drawn in ``specimens``' mix for design 2's
+            rate (a 31-specimen draw varies too much to compare).
         window_half_cm: the depth tolerance the sizes are built for (1.5 cm).
         coverage_target: share of adults the sizes must cover (3 sigma).
         itg_draws: population draws for the sizing.
@@ -41,6 +43,7 @@ class Params:
     specimens: dict[str, int] = field(
         default_factory=lambda: {"full_body": 22, "bust": 3, "head": 6},
         check=each(integer_at_least(0)))
+    design2_specimens: int = field(300, check=integer_at_least(1))
     window_half_cm: float = field(1.5, check=positive)
     coverage_target: float = field(0.997, check=in_range(0.5, 1.0))
     itg_draws: int = field(200000, check=integer_at_least(1))

@@ -27,7 +27,8 @@ class _Run(Study):
     TITLE = ("Intubation attempts in a deformable-proxy airway: sizes, mannequins, cadavers "
              "(Ch. 5)")
     Params = Params
-    PARTS = ("sizes", "window", "mannequins", "cadavers", "unscored", "surrogate", "pictures")
+    PARTS = ("sizes", "window", "mannequins", "cadavers", "design2_cadavers", "unscored",
+             "surrogate", "pictures")
     validate = staticmethod(validate)
 
     @staticmethod
@@ -35,6 +36,7 @@ class _Run(Study):
         """``--quick``: three attempts per mannequin, five cadavers, fewer draws."""
         return dc.replace(params, attempts_per_mannequin=3,
                           specimens={"full_body": 3, "bust": 1, "head": 1}, itg_draws=20000,
+                          design2_specimens=12,
                           window_sweep_cm=[-2.0, 1.5, 0.5], fast_bench_attempts=500)
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
@@ -46,6 +48,7 @@ class _Run(Study):
         self.rows: list[dict] = []
         self.window_rows: list[dict] = []  # the window sweep's Drake attempts
         self.jobs: list[batches.AttemptJob] = []  # the Drake attempt behind each of ``rows``
+        self.design2_rows: list[dict] = []  # design 2 on the large cadaver draw
 
     def differences(self) -> str:
         return _differences(self)
@@ -172,15 +175,16 @@ class _Run(Study):
         # The unscored categories stand apart, after the clinical outcomes.
         columns = list(OUTCOMES) + [f"{m} (not scored)" for m in UNSCORED]
         modes = ["| design | " + " | ".join(columns) + " |", "| --- |" + " --- |" * len(columns)]
+        keys = {"design1": "design1_cadaver_fps", "design2": "design2_cadaver_fps_31"}
         for design in batches.DESIGNS:
             t = batches.tally(rows, design=design)
-            self.metric(f"cadaver_fps_{design}", float(t.rate), "",
+            self.metric(keys[design], float(t.rate), "",
                         f"cadaver first-pass success, {design}",
                         f"{t.counts()} over the specimen mix {p.specimens}; modes "
                         + ", ".join(f"{k} {v}" for k, v in t.modes.items() if v))
             if t.attempts:
                 lo, hi = stats.wilson(t.successes, t.attempts)
-                self.metric(f"cadaver_fps_{design}_ci", [float(lo), float(hi)], "",
+                self.metric(f"{keys[design]}_ci", [float(lo), float(hi)], "",
                             f"Wilson 95 % interval of that rate, {design}",
                             f"{t.attempts} scored attempts")
             for kind in p.specimens:
@@ -193,18 +197,67 @@ class _Run(Study):
                     "s", "median time to intubate, design 2 cadaver successes",
                     "introducer handling (provider file) + the simulated pushes of introducer "
                     "and assembly + sheath eversion")
-        self._design2_mechanics(rows)
         self.sections.append(("Cadavers by specimen type and failure mode",
                               "\n".join(kinds + [""] + modes)))
         self.figures.append(figures.cadavers_figure(self.out_dir, rows))
 
+    # ----------------------------------------------------------- design 2, many cadavers
+    def design2_cadavers(self):
+        """Design 2 on a new draw of ``design2_specimens`` cadavers in Table 5.2's mix."""
+        p = self.p
+        mix = batches.scale_mix(p.specimens, p.design2_specimens)
+        jobs = batches.cadaver_jobs(load_cadaver_set(), load_population(), self.devices,
+                                    self.cadaver_provider, self.clean, mix, self.seed,
+                                    designs=("design2",), key=7, group="design2_cadavers")
+        rows = self.design2_rows = process_map(batches.run_job, jobs, "design 2 cadavers",
+                                               "attempt")
+        t = batches.tally(rows)
+        self.count("design2_cadaver_mix", mix)
+        self.metric("design2_cadaver_specimens", len(rows), "",
+                    "cadavers design 2 is tried on (a new draw, Table 5.2's mix)",
+                    f"{mix}; the population sampler and cadaver.yaml, seed key 7")
+        self.metric("design2_cadaver_fps", float(t.rate), "",
+                    f"design 2 first-pass success over {len(rows)} drawn cadavers (Drake)",
+                    f"{t.counts()}; modes "
+                    + ", ".join(f"{k} {v}" for k, v in t.modes.items() if v))
+        lo, hi = stats.wilson(t.successes, t.attempts) if t.attempts else (np.nan, np.nan)
+        self.metric("design2_cadaver_fps_ci", [float(lo), float(hi)], "",
+                    "Wilson 95 % interval of that rate", f"{t.attempts} scored attempts")
+        small = self.p.specimens
+        lines = ["| draw | specimens | successes / scored | rate | Wilson 95 % |",
+                 "| --- | --- | --- | --- | --- |",
+                 f"| new draw (this part) | {len(rows)} | {t.successes}/{t.attempts} | "
+                 f"{t.rate:.3f} | {lo:.3f}-{hi:.3f} |"]
+        one = batches.tally(self.rows, design="design2")
+        if one.attempts:
+            lo1, hi1 = stats.wilson(one.successes, one.attempts)
+            lines.append(f"| Table 5.2's draw (the cadavers part) | {one.total} | "
+                         f"{one.successes}/{one.attempts} | {one.rate:.3f} | "
+                         f"{lo1:.3f}-{hi1:.3f} |")
+        try:
+            spread = batches.subsample_rates(rows, small, 2000, np.random.default_rng(
+                batches.seed_for(self.seed, 9)))
+            q5, q95 = np.percentile(spread, [5, 95])
+            self.metric("design2_fps_31_draw_range", [float(q5), float(q95)], "",
+                        f"5th-95th percentile of design 2's rate over {sum(small.values())}-"
+                        "specimen subsets of the new draw", f"2000 subsets in the mix {small}")
+            lines.append(f"| {sum(small.values())}-specimen subsets of the new draw (2000) | "
+                         f"{sum(small.values())} | | 5th-95th percentile {q5:.3f}-{q95:.3f} | |")
+        except ValueError as err:  # a quick run's draw is smaller than one subset
+            lines.append(f"| subsets | | | not drawn: {err} | |")
+        self._design2_mechanics(rows)
+        self.sections.append(("Design 2 over many cadavers, beside one 31-specimen draw",
+                              "\n".join(lines)))
+
     # ----------------------------------------------------------- unscored
     def unscored(self):
         """Drake attempts without a clinical outcome, as shares of all of the run's attempts."""
-        t = batches.tally(self.window_rows + self.rows)
+        everything = self.window_rows + self.rows + self.design2_rows
+        t = batches.tally(everything)
         parts = {"window": batches.tally(self.window_rows),
                  "mannequins": batches.tally(self.rows, group="mannequin"),
-                 "cadavers": batches.tally(self.rows, group="cadaver")}
+                 "cadavers": batches.tally(self.rows, group="cadaver"),
+                 "design 2 cadavers": batches.tally(self.design2_rows)}
         self.count("drake_attempts", {name: part.total for name, part in parts.items()})
         self.count("mannequins", sorted({r["specimen"] for r in self.rows
                                          if r["group"] == "mannequin"}))
@@ -216,7 +269,7 @@ class _Run(Study):
             self.metric(f"{mode}_fraction", float(fraction), "",
                         f"Drake attempts that {label} (not in any rate)",
                         f"{getattr(t, mode)} of all {t.total} Drake attempts of the run ({split})")
-        failed = [r for r in self.window_rows + self.rows if r["failure_mode"] == "solver_failed"]
+        failed = [r for r in everything if r["failure_mode"] == "solver_failed"]
         if failed:
             lines = ["| group | specimen | design | at (s of growth) | cause |",
                      "| --- | --- | --- | --- | --- |"]
@@ -233,8 +286,8 @@ class _Run(Study):
 
         lift, seat = column("design2_lift_deg"), column("design2_seat_depth_cm")
         gap = np.abs(seat - column("design2_seat_estimate_cm"))
-        q1, median, q3 = np.percentile(lift, [25, 50, 75]) if two else (np.nan,) * 3
-        estimate = np.median(column("design2_lift_estimate_deg")) if two else np.nan
+        q1, median, q3 = np.nanpercentile(lift, [25, 50, 75]) if two else (np.nan,) * 3
+        estimate = np.nanmedian(column("design2_lift_estimate_deg")) if two else np.nan
         on_fold = sum(r["failure_mode"] != "wrong_depth" for r in two)
         self.metric("design2_lift_deg_median", float(median), "deg",
                     "epiglottis lift by design 2's assembly (Drake, cadavers, median)",
@@ -244,7 +297,7 @@ class _Run(Study):
         self.metric("design2_lift_deg_iqr", float(q3 - q1), "deg",
                     "spread (IQR) of that lift", f"quartiles {q1:.1f} and {q3:.1f} deg")
         self.metric("design2_seat_depth_cm_sd",
-                    float(np.std(seat, ddof=1)) if len(two) > 1 else float("nan"), "cm",
+                    float(np.nanstd(seat, ddof=1)) if len(two) > 1 else float("nan"), "cm",
                     "spread (SD) of the introducer's seat depth (Drake, cadavers)",
                     f"median seat {np.median(seat) if two else np.nan:.2f} cm below the oral "
                     f"axis; largest gap to the closed-form stop "

@@ -120,8 +120,9 @@ airway-attempt:
   mannequin_epiglottis_cm: {paper: null, source: "Table 5.1 (an elongated epiglottis; no lengths printed)"}
   fastest_time_s_mannequin: {paper: 6, source: "Sec. 5.2.2 (successes in as little as 6 s)"}  # a time, compared as one
   successes_over_35kpa: {paper: 0, source: "Sec. 5.2.2 (all successes under the 35 kPa hand pump)", status: by construction}  # the pump cannot exceed its limit
-  cadaver_fps_design1: {paper: 0.667, source: "Sec. 5.2.3 (early cadaver tests of the mannequin design: 4 of 6)"}
-  cadaver_fps_design2: {paper: 0.871, source: "Table 5.2 (27/31; broadened success)"}
+  design1_cadaver_fps: {paper: 0.667, source: "Sec. 5.2.3 (early cadaver tests of the mannequin design: 4 of 6)"}
+  design2_cadaver_fps_31: {paper: 0.871, source: "Table 5.2 (27/31; broadened success)"}
+  design2_cadaver_fps: {paper: 0.871, source: "Table 5.2 (27/31; broadened success)"}
   median_time_s_design2: {paper: 30, source: "Sec. 5.2.3 (under 30 s to deploy on average)", bound: upper}
 
 airway-sweep:

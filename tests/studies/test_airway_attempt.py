@@ -24,13 +24,14 @@ def test_quick_study_writes_every_metric(tmp_path):
     for key in ("size_centers_cm", "size_coverage", "mannequin_fps_trucorp_normal",
                 "mannequin_fps_trucorp_difficult1", "mannequin_fps_trucorp_difficult2",
                 "mannequin_fps_laerdal_normal", "mannequin_fps_laerdal_difficult",
-                "mannequin_fps_mean", "cadaver_fps_design1", "cadaver_fps_design2",
+                "mannequin_fps_mean", "design1_cadaver_fps", "design2_cadaver_fps_31",
                 "median_time_s_mannequin", "median_time_s_design2", "successes_over_35kpa",
                 "fast_vs_drake_agreement", "attempt_wall_s_drake", "attempts_per_s_fast",
                 "branch_window_half_cm", "design2_lift_deg_median", "design2_lift_deg_iqr",
                 "design2_seat_depth_cm_sd", "branch_window_centre_cm", "mannequin_fps_per",
                 "mannequin_fps_per_ci", "mannequin_fps_mean_ci", "mannequin_epiglottis_cm",
-                "mannequin_difficult2_failures"):
+                "mannequin_difficult2_failures", "design2_cadaver_fps", "design2_cadaver_fps_ci",
+                "design2_cadaver_specimens"):
         assert key in m, key
     assert m["mannequin_epiglottis_cm"]["value"][2] == 3.8
     assert m["mannequin_fps_per"]["paper"] == [1.0, 0.95, 0.90, 0.90, 0.95]
@@ -40,7 +41,7 @@ def test_quick_study_writes_every_metric(tmp_path):
     assert "this sweep does not set it" in m["branch_window_half_cm"]["note"]
     assert m["mannequin_difficult2_failures"]["value"]["attempts"] == 3
     assert m["size_coverage"]["value"] > 0.99
-    assert m["cadaver_fps_design2"]["value"] >= m["cadaver_fps_design1"]["value"]
+    assert m["design2_cadaver_fps_31"]["value"] >= m["design1_cadaver_fps"]["value"]
     assert m["mannequin_fps_mean"]["paper"] == 0.94
     assert (out / "report.md").read_text().count("Where we differ") == 1
     assert (out / "design1_success.html").exists()
@@ -52,8 +53,10 @@ NO_FAILURE = dict(attempts=3, failures=0, modes={}, in_front=0, behind=0,
 IN_FRONT = dict(attempts=3, failures=2, modes={"wrong_depth": 2}, in_front=2, behind=0,
                 tip_above_hinge_cm=0.8, tilt_deg=11.0, branch_offset_cm=-1.2)
 BASE = {"branch_window_half_cm": 0.75, "branch_window_centre_cm": 0.0,
-        "mannequin_fps_mean": 1.0, "cadaver_fps_design1": 0.0,
-        "cadaver_fps_design2": 1.0, "successes_over_35kpa": 0,
+        "mannequin_fps_mean": 1.0, "design1_cadaver_fps": 0.0,
+        "design2_cadaver_fps_31": 1.0, "successes_over_35kpa": 0,
+        "design2_cadaver_fps": 0.95, "design2_cadaver_fps_ci": [0.92, 0.97],
+        "design2_cadaver_specimens": 300,
         "fastest_time_s_mannequin": 2.8, "median_time_s_design2": 8.4,
         "fast_vs_drake_agreement": 0.96, "solver_failed_fraction": 0.0,
         "not_attempted_fraction": 0.0, "design2_lift_deg_median": 28.0,
@@ -71,9 +74,11 @@ BASE = {"branch_window_half_cm": 0.75, "branch_window_centre_cm": 0.0,
      "sits 0.75 cm off the middle of its window"),
     ("mannequin_difficult2_failures", IN_FRONT, "failed none of its attempts",
      "ended on the lingual side of the longer flap"),
-    ("cadaver_fps_design1", 0.9, "worse than 4/6", "better than 4/6"),
-    ("cadaver_fps_design1", 0.65, "worse than 4/6", "about the paper's 4/6"),
-    ("cadaver_fps_design2", 0.5, "is above its 0.87", "is below its 0.87"),
+    ("design1_cadaver_fps", 0.9, "worse than 4/6", "better than 4/6"),
+    ("design1_cadaver_fps", 0.65, "worse than 4/6", "about the paper's 4/6"),
+    ("design2_cadaver_fps", 0.5, "), above its 0.87", "), below its 0.87"),
+    ("design2_cadaver_fps_ci", [0.45, 0.55], "0.87; the one 31-specimen",
+     "interval lies below the"),
     ("successes_over_35kpa", 3, "None of our mannequin successes", "3 of our mannequin"),
     ("fastest_time_s_mannequin", 9.0, "faster than the paper's", "slower than the paper's"),
     ("median_time_s_design2", 45.0, "within its deployment", "longer than its deployment"),
@@ -104,7 +109,8 @@ def test_differences_state_the_measured_numbers():
 
     text = differences(BASE, Params())
     assert "+/-0.75 cm of its size's ITG" in text and "+/-0.9 cm" not in text
-    assert "our rate is 0.00" in text and "our 1.00" in text
+    assert "our rate is 0.00" in text and "our rate is 0.95" in text
+    assert "31-specimen draw of the cadavers part gives 1.00" in text
 
 
 def test_differences_render_without_metrics():
