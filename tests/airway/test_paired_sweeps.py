@@ -50,10 +50,13 @@ def test_neck_mobility_reaches_the_tissue():
 
 def test_design1_succeeds_open_and_fails_when_the_lumen_collapses(tmp_path):
     # A small Drake set on the normal mannequin, where design 1 is meant to work:
-    # the same placements at every collapse level. Success is not monotone in
-    # collapse: at 0.5 the collapsed tongue base guides the primary body down the
-    # posterior wall (8 of 8 against 4 of 8 open, where half the attempts time out
-    # wandering in the wide-open mannequin); a nearly closed lumen stalls it.
+    # the same placements at every collapse level. The issue asks that success not
+    # rise with collapse; the mechanics says it does at first (seed 1, 8 a level:
+    # 4/8 open, 8/8 at 0.25 and 0.5, 0/8 at 0.75 and 0.9). In the wide-open
+    # mannequin the primary body cuts the corner, its branch leaves at the
+    # epiglottis hinge and the secondary pins the flap at its stop and stalls; a
+    # tongue base collapsed part way guides the primary down the posterior wall.
+    # What must hold: it works open, and a nearly closed lumen stalls it.
     spec = dict(name="design1_collapse_drake", fidelity="drake", attempts_per_cell=3,
                 batch_size=3, seed=1, base={"design": "design1", "specimen": "trucorp_normal"},
                 factors={"collapse": [0.0, 0.5, 0.9]}, paired=["collapse"])
