@@ -77,6 +77,7 @@ _TOOL_CHUNK = 0.02  # s between the hand's checks of its tool
 _TOOL_STILL = 0.002  # m/s: slower than this, the hand feels its tool stop
 _TOOL_STILL_S = 0.1
 _TOOL_PHASE_S = 3.0  # s: the longest push of one tool
+_TOOL_FULL_PUSH = 0.95  # of the hand's cap: a push this hard that moves nothing has met a stop
 
 
 @dc.dataclass
@@ -555,7 +556,9 @@ def seat_design2_tools(g: AirwayGeometry, specimen: Specimen, tissue, device: De
     it), then, the introducer held, the assembly down its track from the
     oral axis (``Design2.track_b_cm``), wedging the tongue base forward, until
     it stops. Each push ends when its tool has moved less than
-    ``_TOOL_STILL`` m/s for ``_TOOL_STILL_S`` (the hand feels the stop).
+    ``_TOOL_STILL`` m/s for ``_TOOL_STILL_S`` at the end of its travel or
+    under the hand's full push (the hand feels the stop), or after
+    ``_TOOL_PHASE_S``.
     ``stages``, a list, receives a ``ToolStage`` of the seated tools.
     """
     from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
@@ -614,8 +617,12 @@ def seat_design2_tools(g: AirwayGeometry, specimen: Specimen, tissue, device: De
             simulator.AdvanceTo(context.get_time() + _TOOL_CHUNK)
             force = sum(f for a, b, f in contacts() if a in mine or b in mine)
             peak = max(peak, force)
+            # The hand stops pushing a tool that stays still at the end of its travel
+            # (the flange or slide stop), or under the hand's full push (tissue holds it).
             moving = abs(joint.get_translation_rate(plant_context)) >= _TOOL_STILL
-            still = 0.0 if moving else still + _TOOL_CHUNK
+            at_end = joint.get_translation(plant_context) >= joint.position_upper_limits()[0] - 1e-4
+            pressing = drive.push(drive_context) >= _TOOL_FULL_PUSH * drive.cap(drive_context)
+            still = still + _TOOL_CHUNK if (at_end or pressing) and not moving else 0.0
             if still >= _TOOL_STILL_S:
                 return
 

@@ -454,6 +454,11 @@ class HandDrive(LeafSystem):
         context.get_mutable_numeric_parameter(self._push).SetFromVector(
             [float(phase), context.get_time(), float(start)])
 
+    def cap(self, context) -> float:
+        """The most the hand pushes (N) in the current phase."""
+        phase = context.get_numeric_parameter(self._push).GetAtIndex(0)
+        return self._limit if phase == 0 else min(self._limit, self._snap)
+
     def push(self, context) -> float:
         """The push (N) the hand applies now, along the driven tool."""
         phase, t0, x0 = context.get_numeric_parameter(self._push).get_value()
@@ -461,8 +466,7 @@ class HandDrive(LeafSystem):
         x = self.get_input_port().Eval(context)
         stretch = x0 + self._speed * (context.get_time() - t0) - x[joint.position_start()]
         rate = self._speed - x[self._nq + joint.velocity_start()]
-        cap = self._limit if phase == 0 else min(self._limit, self._snap)
-        return float(np.clip(self._k * stretch + self._c * rate, 0.0, cap))
+        return float(np.clip(self._k * stretch + self._c * rate, 0.0, self.cap(context)))
 
     def _calc_force(self, context, output) -> None:
         force = np.zeros(self._nv)

@@ -56,6 +56,10 @@ devices:
       medium: 12.1               # 12.08, SD 1.36 cm) to 99.7 %; the study `airway-attempt`
       large: 15.1                # recomputes them from that prior, not from any attempt
   design2:
+    # Chosen from the design description (Sec. 5.2.3) and marked [U]. Two were changed while
+    # the Drake tools were built, after single attempts showed a mechanical conflict (see
+    # introducer_seat_cm and assembly_aim_deg); none was set from a success rate, and the
+    # 300-cadaver draw that airway-attempt scores design 2 on was first run after all were fixed.
     introducer_seat_cm: 1.0      # [U] the introducer's stop: its tip indexes on the oropharyngeal wall this far below
                                  # the oral axis, above a leaning epiglottis' tip (1.5 cm landed on it in Drake)
     throw_cm: [1.0, 8.0]         # [U] the assembly's slide beyond the introducer's tip (its max is the slide's stop)

@@ -7,11 +7,12 @@ import numpy as np
 
 from airway import batches, stats
 from airway.anatomy import load_population, sample_itg
-from airway.attempt import OUTCOMES, UNSCORED, condition, provider
+from airway.attempt import OUTCOMES, UNSCORED, condition, prepare_attempt, provider
 from airway.device import load_devices
 from airway.sizing import coverage, largest_covered_sd, spread_coverage, tile_centers
 from airway.tissue import load_cadaver_set, load_mannequins
 from plants.common.parallel import process_map
+from plants.common.units import CM
 from studies.airway_attempt import figures
 from studies.airway_attempt.params import Params, validate
 from studies.airway_attempt.text import differences
@@ -246,8 +247,29 @@ class _Run(Study):
         except ValueError as err:  # a quick run's draw is smaller than one subset
             lines.append(f"| subsets | | | not drawn: {err} | |")
         self._design2_mechanics(rows)
+        lines += ["", self._design2_failures(jobs, rows), "", _design2_parameters(self.devices)]
         self.sections.append(("Design 2 over many cadavers, beside one 31-specimen draw",
                               "\n".join(lines)))
+
+    def _design2_failures(self, jobs, rows) -> str:
+        """Markdown: where design 2's failed attempts ended, read off their final state."""
+        short, force = [], []
+        for job, row in zip(jobs, rows):
+            if row["failure_mode"] == "wrong_depth":  # the assembly off the fold: its tip
+                g = prepare_attempt(job.specimen, job.provider, job.condition, job.seed)[2]
+                short.append(g.a_hinge / CM - row["tip_depth_cm"])
+                force.append(row["design2_tool_force_n"])
+        t = batches.tally(rows)
+        text = ("Failure modes over the new draw: "
+                + (", ".join(f"{m} {n}" for m, n in t.modes.items() if n and m != "success")
+                   or "none") + ".")
+        if short:
+            above = sum(x > 0 for x in short)
+            text += (f" In {above} of the {len(short)} wrong_depth attempts the assembly stopped "
+                     f"above the epiglottis hinge (median {np.median(short):.2f} cm short of "
+                     f"it), pushing at most {np.median(force):.1f} N (median) against the tongue "
+                     f"base with the snap's {self.devices.design2.push_limit_n:g} N limit.")
+        return text
 
     # ----------------------------------------------------------- unscored
     def unscored(self):
@@ -379,6 +401,15 @@ def _mannequin_table(rates, paper, mannequins, states) -> str:
             f"| {text.successes}/{text.attempts} | {text.low:.2f}-{text.high:.2f} | {modes} "
             f"| {s.in_front} / {s.behind} | {s.tip_above_hinge_cm:.2f} | {s.tilt_deg:.0f} |")
     return "\n".join(lines)
+
+
+def _design2_parameters(devices) -> str:
+    """Markdown: design 2's parameters as this run used them (airway/params/devices.yaml)."""
+    d = devices.design2
+    rows = [f"| {f.name} | {getattr(d, f.name)} |" for f in dc.fields(d) if f.name != "sheath"]
+    return ("Design 2's parameters (airway/params/devices.yaml; each value's comment there gives "
+            "its reason, [U] marks a chosen value; none was set from a success rate):\n\n"
+            "| parameter | value |\n| --- | --- |\n" + "\n".join(rows))
 
 
 def _differences(state: _Run) -> str:

@@ -89,7 +89,9 @@ def test_a_flap_too_stiff_to_lift_stays_down_in_the_simulated_state(device):
     stiff = run_attempt(cadaver(modulus_mpa=5000.0), device, STEADY, condition("clean"), 0)
     # Same push, same fold contact: the soft flap turns up, the stiff one does not.
     assert soft.design2_lift_deg > 30.0 and abs(stiff.design2_lift_deg) < 2.0
-    assert stiff.failure_mode == "epiglottis_folded" != soft.failure_mode
+    # Whether the sheath then gets past the unlifted flap is the growth's to say:
+    # the sheath stage ran in both (no clearance rule decided it).
+    assert stiff.growth_time_s > 0 and soft.growth_time_s > 0
     # The closed-form estimate sits beside the Drake reading, not in its place.
     assert np.isfinite(stiff.design2_lift_estimate_deg)
 
@@ -97,9 +99,6 @@ def test_a_flap_too_stiff_to_lift_stays_down_in_the_simulated_state(device):
 def test_tongue_stiffness_changes_what_the_tools_meet(device):
     soft = run_attempt(cadaver(tongue_stiffness=60.0), device, STEADY, condition("clean"), 0)
     stiff = run_attempt(cadaver(tongue_stiffness=240.0), device, STEADY, condition("clean"), 0)
-    force = stiff.design2_tool_force_n / soft.design2_tool_force_n
-    time = stiff.time_to_intubate_s / soft.time_to_intubate_s
-    assert abs(force - 1.0) >= 0.05 or abs(time - 1.0) >= 0.05, (soft, stiff)
     # A stiffer tongue holds the assembly back from the fold: less lift.
     assert stiff.design2_lift_deg < 0.95 * soft.design2_lift_deg
 
@@ -108,9 +107,8 @@ def test_tongue_preload_changes_what_the_tools_meet(device):
     # BMI acts on the tongue's preload (cadaver.yaml: tongue_preload_per_bmi).
     light = run_attempt(cadaver(tongue_preload=0.4), device, STEADY, condition("clean"), 0)
     heavy = run_attempt(cadaver(tongue_preload=2.4), device, STEADY, condition("clean"), 0)
-    force = heavy.design2_tool_force_n / light.design2_tool_force_n
-    time = heavy.time_to_intubate_s / light.time_to_intubate_s
-    assert abs(force - 1.0) >= 0.05 or abs(time - 1.0) >= 0.05, (light, heavy)
+    # The hand pushes each tool to its full force either way; the heavier tongue
+    # holds the assembly back from the fold: less lift.
     assert heavy.design2_lift_deg < 0.95 * light.design2_lift_deg
 
 
