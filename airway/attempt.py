@@ -33,9 +33,12 @@ into the vallecula, where pressing the glossoepiglottic fold lifts the
 epiglottis (or, arriving behind the flap, folds it down). Where the
 introducer seated, whether the assembly ended on the fold and the flap's
 tilt are read off that simulation; the tongue keeps its preload and
-stiffness throughout. The sheath then grows in Drake from under the flap's
-hinge past the seated tools and the tissue as they left it; whether it gets
-by the flap into the trachea is read off that growth.
+stiffness throughout. Then the bi-stable element's snap carries the
+sheath's exit (a ball of the sheath's width, ``AddDesign2Exit``) from the
+assembly down the posterior wall past the flap to below its hinge; a flap
+still leaning on the wall stops it or is pushed down by it. The sheath grows
+in Drake from wherever the exit got to, past the seated tools and the tissue
+as they were left; whether it gets into the trachea is read off that growth.
 
 Time to intubate (Sec. 5.2.6: from entering the airway to the final forward
 motion of the tube) = the provider's handling time + simulated growth time
@@ -54,7 +57,14 @@ from pydrake.systems.primitives import ConstantVectorSource
 
 from airway.device import Device, check_reach, vine_params
 from airway.geometry import AirwayGeometry, airway_geometry, epiglottis_hinge_stiffness
-from airway.plant import AddAirway, AddDesign2Tools, HandDrive, airway_adder
+from airway.plant import (
+    AddAirway,
+    AddDesign2Exit,
+    AddDesign2Tools,
+    ExitPath,
+    HandDrive,
+    airway_adder,
+)
 from airway.tissue import Specimen, Spread, tissue_at_attempt, validate_specimen
 from plants.common.units import CM, KPA
 from plants.vine.path import PathSection, PathSpec
@@ -77,6 +87,7 @@ _TOOL_CHUNK = 0.02  # s between the hand's checks of its tool
 _TOOL_STILL = 0.002  # m/s: slower than this, the hand feels its tool stop
 _TOOL_STILL_S = 0.1
 _TOOL_PHASE_S = 3.0  # s: the longest push of one tool
+_EXIT_REACH = 0.003  # m: the snap's exit this close to its end has arrived
 _TOOL_FULL_PUSH = 0.95  # of the hand's cap: a push this hard that moves nothing has met a stop
 
 
@@ -524,8 +535,12 @@ class ToolSeat:
         tilt: the epiglottis' posterior tilt when the assembly stopped.
         time_s: simulated time of both pushes.
         peak_force: largest total contact force on the tools.
-        tissue: the tissue joints' positions, for the sheath stage.
+        tissue: the tissue joints' positions after the snap, for the sheath stage.
         tips: world (x, y) of the introducer's and the assembly's tips.
+        exit_ab: (a, b) of the sheath's exit after the snap carried it.
+        exit_reached: whether it got to where the sheath leaves it (within
+            ``_EXIT_REACH``), past the flap.
+        exit_tilt: the flap's tilt after the snap (the exit may push it).
     """
 
     seat_depth: float
@@ -535,6 +550,9 @@ class ToolSeat:
     peak_force: float
     tissue: dict
     tips: np.ndarray
+    exit_ab: np.ndarray
+    exit_reached: bool
+    exit_tilt: float
 
 
 @dc.dataclass
@@ -573,6 +591,8 @@ def seat_design2_tools(g: AirwayGeometry, specimen: Specimen, tissue, device: De
     stop = max((d.introducer_seat_cm + placement.seat_error_cm) * CM, 0.0)
     tools = AddDesign2Tools(plant, g, tissue, d.tool_radius_cm * CM, d.tool_mass_g * 1e-3,
                             stop, stop + d.throw_cm[1] * CM, d.track_stiffness_n_per_m)
+    exit_radius = d.sheath.diameter_cm / 2 * CM
+    exit_ = AddDesign2Exit(plant, g, tissue, exit_radius, d.tool_mass_g * 1e-3, d.push_limit_n)
     airway = AddAirway(plant, g, specimen.anatomy, tissue, fold_lever=d.lift_lever_cm * CM)
     plant.Finalize()
     airway.connect(builder)
@@ -584,6 +604,10 @@ def seat_design2_tools(g: AirwayGeometry, specimen: Specimen, tissue, device: De
     scene_graph.collision_filter_manager().Apply(CollisionFilterDeclaration().ExcludeBetween(
         GeometrySet(tools.introducer_geometry),
         GeometrySet([tools.assembly_geometry, *epiglottis])))
+    # The exit rides on the tools: it does not touch them.
+    scene_graph.collision_filter_manager().Apply(CollisionFilterDeclaration().ExcludeBetween(
+        GeometrySet(exit_.geometry),
+        GeometrySet([tools.introducer_geometry, tools.assembly_geometry])))
     drive = builder.AddSystem(HandDrive(
         plant, tools, limit=who.force_limit_n, speed=placement.hand_speed_cm_per_s * CM,
         aim=np.deg2rad(d.assembly_aim_deg + placement.aim_error_deg), snap=d.push_limit_n,
@@ -593,6 +617,10 @@ def seat_design2_tools(g: AirwayGeometry, specimen: Specimen, tissue, device: De
     builder.Connect(drive.get_output_port(1), plant.get_desired_state_input_port(tools.model))
     zero = builder.AddSystem(ConstantVectorSource(np.zeros(1)))
     builder.Connect(zero.get_output_port(), plant.get_actuation_input_port(tools.model))
+    path = builder.AddSystem(ExitPath(exit_.park, placement.hand_speed_cm_per_s * CM))
+    builder.Connect(path.get_output_port(), plant.get_desired_state_input_port(exit_.model))
+    zero2 = builder.AddSystem(ConstantVectorSource(np.zeros(2)))
+    builder.Connect(zero2.get_output_port(), plant.get_actuation_input_port(exit_.model))
     diagram = builder.Build()
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
@@ -637,12 +665,52 @@ def seat_design2_tools(g: AirwayGeometry, specimen: Specimen, tissue, device: De
     fold = airway.fold
     reached = any({a, b} == {fold, tools.assembly_geometry} for a, b, _ in contacts())
     tips = tools.tips(plant, plant_context)
+    lift_tilt = airway.epiglottis_tilt(plant, plant_context)
+    here, exit_reached = np.full(2, np.nan), False
+    if reached and lift_tilt <= g.epiglottis_fold:
+        here, exit_reached = _snap(g, d, plant, plant_context, simulator, path, exit_,
+                                   seat_depth)
     if stages is not None:
         stages.append(ToolStage(plant, plant_context, simulator))
-    return ToolSeat(seat_depth=float(seat_depth), reached=bool(reached),
-                    tilt=airway.epiglottis_tilt(plant, plant_context),
+    return ToolSeat(seat_depth=float(seat_depth), reached=bool(reached), tilt=lift_tilt,
                     time_s=float(context.get_time()), peak_force=float(peak),
-                    tissue=airway.positions(plant, plant_context), tips=tips)
+                    tissue=airway.positions(plant, plant_context), tips=tips,
+                    exit_ab=here, exit_reached=exit_reached,
+                    exit_tilt=airway.epiglottis_tilt(plant, plant_context))
+
+
+def _snap(g, d, plant, plant_context, simulator, path, exit_, seat_depth):
+    """The bi-stable element's snap, in the seating's simulation: (exit (a, b), arrived).
+
+    The sheath's exit leaves the assembly's posterior side on the wall below
+    the introducer's tip, is pulled down the wall past the flap to below the
+    hinge, then forward to where the sheath leaves it (``sheath_offset_cm``).
+    A flap lying against the wall blocks it, or is pushed by it.
+    """
+    context = simulator.get_mutable_context()
+    path_context = path.GetMyMutableContextFromRoot(context)
+    exit_radius = d.sheath.diameter_cm / 2 * CM
+    up, post = np.asarray(d.sheath_offset_cm) * CM
+    a_end = g.a_hinge - up
+    b_end = float(np.clip(g.b_hinge - post, exit_radius + 0.05 * CM, g.b_hinge - exit_radius))
+    on_wall = exit_radius + 0.05 * CM
+    a_start = seat_depth + d.tool_radius_cm * CM + exit_radius + 0.1 * CM
+    route = np.array([[a_start, on_wall], [a_end, on_wall], [a_end, b_end]])
+    exit_.place(plant, plant_context, route[0])
+    path.start(path_context, route)
+    still, t0 = 0.0, context.get_time()
+    while context.get_time() - t0 < _TOOL_PHASE_S:
+        simulator.AdvanceTo(context.get_time() + _TOOL_CHUNK)
+        target, _, done = path.target(path_context)
+        here = exit_.position(plant, plant_context)
+        moving = any(abs(j.get_translation_rate(plant_context)) >= _TOOL_STILL
+                     for j in exit_.joints)
+        pressing = exit_.at_limit(target, here)
+        still = still + _TOOL_CHUNK if (done or pressing) and not moving else 0.0
+        if still >= _TOOL_STILL_S:
+            break
+    here = exit_.position(plant, plant_context)
+    return here, bool(np.linalg.norm(here - route[-1]) < _EXIT_REACH)
 
 
 def _design2(specimen, device, tissue, g, placement, extra, wall0, meshcat, stages,
@@ -674,14 +742,10 @@ def _design2(specimen, device, tissue, g, placement, extra, wall0, meshcat, stag
         a, b = g.local(seat.tips[1])
         return _outcome("wrong_depth", {"tilt": seat.tilt, "a": a, "b": b}, extra, 0.0, 0.0,
                         0.0, wall0, **design2)
-    # The snap puts the sheath's exit under the flap's hinge; whether the sheath
-    # then gets past the flap, as the assembly left it, into the inlet is the
-    # growth stage's to find.
-    up, post = np.asarray(d.sheath_offset_cm) * CM
-    b_base = float(np.clip(g.b_hinge - post, sheath.radius + 0.05 * CM,
-                           g.b_hinge - sheath.radius))
-    base = g.point(g.a_hinge - up, b_base)
-    heading = np.rad2deg(g.heading()) - d.sheath_angle_deg
+    # The sheath leaves its exit where the snap carried it: aimed into the inlet
+    # if the exit got past the flap, else still down the wall, onto the flap.
+    base = g.point(*seat.exit_ab)
+    heading = np.rad2deg(g.heading()) - (d.sheath_angle_deg if seat.exit_reached else 0.0)
     scenario = Scenario(base_x_cm=base[0] / CM, base_y_cm=base[1] / CM,
                         base_heading_deg=float(heading), preformed_path=_path(d.sheath))
     # The seated tools stay, held by the hand, as the tissue left them; the

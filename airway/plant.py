@@ -482,3 +482,130 @@ class HandDrive(LeafSystem):
     def _calc_track(self, context, output) -> None:
         a = self.get_input_port().Eval(context)[self._q_slide]
         output.SetFromVector([float(np.interp(a, self._track_rise, self._track_b)), 0.0])
+
+
+@dc.dataclass
+class Design2Exit:
+    """Handles to what ``AddDesign2Exit`` built.
+
+    Attributes:
+        model: its model instance (two PD-driven joints: its desired state
+            input takes [a, b, a rate, b rate]).
+        joints: prismatic joints of the exit's depth ``a`` and its distance
+            ``b`` anterior of the posterior pharyngeal wall (m).
+        geometry: the exit's collision geometry.
+        park: (a, b) (m) where it waits, clear of the airway, until the snap.
+        stiffness: of the pull toward the target (N/m).
+        force_limit: the most the pull gives (N).
+    """
+
+    model: object
+    joints: tuple
+    geometry: object
+    park: tuple
+    stiffness: float
+    force_limit: float
+
+    def at_limit(self, target, here) -> bool:
+        """Whether the pull toward ``target`` from ``here`` ((a, b), m) is at its limit."""
+        gap = np.asarray(target, float) - np.asarray(here, float)
+        return bool(np.linalg.norm(gap) * self.stiffness >= self.force_limit)
+
+    def position(self, plant, plant_context) -> np.ndarray:
+        """(a, b) (m) of the exit in pharynx coordinates."""
+        return np.array([j.get_translation(plant_context) for j in self.joints])
+
+    def place(self, plant, plant_context, ab) -> None:
+        """Puts the exit at (a, b) (m), at rest."""
+        for joint, value in zip(self.joints, ab):
+            joint.set_translation(plant_context, float(value))
+            joint.set_translation_rate(plant_context, 0.0)
+
+
+def AddDesign2Exit(plant, g: AirwayGeometry, tissue: Tissue, radius: float, mass: float,
+                   force_limit: float) -> Design2Exit:
+    """Adds the sheath's exit on design 2's assembly: a ball of the sheath's ``radius``.
+
+    The bi-stable element's snap carries the exit from the assembly down past
+    the epiglottis to where the sheath leaves it. Here the exit is a body on
+    two prismatic joints in the sagittal plane, pulled toward a moving target
+    (``ExitPath``) by joint PD actuators with the hand's stiffness and damping,
+    each limited so the pull never exceeds ``force_limit`` (N); it touches the
+    tissue and the walls, so a flap lying against the posterior wall blocks it
+    or is pushed by it. It waits at ``park``, clear of the airway, until the snap.
+    """
+    model = plant.AddModelInstance("design2_exit")
+    plant.gravity_field().set_enabled(model, False)
+    axis = plant.AddFrame(FixedOffsetFrame("exit_axis", plant.world_frame(), _frame(g, 0.0, 0.0)))
+    carriage = plant.AddRigidBody("exit_carriage", model,
+                                  SpatialInertia.SolidSphereWithMass(0.5 * mass, radius))
+    ball = plant.AddRigidBody("sheath_exit", model,
+                              SpatialInertia.SolidSphereWithMass(0.5 * mass, radius))
+    park = (-4.0 * CM, 3.0 * CM)  # above the oral axis and the palate
+    along = plant.AddJoint(PrismaticJoint("exit_a_joint", axis, carriage.body_frame(), [1, 0, 0],
+                                          pos_lower_limit=-0.1, pos_upper_limit=0.3))
+    # The frame's y axis is -n, so a translation along -y is one toward the tongue base.
+    across = plant.AddJoint(PrismaticJoint("exit_b_joint", carriage.body_frame(),
+                                           ball.body_frame(), [0, -1, 0],
+                                           pos_lower_limit=-0.1, pos_upper_limit=0.1))
+    for joint, start in ((along, park[0]), (across, park[1])):
+        actuator = plant.AddJointActuator(f"{joint.name()}_pull", joint,
+                                          effort_limit=force_limit / np.sqrt(2.0))
+        actuator.set_controller_gains(PdControllerGains(p=_HAND_STIFFNESS, d=_HAND_DAMPING))
+        joint.set_default_translation(start)
+    props = _properties(tissue)
+    geometry = plant.RegisterCollisionGeometry(ball, RigidTransform(), Sphere(radius),
+                                               "sheath_exit", props)
+    plant.RegisterVisualGeometry(ball, RigidTransform(), Sphere(radius), "sheath_exit",
+                                 np.array([0.95, 0.8, 0.3, 0.9]))
+    return Design2Exit(model=model, joints=(along, across), geometry=geometry, park=park,
+                       stiffness=_HAND_STIFFNESS, force_limit=force_limit)
+
+
+class ExitPath(LeafSystem):
+    """The target the sheath's exit is pulled toward: parked, then along a path.
+
+    Output port ``desired_state``: [a, b, a rate, b rate] (m, m/s) for the
+    exit model's desired state input. Until ``start`` it is the park at rest;
+    from ``start`` on, a point moving at ``speed`` (m/s) along the polyline
+    through the given (a, b) points, then resting at its end.
+    """
+
+    def __init__(self, park, speed: float, points: int = 3):
+        super().__init__()
+        if not np.isfinite(speed) or speed <= 0:
+            raise ValueError(f"ExitPath speed must be finite and > 0, got {speed!r}")
+        self._speed, self._n = float(speed), int(points)
+        # [start time (NaN: parked), then the path's points a0, b0, a1, b1, ...]
+        self._path = self.DeclareNumericParameter(BasicVector(
+            np.concatenate([[np.nan], np.tile(np.asarray(park, float), self._n)])))
+        self.DeclareVectorOutputPort("desired_state", 4, self._calc)
+
+    def start(self, context, points) -> None:
+        """Sets the path (``points`` (a, b) pairs, m) and starts it now."""
+        points = np.asarray(points, float)
+        if points.shape != (self._n, 2):
+            raise ValueError(f"ExitPath points must be {self._n} (a, b) pairs, got shape "
+                             f"{points.shape}")
+        context.get_mutable_numeric_parameter(self._path).SetFromVector(
+            np.concatenate([[context.get_time()], points.ravel()]))
+
+    def target(self, context) -> tuple[np.ndarray, np.ndarray, bool]:
+        """(position, velocity, whether the target has reached the path's end) now."""
+        values = context.get_numeric_parameter(self._path).get_value()
+        points = values[1:].reshape(self._n, 2)
+        if np.isnan(values[0]):
+            return points[0], np.zeros(2), False
+        steps = np.diff(points, axis=0)
+        lengths = np.linalg.norm(steps, axis=1)
+        s = self._speed * (context.get_time() - values[0])
+        for p, step, length in zip(points[:-1], steps, lengths):
+            if s < length:
+                direction = step / length
+                return p + s * direction, self._speed * direction, False
+            s -= length
+        return points[-1], np.zeros(2), True
+
+    def _calc(self, context, output) -> None:
+        position, velocity, _ = self.target(context)
+        output.SetFromVector(np.concatenate([position, velocity]))

@@ -122,15 +122,21 @@ def stiff_flap_cadaver(modulus_mpa: float) -> Specimen:
                     tissue=tissue)
 
 
-def test_an_epiglottis_stiffer_than_the_device_can_lift_stays_folded_down(devices):
+def test_an_epiglottis_stiffer_than_the_device_can_lift_blocks_the_sheath(devices):
     device = make_device("design2", None, devices)
     stiff = stiff_flap_cadaver(5000.0)
     soft = stiff_flap_cadaver(1.0)
-    for fn in (run_attempt, surrogate):
-        assert fn(stiff, device, STEADY, condition("clean"), 0).failure_mode == \
-            "epiglottis_folded"
-        assert fn(soft, device, STEADY, condition("clean"), 0).failure_mode != \
-            "epiglottis_folded"
+    # Drake: the unlifted flap leans on the wall; the snap's exit stops on it, and the
+    # sheath, grown from there, stalls against it at the pump's limit.
+    blocked = run_attempt(stiff, device, STEADY, condition("clean"), 0)
+    assert blocked.failure_mode == "stuck_pressure_limit"
+    assert blocked.epiglottis_tilt_deg > 50.0  # still over the inlet
+    assert run_attempt(soft, device, STEADY, condition("clean"), 0).success
+    # The surrogate's closed form calls an unlifted flap folded.
+    assert surrogate(stiff, device, STEADY, condition("clean"), 0).failure_mode == \
+        "epiglottis_folded"
+    assert surrogate(soft, device, STEADY, condition("clean"), 0).failure_mode != \
+        "epiglottis_folded"
 
 
 def test_design2_short_of_the_vallecula_is_wrong_depth_in_both(devices):

@@ -8,10 +8,10 @@ from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.systems.framework import DiagramBuilder
 
 from airway.anatomy import Anatomy
-from airway.attempt import Provider, condition, run_attempt
+from airway.attempt import Provider, condition, prepare_attempt, run_attempt, seat_design2_tools
 from airway.device import load_devices, make_device
 from airway.geometry import airway_geometry
-from airway.plant import AddAirway, AddDesign2Tools, HandDrive
+from airway.plant import AddAirway, AddDesign2Tools, ExitPath, HandDrive
 from airway.tissue import Specimen, Tissue
 from plants.common.units import CM
 
@@ -119,3 +119,37 @@ def test_the_seat_is_read_off_the_introducer(device):
     high = run_attempt(cadaver(), shallow, STEADY, condition("clean"), 0)
     assert high.design2_seat_depth_cm < deep.design2_seat_depth_cm - 0.3
     assert deep.design2_seat_depth_cm == pytest.approx(deep.design2_seat_estimate_cm, abs=0.05)
+
+
+def test_the_exit_path_parks_then_moves_at_its_speed_and_rests_at_its_end():
+    path = ExitPath(park=(-0.04, 0.03), speed=0.05)
+    context = path.CreateDefaultContext()
+    out = path.get_output_port()
+    np.testing.assert_allclose(out.Eval(context), [-0.04, 0.03, 0.0, 0.0])
+    context.SetTime(1.0)
+    path.start(context, [[0.01, 0.005], [0.05, 0.005], [0.05, 0.015]])
+    context.SetTime(1.4)  # 2 cm along the first leg, moving down the wall
+    np.testing.assert_allclose(out.Eval(context), [0.03, 0.005, 0.05, 0.0], atol=1e-12)
+    context.SetTime(1.9)  # 4.5 cm: 0.5 cm up the second leg, toward the tongue base
+    np.testing.assert_allclose(out.Eval(context), [0.05, 0.01, 0.0, 0.05], atol=1e-12)
+    context.SetTime(9.0)
+    position, velocity, done = path.target(context)
+    assert done and np.allclose(position, [0.05, 0.015]) and not velocity.any()
+    with pytest.raises(ValueError, match="3 \\(a, b\\) pairs"):
+        path.start(context, [[0.0, 0.0]])
+
+
+def test_the_snap_carries_the_exit_past_a_lifted_flap_and_stops_on_an_unlifted_one(device):
+    def seat(modulus_mpa):
+        spec = cadaver(modulus_mpa=modulus_mpa)
+        placement, tissue, g = prepare_attempt(spec, STEADY, condition("clean"), 0)
+        return seat_design2_tools(g, spec, tissue, device, STEADY, placement), g
+
+    lifted, g = seat(1.0)
+    assert lifted.reached and lifted.exit_reached
+    assert lifted.exit_ab[0] > g.a_hinge  # below the hinge, under the flap
+    stiff, g = seat(5000.0)
+    # The flap stays near its 60 deg rest, its tip on the wall: the exit stops above it.
+    assert stiff.reached and not stiff.exit_reached
+    assert stiff.exit_ab[0] < g.a_hinge
+    assert abs(np.rad2deg(stiff.exit_tilt) - 60.0) < 5.0
