@@ -12,6 +12,7 @@ be placed are counted apart.
 """
 
 import dataclasses as dc
+import os
 import time
 from pathlib import Path
 
@@ -53,6 +54,12 @@ DESIGN1_TREND_SWEEPS = {
     "design1_vs_neck_mobility": ({"design": "design1", "specimen_type": "full_body"},
                                  {"neck_mobility": [0.3, 0.65, 1.0]}),
 }
+
+
+def cache_root() -> Path:
+    """The folder of the sweeps' result folders: ``$SOFTROBOTS_CACHE/airway-sweeps``
+    (``results/.cache/airway-sweeps`` without the variable), shared by every study."""
+    return Path(os.environ.get("SOFTROBOTS_CACHE", Path("results") / ".cache")) / "airway-sweeps"
 
 
 def setting_sweep(who: str, where: str) -> tuple[dict, dict]:

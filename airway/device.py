@@ -239,23 +239,26 @@ def make_device(design: str, size: str | None = None, devices: DeviceSet | None 
 
 
 def check_reach(device: Device, itg_cm: float) -> None:
-    """Raises ValueError when a design-1 size's branch cannot reach the glottis region.
+    """Raises ValueError when a design-1 size cannot be placed: its branch lies beyond
+    the primary body's material.
 
-    The branch must leave the primary body within one inlet length (about
-    3 cm) of the glottis; a size further off is a configuration error, not
-    an attempt.
+    A size far off the patient's ITG is placed and attempted like any other
+    (the mechanics decides whether its branch finds the trachea); only a
+    branch point past the end of the primary body (mouthpiece exit plus
+    body length, from the incisors) does not exist on the device.
+
+    Args:
+        device: the device; design 2 always passes.
+        itg_cm: the patient's incisor-to-glottis distance (cm), named in the error.
     """
     if device.design != "design1":
         return
-    arc = device.devices.design1.sizes[device.size]
-    if abs(arc - itg_cm) > 4.0:
-        raise ValueError(f"size {device.size!r} is centred on an ITG of {arc:g} cm but itg_cm "
-                         f"is {itg_cm:g}: more than 4 cm off, it cannot reach the glottis")
     d = device.devices.design1
     material = d.primary.length_cm + d.mouthpiece_exit_cm
     if device.branch_arc / CM >= material:
         raise ValueError(f"size {device.size!r} branches at {device.branch_arc / CM:g} cm, "
-                         f"beyond the primary body's reach ({material:g} cm from the incisors)")
+                         f"beyond the primary body's reach ({material:g} cm from the incisors; "
+                         f"ITG {itg_cm:g} cm)")
 
 
 def vine_params(body: DeviceBody, devices: DeviceSet, friction: float,

@@ -3,6 +3,7 @@
 from pathlib import Path
 
 import numpy as np
+from matplotlib.patches import Rectangle
 
 from airway.attempt import OUTCOMES
 from studies.plotting import new_figure, save
@@ -31,24 +32,68 @@ def _heat(ax, frame, xcol, ycol, xlabel, ylabel, title):
     ax.figure.colorbar(im, ax=ax, fraction=0.046)
 
 
-def maps_figure(out_dir: Path, size, place1, place, tissue, soiled) -> Figure:
-    """The six first-pass success maps from the sweeps' tables (one row per attempt)."""
+# The maps figure's panels: (map, provider shown (None: all), x column, y column, x label,
+# y label, title).
+_PANELS = (
+    ("size_vs_itg", None, "f_itg_cm", "f_size", "ITG (cm)", "size",
+     "design 1 in trucorp_normal: size vs ITG"),
+    ("placement_design1", None, "f_placement_scale", "f_provider", "placement SD x", "provider",
+     "design 1 (mannequin): placement error"),
+    ("placement", None, "f_placement_scale", "f_provider", "placement SD x", "provider",
+     "design 2 (cadavers): placement error"),
+    ("tissue", None, "f_epiglottis_modulus_scale", "f_tongue_stiffness_scale",
+     "epiglottis modulus x", "tongue stiffness x", "design 2: tissue"),
+    ("condition", "expert", "f_friction_scale", "f_condition", "friction x", "condition",
+     "design 2, expert"),
+    ("condition", "novice", "f_friction_scale", "f_condition", "friction x", "condition",
+     "design 2, novice"),
+)
+NOT_VALIDATED = "surrogate not validated here"
+
+
+def mark_not_validated(ax) -> None:
+    """Hatches a map panel over its cells and writes ``NOT_VALIDATED`` across it."""
+    ax.add_patch(Rectangle((0, 0), 1, 1, transform=ax.transAxes, fill=False, hatch="///",
+                           edgecolor="0.85", linewidth=0, zorder=3))
+    ax.text(0.5, 0.5, NOT_VALIDATED, transform=ax.transAxes, ha="center", va="center",
+            fontsize=7, color="k", zorder=4,
+            bbox=dict(boxstyle="round", facecolor="w", alpha=0.85, linewidth=0))
+
+
+def draw_maps(axs, tables: dict, unvalidated: set[str]) -> None:
+    """The six success-map panels of ``tables`` (map name -> sweep table) on a 2 x 3 grid.
+
+    Every panel whose map is in ``unvalidated`` is hatched (``mark_not_validated``).
+    """
+    for ax, (name, who, x, y, xlabel, ylabel, title) in zip(
+            [ax for row in axs for ax in row], _PANELS):
+        frame = tables[name]
+        if who is not None:
+            frame = frame[frame["f_provider"] == who]
+        _heat(ax, frame, x, y, xlabel, ylabel, title)
+        if name in unvalidated:
+            mark_not_validated(ax)
+
+
+def maps_figure(out_dir: Path, size, place1, place, tissue, soiled,
+                unvalidated: set[str]) -> Figure:
+    """The six first-pass success maps from the sweeps' tables (one row per attempt).
+
+    Args:
+        out_dir: the study's output folder.
+        size, place1, place, tissue, soiled: the tables of the maps size_vs_itg,
+            placement_design1, placement, tissue and condition.
+        unvalidated: the maps where the surrogate is not validated (hatched).
+    """
     fig, axs = new_figure(3, 2, width=4.4, height=3.6)
-    _heat(axs[0][0], size, "f_itg_cm", "f_size", "ITG (cm)", "size",
-          "design 1 in trucorp_normal: size vs ITG")
-    _heat(axs[0][1], place1, "f_placement_scale", "f_provider", "placement SD x", "provider",
-          "design 1 (mannequin): placement error")
-    _heat(axs[0][2], place, "f_placement_scale", "f_provider", "placement SD x", "provider",
-          "design 2 (cadavers): placement error")
-    _heat(axs[1][0], tissue, "f_epiglottis_modulus_scale", "f_tongue_stiffness_scale",
-          "epiglottis modulus x", "tongue stiffness x", "design 2: tissue")
-    _heat(axs[1][1], soiled[soiled["f_provider"] == "expert"], "f_friction_scale",
-          "f_condition", "friction x", "condition", "design 2, expert")
-    _heat(axs[1][2], soiled[soiled["f_provider"] == "novice"], "f_friction_scale",
-          "f_condition", "friction x", "condition", "design 2, novice")
+    draw_maps(axs, dict(size_vs_itg=size, placement_design1=place1, placement=place,
+                        tissue=tissue, condition=soiled), unvalidated)
+    hatched = (f"; hatched where the surrogate is not validated against held-out Drake "
+               f"attempts ({', '.join(sorted(unvalidated))})" if unvalidated
+               else "; the surrogate is validated on every map")
     return save(fig, out_dir, "maps.png",
                 "First-pass success maps (surrogate, cadavers unless noted); rates over the "
-                "placed attempts, n/a where no attempt could be placed")
+                "placed attempts, n/a where no attempt could be placed" + hatched)
 
 
 def times_figure(out_dir: Path, times_s: np.ndarray, limit_s: float) -> Figure:

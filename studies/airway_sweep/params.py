@@ -24,6 +24,9 @@ class Params:
             (32 cells): the odds ratios from the simulated mechanics.
         drake_trend_attempts: Drake attempts per level of design 1's collapse and
             neck-mobility sweeps (every level on the same specimens).
+        heldout_attempts_per_map: Drake attempts per success map that the
+            surrogate is scored on out of sample (``airway.validation``), spread
+            evenly over the map's cells (at least one each).
     """
 
     attempts_per_cell: int = field(300, check=integer_at_least(2))
@@ -38,6 +41,7 @@ class Params:
     speedup_attempts: int = field(16, check=integer_at_least(2))
     drake_subgroup_attempts: int = field(13, check=integer_at_least(1))
     drake_trend_attempts: int = field(15, check=integer_at_least(1))
+    heldout_attempts_per_map: int = field(60, check=integer_at_least(1))
 
 
 def validate(p: Params) -> None:

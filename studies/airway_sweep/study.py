@@ -5,9 +5,10 @@ import os
 import tempfile
 from pathlib import Path
 
-from airway import analysis, stats
+from airway import analysis, stats, validation
 from airway.sweep import scored, table_tally
 from airway.sweep_check import kill_and_resume, resume_spec, worker_speedup
+from studies.airway_attempt import heldout
 from studies.airway_sweep import figures
 from studies.airway_sweep.params import Params, validate
 from studies.airway_sweep.text import differences
@@ -18,24 +19,22 @@ NAME = "airway-sweep"
 SLOW_S = 180.0  # the time-to-intubate mark of p_time_over_180s (its key names it)
 
 
-def cache_root() -> Path:
-    return Path(os.environ.get("SOFTROBOTS_CACHE", Path("results") / ".cache")) / "airway-sweeps"
-
-
 @register(NAME)
 class _Run(Study):
     TITLE = "Airway success-rate sweeps: device size, placement, tissue, setting (Ch. 5)"
     Params = Params
-    PARTS = ("maps", "odds", "drake_odds", "drake_trends", "settings", "unscored",
-             "engine")
+    PARTS = ("maps", "odds", "drake_odds", "validation", "drake_trends", "settings",
+             "unscored", "engine")
     validate = staticmethod(validate)
 
     @staticmethod
     def shrink(params: Params) -> Params:
-        """``--quick``: fewer attempts per cell, setting, resume and speed-up check."""
+        """``--quick``: fewer attempts per cell, setting, resume and speed-up check; one
+        held-out Drake attempt per map cell."""
         return dc.replace(params, attempts_per_cell=20, subgroup_attempts_per_cell=10,
                           setting_attempts=100, resume_attempts=400, speedup_attempts=4,
-                          drake_subgroup_attempts=2, drake_trend_attempts=2)
+                          drake_subgroup_attempts=2, drake_trend_attempts=2,
+                          heldout_attempts_per_map=1)
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
@@ -47,14 +46,15 @@ class _Run(Study):
         self.fast_count = 0
         self.drake_count = 0
         self.tallies = {}  # sweep name -> airway.batches.Tally of its table
+        self.map_tables = {}  # success map -> its surrogate table
 
     def differences(self) -> str:
         return _differences(self)
 
     def sweep(self, name: str, base: dict, factors: dict, attempts: int):
         """One surrogate sweep of the study, its time and attempts counted for the rate."""
-        run = analysis.run_named_sweep(name, base, factors, attempts, self.seed, cache_root(),
-                                       self.p.scheduler, self.p.workers)
+        run = analysis.run_named_sweep(name, base, factors, attempts, self.seed,
+                                       analysis.cache_root(), self.p.scheduler, self.p.workers)
         self.fast_time += run.seconds
         self.fast_count += len(run.table)
         self.tallies[name] = table_tally(run.table)
@@ -63,11 +63,8 @@ class _Run(Study):
 
     # ----------------------------------------------------------- maps
     def maps(self):
-        t = {name: self.sweep(name, base, factors, self.p.attempts_per_cell)
-             for name, (base, factors) in analysis.MAP_SWEEPS.items()}
-        self.figures.append(figures.maps_figure(self.out_dir, t["size_vs_itg"],
-                                                t["placement_design1"], t["placement"],
-                                                t["tissue"], t["condition"]))
+        t = self.map_tables = {name: self.sweep(name, base, factors, self.p.attempts_per_cell)
+                               for name, (base, factors) in analysis.MAP_SWEEPS.items()}
         size = t["size_vs_itg"]
         by_size = scored(size).groupby("f_size")["success"].mean()
         unplaced = size[size["failure_mode"] == "not_attempted"].groupby("f_size").size()
@@ -75,7 +72,7 @@ class _Run(Study):
                                                       for k, v in by_size.items()}, "",
                     "design 1 first-pass success per size over ITG 8-16 cm (trucorp_normal)",
                     "each size succeeds only within its window of ITG; over the placed "
-                    "attempts (not placed, a size more than 4 cm off the ITG: "
+                    "attempts (not placed, a branch beyond the primary body: "
                     + (", ".join(f"{k} {v}" for k, v in unplaced.items()) or "none") + ")")
         soiled = t["condition"]
         for label in ("clean", "soiled"):
@@ -105,9 +102,9 @@ class _Run(Study):
     def drake_sweep(self, name: str, base: dict, factors: dict, attempts: int,
                     paired: list | None = None):
         """One sweep of Drake attempts (cached and resumable like the surrogate's)."""
-        run = analysis.run_named_sweep(name, base, factors, attempts, self.seed, cache_root(),
-                                       self.p.scheduler, self.p.workers, fidelity="drake",
-                                       batch_size=4, paired=paired)
+        run = analysis.run_named_sweep(name, base, factors, attempts, self.seed,
+                                       analysis.cache_root(), self.p.scheduler, self.p.workers,
+                                       fidelity="drake", batch_size=4, paired=paired)
         self.drake_count += len(run.table)
         self.tallies[name] = table_tally(run.table)
         self.count(f"attempts_{name}", len(run.table))
@@ -131,44 +128,43 @@ class _Run(Study):
                         f"{fit.method}; {fit.attempts} Drake attempts")
             self.metric(f"design2_or_{factor}_ci", [float(lo), float(hi)], "",
                         f"95 % interval of that odds ratio, {factor} (Drake)", fit.method)
-        self._surrogate_held_out(table)
+        self.subgroup_drake_table = table
         self.sections.append(("Odds ratios (design 2, cadavers, Drake)",
                               f"Fit: {fit.method}, {fit.attempts} Drake attempts.\n\n"
                               + "\n".join(lines)))
 
-    def _surrogate_held_out(self, drake):
-        """The surrogate scored on the Drake attempts of the subgroup map.
+    # ----------------------------------------------------------- validation
+    def validation(self):
+        """The surrogate against held-out Drake attempts, per map; hatches the maps it fails.
 
-        Attempt ids (cell key / replicate) fix the specimen and placement, so
-        the surrogate's subgroup sweep holds the same attempts; none of these
-        Drake attempts went into fast.yaml's rules, so this is out of sample.
+        The five maps' Drake sweeps (``airway.validation.heldout_maps``) are the
+        ones airway-attempt ran with the same seed, read back from the cache; the
+        subgroup map adds this study's Drake attempts of the 2^5 design, whose
+        seed no tuning used either, scored against the surrogate on the same ids
+        (the same attempts).
         """
-        fast = getattr(self, "subgroup_table", None)
-        if fast is None:
-            fast = self.sweep("subgroups", *analysis.SUBGROUP_SWEEP,
-                              self.p.subgroup_attempts_per_cell)
-        pairs = scored(drake).merge(scored(fast), on="id", suffixes=("_drake", "_fast"))
-        n = len(pairs)
-        same = int((pairs["success_drake"] == pairs["success_fast"]).sum())
-        mode = int((pairs["failure_mode_drake"] == pairs["failure_mode_fast"]).sum())
-        lo, _ = stats.wilson(same, n) if n else (float("nan"), float("nan"))
-        mode_lo, _ = stats.wilson(mode, n) if n else (float("nan"), float("nan"))
-        self.metric("surrogate_heldout_attempts", n, "",
-                    "Drake attempts the surrogate is scored on (the subgroup map)",
-                    "the same ids in the surrogate's sweep; none used to set fast.yaml")
-        self.metric("surrogate_heldout_agreement", same / n if n else float("nan"), "",
-                    "surrogate agrees with Drake on success (held out, subgroup map)",
-                    f"Wilson 95 % lower bound {lo:.3f}; on the failure mode "
-                    f"{mode}/{n} (lower bound {mode_lo:.3f})")
-        self.metric("surrogate_heldout_agreement_lower95_min", float(lo), "",
-                    "lowest per-map Wilson lower bound of that agreement",
-                    "one map (subgroups) scored so far; a map is validated at >= 0.85")
-        maps = [*analysis.MAP_SWEEPS, "subgroups"]
-        outside = len(maps) - (1 if n and lo >= 0.85 else 0)
-        self.metric("maps_surrogate_outside_validation", outside, "",
+        scores = validation.heldout_maps(self.p.heldout_attempts_per_map, self.seed,
+                                         analysis.cache_root(), self.p.scheduler, self.p.workers)
+        for name, s in scores.items():
+            tally = self.tallies[f"heldout_{name}"] = validation.drake_tally(s)
+            self.drake_count += tally.total
+            self.count(f"attempts_heldout_{name}", tally.total)
+        drake = self.subgroup_drake_table
+        scores["subgroups"] = validation.score(drake, validation.surrogate_on(
+            drake, "subgroups_drake", *analysis.SUBGROUP_SWEEP, self.p.drake_subgroup_attempts,
+            self.seed))
+        total = heldout.report(self, scores, heldout.heldout_note(self.seed)
+                               + "; subgroups: the Drake attempts of the 2^5 design above "
+                               "(the study seed)")
+        self.metric("maps_surrogate_outside_validation", len(total.not_validated), "",
                     "surrogate maps without a validated held-out agreement",
-                    f"of {len(maps)} ({', '.join(maps)}); only subgroups has held-out Drake "
-                    "attempts so far")
+                    f"of {len(scores)} ({', '.join(scores)}): "
+                    + (", ".join(total.not_validated) or "none")
+                    + "; the maps figure hatches them")
+        t = self.map_tables
+        self.figures.append(figures.maps_figure(
+            self.out_dir, t["size_vs_itg"], t["placement_design1"], t["placement"],
+            t["tissue"], t["condition"], validation.unvalidated_maps(scores)))
 
     def drake_trends(self):
         for name, (base, factors) in analysis.DESIGN1_TREND_SWEEPS.items():

@@ -15,3 +15,7 @@ speedup_attempts: 16
 # collapse and neck mobility, every level on the same specimens and placements.
 drake_subgroup_attempts: 13
 drake_trend_attempts: 15
+# The surrogate scored out of sample: Drake attempts per success map (ceil(60 / cells) per
+# cell: 81 + 60 + 60 + 64 + 60 = 325 over the five maps), seeded apart from every tuning
+# attempt (airway/validation.py); airway-attempt runs the same sweeps, so one run serves both.
+heldout_attempts_per_map: 60

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from airway.anatomy import Anatomy
-from airway.attempt import Provider, condition, provider, run_attempt
+from airway.attempt import OUTCOMES, Provider, condition, provider, run_attempt
 from airway.device import Device, check_reach, load_devices, make_device, validate_devices
 from airway.fast import fast_attempt, load_fast_params
 from airway.tissue import Specimen, Tissue, mannequin, sample_cadaver, tissue_at_attempt
@@ -49,12 +49,21 @@ def test_unknown_names_and_bad_devices_raise_naming_the_field(devices):
         sample_cadaver(np.random.default_rng(0), "torso")
 
 
-def test_a_size_that_cannot_reach_the_glottis_is_refused(devices):
-    with pytest.raises(ValueError, match="cannot reach the glottis"):
-        check_reach(make_device("design1", "small", devices), 15.5)
+def test_a_size_far_off_the_itg_is_attempted_and_a_branch_past_the_body_is_refused(devices):
     spec = mannequin("trucorp_normal")
-    with pytest.raises(ValueError, match="cannot reach"):
-        run_attempt(spec, sized(devices, 7.0), STEADY, condition("clean"), 0)
+    far = sized(devices, spec.anatomy.itg_cm + 5.0)
+    check_reach(far, spec.anatomy.itg_cm)  # 5 cm off: placed, the mechanics decides
+    drake = run_attempt(spec, far, STEADY, condition("clean"), 0)
+    fast = surrogate(spec, far, STEADY, condition("clean"), 0)
+    assert drake.failure_mode in OUTCOMES and fast.failure_mode in OUTCOMES
+    # The branch beyond the primary body's material (20 cm + the 1.5 cm exit) is no device.
+    past = sized(devices, 25.0)
+    with pytest.raises(ValueError, match="beyond the primary body's reach"):
+        check_reach(past, spec.anatomy.itg_cm)
+    with pytest.raises(ValueError, match="beyond the primary body's reach"):
+        run_attempt(spec, past, STEADY, condition("clean"), 0)
+    with pytest.raises(ValueError, match="beyond the primary body's reach"):
+        surrogate(spec, past, STEADY, condition("clean"), 0)
 
 
 def test_lubricant_wears_off_and_is_renewed():

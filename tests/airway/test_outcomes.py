@@ -119,10 +119,12 @@ def test_a_failure_in_the_branch_stage_keeps_the_primary_stage(devices, monkeypa
 
 def test_a_size_that_cannot_be_placed_is_not_attempted(devices):
     spec = mannequin("trucorp_normal")
-    d1 = dc.replace(devices.design1, sizes={"probe": spec.anatomy.itg_cm + 5.0})
+    # A branch past the end of the primary body (20 cm + the 1.5 cm exit) cannot be placed.
+    d1 = dc.replace(devices.design1, sizes={"probe": 25.0})
     device = Device("design1", "probe", dc.replace(devices, design1=d1))
     out = not_attempted(device, spec)
-    assert out.failure_mode == "not_attempted" and "cannot reach the glottis" in out.placement_error
+    assert out.failure_mode == "not_attempted"
+    assert "beyond the primary body's reach" in out.placement_error
     assert not_attempted(make_device("design1", "medium", devices), spec) is None
     job = batches.AttemptJob(spec, device, STEADY, condition("clean"), 0, "fast",
                              dict(group="mannequin", design="design1"))
@@ -190,14 +192,15 @@ def test_setting_rates_and_odds_divide_by_the_scored_attempts():
 def test_a_sweep_row_says_not_placed_and_leaves_the_rate():
     sweep = parse_sweep(dict(name="reach", fidelity="fast", attempts_per_cell=4, batch_size=8,
                              seed=0, base={"design": "design1", "specimen": "trucorp_normal",
-                                           "size": "medium"},
-                             factors={"itg_cm": [12.0, 16.5]}))
+                                           "size": "large"},
+                             factors={"branch_lead_cm": [1.8, -7.0]}))
     ids = [f"{cell_key(c)}/{r:05d}" for c in cells(sweep) for r in range(4)]
     rows = run_batch(dc.asdict(sweep), ids)
-    far = [r for r in rows if r["f_itg_cm"] == 16.5]
+    # large (15.1 cm) with the branch 7 cm below its ITG: 22.1 cm, past the 21.5 cm of body
+    far = [r for r in rows if r["f_branch_lead_cm"] == -7.0]
     assert all(r["failure_mode"] == "not_attempted" for r in far)
     assert all(r["status"].startswith("not placed: ") for r in far)
-    near = [r for r in rows if r["f_itg_cm"] == 12.0]
+    near = [r for r in rows if r["f_branch_lead_cm"] == 1.8]
     assert all(r["failure_mode"] in OUTCOMES and r["status"] == "ok" for r in near)
     t = table_tally(pd.DataFrame(rows))
     assert t.not_attempted == 4 and t.attempts == 4 and t.not_attempted_fraction == 0.5
