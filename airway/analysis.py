@@ -4,14 +4,17 @@
 for both designs, tissue stiffness, airway condition), ``SUBGROUP_SWEEP`` the
 2^5 design behind the odds ratios, ``setting_sweep`` the sweep that stands for
 one clinical setting of eq. 5.1. ``run_named_sweep`` runs one of them through
-``airway.sweep`` into a folder keyed by its definition (so a finished sweep
-is read back, not rerun); ``subgroup_odds`` and ``setting_rate`` read the
-tables. Every rate and odds ratio counts only the attempts with a clinical
+``airway.sweep`` into a folder keyed by its definition under ``cache_root``,
+which every study shares (so a finished sweep is read back, not rerun);
+``shared_cluster`` gives a row of sweeps one cluster. ``subgroup_odds`` and
+``setting_rate`` read the tables. Every rate and odds ratio counts only the attempts with a clinical
 outcome (``airway.sweep.scored``); solver failures and devices that cannot
 be placed are counted apart.
 """
 
+import contextlib
 import dataclasses as dc
+import logging
 import os
 import time
 from pathlib import Path
@@ -19,7 +22,16 @@ from pathlib import Path
 import numpy as np
 
 from airway import stats
-from airway.sweep import parse_sweep, run_sweep, scored, table_tally
+from airway.sweep import (
+    Sweep,
+    attempt_ids,
+    done_ids,
+    parse_sweep,
+    quiet_dask_logs,
+    run_sweep,
+    scored,
+    table_tally,
+)
 
 _SCALES = [0.5, 1.0, 2.0, 3.0, 4.0]
 _PROVIDERS = ["expert", "novice"]
@@ -81,6 +93,53 @@ class SweepRun:
     seconds: float
 
 
+def named_sweep(name: str, base: dict, factors: dict, attempts_per_cell: int, seed: int,
+                fidelity: str = "fast", batch_size: int = 200,
+                paired: list | None = None) -> Sweep:
+    """The checked ``airway.sweep.Sweep`` of a named sweep (arguments as ``run_named_sweep``)."""
+    return parse_sweep(dict(name=name, fidelity=fidelity, attempts_per_cell=attempts_per_cell,
+                            batch_size=batch_size, seed=seed, base=base, factors=factors,
+                            paired=list(paired or [])), name)
+
+
+def sweep_folder(cache: Path, spec: Sweep) -> Path:
+    """The result folder of ``spec`` under ``cache``: ``<name>-<definition hash>``."""
+    return Path(cache) / f"{spec.name}-{spec.definition_hash()}"
+
+
+def pending_attempts(cache: Path, spec: Sweep) -> int:
+    """Attempts of ``spec`` not yet in its folder under ``cache``."""
+    return len(set(attempt_ids(spec)) - done_ids(sweep_folder(cache, spec)))
+
+
+@contextlib.contextmanager
+def shared_cluster(scheduler: str | None, workers: int | None, needed: bool):
+    """The scheduler address that several sweeps in a row share.
+
+    Each ``run_sweep`` without a scheduler starts (and stops) its own
+    LocalCluster, whose workers then import Drake anew; a row of small
+    sweeps pays that start for each. This starts one LocalCluster, configured
+    as ``run_sweep``'s (single-threaded worker processes, one BLAS thread),
+    for all of them.
+
+    Args:
+        scheduler: an existing scheduler's address, yielded as it is.
+        workers: LocalCluster workers (None: one per core).
+        needed: whether any sweep has attempts to run; if not, no cluster starts
+            and None is yielded (every sweep reads its folder back).
+    """
+    if scheduler or not needed:
+        yield scheduler
+        return
+    from dask.distributed import LocalCluster
+
+    with quiet_dask_logs(), LocalCluster(
+            n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+            dashboard_address=None, silence_logs=logging.WARNING,
+            env={"OMP_NUM_THREADS": "1"}) as cluster:
+        yield cluster.scheduler_address
+
+
 def run_named_sweep(name: str, base: dict, factors: dict, attempts_per_cell: int, seed: int,
                     cache: Path, scheduler: str | None = None, workers: int | None = None,
                     fidelity: str = "fast", batch_size: int = 200,
@@ -100,11 +159,9 @@ def run_named_sweep(name: str, base: dict, factors: dict, attempts_per_cell: int
         batch_size: attempts per Dask task.
         paired: factors whose levels share each replicate's draws (``airway.sweep``).
     """
-    spec = parse_sweep(dict(name=name, fidelity=fidelity, attempts_per_cell=attempts_per_cell,
-                            batch_size=batch_size, seed=seed, base=base, factors=factors,
-                            paired=list(paired or [])), name)
+    spec = named_sweep(name, base, factors, attempts_per_cell, seed, fidelity, batch_size, paired)
     t0 = time.perf_counter()
-    table = run_sweep(spec, Path(cache) / f"{name}-{spec.definition_hash()}", scheduler, workers)
+    table = run_sweep(spec, sweep_folder(cache, spec), scheduler, workers)
     return SweepRun(table, time.perf_counter() - t0)
 
 

@@ -24,7 +24,13 @@ import math
 import numpy as np
 
 from airway import stats
-from airway.analysis import MAP_SWEEPS, run_named_sweep
+from airway.analysis import (
+    MAP_SWEEPS,
+    named_sweep,
+    pending_attempts,
+    run_named_sweep,
+    shared_cluster,
+)
 from airway.sweep import parse_sweep, run_batch, scored, table_tally
 
 # Spawn key of the held-out seed (issue 19, item 5); no other seed of the project uses it.
@@ -158,14 +164,20 @@ def heldout_maps(attempts_per_map: int, study_seed: int, cache, scheduler: str |
             or attempts_per_map < 1:
         raise ValueError(f"attempts_per_map must be an integer >= 1, got {attempts_per_map!r}")
     seed = heldout_seed(study_seed)
+    specs = {name: named_sweep(f"heldout_{name}", base, factors,
+                               math.ceil(attempts_per_map / cells_of(factors)), seed, "drake",
+                               _DRAKE_BATCH) for name, (base, factors) in MAP_SWEEPS.items()}
+    needed = any(pending_attempts(cache, spec) for spec in specs.values())
     scores = {}
-    for name, (base, factors) in MAP_SWEEPS.items():
-        per_cell = math.ceil(attempts_per_map / cells_of(factors))
-        sweep = f"heldout_{name}"
-        drake = run_named_sweep(sweep, base, factors, per_cell, seed, cache, scheduler, workers,
-                                fidelity="drake", batch_size=_DRAKE_BATCH).table
-        fast = surrogate_on(drake, sweep, base, factors, per_cell, seed)
-        scores[name] = score(drake, fast, drake_table=True)
+    # One cluster for the five sweeps: each would otherwise start its own, its workers
+    # importing Drake again.
+    with shared_cluster(scheduler, workers, needed) as address:
+        for name, spec in specs.items():
+            base, factors = MAP_SWEEPS[name]
+            drake = run_named_sweep(spec.name, base, factors, spec.attempts_per_cell, seed,
+                                    cache, address, workers, "drake", _DRAKE_BATCH).table
+            fast = surrogate_on(drake, spec.name, base, factors, spec.attempts_per_cell, seed)
+            scores[name] = score(drake, fast, drake_table=True)
     return scores
 
 

@@ -2,8 +2,12 @@
 
 import json
 
+import numpy as np
+import pandas as pd
 import pytest
 
+from airway.analysis import MAP_SWEEPS
+from studies.airway_sweep import figures as sweep_figures
 from studies.airway_sweep import text as sweep_text
 from studies.airway_sweep.params import Params as SweepParams
 from studies.airway_sweep.params import validate as validate_sweep
@@ -38,8 +42,13 @@ def test_quick_sweep_study(tmp_path, monkeypatch):
     assert 0.0 < m["device_weighted_fps"]["value"] <= 1.0
     # The Drake sweeps: 2 attempts in each of the 32 subgroup cells, and design 1's trends.
     assert m["drake_sweep_attempts"]["value"] == 64
-    assert 0 < m["surrogate_heldout_attempts"]["value"] <= 64
+    # Held out: one Drake attempt per cell of the five maps (75) and the subgroup design's 64.
+    assert 64 < m["surrogate_heldout_attempts"]["value"] <= 64 + 75
     assert 0.0 <= m["surrogate_heldout_agreement"]["value"] <= 1.0
+    lows = [m[f"surrogate_heldout_agreement_{name}_lower95"]["value"]
+            for name in (*MAP_SWEEPS, "subgroups")]
+    assert m["surrogate_heldout_agreement_lower95_min"]["value"] == pytest.approx(min(lows))
+    assert m["maps_surrogate_outside_validation"]["value"] == sum(lo < 0.85 for lo in lows)
     for factor in ("male", "tall", "high_bmi", "old", "soiled"):
         lo, hi = m[f"design2_or_{factor}_ci"]["value"]
         assert lo <= m[f"design2_or_{factor}"]["value"] <= hi
@@ -70,8 +79,10 @@ SWEEP = {"device_weighted_fps": 0.874, "weighted_average_fps_target": 0.93,
          **{f"design2_or_{f}_ci": [0.5, 3.0] for f in ("male", "tall", "high_bmi", "old",
                                                         "soiled")},
          "solver_failed_fraction": 0.0, "not_attempted_fraction": 0.01,
-         "surrogate_heldout_attempts": 416, "surrogate_heldout_agreement": 0.55,
-         "surrogate_heldout_agreement_lower95_min": 0.5}
+         "surrogate_heldout_attempts": 741, "surrogate_heldout_agreement": 0.55,
+         "surrogate_heldout_agreement_lower95_min": 0.5,
+         **{f"surrogate_heldout_agreement_{m}_lower95": 0.5 for m in (*MAP_SWEEPS, "subgroups")},
+         "surrogate_heldout_agreement_placement_lower95": 0.9}
 TRIAL = {"trial_device_fps": 0.906, "trial_traditional_fps": 0.781, "trial_power_32v32": 0.1,
          "trial_attempts_for_80pct_power": None, "provider_gap_traditional_pp": 17.5,
          "provider_gap_device_pp": 3.1}
@@ -86,8 +97,14 @@ TRIAL = {"trial_device_fps": 0.906, "trial_traditional_fps": 0.781, "trial_power
      "2 workers were slower"),
     (sweep_text, "design2_or_tall_ci", [2.5, 6.0], "Drake ratio's 95 % interval for male, tall,",
      "outside for tall (surrogate 2.05, Drake 1.00)"),
-    (sweep_text, "surrogate_heldout_agreement_lower95_min", 0.9, "odds ratios are not validated",
-     "That validates it on the subgroup map"),
+    (sweep_text, "surrogate_heldout_agreement_placement_lower95", 0.5,
+     "It is validated on placement, not on size_vs_itg, placement_design1,",
+     "No map is validated, so every map above is hatched"),
+    (sweep_text, "surrogate_heldout_agreement_subgroups_lower95", 0.9,
+     "odds ratios are not validated either: take the Drake odds ratios above",
+     "It is validated on placement, subgroups, not on size_vs_itg,"),
+    (sweep_text, "surrogate_heldout_agreement", 0.97, "on success in 55 % of them",
+     "on success in 97 % of them"),
     (sweep_text, "design1_fps_vs_collapse", [0.6, 0.5, 0.3, 0.1], "It fails at every level",
      "does not rise as the lumen collapses"),
     (sweep_text, "design1_fps_vs_collapse", [0.1, 0.2, 0.3, 0.4], "It fails at every level",
@@ -132,3 +149,45 @@ def test_trial_differences_render_without_metrics():
                      "the gap does not narrow in this emulation."):
         assert sentence in text, sentence
     assert len(text.splitlines()) == 5
+
+
+def test_sweep_differences_say_when_every_map_is_validated():
+    every = dict(SWEEP, **{f"surrogate_heldout_agreement_{m}_lower95": 0.9
+                           for m in (*MAP_SWEEPS, "subgroups")})
+    text = sweep_text.differences(every, SweepParams())
+    assert "That validates it on every map (size_vs_itg, placement," in text
+    assert "not validated" not in text
+    assert "not validated" in sweep_text.differences(SWEEP, SweepParams())
+
+
+def map_table(x, y, xs, ys, **fixed):
+    """A surrogate map table: one successful attempt per cell of ``xs`` by ``ys``."""
+    rows = [dict({x: a, y: b, "success": True, "failure_mode": "success"}, **fixed)
+            for a in xs for b in ys]
+    return pd.DataFrame(rows)
+
+
+@pytest.mark.parametrize("unvalidated, hatched", [
+    (set(), []),
+    ({"tissue"}, [3]),
+    ({"condition", "size_vs_itg"}, [0, 4, 5]),  # the condition map is two panels
+    (set(MAP_SWEEPS), [0, 1, 2, 3, 4, 5]),
+])
+def test_the_maps_figure_hatches_exactly_the_maps_not_validated(unvalidated, hatched):
+    import matplotlib.pyplot as plt
+
+    place = map_table("f_placement_scale", "f_provider", [1.0, 2.0], ["expert", "novice"])
+    tables = dict(size_vs_itg=map_table("f_itg_cm", "f_size", [10.0, 12.0], ["small"]),
+                  placement_design1=place, placement=place,
+                  tissue=map_table("f_epiglottis_modulus_scale", "f_tongue_stiffness_scale",
+                                   [1.0, 10.0], [0.5, 1.0]),
+                  condition=pd.concat([map_table("f_friction_scale", "f_condition", [0.5, 1.0],
+                                                 ["clean", "soiled"], f_provider=who)
+                                       for who in ("expert", "novice")]))
+    fig, axs = plt.subplots(2, 3)
+    sweep_figures.draw_maps(axs, tables, unvalidated)
+    marked = [i for i, ax in enumerate(np.ravel(axs))
+              if any(t.get_text() == sweep_figures.NOT_VALIDATED for t in ax.texts)]
+    striped = [i for i, ax in enumerate(np.ravel(axs)) if any(p.get_hatch() for p in ax.patches)]
+    plt.close(fig)
+    assert marked == hatched and striped == hatched
