@@ -446,14 +446,15 @@ def _throw_plan(params: Params, quick: bool) -> dict[str, Metric]:
 
 @bench_entry("airway_attempts")
 def _airway_attempts(params: Params, quick: bool) -> dict[str, Metric]:
-    """Attempts per second per core for both fidelities, and a sweep's 1 -> 2 worker speed-up."""
+    """Attempts per second per core for both fidelities and both designs, and a Drake sweep's
+    1 -> 2 worker speed-up and throughput."""
     import tempfile
 
     from airway.attempt import condition, provider, run_attempt
     from airway.device import make_device
     from airway.fast import fast_attempt, load_fast_params
     from airway.sweep import parse_sweep, run_sweep
-    from airway.tissue import mannequin
+    from airway.tissue import mannequin, sample_cadaver
 
     spec = mannequin("trucorp_normal")
     device = make_device("design1", "medium")
@@ -461,6 +462,13 @@ def _airway_attempts(params: Params, quick: bool) -> dict[str, Metric]:
     drake_n = 2 if quick else 6
     drake_rate = drake_n / best_time(lambda: [run_attempt(spec, device, who, where, k)
                                               for k in range(drake_n)])
+    # Design 2 on drawn full-body cadavers: its tools and sheath are simulated in Drake.
+    rng = np.random.default_rng(0)
+    cadavers = [sample_cadaver(rng, "full_body", name=f"bench_{k}")
+                for k in range(2 if quick else 4)]
+    design2 = make_device("design2")
+    design2_rate = len(cadavers) / best_time(lambda: [
+        run_attempt(c, design2, who, where, k) for k, c in enumerate(cadavers)])
     fast = load_fast_params()
     fast_n = 500 if quick else 5000
     fast_rate = fast_n / best_time(lambda: [fast_attempt(spec, device, who, where, k, fast)
@@ -479,6 +487,10 @@ def _airway_attempts(params: Params, quick: bool) -> dict[str, Metric]:
         "airway_drake_attempts_per_s": Metric(
             drake_rate, "1/s", "Drake intubation attempts per second, one core",
             f"{drake_n} design-1 attempts in trucorp_normal (two stages each)"),
+        "airway_drake_design2_attempts_per_s": Metric(
+            design2_rate, "1/s", "Drake design-2 attempts per second, one core",
+            f"{len(cadavers)} drawn full-body cadavers (seed 0): introducer and assembly "
+            "pushed in Drake, then the sheath"),
         "surrogate_attempts_per_s": Metric(
             fast_rate, "1/s", "surrogate attempts per second, one core",
             f"{fast_n} attempts, the surrogate's parameters loaded once and passed; no peer "
@@ -489,6 +501,11 @@ def _airway_attempts(params: Params, quick: bool) -> dict[str, Metric]:
             timings[1] / timings[2], "", "Dask sweep of Drake attempts: 1 worker / 2 workers",
             f"{attempts} attempts in batches of 1, cluster start included; "
             f"{os.cpu_count()} cores"),
+        "airway_sweep_drake_attempts_per_s": Metric(
+            attempts / timings[2], "1/s",
+            "Drake attempts per second through a Dask sweep, 2 workers",
+            f"the same sweep: {attempts} design-1 attempts in {timings[2]:.1f} s, cluster start "
+            "and Parquet writes included"),
     }
 
 

@@ -90,3 +90,38 @@ def test_heldout_maps_runs_each_map_in_drake_and_reads_it_back(tmp_path, monkeyp
     pd.testing.assert_frame_equal(back.drake_table, s.drake_table)
     assert (back.attempts, back.success_agree, back.mode_agree) == (
         s.attempts, s.success_agree, s.mode_agree)
+
+
+def test_the_report_part_sets_every_heldout_metric_and_the_insample_one(tmp_path, monkeypatch):
+    from types import SimpleNamespace
+
+    from airway import batches
+    from airway.attempt import condition, provider
+    from airway.device import load_devices
+    from airway.tissue import load_mannequins
+    from studies.airway_attempt import heldout
+    from studies.framework import Study
+
+    scores = {"a": validation.MapScore(40, 40, 36), "b": validation.MapScore(20, 12, 10)}
+    asked = []
+    monkeypatch.setattr(validation, "heldout_maps",
+                        lambda n, seed, cache: asked.append((n, seed)) or scores)
+    study = Study(SimpleNamespace(heldout_attempts_per_map=7), False, 3, tmp_path)
+    jobs = batches.mannequin_jobs(load_mannequins(), load_devices(), provider("expert"),
+                                  condition("clean"), 1, 0, names=["trucorp_normal"])
+    # the surrogate's own rows stand for the Drake ones: it agrees with itself
+    study.jobs = batches.with_fidelity(jobs, "fast")
+    study.rows = [batches.run_job(j) for j in study.jobs]
+    heldout.heldout_part(study)
+    m = {k: v.value for k, v in study.metrics.items()}
+    assert asked == [(7, 3)]
+    assert m["surrogate_heldout_attempts"] == 60
+    assert m["surrogate_heldout_agreement"] == pytest.approx(52 / 60)
+    assert m["surrogate_heldout_agreement_lower95_min"] == pytest.approx(stats.wilson(12, 20)[0])
+    assert m["surrogate_heldout_agreement_a"] == 1.0
+    assert m["surrogate_heldout_mode_agreement_b"] == pytest.approx(0.5)
+    assert m["surrogate_heldout_agreement_b_lower95"] < validation.VALIDATED_AT
+    assert m["surrogate_insample_agreement"] == 1.0
+    assert "in-sample" in study.metrics["surrogate_insample_agreement"].label
+    title, table = study.sections[0]
+    assert "held-out" in title and "| a | 40 |" in table and table.rstrip().endswith("| no |")

@@ -47,6 +47,8 @@ def test_quick_bench(tmp_path):
     # the surrogate exists to be much cheaper than the Drake attempt
     assert metrics["airway_fast_over_drake"]["value"] > 10
     assert metrics["airway_sweep_speedup_2_workers"]["value"] > 0
+    assert metrics["airway_drake_design2_attempts_per_s"]["value"] > 0
+    assert metrics["airway_sweep_drake_attempts_per_s"]["value"] > 0
     report = (out / "report.md").read_text()
     assert "## Ours against the peers" in report and "MuJoCo arm, same size" in report
 
