@@ -99,7 +99,7 @@ TRIAL = {"trial_device_fps": 0.906, "trial_traditional_fps": 0.781, "trial_power
      "outside for tall (surrogate 2.05, Drake 1.00)"),
     (sweep_text, "surrogate_heldout_agreement_placement_lower95", 0.5,
      "It is validated on placement, not on size_vs_itg, placement_design1,",
-     "No map is validated, so every map above is hatched"),
+     "No map is validated, so the maps figure hatches every panel"),
     (sweep_text, "surrogate_heldout_agreement_subgroups_lower95", 0.9,
      "odds ratios are not validated either: take the Drake odds ratios above",
      "It is validated on placement, subgroups, not on size_vs_itg,"),
