@@ -44,7 +44,6 @@ class _Run(Study):
         self.anchors = stats.load_anchors()
         self.fast_time = 0.0
         self.fast_count = 0
-        self.drake_count = 0
         self.tallies = {}  # sweep name -> airway.batches.Tally of its table
         self.map_tables = {}  # success map -> its surrogate table
 
@@ -105,7 +104,6 @@ class _Run(Study):
         run = analysis.run_named_sweep(name, base, factors, attempts, self.seed,
                                        analysis.cache_root(), self.p.scheduler, self.p.workers,
                                        fidelity="drake", batch_size=4, paired=paired)
-        self.drake_count += len(run.table)
         self.tallies[name] = table_tally(run.table)
         self.count(f"attempts_{name}", len(run.table))
         return run.table
@@ -147,7 +145,6 @@ class _Run(Study):
                                          analysis.cache_root(), self.p.scheduler, self.p.workers)
         for name, s in scores.items():
             tally = self.tallies[f"heldout_{name}"] = validation.drake_tally(s)
-            self.drake_count += tally.total
             self.count(f"attempts_heldout_{name}", tally.total)
         drake = self.subgroup_drake_table
         scores["subgroups"] = validation.score(drake, validation.surrogate_on(

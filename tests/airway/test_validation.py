@@ -77,7 +77,11 @@ def test_the_surrogate_runs_the_very_attempts_of_the_ids():
 def test_heldout_maps_runs_each_map_in_drake_and_reads_it_back(tmp_path, monkeypatch):
     tiny = {"tiny": ({"design": "design2"}, {"provider": ["expert", "novice"]})}
     monkeypatch.setattr(validation, "MAP_SWEEPS", tiny)
+    spec = analysis.named_sweep("heldout_tiny", *tiny["tiny"], 2, validation.heldout_seed(0),
+                                "drake")
+    assert analysis.pending_attempts(tmp_path, spec) == 4
     scores = validation.heldout_maps(3, 0, tmp_path, workers=1)  # ceil(3 / 2) = 2 per cell
+    assert analysis.pending_attempts(tmp_path, spec) == 0  # so a second call starts no cluster
     s = scores["tiny"]
     assert len(s.drake_table) == 4 and s.attempts + s.left_out == 4
     assert set(s.drake_table["f_provider"]) == {"expert", "novice"}
