@@ -83,5 +83,5 @@ def heldout_part(study) -> None:
         c = batches.confusion(study.rows, fast)
         study.metric("surrogate_insample_agreement", c.binary_agreement, "",
                      "surrogate agrees with Drake on success, in-sample (its tuning set)",
-                     f"{int(c.matrix.sum())} mannequin and cadaver attempts of this run, the "
-                     "kind of attempts fast.yaml's constants were read from; not a validation")
+                     f"{int(c.matrix.sum())} mannequin and cadaver Drake attempts of this run, "
+                     "fast.yaml's tuning set: in-sample, not a validation")
