@@ -378,9 +378,9 @@ def _solver_failed(err: VineSimulationError, sim: VineSimulation, extra: float,
 def not_attempted(device: Device, specimen: Specimen) -> Outcome | None:
     """The ``not_attempted`` outcome when ``device`` cannot be placed in ``specimen``, else None.
 
-    A design-1 size whose branch cannot reach the glottis region
-    (``check_reach``) is a configuration that cannot be placed, not an
-    attempt that failed.
+    A design-1 size whose branch would lie beyond the primary body's material
+    (``check_reach``) is a configuration that cannot be built, not an attempt
+    that failed; a size far off the ITG is attempted (and fails in the mechanics).
     """
     try:
         check_reach(device, specimen.anatomy.itg_cm)

@@ -27,6 +27,9 @@ class Params:
             its dated rows, 3 busts, 6 heads).
         design2_specimens: cadavers drawn in ``specimens``' mix for design 2's
             rate (a 31-specimen draw varies too much to compare).
+        heldout_attempts_per_map: Drake attempts per success map the surrogate
+            is scored on out of sample (shared with airway-sweep, which must
+            use the same value to read them back from the sweep cache).
         window_half_cm: the depth tolerance the sizes are built for (1.5 cm).
         coverage_target: share of adults the sizes must cover (3 sigma).
         itg_draws: population draws for the sizing.
@@ -44,6 +47,7 @@ class Params:
         default_factory=lambda: {"full_body": 22, "bust": 3, "head": 6},
         check=each(integer_at_least(0)))
     design2_specimens: int = field(300, check=integer_at_least(1))
+    heldout_attempts_per_map: int = field(60, check=integer_at_least(1))
     window_half_cm: float = field(1.5, check=positive)
     coverage_target: float = field(0.997, check=in_range(0.5, 1.0))
     itg_draws: int = field(200000, check=integer_at_least(1))
