@@ -27,6 +27,8 @@ Modules, from the patient to the sweep:
 * ``sweep_check``: a sweep killed and resumed, one worker against two.
 * ``analysis``: the sweeps of the success maps, subgroups and settings, the
   subgroup odds ratios and the per-setting rates.
+* ``effects``: each sampled anatomy field moved alone from its population's
+  5th to 95th percentile, and what that changes in Drake attempts.
 * ``stats``: binomial intervals, odds ratios, paired tests and power; the
   literature anchors.
 * ``trial``: the head-to-head cadaver trial of Sec. 5.2.6, emulated, replicated
@@ -35,5 +37,5 @@ Modules, from the patient to the sweep:
 Parameters are YAML files in ``airway/params`` loaded into dataclasses.
 """
 
-__all__ = ["analysis", "anatomy", "attempt", "batches", "device", "fast", "geometry", "plant",
-           "sizing", "stats", "sweep", "sweep_check", "tissue", "trial"]
+__all__ = ["analysis", "anatomy", "attempt", "batches", "device", "effects", "fast", "geometry",
+           "plant", "sizing", "stats", "sweep", "sweep_check", "tissue", "trial"]

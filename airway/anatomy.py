@@ -19,6 +19,13 @@ SEXES = ("male", "female")
 MIN_PHARYNX_DROP_CM = 2.5  # itg_cm must exceed oral_depth_cm by this much: the glottis lies
 # at least 3.5 cm below the oral axis, so the epiglottis hinge stays below the oral channel
 TALL_CM, HIGH_BMI, OLD_Y = 170.2, 30.0, 50.0  # Table 5.3 classes: 5'7", BMI 30, 50 y
+# Skeletal muscle, about 1.06 g/cm^3 (Mendez J, Keys A, Metabolism 1960;9:184, as recalled,
+# not re-read); the tongue is mostly intrinsic muscle [U: its fat, which lowers it a
+# little, is ignored].
+TONGUE_DENSITY_KG_PER_M3 = 1060.0
+# The reference tongue the airway proxy's layout (airway.plant) and cadaver.yaml's tongue
+# preload were set for: the male CT mean, 83.1 cm^3 (population.yaml, tongue_volume_cm3).
+TONGUE_REF_VOLUME_CM3 = 83.1
 
 
 @dc.dataclass
@@ -71,6 +78,19 @@ ANATOMY_RANGES: dict[str, tuple[float, float]] = {
     "tongue_volume_cm3": (30.0, 160.0),
 }
 DRAWN = tuple(f.name for f in dc.fields(Anatomy))[5:]  # drawn after the demographics
+
+
+def tongue_mass(anatomy: Anatomy) -> float:
+    """The tongue's mass (kg): its volume at the density of skeletal muscle."""
+    return TONGUE_DENSITY_KG_PER_M3 * anatomy.tongue_volume_cm3 * 1e-6
+
+
+def tongue_scale(anatomy: Anatomy) -> float:
+    """The tongue's linear size relative to the reference tongue, (V / V_ref)^(1/3).
+
+    A tongue of another volume has the reference's shape [U: geometric similarity].
+    """
+    return float((anatomy.tongue_volume_cm3 / TONGUE_REF_VOLUME_CM3) ** (1.0 / 3.0))
 
 
 def validate_anatomy(anatomy: Anatomy) -> None:

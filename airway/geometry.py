@@ -8,8 +8,10 @@ cannot move). Below the turn, points are written in pharynx coordinates
 (a, b): ``a`` is the depth along the PPW from the corner, ``b`` the distance
 anterior of the PPW, so that a point is ``corner + a u + b n``.
 
-Along the anterior side, going down: the tongue base, the vallecula and the
-epiglottis hinge at depth ``a_hinge``, the laryngeal inlet (centred on the
+Along the anterior side, going down: the tongue base down to its lower end
+``a_vallecula``, the vallecula (the pocket, ``vallecula_depth_cm`` deep, between
+that end and the glossoepiglottic fold at the hinge) and the epiglottis hinge at
+depth ``a_hinge``, the laryngeal inlet (centred on the
 depth ``a_glottis`` that the incisor-to-glottis distance sets) down to the
 arytenoid top ``a_arytenoid``, then the party wall (cricoid plate and
 posterior tracheal wall) that separates the esophagus (posterior, b below
@@ -21,7 +23,7 @@ import dataclasses as dc
 
 import numpy as np
 
-from airway.anatomy import Anatomy
+from airway.anatomy import Anatomy, tongue_scale
 from airway.tissue import Tissue
 from plants.common.units import CM
 
@@ -39,10 +41,16 @@ class Layout:
         oral_channel_cm: height of the oral channel a mouthpiece holds open.
         party_wall_cm: thickness of the cricoid plate and posterior tracheal
             wall between esophagus and trachea.
-        cords_below_arytenoid_cm: depth of the cords below the arytenoid top.
+        cords_below_arytenoid: depth of the cords below the arytenoid top per
+            unit of arytenoid height: the vocal folds attach to the vocal
+            processes at the arytenoids' base, so taller arytenoids put them
+            deeper (0.6 cm at the 0.8 cm median height).
         epiglottis_fold_deg: tilt beyond which the epiglottis covers the
             inlet (folded down).
         lower_length_cm: length of esophagus and trachea modelled.
+        vallecula_share_max: the largest share of the span from the oral
+            channel down to the epiglottis hinge that the vallecula takes; the
+            rest is the tongue base's face (binds in short pharynges only).
     """
 
     turn_free_deg: float = 85.0
@@ -50,14 +58,22 @@ class Layout:
     reference_offset_cm: float = 1.0
     oral_channel_cm: float = 2.2
     party_wall_cm: float = 1.2
-    cords_below_arytenoid_cm: float = 0.6
+    cords_below_arytenoid: float = 0.75
     epiglottis_fold_deg: float = 95.0
     lower_length_cm: float = 10.0
+    vallecula_share_max: float = 0.5
 
 
 @dc.dataclass(frozen=True)
 class AirwayGeometry:
-    """Landmarks (m, rad) of one airway at rest."""
+    """Landmarks (m, rad) of one airway at rest.
+
+    Pharynx depths ``a_*`` are below the oral axis, ``b_*`` anterior of the PPW.
+    ``tongue_scale`` is the tongue's linear size relative to a reference tongue,
+    ``airway.anatomy.tongue_scale``; ``a_vallecula`` is the tongue base's
+    lower end, the rim of the vallecula, ``vallecula_depth_cm`` above the hinge
+    (at most ``Layout.vallecula_share_max`` of the span from the oral channel).
+    """
 
     turn: float
     corner: np.ndarray
@@ -67,6 +83,8 @@ class AirwayGeometry:
     oral_half_height: float
     gap_open: float
     tongue_rest: float
+    tongue_scale: float
+    a_vallecula: float
     a_hinge: float
     a_glottis: float
     a_arytenoid: float
@@ -132,18 +150,23 @@ def airway_geometry(anatomy: Anatomy, tissue: Tissue, neck_mobility: float | Non
     inlet = anatomy.inlet_length_cm * CM
     gap = anatomy.pharynx_gap_cm * CM
     a_hinge = a_glottis - inlet / 2
-    if a_hinge < layout.oral_channel_cm * CM / 2:
+    half = layout.oral_channel_cm * CM / 2
+    if a_hinge < half:
         raise ValueError(
             f"itg_cm = {anatomy.itg_cm:g} leaves the glottis only {a_glottis / CM:.2f} cm below "
             f"the oral axis for oral_depth_cm = {anatomy.oral_depth_cm:g}; the epiglottis would "
             "sit in the oral cavity")
+    # A deep vallecula in a short pharynx would leave no tongue base face above it.
+    a_vallecula = a_hinge - min(anatomy.vallecula_depth_cm * CM,
+                                layout.vallecula_share_max * (a_hinge - half))
     a_arytenoid = a_glottis + inlet / 2
     return AirwayGeometry(
         turn=turn, corner=np.array([oral, 0.0]), u=u, n=n, oral_depth=oral,
         oral_half_height=layout.oral_channel_cm * CM / 2, gap_open=gap,
-        tongue_rest=tissue.lumen_open_fraction * gap, a_hinge=a_hinge, a_glottis=a_glottis,
+        tongue_rest=tissue.lumen_open_fraction * gap, tongue_scale=tongue_scale(anatomy),
+        a_vallecula=a_vallecula, a_hinge=a_hinge, a_glottis=a_glottis,
         a_arytenoid=a_arytenoid,
-        a_cords=a_arytenoid + layout.cords_below_arytenoid_cm * CM,
+        a_cords=a_arytenoid + layout.cords_below_arytenoid * anatomy.arytenoid_height_cm * CM,
         b_hinge=0.9 * gap, epiglottis_length=anatomy.epiglottis_length_cm * CM,
         epiglottis_thickness=anatomy.epiglottis_thickness_mm * 1e-3,
         epiglottis_rest=np.deg2rad(tissue.epiglottis_rest_deg),

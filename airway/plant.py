@@ -48,7 +48,7 @@ from pydrake.multibody.tree import (
 from pydrake.systems.framework import BasicVector, LeafSystem
 from pydrake.systems.primitives import ConstantVectorSource
 
-from airway.anatomy import Anatomy
+from airway.anatomy import Anatomy, tongue_mass
 from airway.geometry import AirwayGeometry, epiglottis_hinge_stiffness
 from airway.tissue import Tissue
 from plants.common.environment import AddEnvironmentBody
@@ -58,12 +58,13 @@ _DEPTH = 0.2  # m, extent of every box out of the sagittal plane
 _WALL = 1.0 * CM  # thickness of walls
 _CORD_THICKNESS = 0.4 * CM
 _FOLD_THICKNESS = 0.3 * CM
-_RAMP_WIDTH = 1.5 * CM  # how far forward the tongue base's top reaches
+_RAMP_WIDTH = 1.5 * CM  # how far forward the reference tongue base's top reaches
+_TONGUE_THICKNESS = 3.0 * CM  # of the reference tongue base, anterior of its face
 _RAMP_ANGLE = np.deg2rad(20.0)  # of that ramp from the pharyngeal axis
 _TISSUE_COLOR = np.array([0.85, 0.45, 0.45, 0.6])
 _WALL_COLOR = np.array([0.7, 0.6, 0.55, 0.4])
 _DAMPING_RATIO = 1.0
-_MASS = {"tongue": 0.08, "epiglottis": 0.003, "larynx": 0.05, "arytenoid": 0.005, "cords": 0.003}
+_MASS = {"epiglottis": 0.003, "larynx": 0.05, "arytenoid": 0.005, "cords": 0.003}
 
 
 @dc.dataclass
@@ -174,18 +175,23 @@ def AddAirway(plant, geometry: AirwayGeometry, anatomy: Anatomy, tissue: Tissue,
         return body
 
     # Tongue: its face (the base, along the PPW) at b = q; dorsum along the oral floor.
-    tongue = add_prismatic("tongue", plant.world_frame(), X_WP, [0, -1, 0], _MASS["tongue"],
-                           0.0, 2.0 * g.gap_open + 2 * CM, tissue.tongue_stiffness_n_per_m,
-                           g.tongue_rest - tissue.tongue_preload_n
-                           / tissue.tongue_stiffness_n_per_m)
+    # Its mass and size follow its volume (tongue_mass, g.tongue_scale); its preload,
+    # the collapsed tongue's weight on the PPW, is the tissue's (sample_cadaver scales it).
+    k_t = tissue.tongue_stiffness_n_per_m
+    tongue = add_prismatic("tongue", plant.world_frame(), X_WP, [0, -1, 0], tongue_mass(anatomy),
+                           0.0, 2.0 * g.gap_open + 2 * CM, k_t,
+                           g.tongue_rest - tissue.tongue_preload_n / k_t)
     # The tongue base curves up into the oral floor: a ramp from the top of
     # its face up to the floor, _RAMP_ANGLE from the pharyngeal axis, so a
     # body pressing down into the slit between it and the PPW wedges the
     # tongue forward (a blunt, rounded top would take the push on its joint).
-    bottom_of_base = g.a_hinge - 0.3 * CM
-    width = _RAMP_WIDTH
+    # The face ends at the vallecula's rim, g.a_vallecula; a bigger tongue
+    # reaches further forward and is thicker (both scale with its size).
+    bottom_of_base = g.a_vallecula
+    width = _RAMP_WIDTH * g.tongue_scale
     drop = float(np.clip(width / np.tan(_RAMP_ANGLE), 0.2 * CM, bottom_of_base - half - 0.2 * CM))
-    X, box = _box_pose_local(g, half + drop, bottom_of_base, 0.0, 3 * CM)
+    thickness = _TONGUE_THICKNESS * g.tongue_scale
+    X, box = _box_pose_local(g, half + drop, bottom_of_base, 0.0, thickness)
     register(tongue, X, box, "tongue_base", _TISSUE_COLOR)
     angle = np.arctan2(width, drop)  # of the ramp face from the axis, in (a, b)
     # centre: the face's midpoint moved half a wall into the tongue, (+a, +b)

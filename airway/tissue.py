@@ -18,7 +18,7 @@ import os
 import numpy as np
 from pydrake.common.yaml import yaml_load_typed
 
-from airway.anatomy import Anatomy, sample_anatomy, validate_anatomy
+from airway.anatomy import TONGUE_REF_VOLUME_CM3, Anatomy, sample_anatomy, validate_anatomy
 from plants.common.validation import (
     require_friction,
     require_in_range,
@@ -186,11 +186,36 @@ class Spread:
 
 
 @dc.dataclass
+class Beta:
+    """A Beta draw on [0, 1] by its mean and standard deviation (0: fixed at the mean)."""
+
+    mean: float = 0.5
+    sd: float = 0.0
+
+    def check(self, name: str) -> None:
+        """Raises ValueError unless 0 < mean < 1 and 0 <= sd < sqrt(mean (1 - mean))."""
+        require_in_range(f"{name}.mean", self.mean, 0.0, 1.0, open_low=True)
+        limit = np.sqrt(self.mean * (1.0 - self.mean))
+        if not 0.0 <= self.sd < limit:
+            raise ValueError(f"{name}.sd must lie in [0, {limit:.3g}) for mean {self.mean:g}, "
+                             f"got {self.sd!r}")
+
+    def draw(self, rng: np.random.Generator) -> float:
+        if self.sd == 0.0:
+            return float(self.mean)
+        total = self.mean * (1.0 - self.mean) / self.sd**2 - 1.0  # a + b
+        return float(rng.beta(self.mean * total, (1.0 - self.mean) * total))
+
+
+@dc.dataclass
 class SpecimenType:
-    """What a cut does (Sec. 5.2.5): the larynx loses support; the neck frees."""
+    """What a cut does (Sec. 5.2.5): the larynx loses support; the neck frees.
+
+    ``neck_mobility`` is drawn per specimen (rigor locks some necks more than others).
+    """
 
     larynx_support_factor: float = 1.0
-    neck_mobility: float = 0.3
+    neck_mobility: Beta = dc.field(default_factory=lambda: Beta(mean=0.3))
 
 
 @dc.dataclass
@@ -207,6 +232,7 @@ class CadaverSet:
     arytenoid_stiffness_n_per_m: Spread = dc.field(default_factory=Spread)
     cord_gap_cm: Spread = dc.field(default_factory=Spread)
     tongue_preload_per_bmi: float = 0.0
+    lumen_open_per_bmi: float = 0.0
     specimen_types: dict[str, SpecimenType] = dc.field(default_factory=dict)
 
 
@@ -222,6 +248,8 @@ def load_cadaver_set(path: str | None = None) -> CadaverSet:
         spread = getattr(loaded, key)
         require_positive(f"{key}.median", spread.median)
         require_nonnegative(f"{key}.log_sd", spread.log_sd)
+    for name, kind in loaded.specimen_types.items():
+        kind.neck_mobility.check(f"specimen_types.{name}.neck_mobility")
     validate_tissue(loaded.base)
     return loaded
 
@@ -230,7 +258,16 @@ def sample_cadaver(rng: np.random.Generator, specimen_type: str = "full_body",
                    cadavers: CadaverSet | None = None, anatomy: Anatomy | None = None,
                    name: str = "cadaver", priors=None) -> Specimen:
     """A cadaver: anatomy from the population ``priors`` (unless given) and tissue from
-    ``cadavers``; pass both when drawing many."""
+    ``cadavers``; pass both when drawing many.
+
+    The anatomy acts on the tissue drawn for it: the collapsed tongue's preload,
+    its weight on the posterior wall supine, scales with its volume (relative to
+    ``TONGUE_REF_VOLUME_CM3``, for which ``tongue_preload_n`` is set) and rises
+    with BMI (``tongue_preload_per_bmi``, per unit above 25); the rest opening
+    shrinks with BMI (``exp(-lumen_open_per_bmi (BMI - 25))``). With the same
+    ``rng`` state, another anatomy gives the same underlying draws. The neck's
+    mobility is drawn last, from the specimen type's Beta.
+    """
     cadavers = cadavers or load_cadaver_set()
     if specimen_type not in cadavers.specimen_types:
         raise ValueError(f"specimen_type must be one of {sorted(cadavers.specimen_types)}, "
@@ -240,13 +277,16 @@ def sample_cadaver(rng: np.random.Generator, specimen_type: str = "full_body",
     for key in _SPREAD_FIELDS:
         spread = getattr(cadavers, key)
         values[key] = float(spread.median * np.exp(spread.log_sd * rng.standard_normal()))
-    values["lumen_open_fraction"] = min(values["lumen_open_fraction"], 1.0)
+    obese = anatomy.bmi - 25.0
+    values["lumen_open_fraction"] = min(
+        values["lumen_open_fraction"] * np.exp(-cadavers.lumen_open_per_bmi * obese), 1.0)
     values["epiglottis_rest_deg"] = min(values["epiglottis_rest_deg"], 85.0)
-    values["tongue_preload_n"] *= 1.0 + cadavers.tongue_preload_per_bmi * (anatomy.bmi - 25.0)
+    values["tongue_preload_n"] *= (anatomy.tongue_volume_cm3 / TONGUE_REF_VOLUME_CM3
+                                   * max(1.0 + cadavers.tongue_preload_per_bmi * obese, 0.0))
     cut = cadavers.specimen_types[specimen_type]
     values["larynx_stiffness_n_per_m"] *= cut.larynx_support_factor
     values["arytenoid_stiffness_n_per_m"] *= cut.larynx_support_factor
-    values["neck_mobility"] = cut.neck_mobility
+    values["neck_mobility"] = cut.neck_mobility.draw(rng)  # last: the draws above keep theirs
     tissue = dc.replace(cadavers.base, **values)
     specimen = Specimen(name=name, kind="cadaver", specimen_type=specimen_type,
                         anatomy=anatomy, tissue=tissue)

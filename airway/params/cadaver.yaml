@@ -30,8 +30,16 @@ cadaver_set:
   tongue_stiffness_n_per_m: {median: 120.0, log_sd: 0.4}
   # Supine, the ~80 g tongue (66.7-83.1 cm3, CT) rests back on the PPW [C];
   # passive closing pressure near or above 0 (Isono 1997) means the lumen is closed.
+  # The median is for the reference tongue, 83.1 cm3 (88 g at 1.06 g/cm3: 0.86 N of
+  # weight); sample_cadaver scales each draw by the specimen's V / 83.1 cm3, its weight
+  # [U: the preload taken proportional to the tongue's weight].
   tongue_preload_n: {median: 0.8, log_sd: 0.5}
   tongue_preload_per_bmi: 0.03     # [U] obesity narrows the oropharynx (Eur Arch ORL 2009;266:559)
+  # Obesity raises passive pharyngeal collapsibility: Pcrit correlates with an obesity
+  # factor (r = 0.47, 34 men) and the oro-pharyngeal junction's area falls with BMI
+  # (Eur Arch ORL 2009;266:559) [V direction]. The rest opening is multiplied by
+  # exp(-0.03 (BMI - 25)): 0.64 at BMI 40 [U size].
+  lumen_open_per_bmi: 0.03
   # Elastic cartilage: no direct modulus found; swept over more than a decade
   # (airway-data 1.3) and far below the mannequins' silicone [D].
   epiglottis_modulus_mpa: {median: 1.0, log_sd: 0.9}
@@ -40,7 +48,13 @@ cadaver_set:
   larynx_stiffness_n_per_m: {median: 800.0, log_sd: 0.4}
   arytenoid_stiffness_n_per_m: {median: 300.0, log_sd: 0.5}
   cord_gap_cm: {median: 0.8, log_sd: 0.3}
-  specimen_types:                  # Table 5.2's specimen types and what their cuts remove
-    full_body: {larynx_support_factor: 1.0, neck_mobility: 0.3}   # rigor
-    bust: {larynx_support_factor: 0.85, neck_mobility: 0.35}      # cut near the nipple line
-    head: {larynx_support_factor: 0.4, neck_mobility: 0.5}        # cut at C4-C7: the larynx floats
+  # Table 5.2's specimen types and what their cuts remove. Neck mobility (0 locked,
+  # 1 free) is drawn per specimen from a Beta: rigor limits head and neck mobility
+  # (Sec. 5.2.5) [D], to a degree that varies with the time since death and the
+  # thaw; a bust's cut near the nipple line frees it a little, a head's cut at C4-C7
+  # more [D direction]. Means and SDs [U]: fresh-frozen full bodies stiff (mean 0.3,
+  # SD 0.12: 90 % between about 0.12 and 0.52).
+  specimen_types:
+    full_body: {larynx_support_factor: 1.0, neck_mobility: {mean: 0.3, sd: 0.12}}
+    bust: {larynx_support_factor: 0.85, neck_mobility: {mean: 0.35, sd: 0.12}}
+    head: {larynx_support_factor: 0.4, neck_mobility: {mean: 0.5, sd: 0.15}}   # the larynx floats
