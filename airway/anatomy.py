@@ -42,14 +42,15 @@ class Anatomy:
         oral_depth_cm: upper incisors to the posterior pharyngeal wall, horizontal (cm).
         pharynx_gap_cm: vallecula base to the posterior pharyngeal wall (cm).
         vallecula_depth_cm: depth of the vallecula, the pocket between tongue base and
-            epiglottis (cm).
+            epiglottis (cm): the tongue base's face ends this far above the hinge.
         epiglottis_length_cm: epiglottis length, base to tip (cm).
         epiglottis_thickness_mm: epiglottis thickness at its midpoint (mm).
         inlet_length_cm: sagittal length of the laryngeal inlet, epiglottis base to
             arytenoid top (cm).
         arytenoid_height_cm: height of the arytenoid prominences (cm).
         trachea_diameter_cm: inner diameter at the cricoid, the narrowest level (cm).
-        tongue_volume_cm3: tongue volume (cm^3).
+        tongue_volume_cm3: tongue volume (cm^3): sets the tongue body's mass and
+            size (``tongue_mass``, ``tongue_scale``) and a cadaver's tongue preload.
     """
 
     name: str = "subject"

@@ -6,9 +6,16 @@ import numpy as np
 import pytest
 from pydrake.systems.framework import DiagramBuilder
 
-from airway.anatomy import Anatomy, sample_itg
+from airway.anatomy import (
+    TONGUE_DENSITY_KG_PER_M3,
+    TONGUE_REF_VOLUME_CM3,
+    Anatomy,
+    sample_itg,
+    tongue_mass,
+    tongue_scale,
+)
 from airway.geometry import airway_geometry, epiglottis_hinge_stiffness, pharyngeal_turn
-from airway.plant import airway_adder
+from airway.plant import AddAirway, airway_adder
 from airway.sizing import (
     coverage,
     largest_covered_sd,
@@ -17,6 +24,7 @@ from airway.sizing import (
     tile_centers,
 )
 from airway.tissue import load_cadaver_set, load_mannequins, sample_cadaver
+from plants.common.units import CM
 from plants.vine.path import PathSection, PathSpec
 from plants.vine.plant import AddVineRobot, preformed_bends
 from plants.vine.plant_params import Scenario, VinePlantParams, validate_scenario
@@ -102,3 +110,64 @@ def test_wider_spreads_lose_coverage():
 def test_anatomy_defaults_lay_out():
     g = airway_geometry(Anatomy(), load_cadaver_set().base)
     assert g.a_cords > g.a_arytenoid > g.a_glottis > g.a_hinge
+
+
+def _airway_plant(anatomy, tissue):
+    """The airway alone in a finalized plant: (plant, scene graph inspector, Airway)."""
+    from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
+
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(time_step=2e-3), builder)
+    g = airway_geometry(anatomy, tissue)
+    airway = AddAirway(plant, g, anatomy, tissue)
+    plant.Finalize()
+    return plant, scene_graph.model_inspector(), airway, g
+
+
+def _shape(plant, inspector, body, name):
+    for gid in plant.GetCollisionGeometriesForBody(plant.GetBodyByName(body)):
+        if inspector.GetName(gid).endswith(name):
+            return inspector.GetShape(gid), inspector.GetPoseInFrame(gid)
+    raise KeyError(name)
+
+
+def test_tongue_volume_sets_the_tongue_bodys_mass_and_size():
+    tissue = load_cadaver_set().base
+    small = dc.replace(Anatomy(), tongue_volume_cm3=50.0)
+    big = dc.replace(Anatomy(), tongue_volume_cm3=100.0)
+    assert tongue_mass(big) == pytest.approx(TONGUE_DENSITY_KG_PER_M3 * 100e-6)
+    assert tongue_scale(dc.replace(Anatomy(), tongue_volume_cm3=TONGUE_REF_VOLUME_CM3)) == 1.0
+    built = {}
+    for name, anatomy in (("small", small), ("big", big)):
+        plant, inspector, _, _ = _airway_plant(anatomy, tissue)
+        base, _ = _shape(plant, inspector, "tongue", "tongue_base")
+        ramp, _ = _shape(plant, inspector, "tongue", "tongue_ramp")
+        built[name] = (plant.GetBodyByName("tongue").default_mass(), base.depth(), ramp.width())
+    assert built["big"][0] == pytest.approx(2.0 * built["small"][0])
+    # The base's thickness (anterior of its face) scales with the tongue's size.
+    assert built["big"][1] / built["small"][1] == pytest.approx(2.0 ** (1 / 3))
+    assert built["big"][2] > built["small"][2]  # the ramp reaches further forward
+
+
+def test_the_vallecula_sets_where_the_tongue_base_ends():
+    tissue = load_cadaver_set().base
+    for depth in (0.6, 1.3):
+        anatomy = dc.replace(Anatomy(), vallecula_depth_cm=depth)
+        plant, inspector, _, g = _airway_plant(anatomy, tissue)
+        assert g.a_hinge - g.a_vallecula == pytest.approx(depth * CM)
+        box, X = _shape(plant, inspector, "tongue", "tongue_base")
+        # The box's lower end (pharynx frame x = a) is the vallecula's rim.
+        assert X.translation()[0] + box.width() / 2 == pytest.approx(g.a_vallecula)
+    # In a short pharynx a deep vallecula is capped: half the span stays tongue face.
+    short = dc.replace(Anatomy(), itg_cm=10.5, oral_depth_cm=7.9, vallecula_depth_cm=2.0)
+    g = airway_geometry(short, tissue)
+    assert g.a_hinge - g.a_vallecula == pytest.approx(0.5 * (g.a_hinge - g.oral_half_height))
+    assert g.a_vallecula > g.oral_half_height
+
+
+def test_taller_arytenoids_put_the_cords_deeper():
+    tissue = load_cadaver_set().base
+    low, high = (airway_geometry(dc.replace(Anatomy(), arytenoid_height_cm=h), tissue)
+                 for h in (0.5, 1.1))
+    assert high.a_arytenoid == pytest.approx(low.a_arytenoid)
+    assert high.a_cords - low.a_cords == pytest.approx(0.75 * 0.6 * CM)
