@@ -73,7 +73,7 @@ class FieldEffect:
             and 95 unless an end could not be laid out).
         changes: ``"probe/quantity"`` -> relative change (NaN: not measured).
         modes: probe -> (failure mode at the low end, at the high end).
-        error: the validation errors met at the 5th or 95th percentile, "" if none.
+        error: the validation error met at the 5th or 95th percentile, "" if none.
     """
 
     field: str
@@ -133,7 +133,7 @@ def _end(field, values, percentile, median, seed, cadavers):
         value = float(np.percentile(values, percentile))
         anatomy = dc.replace(median, name=f"{field}@p{percentile:g}", **{field: value})
         try:
-            return _specimen(anatomy, seed, cadavers), percentile, "; ".join(errors)
+            return _specimen(anatomy, seed, cadavers), percentile, (errors or [""])[0]
         except ValueError as err:
             errors.append(f"p{percentile:g} ({field} = {value:.4g}): {err}")
         percentile += step
