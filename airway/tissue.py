@@ -220,7 +220,12 @@ class SpecimenType:
 
 @dc.dataclass
 class CadaverSet:
-    """Tissue distributions of fresh-frozen cadavers (each entry with its source)."""
+    """Tissue distributions of fresh-frozen cadavers (each entry with its source).
+
+    ``tongue_preload_per_bmi`` and ``lumen_open_per_bmi`` (per BMI unit above 25)
+    carry the obesity of the specimen's anatomy into its collapse
+    (``sample_cadaver``); ``specimen_types`` the cuts and the necks' mobility.
+    """
 
     base: Tissue = dc.field(default_factory=Tissue)
     tongue_stiffness_n_per_m: Spread = dc.field(default_factory=Spread)
@@ -282,7 +287,7 @@ def sample_cadaver(rng: np.random.Generator, specimen_type: str = "full_body",
         values["lumen_open_fraction"] * np.exp(-cadavers.lumen_open_per_bmi * obese), 1.0)
     values["epiglottis_rest_deg"] = min(values["epiglottis_rest_deg"], 85.0)
     values["tongue_preload_n"] *= (anatomy.tongue_volume_cm3 / TONGUE_REF_VOLUME_CM3
-                                   * max(1.0 + cadavers.tongue_preload_per_bmi * obese, 0.0))
+                                   * (1.0 + cadavers.tongue_preload_per_bmi * obese))
     cut = cadavers.specimen_types[specimen_type]
     values["larynx_stiffness_n_per_m"] *= cut.larynx_support_factor
     values["arytenoid_stiffness_n_per_m"] *= cut.larynx_support_factor

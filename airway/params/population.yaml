@@ -101,6 +101,8 @@ anatomy:
     female_mean: 1.0
     male_sd: 0.2
     female_sd: 0.2
+    # Drives the proxy's seat: the tongue base's face ends this far above the epiglottis
+    # hinge (airway.geometry, a_vallecula), the pocket design 2's assembly drops into.
     source: "[U] assumed 1.0 +- 0.2 cm; no measured vallecula depth in the notes."
   epiglottis_length_cm:
     male_mean: 3.0
@@ -148,7 +150,7 @@ anatomy:
       [U] cricoid-level (narrowest) diameter 1.9 (M) / 1.55 (F) +- 0.2 cm; females 3.5
       mm smaller at equal height, cricoid the narrowest level (Seymour AH, Prakash N,
       J Cardiothorac Vasc Anesth 2002 [V]).
-  tongue_volume_cm3:
+  tongue_volume_cm3:                # drives the tongue body's mass, size and a cadaver's preload
     male_mean: 83.1
     female_mean: 66.7
     male_sd: 12.0
