@@ -19,6 +19,13 @@ SEXES = ("male", "female")
 MIN_PHARYNX_DROP_CM = 2.5  # itg_cm must exceed oral_depth_cm by this much: the glottis lies
 # at least 3.5 cm below the oral axis, so the epiglottis hinge stays below the oral channel
 TALL_CM, HIGH_BMI, OLD_Y = 170.2, 30.0, 50.0  # Table 5.3 classes: 5'7", BMI 30, 50 y
+# Skeletal muscle, about 1.06 g/cm^3 (Mendez J, Keys A, Metabolism 1960;9:184, as recalled,
+# not re-read); the tongue is mostly intrinsic muscle [U: its fat, which lowers it a
+# little, is ignored].
+TONGUE_DENSITY_KG_PER_M3 = 1060.0
+# The reference tongue the airway proxy's layout (airway.plant) and cadaver.yaml's tongue
+# preload were set for: the male CT mean, 83.1 cm^3 (population.yaml, tongue_volume_cm3).
+TONGUE_REF_VOLUME_CM3 = 83.1
 
 
 @dc.dataclass
@@ -35,14 +42,15 @@ class Anatomy:
         oral_depth_cm: upper incisors to the posterior pharyngeal wall, horizontal (cm).
         pharynx_gap_cm: vallecula base to the posterior pharyngeal wall (cm).
         vallecula_depth_cm: depth of the vallecula, the pocket between tongue base and
-            epiglottis (cm).
+            epiglottis (cm): the tongue base's face ends this far above the hinge.
         epiglottis_length_cm: epiglottis length, base to tip (cm).
         epiglottis_thickness_mm: epiglottis thickness at its midpoint (mm).
         inlet_length_cm: sagittal length of the laryngeal inlet, epiglottis base to
             arytenoid top (cm).
         arytenoid_height_cm: height of the arytenoid prominences (cm).
         trachea_diameter_cm: inner diameter at the cricoid, the narrowest level (cm).
-        tongue_volume_cm3: tongue volume (cm^3).
+        tongue_volume_cm3: tongue volume (cm^3): sets the tongue body's mass and
+            size (``tongue_mass``, ``tongue_scale``) and a cadaver's tongue preload.
     """
 
     name: str = "subject"
@@ -71,6 +79,19 @@ ANATOMY_RANGES: dict[str, tuple[float, float]] = {
     "tongue_volume_cm3": (30.0, 160.0),
 }
 DRAWN = tuple(f.name for f in dc.fields(Anatomy))[5:]  # drawn after the demographics
+
+
+def tongue_mass(anatomy: Anatomy) -> float:
+    """The tongue's mass (kg): its volume at the density of skeletal muscle."""
+    return TONGUE_DENSITY_KG_PER_M3 * anatomy.tongue_volume_cm3 * 1e-6
+
+
+def tongue_scale(anatomy: Anatomy) -> float:
+    """The tongue's linear size relative to the reference tongue, (V / V_ref)^(1/3).
+
+    A tongue of another volume has the reference's shape [U: geometric similarity].
+    """
+    return float((anatomy.tongue_volume_cm3 / TONGUE_REF_VOLUME_CM3) ** (1.0 / 3.0))
 
 
 def validate_anatomy(anatomy: Anatomy) -> None:
