@@ -20,7 +20,7 @@ def _row(effect) -> str:
 
 def effects_part(study) -> None:
     """Runs the per-field Drake probes and reports ``anatomy_fields_without_effect``."""
-    effects = field_effects(seed=study.seed)
+    effects = field_effects(seed=study.seed, fields=study.p.effect_fields or None)
     quiet = [e.field for e in effects if not e.has_effect]
     narrowed = [e for e in effects if e.error]
     study.count("anatomy_effect_attempts", 2 * len(PROBES) * len(effects))

@@ -30,6 +30,8 @@ class Params:
         heldout_attempts_per_map: Drake attempts per success map the surrogate
             is scored on out of sample (shared with airway-sweep, which must
             use the same value to read them back from the sweep cache).
+        effect_fields: anatomy fields the ``effects`` part moves (empty: every
+            sampled field, ``airway.effects.FIELDS``).
         window_half_cm: the depth tolerance the sizes are built for (1.5 cm).
         coverage_target: share of adults the sizes must cover (3 sigma).
         itg_draws: population draws for the sizing.
@@ -48,6 +50,7 @@ class Params:
         check=each(integer_at_least(0)))
     design2_specimens: int = field(300, check=integer_at_least(1))
     heldout_attempts_per_map: int = field(60, check=integer_at_least(1))
+    effect_fields: list[str] = dc.field(default_factory=list)
     window_half_cm: float = field(1.5, check=positive)
     coverage_target: float = field(0.997, check=in_range(0.5, 1.0))
     itg_draws: int = field(200000, check=integer_at_least(1))
@@ -65,6 +68,11 @@ def validate(p: Params) -> None:
         if kind not in CADAVER_TYPES:
             raise ValueError(f"specimens: unknown specimen type {kind!r}; allowed "
                              f"{CADAVER_TYPES}")
+    from airway.effects import FIELDS
+
+    unknown = [f for f in p.effect_fields if f not in FIELDS]
+    if unknown:
+        raise ValueError(f"effect_fields: unknown field(s) {unknown}; allowed {FIELDS}")
     if sum(p.specimens.values()) < 1:
         raise ValueError("specimens: give at least one cadaver")
     if len(p.window_sweep_cm) != 3 or not p.window_sweep_cm[0] < p.window_sweep_cm[1] \

@@ -14,6 +14,7 @@ from airway.tissue import load_cadaver_set, load_mannequins
 from plants.common.parallel import process_map
 from plants.common.units import CM
 from studies.airway_attempt import figures
+from studies.airway_attempt.effects import effects_part
 from studies.airway_attempt.heldout import heldout_part
 from studies.airway_attempt.params import Params, validate
 from studies.airway_attempt.text import differences
@@ -29,8 +30,8 @@ class _Run(Study):
     TITLE = ("Intubation attempts in a deformable-proxy airway: sizes, mannequins, cadavers "
              "(Ch. 5)")
     Params = Params
-    PARTS = ("sizes", "window", "mannequins", "cadavers", "design2_cadavers", "unscored",
-             "surrogate", "heldout", "pictures")
+    PARTS = ("sizes", "window", "mannequins", "cadavers", "design2_cadavers", "effects",
+             "unscored", "surrogate", "heldout", "pictures")
     validate = staticmethod(validate)
 
     @staticmethod
@@ -39,6 +40,7 @@ class _Run(Study):
         return dc.replace(params, attempts_per_mannequin=3,
                           specimens={"full_body": 3, "bust": 1, "head": 1}, itg_draws=20000,
                           design2_specimens=12, heldout_attempts_per_map=1,
+                          effect_fields=["tongue_volume_cm3", "vallecula_depth_cm"],
                           window_sweep_cm=[-2.0, 1.5, 0.5], fast_bench_attempts=500)
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
@@ -357,6 +359,10 @@ class _Run(Study):
         seconds = best_time(lambda: [batches.run_job(job) for job in bench])
         self.metric("attempts_per_s_fast", n / seconds, "1/s",
                     "surrogate attempts per second, one core", f"{n} attempts")
+
+    def effects(self):
+        """Each sampled anatomy field moved alone, 5th to 95th percentile, in Drake."""
+        effects_part(self)
 
     def heldout(self):
         """The surrogate against held-out Drake attempts of airway-sweep's maps."""

@@ -6,6 +6,7 @@ cadaver_provider: expert
 specimens: {full_body: 22, bust: 3, head: 6}   # Table 5.2 by its dated rows (printed 18)
 design2_specimens: 300              # design 2's rate: a new draw in that mix
 heldout_attempts_per_map: 60        # the surrogate scored out of sample (as airway-sweep's)
+effect_fields: []                   # anatomy moved field by field in Drake: [] is every field
 window_half_cm: 1.5                 # Sec. 5.2.2
 coverage_target: 0.997              # 3 sigma, Sec. 5.2.2
 itg_draws: 200000

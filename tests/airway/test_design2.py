@@ -18,15 +18,16 @@ from plants.common.units import CM
 STEADY = Provider(depth_sd_cm=0.0, angle_sd_deg=0.0, seat_sd_cm=0.0, aim_sd_deg=0.0)
 
 
-def cadaver(tongue_stiffness=120.0, tongue_preload=0.8, modulus_mpa=1.0) -> Specimen:
+def cadaver(tongue_stiffness=120.0, tongue_preload=0.8, modulus_mpa=1.0,
+            vallecula_cm=1.0) -> Specimen:
     tissue = Tissue(friction=0.12, lumen_open_fraction=0.1,
                     tongue_stiffness_n_per_m=tongue_stiffness, tongue_preload_n=tongue_preload,
                     epiglottis_modulus_mpa=modulus_mpa, epiglottis_rest_deg=60.0,
                     larynx_stiffness_n_per_m=800.0, arytenoid_stiffness_n_per_m=300.0,
                     cord_gap_cm=0.8, cord_stiffness_n_per_m=200.0, esophagus_open_cm=0.3,
                     neck_mobility=0.3)
-    return Specimen(name="probe", kind="cadaver", specimen_type="full_body", anatomy=Anatomy(),
-                    tissue=tissue)
+    return Specimen(name="probe", kind="cadaver", specimen_type="full_body",
+                    anatomy=Anatomy(vallecula_depth_cm=vallecula_cm), tissue=tissue)
 
 
 @pytest.fixture(scope="module")
@@ -96,19 +97,33 @@ def test_a_flap_too_stiff_to_lift_stays_down_in_the_simulated_state(device):
     assert np.isfinite(stiff.design2_lift_estimate_deg)
 
 
+def _resisted(easy, hard) -> bool:
+    """The harder tongue made the tools push harder (5 %) or lift the flap less (5 %)."""
+    return (hard.design2_tool_force_n > 1.05 * easy.design2_tool_force_n
+            or hard.design2_lift_deg < 0.95 * easy.design2_lift_deg)
+
+
 def test_tongue_stiffness_changes_what_the_tools_meet(device):
-    soft = run_attempt(cadaver(tongue_stiffness=60.0), device, STEADY, condition("clean"), 0)
-    stiff = run_attempt(cadaver(tongue_stiffness=240.0), device, STEADY, condition("clean"), 0)
-    # A stiffer tongue holds the assembly back from the fold: less lift.
+    # In the default 1 cm pocket the assembly still reaches the fold and lifts the flap
+    # upright, pushing harder on the stiffer tongue; in a shallow pocket the stiffer
+    # tongue holds it back from the fold (less lift).
+    for pocket_cm in (1.0, 0.5):
+        soft = run_attempt(cadaver(tongue_stiffness=60.0, vallecula_cm=pocket_cm), device,
+                           STEADY, condition("clean"), 0)
+        stiff = run_attempt(cadaver(tongue_stiffness=240.0, vallecula_cm=pocket_cm), device,
+                            STEADY, condition("clean"), 0)
+        assert _resisted(soft, stiff), (pocket_cm, soft, stiff)
     assert stiff.design2_lift_deg < 0.95 * soft.design2_lift_deg
 
 
 def test_tongue_preload_changes_what_the_tools_meet(device):
-    # BMI acts on the tongue's preload (cadaver.yaml: tongue_preload_per_bmi).
-    light = run_attempt(cadaver(tongue_preload=0.4), device, STEADY, condition("clean"), 0)
-    heavy = run_attempt(cadaver(tongue_preload=2.4), device, STEADY, condition("clean"), 0)
-    # The hand pushes each tool to its full force either way; the heavier tongue
-    # holds the assembly back from the fold: less lift.
+    # BMI and tongue volume act on the tongue's preload (airway.tissue.sample_cadaver).
+    for pocket_cm in (1.0, 0.3):
+        light = run_attempt(cadaver(tongue_preload=0.4, vallecula_cm=pocket_cm), device, STEADY,
+                            condition("clean"), 0)
+        heavy = run_attempt(cadaver(tongue_preload=2.4, vallecula_cm=pocket_cm), device, STEADY,
+                            condition("clean"), 0)
+        assert _resisted(light, heavy), (pocket_cm, light, heavy)
     assert heavy.design2_lift_deg < 0.95 * light.design2_lift_deg
 
 
