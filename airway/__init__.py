@@ -11,7 +11,8 @@ Modules, from the patient to the sweep:
 * ``plant``: ``AddAirway``, the deformable-proxy airway in a MultibodyPlant
   (walls; tongue, epiglottis, larynx, arytenoids and cords on spring-loaded
   joints); ``AddDesign2Tools`` and ``HandDrive``, design 2's introducer and
-  assembly and the provider's force-limited hand that pushes them.
+  assembly and the provider's force-limited hand that pushes them;
+  ``AddDesign2Exit`` and ``ExitPath``, the sheath's exit the snap carries.
 * ``device``: design 1 and design 2 as ``plants.vine`` bodies and rigid tools,
   and the 35 kPa hand pump.
 * ``attempt``: ``run_attempt``, one first pass in Drake with its outcome read
@@ -29,6 +30,8 @@ Modules, from the patient to the sweep:
   subgroup odds ratios and the per-setting rates.
 * ``effects``: each sampled anatomy field moved alone from its population's
   5th to 95th percentile, and what that changes in Drake attempts.
+* ``validation``: the surrogate scored against held-out Drake attempts of
+  each success map, with Wilson bounds.
 * ``stats``: binomial intervals, odds ratios, paired tests and power; the
   literature anchors.
 * ``trial``: the head-to-head cadaver trial of Sec. 5.2.6, emulated, replicated
@@ -38,4 +41,4 @@ Parameters are YAML files in ``airway/params`` loaded into dataclasses.
 """
 
 __all__ = ["analysis", "anatomy", "attempt", "batches", "device", "effects", "fast", "geometry",
-           "plant", "sizing", "stats", "sweep", "sweep_check", "tissue", "trial"]
+           "plant", "sizing", "stats", "sweep", "sweep_check", "tissue", "trial", "validation"]
