@@ -25,12 +25,16 @@ def test_attempt_fractions_are_over_every_drake_attempt(tmp_path):
     run.window_rows = [row("success", "window"), row("solver_failed", "window")]
     run.rows = ([row("success", "mannequin")] * 5 + [row("not_attempted", "cadaver")]
                 + [row("esophageal", "cadaver")] * 2)
+    run.design2_rows = [row("solver_failed", "design2_cadavers"),
+                        row("success", "design2_cadavers")]
     run.unscored()
     m = run.metrics
-    assert m["solver_failed_fraction"].value == pytest.approx(1 / 10)
-    assert m["not_attempted_fraction"].value == pytest.approx(1 / 10)
-    assert "window 1/2, mannequins 0/5, cadavers 0/3" in m["solver_failed_fraction"].note
-    assert run.counts["drake_attempts"] == {"window": 2, "mannequins": 5, "cadavers": 3}
+    assert m["solver_failed_fraction"].value == pytest.approx(2 / 12)
+    assert m["not_attempted_fraction"].value == pytest.approx(1 / 12)
+    assert ("window 1/2, mannequins 0/5, cadavers 0/3, design 2 cadavers 1/2"
+            in m["solver_failed_fraction"].note)
+    assert run.counts["drake_attempts"] == {"window": 2, "mannequins": 5, "cadavers": 3,
+                                            "design 2 cadavers": 2}
     heading, body = run.sections[-1]
     assert heading.startswith("Solver failures") and "t = 0.2 s: diverged" in body
 
