@@ -586,7 +586,7 @@ def seat_design2_tools(g: AirwayGeometry, specimen: Specimen, tissue, device: De
     d = device.params
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
-        time_step=device.devices.time_step_ms * 1e-3,
+        time_step=device.devices.tools_time_step_ms * 1e-3,
         discrete_contact_approximation="lagged"), builder)
     stop = max((d.introducer_seat_cm + placement.seat_error_cm) * CM, 0.0)
     tools = AddDesign2Tools(plant, g, tissue, d.tool_radius_cm * CM, d.tool_mass_g * 1e-3,

@@ -149,12 +149,17 @@ class Design2:
 
 @dc.dataclass
 class DeviceSet:
-    """Both designs and the pump, as in ``airway/params/devices.yaml``."""
+    """Both designs and the pump, as in ``airway/params/devices.yaml``.
+
+    ``time_step_ms`` is the discrete step of the everting bodies' plants,
+    ``tools_time_step_ms`` that of design 2's seating (rigid tools and snap).
+    """
 
     pump: Pump = dc.field(default_factory=Pump)
     design1: Design1 = dc.field(default_factory=Design1)
     design2: Design2 = dc.field(default_factory=Design2)
     time_step_ms: float = 2.0
+    tools_time_step_ms: float = 4.0
     segment_mass_g: float = 0.5
     contact_stiffness_n_per_m: float = 2.0e4
 
@@ -192,6 +197,8 @@ def validate_devices(d: DeviceSet) -> None:
     require_in_range("pump.limit_kpa", d.pump.limit_kpa, 1.0, PUMP_LIMIT_KPA, closed_high=True)
     require_positive("pump.flow_cm3_per_s", d.pump.flow_cm3_per_s)
     require_positive("pump.dead_volume_cm3", d.pump.dead_volume_cm3)
+    require_positive("time_step_ms", d.time_step_ms)
+    require_positive("tools_time_step_ms", d.tools_time_step_ms)
     for name, body in (("design1.primary", d.design1.primary),
                        ("design1.secondary", d.design1.secondary),
                        ("design2.sheath", d.design2.sheath)):

@@ -472,7 +472,7 @@ class HandDrive(LeafSystem):
         x = self.get_input_port().Eval(context)
         stretch = x0 + self._speed * (context.get_time() - t0) - x[joint.position_start()]
         rate = self._speed - x[self._nq + joint.velocity_start()]
-        return float(np.clip(self._k * stretch + self._c * rate, 0.0, self.cap(context)))
+        return float(min(max(self._k * stretch + self._c * rate, 0.0), self.cap(context)))
 
     def _calc_force(self, context, output) -> None:
         force = np.zeros(self._nv)

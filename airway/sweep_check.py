@@ -3,8 +3,8 @@
 ``kill_and_resume`` runs ``python -m airway.sweep`` in a child process, kills
 it (SIGKILL, its whole process group) once a few shards are on disk, resumes
 the sweep in the same folder and compares the table with an uninterrupted run
-on one worker and a run on two. ``worker_speedup`` times a Drake sweep on one
-worker and on two. ``ExternalCluster`` starts a scheduler and workers from
+on one worker and a run on two (the speed-up is measured in the ``bench``
+study). ``ExternalCluster`` starts a scheduler and workers from
 the shell, as a user's cluster would be, for the ``--scheduler`` path.
 """
 
@@ -192,25 +192,3 @@ def kill_and_resume(spec: dict, work: Path, kill_after_shards: int = 3,
             whole.drop(columns=TIMING_COLUMNS))),
         workers_identical=bool(two.drop(columns=TIMING_COLUMNS).equals(
             whole.drop(columns=TIMING_COLUMNS))))
-
-
-def worker_speedup(attempts: int, seed: int, work: Path, timer) -> dict[int, float]:
-    """Wall time (s) of a design-2 Drake sweep of ``attempts`` on one and on two workers.
-
-    Args:
-        attempts: Drake attempts (one per batch).
-        seed: the sweeps' seed.
-        work: scratch folder for the two runs.
-        timer: ``timer(fn) -> seconds`` (e.g. a best-of-n timer).
-
-    Returns:
-        {1: seconds, 2: seconds}, cluster start included.
-    """
-    timings = {}
-    for workers in (1, 2):
-        spec = parse_sweep(dict(name=f"speed_{workers}", fidelity="drake",
-                                attempts_per_cell=attempts, batch_size=1, seed=seed,
-                                base={"design": "design2"}, factors={"provider": ["expert"]}))
-        timings[workers] = timer(lambda spec=spec, n=workers: run_sweep(
-            spec, Path(work) / f"speed_{n}", workers=n, progress=False))
-    return timings

@@ -6,6 +6,8 @@
 # 12 mm), three design-1 sizes (Fig. 5.2) and one design-2 size (Sec. 5.2.3).
 devices:
   time_step_ms: 2.0
+  tools_time_step_ms: 4.0        # design 2's seating: at 2 and 4 ms the 31 cadavers of airway-attempt's
+                                 # seed 0 gave the same outcome each (2026-12-15), at 4 ms in 0.6 of the CPU
   segment_mass_g: 0.5            # raised above the skin's for a stable discrete step
   contact_stiffness_n_per_m: 2.0e4
   pump:

@@ -19,7 +19,6 @@ class Params:
         scheduler: address of an existing Dask scheduler (None: a LocalCluster).
         settings: setting -> [provider, condition] that stands for it.
         resume_attempts: attempts of the kill-and-resume check.
-        speedup_attempts: Drake attempts timed on one and on two workers.
         drake_subgroup_attempts: Drake attempts per cell of the 2^5 subgroup design
             (32 cells): the odds ratios from the simulated mechanics.
         drake_trend_attempts: Drake attempts per level of design 1's collapse and
@@ -38,7 +37,6 @@ class Params:
         "or": ["expert", "clean"], "in_hospital": ["expert", "soiled"],
         "out_of_hospital": ["novice", "soiled"]})
     resume_attempts: int = field(2000, check=integer_at_least(2))
-    speedup_attempts: int = field(16, check=integer_at_least(2))
     drake_subgroup_attempts: int = field(13, check=integer_at_least(1))
     drake_trend_attempts: int = field(15, check=integer_at_least(1))
     heldout_attempts_per_map: int = field(60, check=integer_at_least(1))

@@ -7,13 +7,12 @@ from pathlib import Path
 
 from airway import analysis, stats, validation
 from airway.sweep import scored, table_tally
-from airway.sweep_check import kill_and_resume, resume_spec, worker_speedup
+from airway.sweep_check import kill_and_resume, resume_spec
 from studies.airway_attempt import heldout
 from studies.airway_sweep import figures
 from studies.airway_sweep.params import Params, validate
 from studies.airway_sweep.text import differences
 from studies.framework import Study, register
-from studies.timing import best_time
 
 NAME = "airway-sweep"
 SLOW_S = 180.0  # the time-to-intubate mark of p_time_over_180s (its key names it)
@@ -32,7 +31,7 @@ class _Run(Study):
         """``--quick``: fewer attempts per cell, setting, resume and speed-up check; one
         held-out Drake attempt per map cell."""
         return dc.replace(params, attempts_per_cell=20, subgroup_attempts_per_cell=10,
-                          setting_attempts=100, resume_attempts=400, speedup_attempts=4,
+                          setting_attempts=100, resume_attempts=400,
                           drake_subgroup_attempts=2, drake_trend_attempts=2,
                           heldout_attempts_per_map=1)
 
@@ -239,7 +238,6 @@ class _Run(Study):
         # could not replace the previous run's on publishing).
         with tempfile.TemporaryDirectory(prefix="airway-engine-") as work:
             check = kill_and_resume(resume_spec(p.resume_attempts, self.seed), Path(work))
-            timings = worker_speedup(p.speedup_attempts, self.seed, Path(work), best_time)
         self.metric("resume_lost_attempts", check.lost, "",
                     "attempts lost by a SIGKILL part way and a resume",
                     f"killed after {check.on_disk_at_kill} of {check.attempts} attempts were on "
@@ -250,10 +248,6 @@ class _Run(Study):
                     "resumed table equals the uninterrupted one", "")
         self.metric("worker_count_invariant", check.workers_identical, "",
                     "one and two workers give the same table", f"{check.attempts} attempts")
-        self.metric("dask_speedup_2_workers", timings[1] / timings[2], "",
-                    "Drake-attempt sweep: wall time on 1 worker / on 2",
-                    f"{p.speedup_attempts} Drake attempts, batches of 1; {timings[1]:.1f} s vs "
-                    f"{timings[2]:.1f} s, cluster start included; {os.cpu_count()} cores")
         self.metric("attempts_per_s_fast_sweep", self.fast_count / max(self.fast_time, 1e-9),
                     "1/s", "surrogate attempts per second through the Dask sweeps",
                     f"{self.fast_count} attempts, cluster start and Parquet writes included")

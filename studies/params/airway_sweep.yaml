@@ -9,7 +9,6 @@ settings:                # the provider and airway that stand for each setting o
   in_hospital: [expert, soiled]
   out_of_hospital: [novice, soiled]
 resume_attempts: 2000
-speedup_attempts: 16
 # Drake attempts (not the surrogate): the 2^5 subgroup design, 32 cells x 13 =
 # 416 attempts, for odds ratios from the simulated mechanics; design 1 against
 # collapse and neck mobility, every level on the same specimens and placements.

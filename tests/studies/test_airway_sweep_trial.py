@@ -32,7 +32,7 @@ def test_quick_sweep_study(tmp_path, monkeypatch):
     assert main(["run", "airway-sweep", "--quick", "--out", str(out)]) == 0
     m = json.loads((out / "summary.json").read_text())["metrics"]
     for key in ("weighted_average_fps_target", "device_weighted_fps", "resume_lost_attempts",
-                "resume_duplicate_attempts", "worker_count_invariant", "dask_speedup_2_workers",
+                "resume_duplicate_attempts", "worker_count_invariant",
                 "attempts_per_s_fast_sweep", "odds_ratio_soiled"):
         assert key in m, key
     assert m["weighted_average_fps_target"]["value"] == pytest.approx(0.930, abs=5e-4)
@@ -72,7 +72,7 @@ def test_quick_trial_study(tmp_path):
 SWEEP = {"device_weighted_fps": 0.874, "weighted_average_fps_target": 0.93,
          "fps_design2_clean": 0.883, "fps_design2_soiled": 0.892, "odds_ratio_male": 1.26,
          "odds_ratio_tall": 2.05, "odds_ratio_high_bmi": 1.1, "odds_ratio_old": 2.42,
-         "odds_ratio_soiled": 0.79, "dask_speedup_2_workers": 1.17,
+         "odds_ratio_soiled": 0.79,
          "drake_sweep_attempts": 416, "design1_fps_vs_collapse": [0.0, 0.0, 0.0, 0.0],
          "design1_fps_vs_neck_mobility": [0.0, 0.0, 0.0],
          **{f"design2_or_{f}": 1.0 for f in ("male", "tall", "high_bmi", "old", "soiled")},
@@ -93,8 +93,6 @@ TRIAL = {"trial_device_fps": 0.906, "trial_traditional_fps": 0.781, "trial_power
     (sweep_text, "fps_design2_soiled", 0.5, "no loss at this sample size", "loses first passes"),
     (sweep_text, "odds_ratio_tall", 1.0, "tall (2.05)", "Near 1 (0.8-1.25) here: tall, high_bmi"),
     (sweep_text, "odds_ratio_high_bmi", 3.0, "here: high_bmi", "high_bmi (3.00)"),
-    (sweep_text, "dask_speedup_2_workers", 0.8, "here 1.17x of at most 2",
-     "2 workers were slower"),
     (sweep_text, "design2_or_tall_ci", [2.5, 6.0], "Drake ratio's 95 % interval for male, tall,",
      "outside for tall (surrogate 2.05, Drake 1.00)"),
     (sweep_text, "surrogate_heldout_agreement_placement_lower95", 0.5,
@@ -135,11 +133,10 @@ def test_sweep_differences_render_without_metrics():
     for sentence in ("This run has no weighted rate to set against the target.",
                      "from nan clean to nan soiled: no loss",
                      "(male, age, BMI) are not built in.\n",
-                     "by the machine's cores; it was not measured in this run.",
                      "This run counted no sweep attempts."):
         assert sentence in text, sentence
     assert "Near 1" not in text and "Away from 1" not in text
-    assert len(text.splitlines()) == 6
+    assert len(text.splitlines()) == 5
 
 
 def test_trial_differences_render_without_metrics():
