@@ -20,7 +20,9 @@
   ``run_catch`` (``CatchSettings``, ``CatchTrial`` -> ``CatchResult``);
   batches of random swings (``SwingSpread``, ``random_swing``,
   ``catch_trials``) and their measures (``summarize_catches`` ->
-  ``CatchSummary``);
+  ``CatchSummary``); ``estimate_pendulum`` (``PendulumEstimate``): the
+  pivot, string length and ball state from noisy ball positions (not yet
+  used by ``run_catch``, which is given the pivot);
 - throwing: ``flight_time``, ``landing_point``, the CasADi planner
   ``plan_throw``, ``execute_throw`` and ``run_throw`` (``ThrowSettings``,
   ``ThrowTrial`` -> ``ThrowResult``); batches (``throw_trials``), their
@@ -65,6 +67,7 @@ from controllers.arm_tasks.evaluation import (
     worst_case,
 )
 from controllers.arm_tasks.loop import ArmLoop, LoopRecord, LoopRun, run_loop, run_loops
+from controllers.arm_tasks.pendulum_fit import PendulumEstimate, estimate_pendulum
 from controllers.arm_tasks.references import circle, moving_path, pointing, settled_reach
 from controllers.arm_tasks.replay import replay_catch, replay_throw, replay_tracking
 from controllers.arm_tasks.throw import (
@@ -95,6 +98,7 @@ __all__ = [
     "circle", "moving_path", "pointing", "settled_reach",
     "CatchResult", "CatchSettings", "CatchSummary", "CatchTrial", "SwingSpread", "catch_trials",
     "intercept", "predict_pendulum", "random_swing", "run_catch", "summarize_catches",
+    "PendulumEstimate", "estimate_pendulum",
     "ThrowAttempt", "ThrowExecution", "ThrowPlan", "ThrowResult", "ThrowSettings",
     "ThrowSummary", "ThrowTrial", "bin_rim", "execute_throw", "flight_time", "landing_point",
     "plan_throw", "run_throw", "summarize_throws", "throw_trials",
