@@ -263,11 +263,17 @@ class _Run(Study):
                 short.append(g.a_hinge / CM - row["tip_depth_cm"])
                 force.append(row["design2_tool_force_n"])
         t = batches.tally(rows)
+        above = sum(x > 0 for x in short)
+        self.metric("design2_failure_modes", {m: n for m, n in t.modes.items() if m != "success"},
+                    "", "design 2's clinical failures over the new draw, by mode",
+                    f"{t.attempts} scored attempts")
+        self.metric("design2_stopped_above_hinge", above, "",
+                    "design 2 attempts whose assembly stopped above the epiglottis hinge",
+                    "wrong_depth attempts whose assembly tip ended above the hinge, off the fold")
         text = ("Failure modes over the new draw: "
                 + (", ".join(f"{m} {n}" for m, n in t.modes.items() if n and m != "success")
                    or "none") + ".")
         if short:
-            above = sum(x > 0 for x in short)
             text += (f" In {above} of the {len(short)} wrong_depth attempts the assembly stopped "
                      f"above the epiglottis hinge (median {np.median(short):.2f} cm short of "
                      f"it), pushing at most {np.median(force):.1f} N (median) against the tongue "

@@ -31,7 +31,8 @@ def test_quick_study_writes_every_metric(tmp_path):
                 "design2_seat_depth_cm_sd", "branch_window_centre_cm", "mannequin_fps_per",
                 "mannequin_fps_per_ci", "mannequin_fps_mean_ci", "mannequin_epiglottis_cm",
                 "mannequin_difficult2_failures", "design2_cadaver_fps", "design2_cadaver_fps_ci",
-                "design2_cadaver_specimens"):
+                "design2_cadaver_specimens", "design2_failure_modes",
+                "design2_stopped_above_hinge"):
         assert key in m, key
     assert m["mannequin_epiglottis_cm"]["value"][2] == 3.8
     assert m["mannequin_fps_per"]["paper"] == [1.0, 0.95, 0.90, 0.90, 0.95]
@@ -59,6 +60,8 @@ BASE = {"branch_window_half_cm": 0.75, "branch_window_centre_cm": 0.0,
         "design2_cadaver_specimens": 300, "surrogate_heldout_agreement": 0.95,
         "surrogate_heldout_agreement_lower95_min": 0.9, "surrogate_insample_agreement": 0.97,
         "surrogate_heldout_attempts": 325, "anatomy_fields_without_effect": 0,
+        "design2_failure_modes": {"wrong_depth": 3, "epiglottis_folded": 9},
+        "design2_stopped_above_hinge": 2,
         "fastest_time_s_mannequin": 2.8, "median_time_s_design2": 8.4,
         "fast_vs_drake_agreement": 0.96, "solver_failed_fraction": 0.0,
         "not_attempted_fraction": 0.0, "design2_lift_deg_median": 28.0,
@@ -84,6 +87,9 @@ BASE = {"branch_window_half_cm": 0.75, "branch_window_centre_cm": 0.0,
     ("successes_over_35kpa", 3, "None of our mannequin successes", "3 of our mannequin"),
     ("surrogate_heldout_agreement_lower95_min", 0.4, "every map is validated",
      "draws those maps hatched"),
+    ("design2_failure_modes", {"wrong_depth": 9, "epiglottis_folded": 3},
+     "failure over the large draw is epiglottis_folded (9 of 12",
+     "is wrong_depth (9 of 12 failures); in 2 of those the assembly stopped above"),
     ("anatomy_fields_without_effect", 2, "every one changed some measured",
      "2 changed nothing measured by 5 %"),
     ("fastest_time_s_mannequin", 9.0, "faster than the paper's", "slower than the paper's"),
