@@ -91,6 +91,9 @@ TRIAL = {"trial_device_fps": 0.906, "trial_traditional_fps": 0.781, "trial_power
 @pytest.mark.parametrize("study, key, value, before, after", [
     (sweep_text, "device_weighted_fps", 0.95, "falls short of the target", "meets the target"),
     (sweep_text, "fps_design2_soiled", 0.5, "no loss at this sample size", "loses first passes"),
+    (sweep_text, "surrogate_heldout_agreement_condition_lower95", 0.9,
+     "not validated on design 2's condition map (agreement lower bound 0.50",
+     "target 0.930 by 5.6 points.\n- Soiling"),
     (sweep_text, "odds_ratio_tall", 1.0, "tall (2.05)", "Near 1 (0.8-1.25) here: tall, high_bmi"),
     (sweep_text, "odds_ratio_high_bmi", 3.0, "here: high_bmi", "high_bmi (3.00)"),
     (sweep_text, "design2_or_tall_ci", [2.5, 6.0], "Drake ratio's 95 % interval for male, tall,",
