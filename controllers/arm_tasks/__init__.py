@@ -6,6 +6,8 @@
   station in closed loop, one run or many in worker processes;
 - ``circle``, ``pointing``, ``moving_path``: tip references on the bowl;
   ``settled_reach``: how far from its axis the arm reached in training;
+  ``workspace_tour``: held targets from the least to the most bent settled
+  training pose;
 - measures of runs (``evaluation``): ``run_circle_grids`` -> ``CircleGrid``
   of ``CircleRun``s (RMS per circle, worst cases, peak tip motion
   ``TipMotion``, tip angle, LQR share),
@@ -14,7 +16,9 @@
   ``PointingSweep`` (against delays and training minutes), ``impulse_train`` ->
   ``ImpulseTrain`` and ``impulse_recovery`` -> ``ImpulseRecovery``
   (disturbance recovery), ``contact_fraction`` and
-  ``path_speed`` (moving targets), ``rms_error``, ``worst_case`` (diverged
+  ``path_speed`` (moving targets), ``workspace_holds`` -> ``WorkspaceHolds``
+  (held tip angle and error across the workspace), ``yz_rms_mm`` (Fig. A.3),
+  ``rms_error``, ``worst_case`` (diverged
   runs count) and ``rises_with``;
 - catching: ``predict_pendulum``, ``intercept`` and the supervisor
   ``run_catch`` (``CatchSettings``, ``CatchTrial`` -> ``CatchResult``);
@@ -54,6 +58,7 @@ from controllers.arm_tasks.evaluation import (
     PointingError,
     PointingSweep,
     TipMotion,
+    WorkspaceHolds,
     contact_fraction,
     fewest_within,
     impulse_recovery,
@@ -64,11 +69,19 @@ from controllers.arm_tasks.evaluation import (
     rms_error,
     run_circle_grids,
     run_pointing_sweep,
+    workspace_holds,
     worst_case,
+    yz_rms_mm,
 )
 from controllers.arm_tasks.loop import ArmLoop, LoopRecord, LoopRun, run_loop, run_loops
 from controllers.arm_tasks.pendulum_fit import PendulumEstimate, estimate_pendulum
-from controllers.arm_tasks.references import circle, moving_path, pointing, settled_reach
+from controllers.arm_tasks.references import (
+    circle,
+    moving_path,
+    pointing,
+    settled_reach,
+    workspace_tour,
+)
 from controllers.arm_tasks.replay import replay_catch, replay_throw, replay_tracking
 from controllers.arm_tasks.throw import (
     ThrowAttempt,
@@ -93,9 +106,10 @@ __all__ = [
     "CircleGrid", "CircleRun", "ImpulseRecovery", "ImpulseTrain", "PointingError",
     "PointingSweep", "TipMotion", "contact_fraction", "fewest_within", "impulse_recovery",
     "impulse_train", "path_speed", "pointing_error", "rises_with", "rms_error",
-    "run_circle_grids", "run_pointing_sweep", "worst_case",
+    "run_circle_grids", "run_pointing_sweep", "worst_case", "WorkspaceHolds",
+    "workspace_holds", "yz_rms_mm",
     "ArmLoop", "LoopRecord", "LoopRun", "run_loop", "run_loops",
-    "circle", "moving_path", "pointing", "settled_reach",
+    "circle", "moving_path", "pointing", "settled_reach", "workspace_tour",
     "CatchResult", "CatchSettings", "CatchSummary", "CatchTrial", "SwingSpread", "catch_trials",
     "intercept", "predict_pendulum", "random_swing", "run_catch", "summarize_catches",
     "PendulumEstimate", "estimate_pendulum",

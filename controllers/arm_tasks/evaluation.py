@@ -350,3 +350,53 @@ def contact_fraction(record: LoopRecord, reference: np.ndarray, radius_m: float,
 def path_speed(reference: np.ndarray, dt: float) -> np.ndarray:
     """(T - 1,) speed (m/s) of a sampled path, by differences over ``dt`` (s)."""
     return np.linalg.norm(np.diff(reference, axis=0), axis=1) / dt
+
+
+@dc.dataclass
+class WorkspaceHolds:
+    """The closed loop at held targets across the workspace (``references.workspace_tour``).
+
+    Attributes:
+        target_angle_deg: (K,) each target's tip angle in training (deg).
+        angle_deg: (K,) the closed loop's mean tip angle (last two markers) over
+            each hold's last second (deg).
+        error_m: (K,) the mean tip distance from the target over that second (m).
+    """
+
+    target_angle_deg: np.ndarray
+    angle_deg: np.ndarray
+    error_m: np.ndarray
+
+    def max_deflection_deg(self, tolerance_m: float) -> float:
+        """The largest held tip angle at a target reached within ``tolerance_m`` (0 if none)."""
+        reached = self.error_m <= tolerance_m
+        return float(self.angle_deg[reached].max()) if reached.any() else 0.0
+
+
+def workspace_holds(record: LoopRecord, reference: np.ndarray, last: np.ndarray,
+                    target_angle_deg) -> WorkspaceHolds:
+    """Per target of a workspace tour: the held tip angle and error (NaN if the run diverged).
+
+    Args:
+        record: the closed-loop run; reference, last: the tour's reference and
+            mask (``workspace_tour``); target_angle_deg: its target angles.
+    """
+    target_angle_deg = np.asarray(target_angle_deg, dtype=float)
+    k = len(target_angle_deg)
+    if record.diverged:
+        nan = np.full(k, np.nan)
+        return WorkspaceHolds(target_angle_deg, nan, nan.copy())
+    index = np.nonzero(last)[0].reshape(k, -1)
+    angle = tip_tangent_angle_deg(record.markers)
+    error = np.linalg.norm(record.tip - reference, axis=1)
+    return WorkspaceHolds(target_angle_deg, angle[index].mean(axis=1),
+                          error[index].mean(axis=1))
+
+
+def yz_rms_mm(run: CircleRun) -> tuple[float, float]:
+    """RMS error (mm) of the tip's y and of its z while circling (Fig. A.3); NaN if diverged."""
+    if run.record.diverged:
+        return float("nan"), float("nan")
+    e = run.record.tip[run.mask] - run.reference[run.mask]
+    return (float(1000 * np.sqrt(np.mean(e[:, 1] ** 2))),
+            float(1000 * np.sqrt(np.mean(e[:, 2] ** 2))))

@@ -6,6 +6,8 @@ task scores only part of it, a mask of the scored samples.
 
 import numpy as np
 
+from plants.arm.sensors import tip_tangent_angle_deg
+
 
 def circle(bowl, radius: float, frequency_hz: float, rate_hz: float, hold_s: float = 2.0,
            min_s: float = 5.0):
@@ -79,3 +81,46 @@ def settled_reach(records) -> float:
         raise ValueError("records must hold at least one training record, got none")
     tips = np.concatenate(settled)
     return float(np.hypot(tips[:, 0], tips[:, 1]).max())
+
+
+def workspace_tour(records, targets: int, hold_s: float, ramp_s: float, rate_hz: float):
+    """Held targets across the arm's whole workspace, from low to high deflection (Movie S1).
+
+    The targets are settled tip positions of the training records (poses the
+    arm reached), picked at evenly spaced tip angles from the least to the
+    most bent settled pose; the reference moves between them along straight
+    lines for ``ramp_s`` and holds each for ``hold_s``.
+
+    Args:
+        records: ``plants.arm.data`` records with ``tip``, ``markers`` and ``settled``.
+        targets: how many targets (>= 2).
+        hold_s, ramp_s: the hold at each target and the move between two (s).
+        rate_hz: the reference's rate.
+
+    Returns:
+        (reference (T, 3), mask (T,) of each hold's last second, the targets'
+        training tip angles (deg)).
+    """
+    if targets < 2:
+        raise ValueError(f"targets must be at least 2, got {targets}")
+    if hold_s < 1.0:
+        raise ValueError(f"hold_s must be at least 1 s (the scored last second), got {hold_s}")
+    tips = np.concatenate([r["tip"][r["settled"]] for r in records])
+    angles = np.concatenate([tip_tangent_angle_deg(r["markers"][r["settled"]])
+                             for r in records])
+    if len(tips) == 0:
+        raise ValueError("records must hold settled samples, got none")
+    levels = np.linspace(angles.min(), angles.max(), targets)
+    picks = [int(np.argmin(np.abs(angles - level))) for level in levels]
+    per, move = int(round(hold_s * rate_hz)), int(round(ramp_s * rate_hz))
+    pieces, masks = [], []
+    previous = tips[picks[0]]
+    for i, k in enumerate(picks):
+        if i and move:
+            s = (np.arange(1, move + 1) / move)[:, None]
+            pieces.append(previous + s * (tips[k] - previous))
+            masks.append(np.zeros(move, bool))
+        pieces.append(np.repeat(tips[k][None], per, axis=0))
+        masks.append(np.arange(per) >= per - int(rate_hz))
+        previous = tips[k]
+    return np.concatenate(pieces), np.concatenate(masks), angles[picks]

@@ -104,3 +104,48 @@ def moving_figure(out_dir: Path, names, references, records, speed_mps: float) -
         ax.legend(fontsize=7)
     return save(fig, out_dir, "moving_target.png", "Fig. 4.10 analogue: tracking a target "
                 f"moved through the workspace at up to {speed_mps:g} m/s")
+
+
+def yz_figure(out_dir: Path, grid, dt: float) -> Figure:
+    """Fig. A.3: per radius, the tip's y and z against their references, frequencies in turn."""
+    radii, frequencies = grid.radii_mm, grid.frequencies_hz
+    fig, axes = new_figure(ncols=2, nrows=len(radii), width=6.5, height=2.4)
+    for i, R in enumerate(radii):
+        t0 = 0.0
+        for f in frequencies:
+            run = grid.runs[(R, f)]
+            if run.record.diverged:
+                continue
+            t = t0 + np.arange(len(run.reference)) * dt
+            for j in (0, 1):
+                axes[i, j].plot(t, 1000 * run.reference[:, j + 1], "--", color="tab:blue",
+                                lw=0.8)
+                axes[i, j].plot(t, 1000 * run.record.tip[:, j + 1], color="tab:red", lw=0.8)
+            t0 = t[-1] + 0.5
+        axes[i, 0].set_ylabel(f"R = {R:g} mm\ntip y (mm)")
+        axes[i, 1].set_ylabel("tip z (mm)")
+    axes[0, 0].set_title("Y: reference (dashed), tip (solid)")
+    axes[0, 1].set_title("Z: reference (dashed), tip (solid)")
+    for ax in axes[-1]:
+        ax.set_xlabel("time (s)")
+    return save(fig, out_dir, "circles_yz.png", "Fig. A.3 analogue: the Y and Z components of "
+                f"the circles at {frequencies} Hz, the dissertation's controller")
+
+
+def workspace_figure(out_dir: Path, holds: dict, tolerance_mm: float) -> Figure:
+    """Movies S1/S5: per arm, the held tip angle and error at each workspace target."""
+    fig, axes = new_figure(ncols=2, width=4.2, height=3.4)
+    for name, h in holds.items():
+        axes[0, 0].plot(h.target_angle_deg, h.angle_deg, "o-", label=name)
+        axes[0, 1].plot(h.target_angle_deg, 1000 * h.error_m, "o-", label=name)
+    top = max([1.0] + [float(np.nanmax(h.target_angle_deg)) for h in holds.values()])
+    axes[0, 0].plot([0, top], [0, top], ":", color="grey", label="target")
+    axes[0, 1].axhline(tolerance_mm, ls=":", color="grey", label="tolerance")
+    axes[0, 0].set_xlabel("target's tip angle in training (deg)")
+    axes[0, 0].set_ylabel("held tip angle (deg)")
+    axes[0, 1].set_xlabel("target's tip angle in training (deg)")
+    axes[0, 1].set_ylabel("held tip error (mm)")
+    for ax in axes[0]:
+        ax.legend(fontsize=8)
+    return save(fig, out_dir, "workspace_tour.png", "Movies S1/S5 analogue: targets across the "
+                "workspace from low to high deflection, the dissertation's controller")

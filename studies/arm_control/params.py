@@ -9,6 +9,7 @@ from plants.arm.params import load_arms
 from plants.arm.sensors import MarkerParams, validate_markers
 from plants.common.validation import (
     field,
+    in_range,
     integer_at_least,
     nonempty,
     positive,
@@ -23,8 +24,8 @@ class Params:
     """The study's settings (YAML).
 
     ``arms`` names the arms to run (from ``arms_file``): the first gets every
-    part of the study, each further one the circles at the baseline
-    frequencies and the moving target with the dissertation's controller.
+    part of the study, each further one the full circle grid, the moving
+    target and the workspace tour with the dissertation's controller.
     ``markers`` and ``training_episodes`` are per arm (an arm not listed gets
     a backbone marker every third segment and one episode). ``circle_radii_mm`` and
     ``pointing_radii_mm`` null: fractions of each arm's reach.
@@ -65,6 +66,10 @@ class Params:
     moving_speed_mps: float = field(0.8, check=positive)
     moving_duration_s: float = field(15.0, check=positive)
     contact_radius_mm: float = field(30.0, check=positive)
+    workspace_targets: int = field(8, check=integer_at_least(2))
+    workspace_hold_s: float = field(3.0, check=in_range(1.0, 60.0))
+    workspace_ramp_s: float = field(1.0, check=in_range(0.0, 60.0))
+    workspace_tolerance_mm: float = field(30.0, check=positive)
 
 
 def validate(params: Params) -> None:

@@ -24,7 +24,10 @@ from controllers.arm_tasks import (
     run_loops,
     run_pointing_sweep,
     settled_reach,
+    workspace_holds,
+    workspace_tour,
     worst_case,
+    yz_rms_mm,
 )
 from controllers.linearized_lqr import LinearizedLqr, hold_targets, linearize_arm
 from plants.arm.data import EpisodeJob, episodes
@@ -35,6 +38,8 @@ from studies.arm_control.figures import (
     disturbance_figure,
     moving_figure,
     sweep_figure,
+    workspace_figure,
+    yz_figure,
 )
 from studies.arm_control.params import Params, validate
 from studies.arm_control.text import differences
@@ -93,7 +98,8 @@ class _Run(Study):
             circle_radii_mm=[180], circle_frequencies_hz=[0.5, 1.1], circle_min_s=2.0,
             circle_hold_s=1.0, baseline_frequencies_hz=[1.1], pointing_targets=2,
             pointing_hold_s=2.0, sweep_delays=[0, 2], sweep_minutes=[0.4, 0.8],
-            disturbance_gap_s=1.5, moving_duration_s=3.0)
+            disturbance_gap_s=1.5, moving_duration_s=3.0, workspace_targets=4,
+            workspace_hold_s=2.0, workspace_ramp_s=0.5)
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
@@ -118,7 +124,7 @@ class _Run(Study):
     def parts(self):
         others = [self.other_arms] if self.others else []
         return [self.designs, self.circles, self.baselines, self.linearization, self.sweep,
-                self.disturbance, *others, self.moving, self.recording]
+                self.disturbance, *others, self.moving, self.workspace, self.recording]
 
     def differences(self) -> str:
         # The prose quotes the radii the circles ran on (null radii: the reach's fractions).
@@ -223,7 +229,16 @@ class _Run(Study):
                     "the dynamic (LQR) input grows with the circle frequency",
                     "RMS of -K (z - z_ref) per frequency: " + ", ".join(
                         f"{f:g} Hz {s:.4f}" for f, s in zip(p.circle_frequencies_hz, shares)))
+        yz = {cell: yz_rms_mm(run) for cell, run in table.runs.items()}
+        worst, diverged = worst_case([max(pair) for pair in yz.values()])
+        self.metric("circle_yz_rms_mm_max", worst, "mm",
+                    "worst RMS error of the tip's y or z alone over the circle grid (Fig. A.3)",
+                    "the dissertation's controller; largest: " + ", ".join(
+                        f"{R:g} mm/{f:g} Hz y {y:.1f}, z {z:.1f} mm"
+                        for (R, f), (y, z) in sorted(yz.items(), key=lambda kv: -max(kv[1]))[:3])
+                    + diverged_note(diverged, len(table.runs)))
         self.figures.append(circles_figure(self.out_dir, table, self.dt))
+        self.figures.append(yz_figure(self.out_dir, table, self.dt))
         self.figures.append(circle_grid_figure(self.out_dir, self.grid))
 
     def baselines(self):
@@ -359,23 +374,54 @@ class _Run(Study):
                                           p.moving_speed_mps))
 
     def other_arms(self):
-        """Movie S5: every further arm (Robot 2) with only its parameter set changed."""
+        """Movie S5: every further arm (Robot 2) with only its parameter set changed, on the
+        full circle grid."""
         p = self.p
         for name in self.others:
             start = time.perf_counter()
             self.d_others[name] = self.design(name, p.dissertation)
             build = time.perf_counter() - start
             grid = self.circle_grids(name, {name: self.d_others[name]},
-                                     p.baseline_frequencies_hz, f"{name} circles")[name]
+                                     p.circle_frequencies_hz, f"{name} circles")[name]
             cells_text = ", ".join(f"{R:g} mm/{f:g} Hz {v:.1f} %"
                                    for (R, f), v in grid.pct_radius().items())
             worst, diverged = grid.worst_pct_radius()
             self.metric("circle_rms_pct_radius_max", worst, "%",
                         f"{name}: worst RMS circle error, % of the radius",
-                        f"{len(grid.runs)} circles at {p.baseline_frequencies_hz} Hz; the "
+                        f"{len(grid.runs)} circles at {p.circle_frequencies_hz} Hz; the "
                         f"controller built in {build:.2f} s from its own "
                         f"{p.dissertation.training_minutes:g} minutes of steps; {cells_text}"
                         + diverged_note(diverged, len(grid.runs)), arm=name)
+
+    def workspace(self):
+        """Movies S1 and S5: held targets from low to high deflection; the largest reached."""
+        p = self.p
+        names = [self.main] + self.others
+        designs = {self.main: self.d_diss, **self.d_others}
+        tours = {name: workspace_tour(self.records[name], p.workspace_targets,
+                                      p.workspace_hold_s, p.workspace_ramp_s, p.rate_hz)
+                 for name in names}
+        records = run_loops([self.job(name, designs[name], tours[name][0]) for name in names],
+                            desc="workspace tour")
+        tolerance = p.workspace_tolerance_mm / 1000
+        holds = {}
+        for name, rec in zip(names, records):
+            ref, last, angles = tours[name]
+            holds[name] = workspace_holds(rec, ref, last, angles)
+            h = holds[name]
+            key = ("r1_" if name == "robot1" else metric_prefix(name)) \
+                + "closed_loop_deflection_deg_max"
+            if rec.diverged:
+                super().metric(key, None, "deg", f"{name}: largest held tip angle", rec.error)
+                continue
+            super().metric(
+                key, h.max_deflection_deg(tolerance), "deg",
+                f"{name}: largest tip angle held at a workspace target reached within "
+                f"{p.workspace_tolerance_mm:g} mm",
+                f"{len(angles)} targets from {angles.min():.0f} to {angles.max():.0f} deg "
+                "(settled training poses); held angle / error: " + ", ".join(
+                    f"{a:.0f} deg {1000 * e:.0f} mm" for a, e in zip(h.angle_deg, h.error_m)))
+        self.figures.append(workspace_figure(self.out_dir, holds, p.workspace_tolerance_mm))
 
     def recording(self):
         """Meshcat replay of the fastest circle and the closed-loop diagram."""

@@ -1,8 +1,8 @@
 # Parameters of the `arm-control` study (Haggerty 2023, Sec. 4.3, Figs. 4.9-4.13, App. A).
 arms_file: null
 # The arms to run, from the arms file: the first gets every part of the study,
-# each further one the circles at the baseline frequencies and the moving target
-# (Robot 2 with only its parameter set changed, Movie S5). Add a name to run it.
+# each further one the full circle grid, the moving target and the workspace
+# tour (Robot 2 with only its parameter set changed, Movie S5). Add a name to run it.
 arms: [robot1, robot2]
 rate_hz: 60.0
 markers:                         # per arm; an arm not listed gets a backbone marker every third segment
@@ -45,3 +45,9 @@ recovery_tolerance_mm: 10.0
 moving_speed_mps: 0.8            # Fig. 4.10: a pole moved at over 0.7 m/s
 moving_duration_s: 15.0
 contact_radius_mm: 30.0          # the tip "touches" the pole within this distance
+# Movies S1 and S5: held targets across the whole workspace, from the least to the
+# most bent settled training pose; a target counts as reached within the tolerance.
+workspace_targets: 8
+workspace_hold_s: 3.0
+workspace_ramp_s: 1.0
+workspace_tolerance_mm: 30.0

@@ -9,7 +9,8 @@ REQUIRED = [
     "speed_to_length_per_s", "max_curvature_closed_loop_deg", "pregain_steady_state_improvement",
     "lqr_share_rises_with_frequency", "lqi_rms_ratio", "zero_delays_stable", "delays_needed",
     "training_minutes_needed", "disturbance_recovery_s", "moving_target_contact_fraction",
-    "r2_circle_rms_pct_radius_max", "model_and_controller_build_s",
+    "r2_circle_rms_pct_radius_max", "model_and_controller_build_s", "circle_yz_rms_mm_max",
+    "r1_closed_loop_deflection_deg_max", "r2_closed_loop_deflection_deg_max",
 ]
 
 
@@ -31,7 +32,10 @@ def test_summary(quick_run):
     assert set(m["circle_rms_mm"]) == {"180mm_0.5Hz", "180mm_1.1Hz"}
     assert summary["metrics"]["peak_tip_speed_mps"]["paper"] == 1.52
     assert (out / "fastest_circle.html").exists() and (out / "diagram.dot").exists()
-    assert len(list(out.glob("*.png"))) == 5
+    assert len(list(out.glob("*.png"))) == 7
+    # Robot 2 runs the whole circle grid (Fig. A.3 / Movie S5), not only the baselines.
+    r2_note = summary["metrics"]["r2_circle_rms_pct_radius_max"]["note"]
+    assert "2 circles at [0.5, 1.1] Hz" in r2_note
     assert "Baselines" in (out / "report.md").read_text()
 
 

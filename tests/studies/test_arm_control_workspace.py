@@ -1,0 +1,82 @@
+"""arm-control's workspace tour and Fig. A.3 measures, and the prose that quotes them."""
+
+import numpy as np
+import pytest
+
+from controllers.arm_tasks import LoopRecord, workspace_holds, workspace_tour, yz_rms_mm
+from controllers.arm_tasks.evaluation import CircleRun
+from studies.arm_control.params import Params
+from studies.arm_control.text import differences
+
+RATE = 60.0
+
+
+def bent_markers(angles_deg):
+    """Two markers per sample whose tangent makes ``angles_deg`` with -z."""
+    a = np.radians(np.asarray(angles_deg, dtype=float))
+    tip = np.stack([np.sin(a), np.zeros_like(a), -np.cos(a)], axis=1)
+    return np.concatenate([np.zeros_like(tip), tip], axis=1)
+
+
+def training_record(angles_deg):
+    angles = np.asarray(angles_deg, dtype=float)
+    tip = np.stack([0.1 * np.arange(len(angles)), np.zeros(len(angles)), -0.4 + 0 * angles], 1)
+    return {"tip": tip, "markers": bent_markers(angles), "settled": np.ones(len(angles), bool)}
+
+
+def test_tour_runs_from_the_least_to_the_most_bent_settled_pose():
+    rec = training_record([50.0, 5.0, 120.0, 80.0, 31.0])
+    rec["settled"][2] = False  # 120 deg never settled: not a target
+    ref, last, angles = workspace_tour([rec], targets=3, hold_s=2.0, ramp_s=0.5, rate_hz=RATE)
+    np.testing.assert_allclose(angles, [5.0, 50.0, 80.0])
+    per, move = int(2.0 * RATE), int(0.5 * RATE)
+    assert len(ref) == 3 * per + 2 * move and last.sum() == 3 * int(RATE)
+    # Each hold sits on its training tip; the ramps run between them.
+    np.testing.assert_allclose(ref[per - 1], rec["tip"][1])
+    np.testing.assert_allclose(ref[-1], rec["tip"][3])
+    assert 0.0 < ref[per + move // 2, 0] < 0.1  # halfway from the 5 deg tip to the 50 deg one
+    with pytest.raises(ValueError, match="targets"):
+        workspace_tour([rec], targets=1, hold_s=2.0, ramp_s=0.5, rate_hz=RATE)
+    with pytest.raises(ValueError, match="hold_s"):
+        workspace_tour([rec], targets=2, hold_s=0.5, ramp_s=0.5, rate_hz=RATE)
+
+
+def test_holds_read_the_angle_and_error_and_count_only_reached_targets():
+    rec = training_record([10.0, 90.0, 150.0])
+    ref, last, angles = workspace_tour([rec], targets=3, hold_s=1.0, ramp_s=0.0, rate_hz=RATE)
+    # The loop reaches the first two targets but holds the third 50 mm off, at 120 deg.
+    tip = ref.copy()
+    tip[-int(RATE):, 2] += 0.05
+    held = np.repeat([10.0, 90.0, 120.0], int(RATE))
+    run = LoopRecord(tip=tip, markers=bent_markers(held))
+    h = workspace_holds(run, ref, last, angles)
+    np.testing.assert_allclose(h.angle_deg, [10.0, 90.0, 120.0], atol=1e-6)
+    np.testing.assert_allclose(h.error_m, [0.0, 0.0, 0.05], atol=1e-12)
+    assert h.max_deflection_deg(0.03) == pytest.approx(90.0)
+    assert h.max_deflection_deg(0.06) == pytest.approx(120.0)
+    assert h.max_deflection_deg(-1.0) == 0.0
+    gone = workspace_holds(LoopRecord(error="diverged"), ref, last, angles)
+    assert np.isnan(gone.angle_deg).all()
+
+
+def test_yz_rms_is_per_component():
+    t = np.arange(120) / RATE
+    ref = np.stack([np.cos(t), np.sin(t), np.full_like(t, -0.3)], axis=1)
+    tip = ref + np.array([0.05, 0.003, -0.004])
+    run = CircleRun(100.0, 0.5, ref, np.ones(len(t), bool), LoopRecord(tip=tip))
+    assert yz_rms_mm(run) == pytest.approx((3.0, 4.0))
+
+
+def test_prose_compares_each_arm_with_its_own_deflection():
+    params = Params()
+    text = differences({"r1_closed_loop_deflection_deg_max": 72.0,
+                        "r2_closed_loop_deflection_deg_max": 178.0}, params)
+    assert "Robot 1 holds at most 72 deg at a reached target, short of the dissertation's 110" \
+        in text
+    assert "Robot 2 holds at most 178 deg at a reached target, as the dissertation's 180" in text
+    text = differences({"r1_closed_loop_deflection_deg_max": 112.0,
+                        "r2_closed_loop_deflection_deg_max": 100.0}, params)
+    assert "at most 112 deg at a reached target, as the" in text
+    assert "at most 100 deg at a reached target, short of the dissertation's 180" in text
+    assert "Across the workspace" not in differences({}, params)
+    assert "Y and Z" in differences({"circle_yz_rms_mm_max": 12.0}, params)
