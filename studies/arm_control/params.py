@@ -66,6 +66,7 @@ class Params:
     moving_speed_mps: float = field(0.8, check=positive)
     moving_duration_s: float = field(15.0, check=positive)
     contact_radius_mm: float = field(30.0, check=positive)
+    linearization_hold_s: float = field(4.0, check=in_range(1.0, 60.0))
     workspace_targets: int = field(8, check=integer_at_least(2))
     workspace_hold_s: float = field(3.0, check=in_range(1.0, 60.0))
     workspace_ramp_s: float = field(1.0, check=in_range(0.0, 60.0))

@@ -309,12 +309,17 @@ class _Run(Study):
                                          base.delays))
 
     def linearization(self):
-        """LQR on a direct (finite-difference) linearization of the plant, full-state feedback."""
+        """LQR on a direct (finite-difference) linearization of the plant, full-state feedback.
+
+        The hold is as long in ``--quick`` as in a full run: a shorter one would judge a
+        slowly settling arm "not held" (the verdict must not depend on the mode).
+        """
+        p = self.p
         arm = self.arms[self.main]
-        lin = linearize_arm(arm, self.p.rate_hz)
-        ctrl = LinearizedLqr(lin, q_tip=self.p.improved.q_tip, r=self.p.improved.r)
+        lin = linearize_arm(arm, p.rate_hz)
+        ctrl = LinearizedLqr(lin, q_tip=p.improved.q_tip, r=p.improved.r)
         targets = [np.array([r, 0.0, float(self.bowls[self.main](r))]) for r in (0.12, 0.2)]
-        holds = hold_targets(ctrl, arm, targets, 2.0 if self.quick else 4.0)
+        holds = hold_targets(ctrl, arm, targets, p.linearization_hold_s)
         self.metric("linearization_lqr_stable", all(h.held for h in holds), "",
                     "LQR on a direct linearization holds static targets",
                     f"{lin.A.shape[0]} states (joint angles, rates, pressures) linearized at the "

@@ -45,6 +45,7 @@ recovery_tolerance_mm: 10.0
 moving_speed_mps: 0.8            # Fig. 4.10: a pole moved at over 0.7 m/s
 moving_duration_s: 15.0
 contact_radius_mm: 30.0          # the tip "touches" the pole within this distance
+linearization_hold_s: 4.0       # each static target under the direct linearization's LQR
 # Movies S1 and S5: held targets across the whole workspace, from the least to the
 # most bent settled training pose; a target counts as reached within the tolerance.
 workspace_targets: 8
