@@ -10,7 +10,11 @@ magnet at the arm's tip. Here:
   ``release`` input goes above 0.5;
 - ``PendulumString`` hangs the ball from a pivot on a string: a tension-only
   spring-damper that goes slack when the ball is closer than the string's
-  length, and is cut once the magnet holds the ball.
+  length, and is cut once the magnet holds the ball;
+- the ball has a collision sphere with a point-contact material (stiffness,
+  Hunt-Crossley dissipation, Coulomb friction), so it strikes any body that
+  has collision geometry; ``BallContactMonitor`` counts the plant steps on
+  which the ball touches another body, from the plant's contact results.
 
 Forces are explicit (computed from the state at the start of each step), so
 the spring stiffness is kept under m / dt^2 of the ball.
@@ -20,10 +24,10 @@ import dataclasses as dc
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.geometry import Sphere
+from pydrake.geometry import AddContactMaterial, ProximityProperties, Sphere
 from pydrake.math import RigidTransform
 from pydrake.multibody.math import SpatialForce, SpatialVelocity
-from pydrake.multibody.plant import ExternallyAppliedSpatialForce
+from pydrake.multibody.plant import ContactResults, CoulombFriction, ExternallyAppliedSpatialForce
 from pydrake.multibody.tree import SpatialInertia
 from pydrake.systems.framework import BasicVector, LeafSystem
 
@@ -40,6 +44,11 @@ class BallParams:
         capture_radius_cm: the magnet captures a ball centre this close to the tip.
         hold_stiffness_n_per_m, hold_damping_ratio: the captured ball's spring to the tip.
         string_length_cm, string_stiffness_n_per_m, string_damping_ratio: the pendulum.
+        contact_stiffness_n_per_m: the ball's point-contact stiffness (chosen: a
+            4 cm celluloid shell on the soft arm sinks ~0.1 mm under its weight).
+        contact_dissipation_s_per_m: Hunt-Crossley dissipation (chosen: a
+            ping pong ball bounces, a shell on fabric little).
+        friction: Coulomb coefficient, static and dynamic (chosen).
     """
 
     mass_g: float = 3.7
@@ -50,6 +59,9 @@ class BallParams:
     string_length_cm: float = 60.0
     string_stiffness_n_per_m: float = 300.0
     string_damping_ratio: float = 0.3
+    contact_stiffness_n_per_m: float = 400.0
+    contact_dissipation_s_per_m: float = 5.0
+    friction: float = 0.5
 
     @property
     def mass(self) -> float:
@@ -62,10 +74,11 @@ class BallParams:
 
 def validate_ball(p: BallParams, time_step_s: float) -> None:
     for key in ("mass_g", "diameter_cm", "capture_radius_cm", "hold_stiffness_n_per_m",
-                "string_length_cm", "string_stiffness_n_per_m"):
+                "string_length_cm", "string_stiffness_n_per_m", "contact_stiffness_n_per_m"):
         require_positive(key, getattr(p, key))
-    require_nonnegative("hold_damping_ratio", p.hold_damping_ratio)
-    require_nonnegative("string_damping_ratio", p.string_damping_ratio)
+    for key in ("hold_damping_ratio", "string_damping_ratio", "contact_dissipation_s_per_m",
+                "friction"):
+        require_nonnegative(key, getattr(p, key))
     limit = 0.5 * p.mass / time_step_s**2
     for key in ("hold_stiffness_n_per_m", "string_stiffness_n_per_m"):
         if getattr(p, key) > limit:
@@ -73,14 +86,70 @@ def validate_ball(p: BallParams, time_step_s: float) -> None:
                              f"at a {1e3 * time_step_s:g} ms step: keep it under {limit:.0f} N/m")
 
 
+def ball_contact_properties(params: BallParams) -> ProximityProperties:
+    """The ball's point-contact material (stiffness, dissipation, friction)."""
+    props = ProximityProperties()
+    AddContactMaterial(params.contact_dissipation_s_per_m, params.contact_stiffness_n_per_m,
+                       CoulombFriction(params.friction, params.friction), props)
+    return props
+
+
 def AddBall(plant, params: BallParams, name: str = "ball"):
-    """Adds the ball as a free body (before ``plant.Finalize()``); returns the body."""
+    """Adds the ball as a free body with its collision sphere (before ``plant.Finalize()``).
+
+    Returns:
+        The ball's body.
+    """
     model = plant.AddModelInstance(name)
     body = plant.AddRigidBody(name, model,
                               SpatialInertia.SolidSphereWithMass(params.mass, params.radius))
     plant.RegisterVisualGeometry(body, RigidTransform(), Sphere(params.radius), name,
                                  np.array([1.0, 0.55, 0.1, 1.0]))
+    plant.RegisterCollisionGeometry(body, RigidTransform(), Sphere(params.radius), name,
+                                    ball_contact_properties(params))
     return body
+
+
+def ball_contact_count(results: ContactResults, ball_body_index) -> int:
+    """Point contacts in ``results`` between the ball's body and any other body."""
+    count = 0
+    for i in range(results.num_point_pair_contacts()):
+        info = results.point_pair_contact_info(i)
+        if ball_body_index in (info.bodyA_index(), info.bodyB_index()):
+            count += 1
+    return count
+
+
+class BallContactMonitor(LeafSystem):
+    """Counts the plant steps on which the ball touches another body.
+
+    Sampled at every plant step (a bounce off the arm lasts a few of them,
+    less than a control period), so no touch between two reads of the count
+    is missed.
+
+    Input port: ``contact_results`` (the plant's). Output port:
+    ``contact_steps`` (steps with at least one ball contact so far).
+    """
+
+    def __init__(self, ball_body_index, time_step_s: float):
+        super().__init__()
+        require_positive("time_step_s", time_step_s)
+        self._ball = ball_body_index
+        self._results = self.DeclareAbstractInputPort("contact_results",
+                                                      AbstractValue.Make(ContactResults()))
+        self._steps = self.DeclareDiscreteState(1)
+        self.DeclarePeriodicDiscreteUpdateEvent(time_step_s, 0.0, self._update)
+        self.DeclareVectorOutputPort("contact_steps", BasicVector(1), self._calc_steps,
+                                     {self.xd_ticket()})
+
+    def _update(self, context, state):
+        steps = context.get_discrete_state(self._steps).get_value()[0]
+        if ball_contact_count(self._results.Eval(context), self._ball):
+            steps += 1.0
+        state.set_value(self._steps, [steps])
+
+    def _calc_steps(self, context, output):
+        output.SetFromVector(context.get_discrete_state(self._steps).get_value())
 
 
 def _damping(ratio, stiffness, mass):

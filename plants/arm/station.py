@@ -11,8 +11,9 @@ ball on a pendulum string. ``MakeArmStation`` builds the diagram:
   quaternion w x y z);
 - with ``scenario.ball``: the ball (a free body), the tip magnet and the
   string from ``scenario.pivot_m``; input ``release`` (> 0.5 lets go),
-  outputs ``ball_state`` (position, velocity), ``captured`` and ``gap`` (ball
-  centre to tip point, m);
+  outputs ``ball_state`` (position, velocity), ``captured``, ``gap`` (ball
+  centre to tip point, m) and ``ball_contact_steps`` (plant steps on which
+  the ball touched another body's collision geometry);
 - with ``controller`` (any System with a ``markers`` input and a ``duty``
   output, such as ``controllers.koopman_lqr.KoopmanLqrController``): the
   markers feed it and its duty cycles drive the valves; ``duty`` becomes an
@@ -41,7 +42,14 @@ from pydrake.multibody.math import SpatialVelocity
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 
 from controllers.koopman_lqr import KoopmanLqrParams, validate_lqr_params
-from plants.arm.ball import AddBall, BallParams, PendulumString, TipMagnet, validate_ball
+from plants.arm.ball import (
+    AddBall,
+    BallContactMonitor,
+    BallParams,
+    PendulumString,
+    TipMagnet,
+    validate_ball,
+)
 from plants.arm.excitation import StepTraining, validate_step_training
 from plants.arm.params import ARM_PARAMS_FILE, ArmParams, load_arm
 from plants.arm.plant import AddPneumaticArm, PneumaticArm
@@ -215,6 +223,10 @@ def MakeArmStation(scenario: ArmScenario, meshcat=None, *, arm: ArmParams | None
         builder.Connect(magnet.GetOutputPort("spatial_forces"), handles.force_inputs[0])
         builder.Connect(string.GetOutputPort("spatial_forces"), handles.force_inputs[1])
         builder.Connect(magnet.GetOutputPort("captured"), string.GetInputPort("cut"))
+        contacts = builder.AddSystem(BallContactMonitor(body.index(), dt))
+        contacts.set_name("ball_contacts")
+        builder.Connect(plant.get_contact_results_output_port(),
+                        contacts.GetInputPort("contact_results"))
         station.ball, station.magnet, station.string = body, magnet, string
     for system in observers:
         builder.Connect(plant.get_body_poses_output_port(), system.GetInputPort("body_poses"))
@@ -237,6 +249,7 @@ def MakeArmStation(scenario: ArmScenario, meshcat=None, *, arm: ArmParams | None
         builder.ExportOutput(ball_state.GetOutputPort("state"), "ball_state")
         builder.ExportOutput(station.magnet.GetOutputPort("captured"), "captured")
         builder.ExportOutput(station.magnet.GetOutputPort("gap"), "gap")
+        builder.ExportOutput(contacts.GetOutputPort("contact_steps"), "ball_contact_steps")
     if meshcat is not None:
         station.visualizer = MeshcatVisualizer.AddToBuilder(builder, handles.scene_graph,
                                                             meshcat)

@@ -2,6 +2,7 @@ import dataclasses as dc
 
 import numpy as np
 import pytest
+from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 
 from plants.arm.ball import BallParams, validate_ball
@@ -87,3 +88,54 @@ def test_bad_ball_params():
         validate_ball(dc.replace(BallParams(), mass_g=0.0), 1e-3)
     with pytest.raises(ValueError, match="too stiff"):
         validate_ball(dc.replace(BallParams(), hold_stiffness_n_per_m=1e5), 1e-3)
+
+
+def test_contact_monitor_counts_the_steps_a_ball_rests_on_a_body():
+    """A ball dropped on a fixed box of our own touches it; one held above it never does."""
+    from pydrake.geometry import Box
+    from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
+    from pydrake.systems.framework import DiagramBuilder
+
+    from plants.arm.ball import AddBall, BallContactMonitor, ball_contact_properties
+
+    def drop(height_m):
+        dt = 1e-3
+        builder = DiagramBuilder()
+        plant, _ = AddMultibodyPlant(MultibodyPlantConfig(time_step=dt,
+                                                          discrete_contact_approximation="lagged"),
+                                     builder)
+        params = BallParams()
+        plant.RegisterCollisionGeometry(plant.world_body(), RigidTransform([0, 0, -0.05]),
+                                        Box(0.2, 0.2, 0.1), "floor",
+                                        ball_contact_properties(params))
+        ball = AddBall(plant, params)
+        plant.Finalize()
+        monitor = builder.AddSystem(BallContactMonitor(ball.index(), dt))
+        builder.Connect(plant.get_contact_results_output_port(),
+                        monitor.GetInputPort("contact_results"))
+        diagram = builder.Build()
+        sim = Simulator(diagram)
+        context = sim.get_mutable_context()
+        plant.SetFreeBodyPose(plant.GetMyMutableContextFromRoot(context), ball,
+                              RigidTransform([0.0, 0.0, height_m]))
+        sim.AdvanceTo(0.5)
+        steps = monitor.GetOutputPort("contact_steps").Eval(
+            monitor.GetMyContextFromRoot(context))[0]
+        z = plant.GetFreeBodyPose(plant.GetMyContextFromRoot(context), ball).translation()[2]
+        return steps, z
+
+    # From 5 cm the ball lands after 0.1 s and rests on the box for most of the rest.
+    steps, z = drop(0.07)
+    assert 200 < steps <= 500
+    # It rests on the box's top (z = 0) on its 2 cm radius, sunk by about m g / k.
+    assert z == pytest.approx(0.02, abs=1e-3)
+    # Far above the box it falls freely for 0.5 s and touches nothing.
+    steps, z = drop(2.0)
+    assert steps == 0 and z < 2.0 - 1.0
+
+
+def test_bad_contact_material():
+    with pytest.raises(ValueError, match="friction"):
+        validate_ball(dc.replace(BallParams(), friction=-0.1), 1e-3)
+    with pytest.raises(ValueError, match="contact_stiffness_n_per_m"):
+        validate_ball(dc.replace(BallParams(), contact_stiffness_n_per_m=0.0), 1e-3)
