@@ -16,15 +16,17 @@
   (disturbance recovery), ``contact_fraction`` and
   ``path_speed`` (moving targets), ``rms_error``, ``worst_case`` (diverged
   runs count) and ``rises_with``;
-- catching: ``predict_pendulum``, ``intercept`` and the supervisor
-  ``run_catch`` (``CatchSettings``, ``CatchTrial`` -> ``CatchResult``);
-  batches of random swings (``SwingSpread``, ``random_swing``,
-  ``catch_trials``) and their measures (``summarize_catches`` ->
-  ``CatchSummary``); ``estimate_pendulum`` (``PendulumEstimate``): the
-  pivot, string length and ball state from noisy ball positions (not yet
-  used by ``run_catch``, which is given the pivot);
-- throwing: ``flight_time``, ``landing_point``, the CasADi planner
-  ``plan_throw``, ``execute_throw`` and ``run_throw`` (``ThrowSettings``,
+- catching: ``estimate_pendulum`` (``PendulumEstimate``: the pivot, string
+  length and ball state from noisy ball positions), ``predict_pendulum``,
+  ``intercept`` and the supervisor ``run_catch`` (``CatchSettings``,
+  ``CatchTrial`` -> ``CatchResult``, intercept or static-hold baseline, a
+  catch judged by ``longest_hold``); batches of random swings
+  (``SwingSpread``, ``random_swing``, ``catch_trials``) and their measures
+  (``summarize_catches`` -> ``CatchSummary``);
+- throwing: ``flight_time``, ``landing_point``, the reach bound
+  (``ballistic_reach``, ``reach_bound`` -> ``ReachBound``), the CasADi planner
+  ``plan_throw``, ``execute_throw`` (open loop), ``track_throw`` (Koopman-LQR)
+  and ``run_throw`` (``ThrowSettings``,
   ``ThrowTrial`` -> ``ThrowResult``); batches (``throw_trials``), their
   measures (``summarize_throws`` -> ``ThrowSummary``) and the bin's rim
   (``bin_rim``);
@@ -40,7 +42,7 @@ from controllers.arm_tasks.catch import (
     SwingSpread,
     catch_trials,
     intercept,
-    predict_pendulum,
+    longest_hold,
     random_swing,
     run_catch,
     summarize_catches,
@@ -67,10 +69,15 @@ from controllers.arm_tasks.evaluation import (
     worst_case,
 )
 from controllers.arm_tasks.loop import ArmLoop, LoopRecord, LoopRun, run_loop, run_loops
-from controllers.arm_tasks.pendulum_fit import PendulumEstimate, estimate_pendulum
+from controllers.arm_tasks.pendulum_fit import (
+    PendulumEstimate,
+    estimate_pendulum,
+    predict_pendulum,
+)
 from controllers.arm_tasks.references import circle, moving_path, pointing, settled_reach
 from controllers.arm_tasks.replay import replay_catch, replay_throw, replay_tracking
 from controllers.arm_tasks.throw import (
+    ReachBound,
     ThrowAttempt,
     ThrowExecution,
     ThrowPlan,
@@ -78,14 +85,17 @@ from controllers.arm_tasks.throw import (
     ThrowSettings,
     ThrowSummary,
     ThrowTrial,
+    ballistic_reach,
     bin_rim,
     execute_throw,
     flight_time,
     landing_point,
     plan_throw,
+    reach_bound,
     run_throw,
     summarize_throws,
     throw_trials,
+    track_throw,
 )
 
 __all__ = [
@@ -97,10 +107,12 @@ __all__ = [
     "ArmLoop", "LoopRecord", "LoopRun", "run_loop", "run_loops",
     "circle", "moving_path", "pointing", "settled_reach",
     "CatchResult", "CatchSettings", "CatchSummary", "CatchTrial", "SwingSpread", "catch_trials",
-    "intercept", "predict_pendulum", "random_swing", "run_catch", "summarize_catches",
+    "intercept", "longest_hold", "predict_pendulum", "random_swing", "run_catch",
+    "summarize_catches",
     "PendulumEstimate", "estimate_pendulum",
-    "ThrowAttempt", "ThrowExecution", "ThrowPlan", "ThrowResult", "ThrowSettings",
-    "ThrowSummary", "ThrowTrial", "bin_rim", "execute_throw", "flight_time", "landing_point",
-    "plan_throw", "run_throw", "summarize_throws", "throw_trials",
+    "ReachBound", "ThrowAttempt", "ThrowExecution", "ThrowPlan", "ThrowResult", "ThrowSettings",
+    "ThrowSummary", "ThrowTrial", "ballistic_reach", "bin_rim", "execute_throw", "flight_time",
+    "landing_point", "plan_throw", "reach_bound", "run_throw", "summarize_throws", "throw_trials",
+    "track_throw",
     "replay_catch", "replay_throw", "replay_tracking",
 ]

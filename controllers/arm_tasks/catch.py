@@ -1,16 +1,20 @@
-"""Catching a swinging ball: predict the pendulum, pick an intercept point the tip can reach.
+"""Catching a swinging ball: estimate the pendulum, pick an intercept point the tip can reach.
 
-The ball hangs on a string of known pivot. From one measured state the
-prediction integrates the spherical pendulum (a taut string of the measured
-length, RK4), and the intercept is the first predicted point, no sooner than
-a lead time the arm needs to get there, that lies on the arm's reachable
-surface: within ``max_radius`` of the axis and within ``tolerance`` of the
-bowl height z(r) the tip reaches at that radius.
+The ball hangs on a string whose pivot the catcher is not told. It is seen,
+with noise, only within a visible radius of the arm's axis; from a window of
+those observations ``estimate_pendulum`` recovers the pivot, the string and
+the ball's state, and the prediction integrates the spherical pendulum (RK4).
+The intercept is the first predicted point, no sooner than a lead time the
+arm needs to get there, that lies on the arm's reachable surface: within
+``max_radius`` of the axis and within ``tolerance`` of the bowl height z(r)
+the tip reaches at that radius.
 
 ``run_catch`` is the supervisor of one swing in the Drake catch scene: the
-arm waits at the neutral pose under Koopman-LQR, plans the intercept once the
-ball comes into view (one noisy measurement of its state), goes there and
-holds; the outcome is read off the magnet.
+arm waits at the neutral pose under Koopman-LQR, estimates the swing once the
+window is full, goes to the intercept (or, for the static-hold baseline, to
+the predicted lowest point of the swing, with no timing) and stays there. A
+catch is read off the simulated state: the ball's centre stays within the
+magnet's capture radius of the tip for at least ``hold_s``.
 """
 
 import dataclasses as dc
@@ -18,39 +22,11 @@ import dataclasses as dc
 import numpy as np
 
 from controllers.arm_tasks.loop import ArmLoop
+from controllers.arm_tasks.pendulum_fit import estimate_pendulum, predict_pendulum
 from plants.arm.ball import BallParams
 from plants.arm.simulation import ArmSimulationError
 
-GRAVITY = np.array([0.0, 0.0, -9.81])
-
-
-def predict_pendulum(pivot, position, velocity, horizon_s: float, dt: float):
-    """(times (K,), positions (K, 3)) of a ball on a taut string from ``pivot``."""
-    pivot = np.asarray(pivot, float)
-    r = np.asarray(position, float) - pivot
-    v = np.asarray(velocity, float)
-    length = np.linalg.norm(r)
-    if length == 0:
-        raise ValueError("the ball sits on the pivot")
-
-    def accel(r, v):
-        lam = (r @ GRAVITY + v @ v) / length**2
-        return GRAVITY - lam * r
-
-    steps = int(np.ceil(horizon_s / dt))
-    out = np.empty((steps + 1, 3))
-    out[0] = r
-    for k in range(steps):
-        k1v, k1r = accel(r, v), v
-        k2v, k2r = accel(r + 0.5 * dt * k1r, v + 0.5 * dt * k1v), v + 0.5 * dt * k1v
-        k3v, k3r = accel(r + 0.5 * dt * k2r, v + 0.5 * dt * k2v), v + 0.5 * dt * k2v
-        k4v, k4r = accel(r + dt * k3r, v + dt * k3v), v + dt * k3v
-        r = r + dt / 6 * (k1r + 2 * k2r + 2 * k3r + k4r)
-        v = v + dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
-        r *= length / np.linalg.norm(r)          # stay on the string
-        v -= (v @ r) / length**2 * r
-        out[k + 1] = r
-    return np.arange(steps + 1) * dt, out + pivot
+MODES = ("intercept", "static")
 
 
 def intercept(times, positions, bowl, max_radius: float, tolerance: float, earliest: float):
@@ -64,26 +40,33 @@ def intercept(times, positions, bowl, max_radius: float, tolerance: float, earli
     return float(times[i]), positions[i].copy()
 
 
+
+
 @dc.dataclass
 class CatchSettings:
-    """How the catch supervisor sees and reaches (units in the names).
+    """How the catch supervisor sees, reaches and judges (units in the names).
 
     Attributes:
         ball: the ball, magnet and string.
         visible_radius_m: the ball is seen within this distance of the axis.
-        ball_noise_mm: noise of the one measured ball position.
+        ball_noise_mm: noise of each observed ball position.
+        window_s: consecutive observations in view before the swing is estimated
+            (a window cut short by the ball leaving view starts again).
         reach_radius_m, reach_tolerance_m: the reachable surface (see ``intercept``).
         lead_s: the arm's time to reach the intercept.
-        catch_s: how long a swing is run.
+        hold_s: a catch holds the ball within the capture radius this long.
+        catch_s: the longest a swing is run.
     """
 
     ball: BallParams = dc.field(default_factory=BallParams)
-    visible_radius_m: float = 0.5
+    visible_radius_m: float = 0.3
     ball_noise_mm: float = 0.5
+    window_s: float = 0.3
     reach_radius_m: float = 0.22
     reach_tolerance_m: float = 0.01
     lead_s: float = 0.4
-    catch_s: float = 4.0
+    hold_s: float = 1.0
+    catch_s: float = 3.0
 
 
 @dc.dataclass
@@ -91,8 +74,11 @@ class CatchTrial:
     """One swing: the arm, its controller (whose ``bowl`` is the reachable surface), the ball.
 
     Attributes:
-        pivot, start, velocity: the string's pivot and the ball's initial state (m, m/s).
-        seed: marker and measurement noise.
+        pivot, start, velocity: the string's true pivot and the ball's initial
+            state (m, m/s); the supervisor sees none of them.
+        seed: marker and observation noise.
+        mode: "intercept" (estimate, predict, go to the intercept) or "static"
+            (the baseline: hold the tip at the predicted lowest point).
     """
 
     arm: object
@@ -104,36 +90,72 @@ class CatchTrial:
     velocity: np.ndarray
     seed: int = 0
     label: str = ""
+    mode: str = "intercept"
 
 
 @dc.dataclass
 class CatchResult:
-    """The outcome of one swing, read off the simulated magnet.
+    """The outcome of one swing, read off the simulated state.
 
     Attributes:
-        success: the magnet captured the ball.
+        success: the ball stayed within the capture radius of the tip for ``hold_s``.
         reason: why not (empty on success).
         planned_time: when the plan expected the intercept (s; None without a plan).
+        pivot_error_mm: distance of the estimated pivot from the true one (None
+            without an estimate).
         tip, ball: (T, 3) tip and ball positions (None if the loop diverged).
-        capture_time, tip_speed: at capture (s, m/s; None without one).
+        capture_time, tip_speed: when the hold began and the tip's speed then
+            (s, m/s; None without a catch).
+        held_s: the longest the ball stayed within the capture radius (s).
+        contact_steps: plant steps on which the ball touched another body.
     """
 
     label: str
     success: bool
     reason: str
     planned_time: float | None = None
+    pivot_error_mm: float | None = None
     tip: np.ndarray | None = None
     ball: np.ndarray | None = None
     capture_time: float | None = None
     tip_speed: float | None = None
+    held_s: float = 0.0
+    contact_steps: int = 0
+    mode: str = "intercept"
+
+
+def longest_hold(times, tip, ball, radius_m: float) -> tuple[float, int | None]:
+    """(duration, first sample) of the longest run with the ball within ``radius_m`` of the tip.
+
+    Args:
+        times: (T,) sample times (s), equally spaced.
+        tip, ball: (T, 3) positions (m).
+        radius_m: the capture radius.
+
+    Returns:
+        The run's duration (s; samples times the step) and its first sample,
+        or (0, None) if the ball never came that close.
+    """
+    times = np.asarray(times, float)
+    near = np.linalg.norm(np.asarray(ball) - np.asarray(tip), axis=1) <= radius_m
+    if not near.any():
+        return 0.0, None
+    step = float(np.mean(np.diff(times))) if times.size > 1 else 0.0
+    edges = np.diff(np.concatenate([[0], near.astype(int), [0]]))
+    starts, stops = np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0]
+    i = int(np.argmax(stops - starts))
+    return float((stops[i] - starts[i]) * step), int(starts[i])
 
 
 def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
-    """One swing: wait at the neutral pose, plan an intercept once the ball is seen, hold it.
+    """One swing: wait at the neutral pose, estimate the swing from a window in view, go, hold.
 
+    The run stops once the ball has been held for ``hold_s``, or at ``catch_s``.
     With ``meshcat``, the swing is recorded and published there.
     """
     s = trial.settings
+    if trial.mode not in MODES:
+        raise ValueError(f"mode must be one of {MODES}, got {trial.mode!r}")
     if trial.design.bowl is None:
         raise ValueError("the design has no bowl: design it with the arm's length "
                          "(controllers.arm_tasks.design_arm_controller)")
@@ -144,39 +166,86 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
         loop.visualizer.StartRecording()
     rng = np.random.default_rng(trial.seed)
     dt = trial.design.model.dt
+    window = max(int(round(s.window_s / dt)), 9)
     neutral = np.array([0.0, 0.0, -trial.arm.length])
-    plan = {"target": None, "time": None, "reason": "the ball never came into view"}
+    seen_t, seen_p = [], []
+    plan = {"target": None, "time": None, "pivot": None,
+            "reason": "the ball never stayed in view for the whole window"}
+
+    def estimate(k):
+        try:
+            est = estimate_pendulum(np.array(seen_t), np.array(seen_p))
+        except ValueError as err:
+            plan["reason"], plan["target"] = f"no estimate: {err}", neutral
+            return
+        plan["pivot"] = est.pivot
+        if trial.mode == "static":
+            plan["target"], plan["reason"] = est.pivot - [0.0, 0.0, est.length], ""
+            return
+        times, path = predict_pendulum(est.pivot, est.position, est.velocity, 3.0, dt / 4)
+        hit = intercept(times, path, trial.design.bowl, s.reach_radius_m, s.reach_tolerance_m,
+                        s.lead_s)
+        if hit is None:
+            plan["reason"] = "the predicted swing never enters the reachable workspace"
+            plan["target"] = neutral
+        else:
+            plan["target"], plan["time"], plan["reason"] = hit[1], k * dt + hit[0], ""
 
     def reference(k, loop):
         if plan["target"] is None:
             ball = loop.output("ball_state")
             if np.hypot(ball[0], ball[1]) <= s.visible_radius_m:
-                seen = ball[:3] + s.ball_noise_mm * 1e-3 * rng.standard_normal(3)
-                times, path = predict_pendulum(trial.pivot, seen, ball[3:], 3.0, dt / 4)
-                hit = intercept(times, path, trial.design.bowl, s.reach_radius_m,
-                                s.reach_tolerance_m, s.lead_s)
-                if hit is None:
-                    plan["reason"] = "the predicted swing never enters the reachable workspace"
-                    plan["target"] = neutral
-                else:
-                    plan["target"], plan["time"], plan["reason"] = hit[1], k * dt + hit[0], ""
+                seen_t.append(loop.context.get_time())
+                seen_p.append(ball[:3] + s.ball_noise_mm * 1e-3 * rng.standard_normal(3))
+                if len(seen_t) >= window:
+                    estimate(k)
+            else:
+                seen_t.clear()
+                seen_p.clear()
         return neutral if plan["target"] is None else plan["target"]
 
+    # Run in pieces so that a ball held for hold_s ends the swing early.
+    chunk = max(1, int(round(0.25 / dt)))
+    total = int(round(s.catch_s / dt))
+    radius = s.ball.capture_radius_cm * 1e-2
+    records, held = [], (0.0, None)
+    offset = 0
     try:
-        record = loop.run(reference, periods=int(round(s.catch_s / dt)))
+        while offset < total:
+            periods = min(chunk, total - offset)
+            records.append(loop.run(lambda k, lp, o=offset: reference(o + k, lp),
+                                    periods=periods))
+            offset += periods
+            time = np.concatenate([r.time for r in records])
+            tip = np.concatenate([r.tip for r in records])
+            ball = np.concatenate([r.ball for r in records])[:, :3]
+            held = longest_hold(time, tip, ball, radius)
+            if held[0] >= s.hold_s:
+                break
     except ArmSimulationError as err:
-        return CatchResult(trial.label, False, str(err))
+        return CatchResult(trial.label, False, str(err), mode=trial.mode)
     if meshcat is not None:
         loop.visualizer.StopRecording()
         loop.visualizer.PublishRecording()
-    caught = np.nonzero(record.captured > 0.5)[0]
-    result = CatchResult(trial.label, bool(caught.size), plan["reason"] or (
-        "" if caught.size else "the tip missed the ball"), plan["time"], record.tip,
-        record.ball[:, :3])
-    if caught.size:
-        k = int(caught[0])
-        result.capture_time = float(record.time[k])
-        result.tip_speed = float(np.linalg.norm(record.tip_velocity[k]))
+    velocity = np.concatenate([r.tip_velocity for r in records])
+    success = held[0] >= s.hold_s
+    if plan["reason"]:
+        reason = plan["reason"]
+    elif success:
+        reason = ""
+    elif held[1] is None:
+        reason = "the tip missed the ball"
+    else:
+        reason = "the ball got away before it was held for the hold time"
+    result = CatchResult(trial.label, success, reason, plan["time"],
+                         None if plan["pivot"] is None
+                         else 1e3 * float(np.linalg.norm(plan["pivot"] - trial.pivot)),
+                         tip, ball, held_s=held[0],
+                         contact_steps=int(loop.output("ball_contact_steps")[0]),
+                         mode=trial.mode)
+    if success:
+        result.capture_time = float(time[held[1]])
+        result.tip_speed = float(np.linalg.norm(velocity[held[1]]))
     return result
 
 
@@ -185,66 +254,86 @@ class SwingSpread:
     """How the swings of a batch of catches are randomized (units in the names).
 
     Attributes:
-        catch_radius_m: the swing's lowest point lies on the bowl at this distance
-            from the arm's axis, on the x axis.
+        annulus: (inner, outer) fractions of the reach radius between which the
+            swing's lowest point lies, uniform over the annulus's area.
+        lift_m: (low, high) of the lowest point's height above the reachable
+            surface at its radius, uniform: the arc then crosses the surface
+            (the bowl rises faster than the string's arc), and a ball passing
+            below every tip could not be caught at all.
         swing_deg: (low, high) of the uniformly drawn swing amplitude.
-        pivot_noise_mm: standard deviation of the pivot's horizontal offset.
     """
 
-    catch_radius_m: float = 0.12
-    swing_deg: tuple[float, float] = (15.0, 30.0)
-    pivot_noise_mm: float = 5.0
+    annulus: tuple[float, float] = (0.3, 0.9)
+    lift_m: tuple[float, float] = (0.0, 0.04)
+    swing_deg: tuple[float, float] = (32.0, 42.0)
 
 
 def random_swing(rng: np.random.Generator, bowl, string_length_m: float, spread: SwingSpread,
-                 direction: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A randomized planar swing whose lowest point lies on the reachable surface.
+                 direction: int, reach_radius_m: float,
+                 visible_radius_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A randomized planar swing, let go from rest out of view.
 
-    The amplitude is uniform in ``spread.swing_deg`` and the phase uniform over
-    the period; the string is taut, so the start state lies on the pendulum's
-    small-angle orbit of that amplitude.
+    The lowest point is uniform over the annulus ``spread.annulus`` of
+    ``reach_radius_m`` (its bearing uniform), lifted by a uniform draw of
+    ``spread.lift_m`` above ``bowl`` there; the amplitude is uniform in
+    ``spread.swing_deg``; the ball starts at rest at the turning point on the
+    side away from the arm's axis, so it swings in towards the arm.
 
     Args:
-        rng: draws, in order, the pivot offset (2), the amplitude and the phase.
+        rng: draws, in order, the radius, the bearing, the lift and the amplitude.
         bowl: the tip's reachable surface z(r) (m).
         string_length_m: the string's length (m).
         spread: how the swing is randomized.
         direction: 1 swings along y, 2 along x.
+        reach_radius_m: the arm's reach radius (m).
+        visible_radius_m: the start must lie beyond this distance from the axis (m).
 
     Returns:
         (pivot (3,), ball start (3,), ball velocity (3,)), m and m/s.
+
+    Raises:
+        ValueError: for a bad direction, or a start inside the visible radius.
     """
     if direction not in (1, 2):
         raise ValueError(f"direction must be 1 (along y) or 2 (along x), got {direction}")
-    length = string_length_m
-    lowest = np.array([spread.catch_radius_m, 0.0, bowl(spread.catch_radius_m)])
-    pivot = lowest + [0.0, 0.0, length]
-    pivot[:2] += spread.pivot_noise_mm * 1e-3 * rng.standard_normal(2)
+    inner, outer = spread.annulus
+    radius = reach_radius_m * np.sqrt(rng.uniform(inner**2, outer**2))
+    bearing = rng.uniform(0.0, 2 * np.pi)
+    lowest = np.array([radius * np.cos(bearing), radius * np.sin(bearing), 0.0])
+    lowest[2] = float(bowl(radius)) + rng.uniform(*spread.lift_m)
+    pivot = lowest + [0.0, 0.0, string_length_m]
     amplitude = np.radians(rng.uniform(*spread.swing_deg))
-    phase = rng.uniform(0, 2 * np.pi)
-    omega = np.sqrt(9.81 / length)
-    angle, rate = amplitude * np.cos(phase), -amplitude * omega * np.sin(phase)
     axis = np.array([0.0, 1.0, 0.0]) if direction == 1 else np.array([1.0, 0.0, 0.0])
-    down = np.array([0.0, 0.0, -1.0])
-    start = pivot + length * (np.cos(angle) * down + np.sin(angle) * axis)
-    velocity = length * rate * (-np.sin(angle) * down + np.cos(angle) * axis)
-    return pivot, start, velocity
+    if lowest @ axis < 0:
+        axis = -axis
+    start = pivot + string_length_m * np.array([0.0, 0.0, -np.cos(amplitude)]) \
+        + string_length_m * np.sin(amplitude) * axis
+    if np.hypot(start[0], start[1]) <= visible_radius_m:
+        raise ValueError(f"a {np.degrees(amplitude):.1f} deg swing on a {string_length_m:g} m "
+                         f"string starts {np.hypot(start[0], start[1]):.3f} m from the axis, "
+                         f"inside the visible radius {visible_radius_m:g} m: raise swing_deg")
+    return pivot, start, np.zeros(3)
 
 
 def catch_trials(arm, markers, design, settings: CatchSettings, spread: SwingSpread,
-                 trials: int, rng: np.random.Generator) -> list[CatchTrial]:
+                 trials: int, rng: np.random.Generator,
+                 modes=MODES) -> list[CatchTrial]:
     """``trials`` random swings along y (labels ``dir1[i]``), then as many along x (``dir2[i]``).
 
-    Each trial draws its swing (``random_swing``) and then its noise seed from ``rng``.
+    Each swing draws its geometry (``random_swing``) and then its noise seed
+    from ``rng``, and is run once per mode in ``modes`` (the same swing and
+    seed, so the baseline meets exactly the swings the intercept does).
     """
     jobs = []
     for direction in (1, 2):
         for i in range(trials):
             pivot, start, velocity = random_swing(rng, design.bowl,
                                                   settings.ball.string_length_cm * 1e-2,
-                                                  spread, direction)
-            jobs.append(CatchTrial(arm, markers, design, settings, pivot, start, velocity,
-                                   int(rng.integers(2**31)), f"dir{direction}[{i}]"))
+                                                  spread, direction, settings.reach_radius_m,
+                                                  settings.visible_radius_m)
+            seed = int(rng.integers(2**31))
+            jobs += [CatchTrial(arm, markers, design, settings, pivot, start, velocity, seed,
+                                f"dir{direction}[{i}]", mode) for mode in modes]
     return jobs
 
 

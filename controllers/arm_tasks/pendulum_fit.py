@@ -32,10 +32,38 @@ import dataclasses as dc
 import numpy as np
 from scipy.optimize import least_squares
 
-from controllers.arm_tasks.catch import GRAVITY, predict_pendulum
-
+GRAVITY = np.array([0.0, 0.0, -9.81])
 _TAUT = 0.1  # a string pulling less than this (per unit mass, in g) is taken as slack
 _SUBSTEPS = 2  # RK4 steps per observation interval: 8 ms at 60 Hz, 1/190 of a 0.6 m swing
+
+
+def predict_pendulum(pivot, position, velocity, horizon_s: float, dt: float):
+    """(times (K,), positions (K, 3)) of a ball on a taut string from ``pivot``."""
+    pivot = np.asarray(pivot, float)
+    r = np.asarray(position, float) - pivot
+    v = np.asarray(velocity, float)
+    length = np.linalg.norm(r)
+    if length == 0:
+        raise ValueError("the ball sits on the pivot")
+
+    def accel(r, v):
+        lam = (r @ GRAVITY + v @ v) / length**2
+        return GRAVITY - lam * r
+
+    steps = int(np.ceil(horizon_s / dt))
+    out = np.empty((steps + 1, 3))
+    out[0] = r
+    for k in range(steps):
+        k1v, k1r = accel(r, v), v
+        k2v, k2r = accel(r + 0.5 * dt * k1r, v + 0.5 * dt * k1v), v + 0.5 * dt * k1v
+        k3v, k3r = accel(r + 0.5 * dt * k2r, v + 0.5 * dt * k2v), v + 0.5 * dt * k2v
+        k4v, k4r = accel(r + dt * k3r, v + dt * k3v), v + dt * k3v
+        r = r + dt / 6 * (k1r + 2 * k2r + 2 * k3r + k4r)
+        v = v + dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
+        r *= length / np.linalg.norm(r)          # stay on the string
+        v -= (v @ r) / length**2 * r
+        out[k + 1] = r
+    return np.arange(steps + 1) * dt, out + pivot
 
 
 @dc.dataclass

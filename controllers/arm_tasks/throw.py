@@ -14,7 +14,13 @@ changes subject to the dynamics, the bounds and the landing constraint; the
 feasible plan of least cost wins.
 
 ``execute_throw`` runs a plan open loop on the Drake arm holding the ball,
-and ``run_throw`` plans, executes and corrects the aim by the miss.
+``track_throw`` runs it instead by tracking the planned tip path with
+Koopman-LQR, and ``run_throw`` plans, executes and corrects the aim by the miss.
+
+Before any throw, ``reach_bound`` bounds how far the arm can throw at all: a
+ball let go at the arm's peak tip speed, at the best angle, from the highest
+tip seen, flies no farther than ``ballistic_reach``; a bin beyond the
+farthest tip radius plus that flight cannot be reached.
 """
 
 import dataclasses as dc
@@ -23,6 +29,7 @@ import time
 import numpy as np
 from pydrake.systems.analysis import InitializeParams
 
+from controllers.arm_tasks.loop import ArmLoop
 from plants.arm.ball import BallParams
 from plants.arm.simulation import ArmSimulation
 from plants.arm.station import ArmScenario, MakeArmStation, set_ball
@@ -51,6 +58,58 @@ def landing_point(position, velocity, z_land: float, gravity: float = GRAVITY) -
     t = flight_time(position, velocity, z_land, gravity)
     p, v = np.asarray(position, float), np.asarray(velocity, float)
     return p + v * t + np.array([0.0, 0.0, -0.5 * gravity * t**2])
+
+
+def ballistic_reach(speed_mps: float, height_m: float, gravity: float = GRAVITY) -> float:
+    """Longest horizontal flight (m) of a ball launched at ``speed_mps`` from ``height_m``
+    above the landing plane, at the best angle: (v / g) sqrt(v^2 + 2 g h).
+
+    Raises:
+        ValueError: if the ball cannot reach the plane (v^2 + 2 g h < 0) or the speed is < 0.
+    """
+    if speed_mps < 0:
+        raise ValueError(f"speed_mps must be >= 0 m/s, got {speed_mps}")
+    energy = speed_mps**2 + 2 * gravity * height_m
+    if energy < 0:
+        raise ValueError(f"a ball at {speed_mps:g} m/s from {height_m:g} m below the plane "
+                         "never reaches it")
+    return float(speed_mps / gravity * np.sqrt(energy))
+
+
+@dc.dataclass
+class ReachBound:
+    """How far the arm can throw (m, m/s), from its motion in training.
+
+    Attributes:
+        peak_speed_mps: the fastest tip speed in the records.
+        top_m: the highest tip height in the records.
+        radius_m: the farthest tip from the axis in the records.
+        flight_m: ``ballistic_reach`` of the peak speed from the top height.
+        bound_m: radius plus flight: no bin farther from the axis is reachable.
+    """
+
+    peak_speed_mps: float
+    top_m: float
+    radius_m: float
+    flight_m: float
+    bound_m: float
+
+
+def reach_bound(records, z_land: float) -> ReachBound:
+    """The ballistic reach bound of an arm from its training records (``plants.arm.data``).
+
+    Each record's ``tip`` (T, 3) and ``tip_velocity`` (T, 3) are the true tip's,
+    so the bound holds for any throw that moves the tip no faster than training did.
+    """
+    if not records:
+        raise ValueError("records must hold at least one training record, got none")
+    tips = np.concatenate([r["tip"] for r in records])
+    speed = float(np.linalg.norm(np.concatenate([r["tip_velocity"] for r in records]),
+                                 axis=1).max())
+    top = float(tips[:, 2].max())
+    radius = float(np.hypot(tips[:, 0], tips[:, 1]).max())
+    flight = ballistic_reach(speed, top - z_land)
+    return ReachBound(speed, top, radius, flight, radius + flight)
 
 
 @dc.dataclass
@@ -192,7 +251,12 @@ class ThrowSettings:
 
 @dc.dataclass
 class ThrowTrial:
-    """One throw: the arm, the Koopman model it plans on, the bin's centre (x, y), m."""
+    """One throw: the arm, the Koopman model it plans on, the bin's centre (x, y), m.
+
+    Attributes:
+        tracking: a KoopmanLqrDesign to track each planned tip path with
+            (``track_throw``); None runs the planned inputs open loop.
+    """
 
     arm: object
     markers: object
@@ -201,6 +265,7 @@ class ThrowTrial:
     bin_xy: np.ndarray
     seed: int = 0
     label: str = ""
+    tracking: object = None
 
 
 @dc.dataclass
@@ -251,6 +316,10 @@ class ThrowResult:
     iterations: int
     plan: ThrowPlan | None = None
 
+    def first_success(self, radius_m: float) -> bool:
+        """The first attempt, before any correction, landed within ``radius_m``."""
+        return bool(self.attempts) and self.attempts[0].error <= radius_m
+
 
 def _settle(sim: ArmSimulation, arm, rate: float, settle_s: float) -> dict:
     mid = np.full(len(arm.muscles), np.mean(arm.duty_range))
@@ -285,13 +354,49 @@ def execute_throw(arm, markers, settings: ThrowSettings, plan: ThrowPlan, seed: 
     if meshcat is not None:
         station.visualizer.StopRecording()
         station.visualizer.PublishRecording()
+    return ThrowExecution(_landing(np.array(path), settings.bin_height_m), record["tip"],
+                          np.array(path), record["tip_velocity"][-1])
+
+
+def _landing(path: np.ndarray, height: float) -> np.ndarray | None:
+    """Where the ball's sampled path first crossed ``height`` going down, (x, y); else None."""
+    below = np.nonzero(path[:, 2] < height)[0]
+    if not below.size or below[0] == 0:
+        return None
+    a, b = path[below[0] - 1], path[below[0]]
+    w = (a[2] - height) / (a[2] - b[2])
+    return (a + w * (b - a))[:2]
+
+
+def track_throw(arm, markers, design, settings: ThrowSettings, plan: ThrowPlan,
+                seed: int) -> ThrowExecution:
+    """Runs ``plan`` by tracking its planned tip path with Koopman-LQR (``design``).
+
+    The arm settles on the plan's first tip point under the controller, the
+    ball is put in the magnet, each planned tip point is the reference for
+    one period, the magnet lets go after the release step and the last point
+    is held until the ball comes down to the rim (or ``hold_s`` passes).
+    """
+    # A 10 m string from the mount stays slack: only the magnet holds the ball.
+    ball = dc.replace(settings.ball, string_length_cm=1000.0)
+    loop = ArmLoop(arm, markers, design, seed, ball=ball, pivot=[0.0, 0.0, 0.0])
+    rate = 1.0 / design.model.dt
+    settle = np.tile(plan.tip[0], (int(settings.settle_s * rate), 1))
+    # Far to the side while the arm settles, the ball falls clear of the tip's magnet.
+    loop.set_ball([5.0, 0.0, 0.0])
+    loop.run(settle)
+    loop.set_ball(loop.output("tip_state")[:3])
+    record = loop.run(plan.tip[1:])
+    hold = np.tile(plan.tip[-1], (int(settings.hold_s * rate), 1))
+    path = [loop.output("ball_state")]
+    for row in hold:
+        loop.run(row[None], release=[1.0])
+        path.append(loop.output("ball_state"))
+        if path[-1][2] < settings.bin_height_m:
+            break
     path = np.array(path)
-    landing = None
-    if path[-1, 2] < settings.bin_height_m:
-        a, b = path[-2], path[-1]
-        w = (a[2] - settings.bin_height_m) / (a[2] - b[2])
-        landing = (a + w * (b - a))[:2]
-    return ThrowExecution(landing, record["tip"], path, record["tip_velocity"][-1])
+    return ThrowExecution(_landing(path, settings.bin_height_m), record.tip, path,
+                          record.tip_velocity[-1])
 
 
 def run_throw(trial: ThrowTrial) -> ThrowResult:
@@ -311,7 +416,10 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
                               trial.arm.duty_range)
         except ValueError as err:
             return ThrowResult(trial.label, False, str(err), attempts, iteration)
-        result = execute_throw(trial.arm, trial.markers, s, plan, trial.seed, rate)
+        if trial.tracking is None:
+            result = execute_throw(trial.arm, trial.markers, s, plan, trial.seed, rate)
+        else:
+            result = track_throw(trial.arm, trial.markers, trial.tracking, s, plan, trial.seed)
         if result.landing is None:
             attempts.append(ThrowAttempt(plan.seconds, plan.status, np.inf))
             return ThrowResult(trial.label, False, "the ball never came down to the bin's rim",
@@ -336,20 +444,23 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
 
 
 def throw_trials(arm, markers, model, settings: ThrowSettings, bins, trials: int,
-                 jitter_m: float, rng: np.random.Generator) -> list[ThrowTrial]:
-    """``trials`` throws into each bin (labels ``bin1[i]``, ``bin2[i]``, ...).
+                 rng: np.random.Generator, tracking=None, prefix: str = "bin",
+                 numbers=None) -> list[ThrowTrial]:
+    """``trials`` throws into each fixed bin (labels ``bin1[i]``, ``bin2[i]``, ...).
 
-    Each trial moves its bin's centre (x, y) by a uniform draw within
-    ``jitter_m`` (m) per axis, then draws its noise seed from ``rng``.
+    The bins do not move between trials; each trial draws its noise seed from
+    ``rng``. With ``tracking`` (a KoopmanLqrDesign) the plans are tracked
+    in closed loop; ``prefix`` starts the labels and ``numbers`` numbers the
+    bins in them (default 1, 2, ...).
     """
-    if jitter_m < 0:
-        raise ValueError(f"jitter_m must be >= 0 m, got {jitter_m}")
+    numbers = list(range(1, len(bins) + 1)) if numbers is None else list(numbers)
+    if len(numbers) != len(bins):
+        raise ValueError(f"numbers must number each of the {len(bins)} bins, got {numbers}")
     jobs = []
-    for b, centre in enumerate(bins, start=1):
+    for b, centre in zip(numbers, bins):
         for i in range(trials):
-            jitter = jitter_m * rng.uniform(-1, 1, 2)
-            jobs.append(ThrowTrial(arm, markers, model, settings, np.asarray(centre) + jitter,
-                                   int(rng.integers(2**31)), f"bin{b}[{i}]"))
+            jobs.append(ThrowTrial(arm, markers, model, settings, np.asarray(centre, float),
+                                   int(rng.integers(2**31)), f"{prefix}{b}[{i}]", tracking))
     return jobs
 
 

@@ -2,47 +2,83 @@
 
 from pathlib import Path
 
+import numpy as np
+
 from studies.plotting import new_figure, save
 from studies.report import Figure
 
 
 def catch_figure(out_dir: Path, results) -> Figure:
-    """Top view of the ball's and the tip's paths of the first five swings per direction."""
+    """Top view of the ball's and the tip's paths of the first five catches per direction."""
     fig, axes = new_figure(ncols=2, width=5.0, height=4.2)
     for direction in (1, 2):
-        rows = [r for r in results if r.label.startswith(f"dir{direction}")]
+        rows = [r for r in results
+                if r.label.startswith(f"dir{direction}") and r.mode == "intercept"]
         ax = axes[0, direction - 1]
         for r in rows[:5]:
             if r.ball is not None:
                 ax.plot(r.ball[:, 0], r.ball[:, 1], color="tab:orange", lw=0.7)
-                ax.plot(r.tip[:, 0], r.tip[:, 1], color="tab:blue", lw=0.7)
+                ax.plot(r.tip[:, 0], r.tip[:, 1], color="tab:blue", lw=0.7,
+                        ls="-" if r.success else ":")
         ax.set_aspect("equal")
         ax.set_xlabel("x (m)")
         ax.set_ylabel("y (m)")
-        ax.set_title(f"direction {direction}: ball (orange), tip (blue)", fontsize=9)
+        ax.set_title(f"direction {direction}: ball (orange), tip (blue; dotted: missed)",
+                     fontsize=9)
     return save(fig, out_dir, "catches.png", "Fig. 4.11 analogue: ball and tip paths (top view) "
-                "of the first five swings per direction")
+                "of the first five intercept catches per direction")
 
 
-def throw_figure(out_dir: Path, results, bins, bin_radius_m: float,
+def reach_figure(out_dir: Path, reach, bins, bin_radius_m: float) -> Figure:
+    """Top view of the fixed bins against the ballistic reach bound, drawn before any throw."""
+    fig, axes = new_figure(width=5.0, height=4.6)
+    ax = axes[0, 0]
+    angle = np.linspace(0, 2 * np.pi, 181)
+    for radius, style, label in ((reach.radius_m, ":", "farthest tip in training"),
+                                 (reach.bound_m, "-", "reach bound")):
+        ax.plot(radius * np.cos(angle), radius * np.sin(angle), "k", ls=style, lw=1.0,
+                label=f"{label} ({radius:.2f} m)")
+    for b, (x, y) in enumerate(bins, start=1):
+        inside = np.hypot(x, y) <= reach.bound_m
+        ax.plot(x + bin_radius_m * np.cos(angle), y + bin_radius_m * np.sin(angle),
+                color="tab:green" if inside else "tab:red", lw=1.5)
+        ax.annotate(f"bin {b}", (x, y), ha="center", va="center", fontsize=8)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.legend(fontsize=7, loc="upper left")
+    ax.set_title(f"peak tip speed {reach.peak_speed_mps:.2f} m/s: bins within the bound green, "
+                 "beyond it red", fontsize=8)
+    return save(fig, out_dir, "reach.png", "The fixed bins and the ballistic reach bound (peak "
+                "tip speed at the best angle from the highest tip), computed before any throw")
+
+
+def throw_figure(out_dir: Path, results, bins, numbers, bin_radius_m: float,
                  bin_height_m: float) -> Figure:
-    """Side view of the planned and executed tip paths and the ball's flight, per bin."""
-    fig, axes = new_figure(ncols=2, width=5.5, height=4.2)
-    for b in (1, 2):
-        ax = axes[0, b - 1]
-        rows = [r for r in results if r.label.startswith(f"bin{b}") and r.attempts]
+    """Side view of the planned and executed tip paths and the ball's flight, per thrown bin.
+
+    The view is along the bin's direction from the axis (x for a bin on the x axis).
+    """
+    fig, axes = new_figure(ncols=max(len(numbers), 1), width=4.0, height=4.0)
+    for column, b in enumerate(numbers):
+        ax = axes[0, column]
+        centre = np.asarray(bins[b - 1], float)
+        direction = centre / np.linalg.norm(centre) if np.any(centre) else np.array([1.0, 0.0])
+        rows = [r for r in results if r.label.startswith(f"bin{b}[") and r.attempts]
         for r in rows[:3]:
-            h = r.attempts[-1]
-            if h.tip is None:
-                continue
-            ax.plot(h.planned_tip[:, 0], h.planned_tip[:, 2], "--", color="tab:green", lw=0.8)
-            ax.plot(h.tip[:, 0], h.tip[:, 2], color="tab:blue", lw=0.8)
-            ax.plot(h.ball[:, 0], h.ball[:, 2], color="tab:orange", lw=0.8)
-        centre = bins[b - 1]
-        ax.plot([centre[0] - bin_radius_m, centre[0] + bin_radius_m], [bin_height_m] * 2,
-                color="k", lw=3)
-        ax.set_xlabel("x (m)")
+            for attempt, style in ((r.attempts[0], ":"), (r.attempts[-1], "-")):
+                if attempt.tip is None:
+                    continue
+                ax.plot(attempt.planned_tip[:, :2] @ direction, attempt.planned_tip[:, 2], "--",
+                        color="tab:green", lw=0.8)
+                ax.plot(attempt.tip[:, :2] @ direction, attempt.tip[:, 2], color="tab:blue",
+                        lw=0.8, ls=style)
+                ax.plot(attempt.ball[:, :2] @ direction, attempt.ball[:, 2],
+                        color="tab:orange", lw=0.8, ls=style)
+        along = float(np.linalg.norm(centre))
+        ax.plot([along - bin_radius_m, along + bin_radius_m], [bin_height_m] * 2, color="k", lw=3)
+        ax.set_xlabel("distance along the bin's bearing (m)")
         ax.set_ylabel("z (m)")
-        ax.set_title(f"bin {b}: planned tip (green), tip (blue), ball (orange)", fontsize=8)
-    return save(fig, out_dir, "throws.png", "Fig. 4.12 analogue: planned and executed tip paths "
-                "and the ball's flight (side view, x-z), last correction")
+        ax.set_title(f"bin {b}: first (dotted) and last throw", fontsize=8)
+    return save(fig, out_dir, "throws.png", "Fig. 4.12 analogue: planned tip (green dashed), "
+                "executed tip (blue) and the ball's flight (orange), first and last attempt")

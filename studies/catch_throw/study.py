@@ -1,4 +1,4 @@
-"""Study ``catch-throw``: catching a swinging ball and throwing it into two bins (Sec. 4.3.3)."""
+"""Study ``catch-throw``: catching a swinging ball and throwing it into fixed bins (Sec. 4.3.3)."""
 
 import dataclasses as dc
 import time
@@ -11,10 +11,10 @@ from controllers.arm_tasks import (
     CatchTrial,
     SwingSpread,
     ThrowSettings,
-    ThrowTrial,
     catch_trials,
     design_arm_controller,
     random_swing,
+    reach_bound,
     replay_catch,
     replay_throw,
     run_catch,
@@ -25,7 +25,7 @@ from controllers.arm_tasks import (
 )
 from plants.arm.data import training_episodes
 from plants.common.parallel import process_map
-from studies.catch_throw.figures import catch_figure, throw_figure
+from studies.catch_throw.figures import catch_figure, reach_figure, throw_figure
 from studies.catch_throw.params import Params, validate
 from studies.catch_throw.text import differences
 from studies.framework import Study, register
@@ -42,12 +42,13 @@ class _Run(Study):
 
     @staticmethod
     def shrink(params: Params) -> Params:
-        """``--quick``: two catches, one throw, shorter plans, a minute of training."""
+        """``--quick``: two swings per direction, one throw per bin and no K-LQR throws,
+        shorter plans, a minute of training."""
         scenario = dc.replace(
             params.scenario,
             training=dc.replace(params.scenario.training, steps=16, hold_s=3.0, settle_s=0.5),
             controller=dc.replace(params.scenario.controller, training_minutes=0.8))
-        return dc.replace(params, catch_trials=2, throw_trials=1, catch_s=2.5, max_corrections=2,
+        return dc.replace(params, catch_trials=2, throw_trials=1, klqr_trials=0,
                           horizon_steps=24, scenario=scenario)
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
@@ -60,15 +61,19 @@ class _Run(Study):
         self.design = design_arm_controller(self.arm, records, scenario.controller,
                                             scenario.rate_hz)
         self.bowl = self.design.bowl
+        p = self.p
+        # Fixed before any throw: how far this arm can throw at all.
+        self.reach = reach_bound(records, p.bin_height_m)
         self.setup_s = time.perf_counter() - start
         self.rng = np.random.default_rng(seed)
-        p = self.p
         self.catch_settings = CatchSettings(p.ball, p.visible_radius_m, p.ball_noise_mm,
-                                            p.reach_radius_m, p.reach_tolerance_m, p.lead_s,
-                                            p.catch_s)
+                                            p.window_s, p.reach_radius_m, p.reach_tolerance_m,
+                                            p.lead_s, p.hold_s, p.catch_s)
         self.throw_settings = ThrowSettings(p.ball, p.bin_height_m, p.bin_radius_m,
                                             p.horizon_steps, p.max_corrections)
-        self.spread = SwingSpread(p.catch_radius_m, tuple(p.swing_deg), p.pivot_noise_mm)
+        self.spread = SwingSpread(tuple(p.catch_annulus), tuple(p.catch_lift_m),
+                                  tuple(p.swing_deg))
+        self.throw_results = []
 
     def differences(self) -> str:
         return differences({k: m.value for k, m in self.metrics.items()}, self.p)
@@ -78,58 +83,126 @@ class _Run(Study):
         jobs = catch_trials(self.arm, self.markers, self.design, self.catch_settings, self.spread,
                             p.catch_trials, self.rng)
         results = process_map(run_catch, jobs, "catches", "trial")
+        catches = [r for r in results if r.mode == "intercept"]
+        held = f"held within {p.ball.capture_radius_cm:g} cm of the tip for {p.hold_s:g} s"
+        swings = (f"lowest point uniform over {p.catch_annulus[0]:g}-{p.catch_annulus[1]:g} of "
+                  f"the {p.reach_radius_m:g} m reach radius, {p.swing_deg[0]:g}-"
+                  f"{p.swing_deg[1]:g} deg, let go out of view")
         for direction in (1, 2):
-            s = summarize_catches([r for r in results if r.label.startswith(f"dir{direction}")])
+            s = summarize_catches([r for r in catches if r.label.startswith(f"dir{direction}")])
             self.metric(f"catch_success_rate_dir{direction}", s.success_rate, "",
                         f"catches, swing along {'y' if direction == 1 else 'x'}",
-                        f"{s.trials} randomized swings ({p.swing_deg[0]:g}-{p.swing_deg[1]:g} "
-                        f"deg, random phase, pivot noise {p.pivot_noise_mm:g} mm)"
-                        + (f"; failures: {'; '.join(s.failures)}" if s.failures else ""))
+                        f"{s.trials} swings ({swings}), each one attempt; a catch is the ball "
+                        f"{held}" + (f"; failures: {'; '.join(s.failures)}" if s.failures else ""))
             self.metric(f"catch_time_median_dir{direction}_s", s.capture_time_median_s, "s",
-                        "median time from the start of the swing to capture", "")
+                        "median time from the start of the swing to the hold", "")
             self.metric(f"catch_tip_speed_median_dir{direction}_mps", s.tip_speed_median_mps,
-                        "m/s", "median tip speed at capture", "")
+                        "m/s", "median tip speed when the hold began", "")
+        base = summarize_catches([r for r in results if r.mode == "static"])
+        self.metric("catch_baseline_success_rate", base.success_rate, "",
+                    "static-hold baseline: tip at the predicted lowest point, no timing",
+                    f"the same {base.trials} swings, both directions"
+                    + (f"; failures: {'; '.join(base.failures)}" if base.failures else ""))
+        errors = [r.pivot_error_mm for r in catches if r.pivot_error_mm is not None]
+        self.metric("catch_pivot_error_mm_median", float(np.median(errors)) if errors else None,
+                    "mm", "median distance of the estimated pivot from the true one",
+                    f"estimate_pendulum on {p.window_s:g} s of ball positions in view "
+                    f"({p.ball_noise_mm:g} mm noise); {len(errors)} of {len(catches)} swings "
+                    "gave an estimate")
+        self.metric("catch_ball_arm_contact_trials",
+                    sum(r.contact_steps > 0 for r in catches), "",
+                    "catches in which the ball touched a body other than the magnet's hold",
+                    f"of {len(catches)}; point contact of the ball's collision sphere against "
+                    "every body with collision geometry")
         self.figures.append(catch_figure(self.out_dir, results))
 
     def throws(self):
         p = self.p
+        r = self.reach
+        distances = [float(np.hypot(*b)) for b in p.bins]
+        numbers = [b for b, d in enumerate(distances, start=1) if d <= r.bound_m]
+        reachable = [p.bins[b - 1] for b in numbers]
+        self.metric("throw_bins", len(p.bins), "", "bins fixed in the parameter file",
+                    f"centres {', '.join(f'({b[0]:g}, {b[1]:g})' for b in p.bins)} m, radius "
+                    f"{100 * p.bin_radius_m:g} cm, rim at z = {p.bin_height_m:g} m; "
+                    f"{len(reachable)} within the reach bound")
+        self.metric("throw_reach_bound_m", r.bound_m, "m",
+                    "ballistic reach bound (farthest tip radius + best-angle flight)",
+                    f"peak tip speed {r.peak_speed_mps:.2f} m/s in training, from the highest tip "
+                    f"z = {r.top_m:.2f} m: flight {r.flight_m:.2f} m beyond the farthest tip "
+                    f"radius {r.radius_m:.2f} m")
+        self.figures.append(reach_figure(self.out_dir, r, p.bins, p.bin_radius_m))
         jobs = throw_trials(self.arm, self.markers, self.design.model, self.throw_settings,
-                            p.bins, p.throw_trials, p.bin_jitter_m, self.rng)
+                            reachable, p.throw_trials, self.rng, numbers=numbers)
+        first_only = dc.replace(self.throw_settings, max_corrections=0)
+        jobs += throw_trials(self.arm, self.markers, self.design.model, first_only, reachable,
+                             p.klqr_trials, self.rng, tracking=self.design, prefix="klqr",
+                             numbers=numbers)
         results = process_map(run_throw, jobs, "throws", "trial")
-        for b in range(1, len(p.bins) + 1):
-            s = summarize_throws([r for r in results if r.label.startswith(f"bin{b}[")])
-            self.metric(f"throw_success_rate_bin{b}", s.success_rate,
-                        "", f"throws into bin {b} at {tuple(p.bins[b - 1])} m",
-                        f"{s.trials} trials, bin moved by up to {100 * p.bin_jitter_m:g} cm, "
-                        f"radius {100 * p.bin_radius_m:g} cm, rim at z = {p.bin_height_m:g} m"
+        opened = [x for x in results if x.label.startswith("bin")]
+        tracked = [x for x in results if x.label.startswith("klqr")]
+        self.throw_results = [(job.bin_xy, x) for job, x in zip(jobs, results)
+                              if x.label.startswith("bin")]
+        for b, centre in enumerate(p.bins, start=1):
+            if b not in numbers:
+                self.metric(f"throw_success_rate_bin{b}", None, "",
+                            f"throws into bin {b} at {tuple(centre)} m",
+                            f"not thrown: {distances[b - 1]:.2f} m from the axis, beyond the "
+                            f"reach bound {r.bound_m:.2f} m")
+                continue
+            s = summarize_throws([x for x in opened if x.label.startswith(f"bin{b}[")])
+            self.metric(f"throw_success_rate_bin{b}", s.success_rate, "",
+                        f"throws into bin {b} at {tuple(centre)} m",
+                        f"{s.trials} trials, at most {p.max_corrections} corrections"
                         + (f"; failures: {'; '.join(s.failures)}" if s.failures else ""))
-        s = summarize_throws(results)
+        radius = p.bin_radius_m
+        firsts = [x.first_success(radius) for x in opened]
+        self.metric("throw_first_attempt_success_rate", float(np.mean(firsts)) if firsts
+                    else None, "", "first throws in the bin (no correction)",
+                    f"{len(firsts)} throws into the {len(reachable)} reachable bins, open loop")
+        misses = [x.attempts[0].error for x in opened if x.attempts]
+        self.metric("throw_first_miss_mm_median",
+                    1000 * float(np.median(misses)) if misses else None, "mm",
+                    "median miss of the first throws",
+                    "distance from the bin's centre at its rim height; inf: never came down")
+        s = summarize_throws(opened)
+        self.metric("throw_success_rate_after_corrections",
+                    s.success_rate if opened else None, "",
+                    f"throws in the bin after at most {p.max_corrections} corrections",
+                    f"{s.trials} throws" + (f"; failures: {'; '.join(s.failures)}"
+                                            if s.failures else ""))
+        self.metric("throw_corrections_max", max(s.iterations) if s.iterations else None, "",
+                    "most corrections a successful throw needed",
+                    f"the cap is {p.max_corrections}; each correction moves the aim by the last "
+                    "miss over the measured landing gain (secant) and plans again")
+        k = [x.first_success(radius) for x in tracked]
+        self.metric("throw_klqr_tracking_success_rate", float(np.mean(k)) if k else None, "",
+                    "first throws in the bin, planned tip path tracked by Koopman-LQR",
+                    f"{len(k)} throws (no correction)" if k else
+                    "not run (klqr_trials = 0, as in --quick)")
         median = s.median_landing_error_m
         self.metric("throw_landing_error_mm_median",
                     1000 * median if np.isfinite(median) else None, "mm",
                     "median landing error after the last correction",
                     "distance from the bin's centre at its rim height, over all "
-                    f"{s.trials} throws; {s.never_landed} never came down to the rim (counted "
-                    "as the worst misses)")
+                    f"{s.trials} open-loop throws; {s.never_landed} never came down to the rim "
+                    "(counted as the worst misses)")
         self.metric("throw_optimization_s", float(np.median(s.plan_s)) if s.plan_s else None,
                     "s", "median time of one throw plan (all release steps tried)",
                     f"CasADi Opti with IPOPT, {p.horizon_steps} steps; statuses: "
                     f"{', '.join(s.statuses)}")
-        self.metric("throw_correction_iterations", float(np.mean(s.iterations))
-                    if s.iterations else None, "", "mean corrections of the successful throws",
-                    "each correction moves the aim by the last miss over the measured "
-                    "landing gain (secant) and plans again")
-        self.figures.append(throw_figure(self.out_dir, results, p.bins, p.bin_radius_m,
+        self.figures.append(throw_figure(self.out_dir, opened, p.bins, numbers, p.bin_radius_m,
                                          p.bin_height_m))
 
     def recordings(self):
-        """Meshcat replays: one catch, and one throw per bin (the last corrected plan)."""
+        """Meshcat replays: one catch, and the last plan of each reachable bin's first throw."""
         from pydrake.geometry import Meshcat
 
         p = self.p
         links = []
         pivot, start, velocity = random_swing(self.rng, self.bowl,
-                                              p.ball.string_length_cm * 1e-2, self.spread, 1)
+                                              p.ball.string_length_cm * 1e-2, self.spread, 1,
+                                              p.reach_radius_m, p.visible_radius_m)
         meshcat = Meshcat()
         catch = replay_catch(meshcat, CatchTrial(self.arm, self.markers, self.design,
                                                  self.catch_settings, pivot, start, velocity,
@@ -138,17 +211,19 @@ class _Run(Study):
         links.append("one catch (direction 1; the ball's path in orange, the tip's in blue, "
                      f"{'caught' if catch.success else 'missed: ' + catch.reason}): "
                      "[catch.html](catch.html)")
-        for b, centre in enumerate(p.bins, start=1):
-            result = run_throw(ThrowTrial(self.arm, self.markers, self.design.model,
-                                          self.throw_settings, np.asarray(centre, float),
-                                          self.seed, f"bin {b}"))
+        shown = set()
+        for centre, result in self.throw_results:
+            b = result.label.split("[")[0]
+            if b in shown:
+                continue
+            shown.add(b)
             if result.plan is None:
-                links.append(f"bin {b}: no plan to replay ({result.reason})")
+                links.append(f"{b}: no plan to replay ({result.reason})")
                 continue
             meshcat = Meshcat()
             replay_throw(meshcat, self.arm, self.markers, self.throw_settings, result.plan,
                          centre, self.seed, 1.0 / self.design.model.dt)
-            (self.out_dir / f"throw_bin{b}.html").write_text(meshcat.StaticHtml())
-            links.append(f"a throw into bin {b} (the bin's rim in green, the ball's flight in "
-                         f"orange): [throw_bin{b}.html](throw_bin{b}.html)")
+            (self.out_dir / f"throw_{b}.html").write_text(meshcat.StaticHtml())
+            links.append(f"a throw into {b} (the bin's rim in green, the ball's flight in "
+                         f"orange): [throw_{b}.html](throw_{b}.html)")
         self.sections.append(("Replays", "- " + "\n- ".join(links)))

@@ -14,22 +14,27 @@ scenario:
 ball: {mass_g: 3.7, diameter_cm: 4.0, capture_radius_cm: 3.0, hold_stiffness_n_per_m: 300.0,
        hold_damping_ratio: 0.7, string_length_cm: 60.0, string_stiffness_n_per_m: 300.0,
        string_damping_ratio: 0.3}
-# Catch (Fig. 4.11): the swing's lowest point sits on the tip's reachable surface.
-catch_radius_m: 0.12           # distance of the lowest point from the arm's axis
-catch_trials: 20               # per direction
-swing_deg: [15.0, 30.0]        # amplitude range
-pivot_noise_mm: 5.0
-ball_noise_mm: 0.5             # tracking noise of the measured ball state
+# Catch (Fig. 4.11, Movie S3: "the soft arm stays in the neutral position while the ball is
+# outside the workspace ... once visible, [it] rapidly responds"). The catcher is not told the
+# pivot: it estimates the swing from noisy ball positions over a window while the ball is in view.
+catch_annulus: [0.3, 0.9]      # lowest point uniform over this annulus (fractions of reach_radius_m)
+catch_lift_m: [0.0, 0.04]      # ... and this far above the reachable surface there (uniform)
+catch_trials: 10               # swings per direction; each also run by the static-hold baseline
+swing_deg: [32.0, 42.0]        # amplitude range; let go from rest at the outer turning point
+ball_noise_mm: 0.5             # tracking noise of each observed ball position
+window_s: 0.3                  # observations in view before the swing is estimated
 lead_s: 0.4                    # the arm's time to reach the intercept
-visible_radius_m: 0.5          # the ball is seen within this distance of the axis
-catch_s: 4.0
+visible_radius_m: 0.3          # the ball is seen within this distance of the axis
+hold_s: 1.0                    # a catch holds the ball within the capture radius this long
+catch_s: 3.0                   # the longest a swing is run
 reach_radius_m: 0.22           # the tip's reachable surface: up to this radius...
 reach_tolerance_m: 0.01        # ... and this close to the bowl height
-# Throw (Fig. 4.12): plan on the Koopman model, run open loop, correct by rollouts.
-bins: [[0.35, 0.0], [0.0, -0.5]]   # bin centres (x, y), m (two locations, Fig. 4.12)
+# Throw (Fig. 4.12): plan on the Koopman model, run open loop, correct by rollouts. The four bins
+# are fixed here before any run (issue 20): 0.30 and 0.45 m from the axis along +x and along -y.
+bins: [[0.30, 0.0], [0.45, 0.0], [0.0, -0.30], [0.0, -0.45]]   # bin centres (x, y), m
 bin_height_m: -1.0                 # rim height (the mount is at z = 0)
 bin_radius_m: 0.05
-throw_trials: 10                   # per bin
-bin_jitter_m: 0.03                 # each trial's bin moves by up to this
+throw_trials: 2                    # per bin (marker noise seeds differ)
+klqr_trials: 1                     # per bin, the first plan tracked with Koopman-LQR
 horizon_steps: 36
-max_corrections: 6
+max_corrections: 3

@@ -1,7 +1,8 @@
 import numpy as np
 import pytest
 
-from controllers.arm_tasks.catch import intercept, predict_pendulum
+from controllers.arm_tasks.catch import intercept
+from controllers.arm_tasks.pendulum_fit import predict_pendulum
 
 
 def test_pendulum_prediction_keeps_the_string_and_its_period():

@@ -3,8 +3,7 @@
 import numpy as np
 import pytest
 
-from controllers.arm_tasks.catch import predict_pendulum
-from controllers.arm_tasks.pendulum_fit import estimate_pendulum, pivot_from_lines
+from controllers.arm_tasks.pendulum_fit import estimate_pendulum, pivot_from_lines, predict_pendulum
 
 PIVOT = np.array([0.05, -0.10, 0.90])
 LENGTH = 0.60
