@@ -29,18 +29,25 @@ from plants.arm.simulation import ArmSimulationError
 MODES = ("intercept", "static")
 
 
-def intercept(times, positions, bowl, max_radius: float, tolerance: float, earliest: float):
-    """(time, point) of the first predicted point on the reachable surface, or None."""
+def intercept(times, positions, bowl, max_radius: float, tolerance: float, earliest: float,
+              span: float = 0.0):
+    """(time, point) of the predicted point to meet the ball at, or None if none is reachable.
+
+    A point is reachable when it comes no sooner than ``earliest`` (s), lies
+    within ``max_radius`` of the axis and within ``tolerance`` of ``bowl`` at
+    its radius. Of the reachable points within ``span`` (s) of the first one,
+    the one nearest the axis is chosen: the tip tracks best near the axis, and
+    arriving early costs nothing when the arm waits there.
+    """
     radius = np.hypot(positions[:, 0], positions[:, 1])
     ok = ((times >= earliest) & (radius <= max_radius)
           & (np.abs(positions[:, 2] - bowl(radius)) <= tolerance))
     if not ok.any():
         return None
-    i = int(np.argmax(ok))
+    first = times[int(np.argmax(ok))]
+    ok &= times <= first + span
+    i = int(np.argmin(np.where(ok, radius, np.inf)))
     return float(times[i]), positions[i].copy()
-
-
-
 
 @dc.dataclass
 class CatchSettings:
@@ -54,6 +61,8 @@ class CatchSettings:
             (a window cut short by the ball leaving view starts again).
         reach_radius_m, reach_tolerance_m: the reachable surface (see ``intercept``).
         lead_s: the arm's time to reach the intercept.
+        span_s: how long after the first reachable point others are weighed
+            (``intercept``'s ``span``).
         hold_s: a catch holds the ball within the capture radius this long.
         catch_s: the longest a swing is run.
     """
@@ -65,6 +74,7 @@ class CatchSettings:
     reach_radius_m: float = 0.22
     reach_tolerance_m: float = 0.01
     lead_s: float = 0.4
+    span_s: float = 0.3
     hold_s: float = 1.0
     catch_s: float = 3.0
 
@@ -184,7 +194,7 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
             return
         times, path = predict_pendulum(est.pivot, est.position, est.velocity, 3.0, dt / 4)
         hit = intercept(times, path, trial.design.bowl, s.reach_radius_m, s.reach_tolerance_m,
-                        s.lead_s)
+                        s.lead_s, s.span_s)
         if hit is None:
             plan["reason"] = "the predicted swing never enters the reachable workspace"
             plan["target"] = neutral

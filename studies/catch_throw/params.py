@@ -26,6 +26,7 @@ class Params:
     ball_noise_mm: float = field(0.5, check=nonnegative)
     window_s: float = field(0.3, check=positive)
     lead_s: float = field(0.4, check=positive)
+    span_s: float = field(0.3, check=nonnegative)
     visible_radius_m: float = field(0.3, check=positive)
     hold_s: float = field(1.0, check=positive)
     catch_s: float = field(3.0, check=positive)

@@ -68,7 +68,7 @@ class _Run(Study):
         self.rng = np.random.default_rng(seed)
         self.catch_settings = CatchSettings(p.ball, p.visible_radius_m, p.ball_noise_mm,
                                             p.window_s, p.reach_radius_m, p.reach_tolerance_m,
-                                            p.lead_s, p.hold_s, p.catch_s)
+                                            p.lead_s, p.span_s, p.hold_s, p.catch_s)
         self.throw_settings = ThrowSettings(p.ball, p.bin_height_m, p.bin_radius_m,
                                             p.horizon_steps, p.max_corrections)
         self.spread = SwingSpread(tuple(p.catch_annulus), tuple(p.catch_lift_m),

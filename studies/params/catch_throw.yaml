@@ -24,6 +24,8 @@ swing_deg: [32.0, 42.0]        # amplitude range; let go from rest at the outer 
 ball_noise_mm: 0.5             # tracking noise of each observed ball position
 window_s: 0.3                  # observations in view before the swing is estimated
 lead_s: 0.4                    # the arm's time to reach the intercept
+span_s: 0.3                    # of the reachable points this soon after the first, the nearest
+                               # the axis is the intercept (the tip tracks best there)
 visible_radius_m: 0.3          # the ball is seen within this distance of the axis
 hold_s: 1.0                    # a catch holds the ball within the capture radius this long
 catch_s: 3.0                   # the longest a swing is run

@@ -29,25 +29,100 @@ def test_intercept_is_the_first_reachable_point_after_the_lead():
     assert intercept(times, path, flat, 0.05, 0.01, earliest=0.0) is None
 
 
-def test_random_swings_reach_their_lowest_point_on_the_bowl():
+def test_intercept_weighs_the_span_for_the_point_nearest_the_axis():
+    times = np.arange(5) * 0.1
+    flat = lambda r: np.full_like(r, -0.4)  # noqa: E731
+    path = np.array([[0.3, 0, -0.4], [0.18, 0, -0.4], [0.12, 0, -0.4], [0.08, 0, -0.4],
+                     [0.02, 0, -0.4]])
+    # The first reachable point (0.18 m out) without a span, ...
+    assert intercept(times, path, flat, 0.2, 0.01, earliest=0.0)[0] == pytest.approx(0.1)
+    # ... the nearest the axis within 0.2 s of it with one (not the later, nearer one).
+    t, point = intercept(times, path, flat, 0.2, 0.01, earliest=0.0, span=0.2)
+    assert t == pytest.approx(0.3) and np.allclose(point, [0.08, 0, -0.4])
+
+
+def test_random_swings_start_out_of_view_over_the_annulus():
     from controllers.arm_tasks.catch import SwingSpread, random_swing
 
     flat = lambda r: np.full_like(np.asarray(r, float), -0.4)  # noqa: E731
-    spread = SwingSpread(catch_radius_m=0.12, swing_deg=(20.0, 20.0), pivot_noise_mm=0.0)
+    spread = SwingSpread(annulus=(0.3, 0.9), lift_m=(0.0, 0.04), swing_deg=(32.0, 42.0))
+    rng = np.random.default_rng(3)
+    radii = []
     for direction, axis in ((1, 1), (2, 0)):
-        pivot, start, velocity = random_swing(np.random.default_rng(3), flat, 0.6, spread,
-                                              direction)
-        np.testing.assert_allclose(pivot, [0.12, 0.0, 0.2])
-        assert np.linalg.norm(start - pivot) == pytest.approx(0.6)
-        assert velocity @ (start - pivot) == pytest.approx(0.0, abs=1e-12)
-        other = 1 - axis
-        assert start[other] == pytest.approx(pivot[other]) and velocity[other] == 0.0
-        # Energy of the 20 deg swing: the speed at the start fixes the height reached.
-        g, length = 9.81, 0.6
-        height = start[2] - (pivot[2] - length) + velocity @ velocity / (2 * g)
-        assert height == pytest.approx(length * (1 - np.cos(np.radians(20.0))), rel=0.05)
+        for _ in range(200):
+            pivot, start, velocity = random_swing(rng, flat, 0.6, spread, direction, 0.2, 0.3)
+            lowest = pivot - [0, 0, 0.6]
+            radius = np.hypot(*lowest[:2])
+            radii.append(radius)
+            assert 0.06 <= radius <= 0.18
+            assert 0.0 <= lowest[2] + 0.4 <= 0.04
+            assert np.linalg.norm(start - pivot) == pytest.approx(0.6)
+            assert np.all(velocity == 0)
+            # Let go out of view, on the far side, swinging in along its axis only.
+            assert np.hypot(start[0], start[1]) > 0.3
+            assert (start - lowest)[axis] * lowest[axis] >= 0
+            assert start[1 - axis] == pytest.approx(lowest[1 - axis])
+            angle = np.degrees(np.arccos((pivot[2] - start[2]) / 0.6))
+            assert 32.0 <= angle <= 42.0
+    # Uniform over the annulus's area: half the draws lie within the radius splitting it.
+    middle = 0.2 * np.sqrt((0.3**2 + 0.9**2) / 2)
+    assert np.mean(np.array(radii) < middle) == pytest.approx(0.5, abs=0.06)
     with pytest.raises(ValueError, match="direction"):
-        random_swing(np.random.default_rng(0), flat, 0.6, spread, 3)
+        random_swing(rng, flat, 0.6, spread, 3, 0.2, 0.3)
+    with pytest.raises(ValueError, match="visible radius"):
+        random_swing(rng, flat, 0.6, spread, 1, 0.2, 0.5)
+
+
+def test_a_hold_is_the_longest_run_within_the_radius():
+    from controllers.arm_tasks.catch import longest_hold
+
+    t = np.arange(10) * 0.1
+    tip = np.zeros((10, 3))
+    ball = np.zeros((10, 3))
+    ball[[0, 3, 9], 0] = 0.1            # away at 0, 0.3 and 0.9 s
+    duration, first = longest_hold(t, tip, ball, 0.03)
+    assert duration == pytest.approx(0.5) and first == 4
+    assert longest_hold(t, tip, ball + [1.0, 0, 0], 0.03) == (0.0, None)
+
+
+def test_a_ball_dropped_at_half_a_second_is_not_a_catch():
+    """The magnet holds a ball at the arm's tip; let go at 0.5 s it is not held for 1 s."""
+    from pydrake.systems.analysis import Simulator
+
+    from controllers.arm_tasks.catch import longest_hold
+    from plants.arm.ball import BallParams
+    from plants.arm.params import load_arm
+    from plants.arm.sensors import MarkerParams
+    from plants.arm.station import ArmScenario, MakeArmStation, set_ball
+
+    arm = load_arm("robot1")
+
+    def held(release_s):
+        parts = MakeArmStation(ArmScenario(markers=MarkerParams(count=4, noise_mm=0.0),
+                                           ball=BallParams(string_length_cm=1000.0),
+                                           pivot_m=[0.0, 0.0, 0.0]), arm=arm)
+        sim = Simulator(parts.diagram)
+        context = sim.get_mutable_context()
+        parts.diagram.GetInputPort("duty").FixValue(context, np.full(4, 0.575))
+        parts.diagram.GetInputPort("tip_force").FixValue(context, np.zeros(3))
+        release = parts.diagram.GetInputPort("release")
+        release.FixValue(context, [0.0])
+        tip = parts.diagram.GetOutputPort("tip_state").Eval(context)[:3]
+        set_ball(parts, context, tip + [0.0, 0.0, -0.01])
+        sim.Initialize()
+        times, tips, balls = [], [], []
+        for k in range(1, 73):                      # 1.2 s at 60 Hz
+            if k / 60 > release_s:
+                release.FixValue(context, [1.0])
+            sim.AdvanceTo(k / 60)
+            times.append(k / 60)
+            tips.append(parts.diagram.GetOutputPort("tip_state").Eval(context)[:3].copy())
+            balls.append(parts.diagram.GetOutputPort("ball_state").Eval(context)[:3].copy())
+        return longest_hold(times, tips, balls, 0.03)[0]
+
+    assert held(release_s=10.0) >= 1.0
+    dropped = held(release_s=0.5)
+    assert 0.4 <= dropped < 1.0
 
 
 def test_catch_summary_counts_successes_and_reasons():

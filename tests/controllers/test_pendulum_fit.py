@@ -79,3 +79,37 @@ def test_lines_through_one_point_meet_there():
     directions = rng.standard_normal((6, 3))
     points = PIVOT + directions * rng.uniform(0.2, 1.0, (6, 1))
     np.testing.assert_allclose(pivot_from_lines(points, directions), PIVOT, atol=1e-12)
+
+
+def _catch_window_errors(noise_m: float, samples: int = 18, trials: int = 4):
+    """Errors (m) 0.6 s past the first ``samples`` in view of a swing let go out of view,
+    and the pivot errors (m): the window run_catch sees (catch_throw.yaml: 0.3 s at 60 Hz
+    within 0.3 m of the axis)."""
+    pivot = np.array([0.1, 0.0, 0.2])
+    angle = np.radians(37.0)
+    start = pivot + LENGTH * np.array([0.0, np.sin(angle), -np.cos(angle)])
+    times, path = predict_pendulum(pivot, start, [0.0, 0.0, 0.0], 3.0, 1 / (4 * RATE_HZ))
+    times, path = times[::4], path[::4]
+    first = int(np.argmax(np.hypot(path[:, 0], path[:, 1]) <= 0.3))
+    assert first > 0                      # let go out of view
+    seen = slice(first, first + samples)
+    rng = np.random.default_rng(3)
+    errors, pivots = [], []
+    for _ in range(trials):
+        noise = noise_m * rng.standard_normal((samples, 3))
+        est = estimate_pendulum(times[seen], path[seen] + noise)
+        _, ahead = predict_pendulum(est.pivot, est.position, est.velocity, 0.6, 1 / (4 * RATE_HZ))
+        errors.append(np.linalg.norm(ahead[-1] - path[first + samples - 1 + int(0.6 * RATE_HZ)]))
+        pivots.append(np.linalg.norm(est.pivot - pivot))
+    return np.array(errors), np.array(pivots)
+
+
+def test_the_catchs_window_predicts_within_the_magnets_reach():
+    # 0.3 s through the bottom of the swing with 0.5 mm tracking noise: the ball 0.6 s on
+    # (about when the intercept comes) is predicted within the capture radius.
+    errors, pivots = _catch_window_errors(0.0005)
+    assert errors.max() < CAPTURE_M, errors
+    assert np.median(pivots) < 0.006, pivots
+    # With a marker camera's 2 mm the same window misses by more than the capture radius.
+    noisy, _ = _catch_window_errors(0.002)
+    assert noisy.max() > CAPTURE_M > errors.max(), (noisy, errors)

@@ -82,16 +82,55 @@ def test_throw_summary_and_the_bins_rim():
         bin_rim([0, 0], 0.0, -1.0)
 
 
-def test_throw_trials_jitter_each_bin_within_its_bound():
+def test_throw_trials_keep_the_bins_fixed():
     from controllers.arm_tasks.throw import ThrowSettings, throw_trials
 
-    jobs = throw_trials(None, None, None, ThrowSettings(), [[0.35, 0.0], [0.0, -0.5]], 3,
-                        0.03, np.random.default_rng(1))
-    assert [j.label for j in jobs] == [f"bin{b}[{i}]" for b in (1, 2) for i in range(3)]
+    bins = [[0.30, 0.0], [0.0, -0.45]]
+    jobs = throw_trials(None, None, None, ThrowSettings(), bins, 3, np.random.default_rng(1),
+                        numbers=[2, 4])
+    assert [j.label for j in jobs] == [f"bin{b}[{i}]" for b in (2, 4) for i in range(3)]
     for job in jobs:
-        centre = [0.35, 0.0] if job.label.startswith("bin1") else [0.0, -0.5]
-        assert np.all(np.abs(job.bin_xy - centre) <= 0.03)
+        np.testing.assert_array_equal(job.bin_xy, bins[0] if job.label.startswith("bin2")
+                                      else bins[1])
+        assert job.tracking is None
     assert len({j.seed for j in jobs}) == 6
-    with pytest.raises(ValueError, match="jitter_m"):
-        throw_trials(None, None, None, ThrowSettings(), [[0, 0]], 1, -0.1,
-                     np.random.default_rng(0))
+    tracked = throw_trials(None, None, None, ThrowSettings(), bins, 1, np.random.default_rng(1),
+                           tracking="design", prefix="klqr")
+    assert [j.label for j in tracked] == ["klqr1[0]", "klqr2[0]"]
+    assert all(j.tracking == "design" for j in tracked)
+    with pytest.raises(ValueError, match="numbers"):
+        throw_trials(None, None, None, ThrowSettings(), bins, 1, np.random.default_rng(0),
+                     numbers=[1])
+
+
+def test_ballistic_reach_against_hand_values():
+    from controllers.arm_tasks.throw import ballistic_reach
+
+    # From the landing plane the best angle is 45 deg: v^2 / g.
+    assert ballistic_reach(3.0, 0.0) == pytest.approx(9.0 / GRAVITY)
+    # 2 m/s from 0.5 m up: (2 / 9.81) sqrt(4 + 9.81) = 0.7577 m (worked by hand).
+    assert ballistic_reach(2.0, 0.5) == pytest.approx(0.7577, abs=1e-4)
+    # No flight beats it: sweep the launch angle and fly each by the projectile formulas.
+    angles = np.radians(np.linspace(-89, 89, 3561))
+    flights = [np.hypot(*landing_point([0, 0, 0.5], [2 * np.cos(a), 0, 2 * np.sin(a)], 0.0)[:2])
+               for a in angles]
+    assert max(flights) == pytest.approx(0.7577, abs=1e-4)
+    assert max(flights) <= ballistic_reach(2.0, 0.5) + 1e-12
+    with pytest.raises(ValueError, match="never reaches"):
+        ballistic_reach(1.0, -1.0)
+    with pytest.raises(ValueError, match="speed_mps"):
+        ballistic_reach(-1.0, 0.5)
+
+
+def test_reach_bound_adds_the_flight_to_the_farthest_tip():
+    from controllers.arm_tasks.throw import ballistic_reach, reach_bound
+
+    records = [{"tip": np.array([[0.1, 0.0, -0.4], [0.0, -0.2, -0.3]]),
+                "tip_velocity": np.array([[0.5, 0.0, 0.0], [0.0, 1.5, 2.0]])},
+               {"tip": np.array([[0.0, 0.05, -0.45]]), "tip_velocity": np.zeros((1, 3))}]
+    r = reach_bound(records, -1.0)
+    assert (r.peak_speed_mps, r.top_m, r.radius_m) == (pytest.approx(2.5), -0.3, 0.2)
+    assert r.flight_m == pytest.approx(ballistic_reach(2.5, 0.7))
+    assert r.bound_m == pytest.approx(0.2 + r.flight_m)
+    with pytest.raises(ValueError, match="records"):
+        reach_bound([], -1.0)
