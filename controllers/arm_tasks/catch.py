@@ -118,6 +118,9 @@ class CatchResult:
             (s, m/s; None without a catch).
         held_s: the longest the ball stayed within the capture radius (s).
         contact_steps: plant steps on which the ball touched another body.
+        tracking_error_mm, prediction_error_mm: at the planned intercept time, the
+            tip's and the ball's distances from the intercept point (None
+            without an intercept plan inside the run).
     """
 
     label: str
@@ -132,6 +135,8 @@ class CatchResult:
     held_s: float = 0.0
     contact_steps: int = 0
     mode: str = "intercept"
+    tracking_error_mm: float | None = None
+    prediction_error_mm: float | None = None
 
 
 def longest_hold(times, tip, ball, radius_m: float) -> tuple[float, int | None]:
@@ -253,6 +258,11 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
                          tip, ball, held_s=held[0],
                          contact_steps=int(loop.output("ball_contact_steps")[0]),
                          mode=trial.mode)
+    if plan["time"] is not None:
+        k = int(np.searchsorted(time, plan["time"]))
+        if k < len(time):
+            result.tracking_error_mm = 1e3 * float(np.linalg.norm(tip[k] - plan["target"]))
+            result.prediction_error_mm = 1e3 * float(np.linalg.norm(ball[k] - plan["target"]))
     if success:
         result.capture_time = float(time[held[1]])
         result.tip_speed = float(np.linalg.norm(velocity[held[1]]))

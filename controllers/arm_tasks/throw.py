@@ -287,7 +287,8 @@ class ThrowExecution:
 
 @dc.dataclass
 class ThrowAttempt:
-    """One plan and its execution: planning time (s), IPOPT status, miss (m), paths."""
+    """One plan and its execution: planning time (s), IPOPT status, miss (m), paths, and
+    how far the tip's velocity at the release was from the plan's (m/s)."""
 
     plan_s: float
     status: str
@@ -295,6 +296,7 @@ class ThrowAttempt:
     planned_tip: np.ndarray | None = None
     tip: np.ndarray | None = None
     ball: np.ndarray | None = None
+    velocity_error_mps: float | None = None
 
 
 @dc.dataclass
@@ -426,7 +428,8 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
                                attempts, iteration)
         miss = np.asarray(trial.bin_xy) - result.landing
         attempts.append(ThrowAttempt(plan.seconds, plan.status, float(np.linalg.norm(miss)),
-                                     plan.tip, result.tip, result.ball))
+                                     plan.tip, result.tip, result.ball, float(np.linalg.norm(
+                                         result.release_velocity - plan.tip_velocity))))
         if np.linalg.norm(miss) <= s.bin_radius_m:
             return ThrowResult(trial.label, True, "", attempts, iteration, plan)
         # Secant step: the landing moves by about ``gain`` times the aim's move.

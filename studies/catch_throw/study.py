@@ -42,14 +42,14 @@ class _Run(Study):
 
     @staticmethod
     def shrink(params: Params) -> Params:
-        """``--quick``: two swings per direction, one throw per bin and no K-LQR throws,
-        shorter plans, a minute of training."""
+        """``--quick``: one swing per direction, one throw per bin with one correction and
+        no K-LQR throws, shorter plans, a minute of training."""
         scenario = dc.replace(
             params.scenario,
             training=dc.replace(params.scenario.training, steps=16, hold_s=3.0, settle_s=0.5),
             controller=dc.replace(params.scenario.controller, training_minutes=0.8))
-        return dc.replace(params, catch_trials=2, throw_trials=1, klqr_trials=0,
-                          horizon_steps=24, scenario=scenario)
+        return dc.replace(params, catch_trials=1, throw_trials=1, klqr_trials=0,
+                          max_corrections=1, horizon_steps=24, scenario=scenario)
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
@@ -109,6 +109,14 @@ class _Run(Study):
                     f"estimate_pendulum on {p.window_s:g} s of ball positions in view "
                     f"({p.ball_noise_mm:g} mm noise); {len(errors)} of {len(catches)} swings "
                     "gave an estimate")
+        missed = [r for r in catches if not r.success and r.tracking_error_mm is not None]
+        for key, name in (("tracking", "tip"), ("prediction", "ball")):
+            errors = [getattr(r, f"{key}_error_mm") for r in missed]
+            self.metric(f"catch_miss_{key}_error_mm_median",
+                        float(np.median(errors)) if errors else None, "mm",
+                        f"missed catches: the {name}'s distance from the intercept point when "
+                        "the plan expected the ball there (median)",
+                        f"{len(errors)} missed catches with an intercept plan")
         self.metric("catch_ball_arm_contact_trials",
                     sum(r.contact_steps > 0 for r in catches), "",
                     "catches in which the ball touched a body other than the magnet's hold",
@@ -165,6 +173,12 @@ class _Run(Study):
                     1000 * float(np.median(misses)) if misses else None, "mm",
                     "median miss of the first throws",
                     "distance from the bin's centre at its rim height; inf: never came down")
+        speeds = [x.attempts[0].velocity_error_mps for x in opened
+                  if x.attempts and x.attempts[0].velocity_error_mps is not None]
+        self.metric("throw_release_velocity_error_mps_median",
+                    float(np.median(speeds)) if speeds else None, "m/s",
+                    "first throws: the tip's velocity at the release off the plan's (median)",
+                    "the Drake arm's against the Koopman model's, open loop")
         s = summarize_throws(opened)
         self.metric("throw_success_rate_after_corrections",
                     s.success_rate if opened else None, "",

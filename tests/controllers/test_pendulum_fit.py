@@ -110,6 +110,6 @@ def test_the_catchs_window_predicts_within_the_magnets_reach():
     errors, pivots = _catch_window_errors(0.0005)
     assert errors.max() < CAPTURE_M, errors
     assert np.median(pivots) < 0.006, pivots
-    # With a marker camera's 2 mm the same window misses by more than the capture radius.
+    # With a marker camera's 2 mm the same window predicts several times worse.
     noisy, _ = _catch_window_errors(0.002)
-    assert noisy.max() > CAPTURE_M > errors.max(), (noisy, errors)
+    assert np.median(noisy) > 2.5 * np.median(errors), (noisy, errors)

@@ -1,10 +1,18 @@
 import json
 
+import pytest
+
+from studies.catch_throw.study import _Run
+from studies.catch_throw.text import differences
 from studies.cli import main
 
-REQUIRED = ["catch_success_rate_dir1", "catch_success_rate_dir2", "throw_success_rate_bin1",
-            "throw_success_rate_bin2", "throw_landing_error_mm_median", "throw_optimization_s",
-            "throw_correction_iterations"]
+REQUIRED = ["catch_success_rate_dir1", "catch_success_rate_dir2", "catch_baseline_success_rate",
+            "catch_pivot_error_mm_median", "catch_ball_arm_contact_trials", "throw_bins",
+            "throw_reach_bound_m", "throw_first_attempt_success_rate",
+            "throw_success_rate_after_corrections", "throw_corrections_max",
+            "throw_klqr_tracking_success_rate", "throw_optimization_s"]
+RATES = ["catch_success_rate_dir1", "catch_success_rate_dir2", "catch_baseline_success_rate",
+         "throw_first_attempt_success_rate", "throw_success_rate_after_corrections"]
 
 
 def test_quick_catch_and_throw_run_end_to_end(tmp_path):
@@ -13,20 +21,22 @@ def test_quick_catch_and_throw_run_end_to_end(tmp_path):
     metrics = json.loads((out / "summary.json").read_text())["metrics"]
     for key in REQUIRED:
         assert key in metrics, key
-    for key in REQUIRED[:4]:
-        assert 0.0 <= metrics[key]["value"] <= 1.0
+    for key in RATES:
+        assert 0.0 <= metrics[key]["value"] <= 1.0, key
+    assert metrics["throw_bins"]["value"] == 4
+    assert metrics["throw_reach_bound_m"]["value"] > 0.45
     assert metrics["throw_optimization_s"]["value"] > 0
     assert "Solve_Succeeded" in metrics["throw_optimization_s"]["note"]
-    assert (out / "catch.html").exists() and (out / "catches.png").exists()
-    assert (out / "throws.png").exists()
+    for name in ("catch.html", "catches.png", "throws.png", "reach.png"):
+        assert (out / name).exists(), name
 
 
-def test_a_swing_that_misses_the_workspace_is_rejected(tmp_path, capsys):
+def test_a_swing_let_go_in_view_is_rejected(tmp_path, capsys):
     params = tmp_path / "p.yaml"
-    params.write_text("catch_radius_m: 0.5\n")
+    params.write_text("swing_deg: [10.0, 20.0]\n")
     assert main(["run", "catch-throw", "--quick", "--out", str(tmp_path / "o"), "--params",
                 str(params)]) == 2
-    assert "never enters the workspace" in capsys.readouterr().err
+    assert "out of view" in capsys.readouterr().err
 
 
 def test_a_bad_scenario_names_its_field(tmp_path, capsys):
@@ -35,3 +45,56 @@ def test_a_bad_scenario_names_its_field(tmp_path, capsys):
     assert main(["run", "catch-throw", "--quick", "--out", str(tmp_path / "o"), "--params",
                 str(params)]) == 2
     assert "scenario.training_seeds" in capsys.readouterr().err
+
+
+PARAMS = _Run.default_params()
+MET = {"catch_success_rate_dir1": 0.9, "catch_success_rate_dir2": 0.85,
+       "catch_baseline_success_rate": 0.4, "catch_pivot_error_mm_median": 4.0,
+       "catch_ball_arm_contact_trials": 0, "catch_miss_tracking_error_mm_median": 60.0,
+       "catch_miss_prediction_error_mm_median": 10.0, "throw_bins": 4,
+       "throw_reach_bound_m": 2.0, "throw_first_attempt_success_rate": 0.6,
+       "throw_first_miss_mm_median": 40.0, "throw_release_velocity_error_mps_median": 0.1,
+       "throw_success_rate_after_corrections": 0.9, "throw_corrections_max": 2,
+       "throw_klqr_tracking_success_rate": 0.75}
+
+
+def text(**changes):
+    return differences({**MET, **changes}, PARAMS)
+
+
+def test_the_catch_prose_follows_the_rates_and_the_baseline():
+    met = text()
+    assert "meeting the 80% goal in both" in met and "fewer than the intercept" in met
+    short = text(catch_success_rate_dir2=0.5, catch_baseline_success_rate=0.8)
+    assert "30% short of the 80% goal in the weaker direction" in short
+    assert "catches more (80%, 10% above the intercept)" in short
+    assert "catches as many (70%)" in text(catch_success_rate_dir2=0.5,
+                                           catch_baseline_success_rate=0.7)
+    assert "meeting" not in short.split("**Throw.**")[0]
+    assert "None of the" in text(catch_success_rate_dir1=0.0, catch_success_rate_dir2=0.0)
+
+
+def test_the_catch_prose_blames_what_was_measured():
+    assert "tracking error more than the prediction's" in text()
+    flipped = text(catch_miss_tracking_error_mm_median=5.0)
+    assert "prediction's error more than the arm's tracking" in flipped
+    assert "struck" in text(catch_ball_arm_contact_trials=3)
+    assert "In no catch" in text()
+
+
+def test_the_throw_prose_follows_the_bound_and_the_rates():
+    met = text()
+    assert "rules out no bin" in met and "meeting the 50% goal" in met
+    assert "better than open loop" in met
+    short = text(throw_first_attempt_success_rate=0.25, throw_success_rate_after_corrections=0.5,
+                 throw_klqr_tracking_success_rate=0.0, throw_reach_bound_m=0.4)
+    assert "25% short of the 50% goal" in short and "30% short of the 80% goal" in short
+    assert "miss by 40 mm" in short and "0.10 m/s off" in short
+    assert "worse than open loop" in short
+    assert "2 bins lie beyond it" in short and "rules out no bin" not in short
+    assert "not run here" in text(throw_klqr_tracking_success_rate=None)
+
+
+@pytest.mark.parametrize("key", sorted(MET))
+def test_a_missing_number_leaves_its_claim_out(key):
+    assert isinstance(text(**{key: None}), str)
