@@ -82,3 +82,26 @@ def throw_figure(out_dir: Path, results, bins, numbers, bin_radius_m: float,
         ax.set_title(f"bin {b}: first (dotted) and last throw", fontsize=8)
     return save(fig, out_dir, "throws.png", "Fig. 4.12 analogue: planned tip (green dashed), "
                 "executed tip (blue) and the ball's flight (orange), first and last attempt")
+
+
+def first_miss_figure(out_dir: Path, groups: dict, numbers, bin_radius_m: float) -> Figure:
+    """First-attempt misses per bin: open loop, Koopman-LQR tracking, the retrained model."""
+    fig, axes = new_figure(width=6.0, height=3.8)
+    ax = axes[0, 0]
+    width = 0.8 / max(len(groups), 1)
+    for g, (name, results) in enumerate(groups.items()):
+        for column, b in enumerate(numbers):
+            misses = [1000 * r.attempts[0].error for r in results
+                      if r.label.split("[")[0].lstrip("abcdefghijklmnopqrstuvwxyz") == str(b)
+                      and r.attempts
+                      and np.isfinite(r.attempts[0].error)]
+            if misses:
+                ax.bar(column + (g - (len(groups) - 1) / 2) * width, np.median(misses), width,
+                       color=f"C{g}", label=name if column == 0 else None)
+    ax.axhline(1000 * bin_radius_m, color="k", ls="--", lw=1, label="bin radius")
+    ax.set_xticks(range(len(numbers)), [f"bin {b}" for b in numbers])
+    ax.set_ylabel("first-attempt miss (mm, median)")
+    ax.legend(fontsize=7)
+    return save(fig, out_dir, "first_misses.png", "First throws per bin, before any correction: "
+                "planned on the Koopman model and run open loop, tracked by Koopman-LQR, or "
+                "planned on the model retrained on throw-like data")

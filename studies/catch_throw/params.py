@@ -38,6 +38,11 @@ class Params:
     bin_radius_m: float = field(0.05, check=positive)
     throw_trials: int = field(2, check=integer_at_least(1))
     klqr_trials: int = field(1, check=integer_at_least(0))
+    retrain_trials: int = field(1, check=integer_at_least(0))
+    retrain_seeds: list[int] = dc.field(default_factory=lambda: [301, 302])
+    retrain_duration_s: float = field(20.0, check=positive)
+    retrain_gaussians: int = field(50, check=integer_at_least(1))
+    throw_replays: int = field(4, check=integer_at_least(0))
     horizon_steps: int = field(36, check=integer_at_least(1))
     max_corrections: int = field(3, check=integer_at_least(0))
 

@@ -23,9 +23,14 @@ from controllers.arm_tasks import (
     summarize_throws,
     throw_trials,
 )
-from plants.arm.data import training_episodes
+from plants.arm.data import EpisodeJob, episodes, training_episodes
 from plants.common.parallel import process_map
-from studies.catch_throw.figures import catch_figure, reach_figure, throw_figure
+from studies.catch_throw.figures import (
+    catch_figure,
+    first_miss_figure,
+    reach_figure,
+    throw_figure,
+)
 from studies.catch_throw.params import Params, validate
 from studies.catch_throw.text import differences
 from studies.framework import Study, register
@@ -42,14 +47,16 @@ class _Run(Study):
 
     @staticmethod
     def shrink(params: Params) -> Params:
-        """``--quick``: one swing per direction, one throw per bin with one correction and
-        no K-LQR throws, shorter plans, a minute of training."""
+        """``--quick``: one swing per direction, one throw per bin with one correction, no
+        K-LQR or retrained-model throws, one throw replay, shorter plans, a minute of
+        training."""
         scenario = dc.replace(
             params.scenario,
             training=dc.replace(params.scenario.training, steps=16, hold_s=3.0, settle_s=0.5),
             controller=dc.replace(params.scenario.controller, training_minutes=0.8))
         return dc.replace(params, catch_trials=1, throw_trials=1, klqr_trials=0,
-                          max_corrections=1, horizon_steps=24, scenario=scenario)
+                          retrain_trials=0, max_corrections=1, horizon_steps=24,
+                          throw_replays=1, scenario=scenario)
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
@@ -60,6 +67,7 @@ class _Run(Study):
                                     scenario.training_seeds, scenario.rate_hz)
         self.design = design_arm_controller(self.arm, records, scenario.controller,
                                             scenario.rate_hz)
+        self.records = records
         self.bowl = self.design.bowl
         p = self.p
         # Fixed before any throw: how far this arm can throw at all.
@@ -146,9 +154,14 @@ class _Run(Study):
         jobs += throw_trials(self.arm, self.markers, self.design.model, first_only, reachable,
                              p.klqr_trials, self.rng, tracking=self.design, prefix="klqr",
                              numbers=numbers)
+        if p.retrain_trials:
+            jobs += throw_trials(self.arm, self.markers, self.retrained_model(), first_only,
+                                 reachable, p.retrain_trials, self.rng, prefix="retrained",
+                                 numbers=numbers)
         results = process_map(run_throw, jobs, "throws", "trial")
         opened = [x for x in results if x.label.startswith("bin")]
         tracked = [x for x in results if x.label.startswith("klqr")]
+        retrained = [x for x in results if x.label.startswith("retrained")]
         self.throw_results = [(job.bin_xy, x) for job, x in zip(jobs, results)
                               if x.label.startswith("bin")]
         for b, centre in enumerate(p.bins, start=1):
@@ -194,6 +207,16 @@ class _Run(Study):
                     "first throws in the bin, planned tip path tracked by Koopman-LQR",
                     f"{len(k)} throws (no correction)" if k else
                     "not run (klqr_trials = 0, as in --quick)")
+        k = [x.first_success(radius) for x in retrained]
+        self.metric("throw_retrained_first_attempt_success_rate", float(np.mean(k)) if k else None,
+                    "", "first throws in the bin, planned on a model retrained on throw-like data",
+                    f"{len(k)} throws (no correction); the model adds "
+                    f"{len(p.retrain_seeds)} x {p.retrain_duration_s:g} s of fast Gaussian-sum "
+                    "inputs to the training" if k else
+                    "not run (retrain_trials = 0, as in --quick)")
+        self.figures.append(first_miss_figure(self.out_dir, {
+            "open loop": opened, "Koopman-LQR tracking": tracked, "retrained model": retrained},
+            numbers, p.bin_radius_m))
         median = s.median_landing_error_m
         self.metric("throw_landing_error_mm_median",
                     1000 * median if np.isfinite(median) else None, "mm",
@@ -208,8 +231,28 @@ class _Run(Study):
         self.figures.append(throw_figure(self.out_dir, opened, p.bins, numbers, p.bin_radius_m,
                                          p.bin_height_m))
 
+    def retrained_model(self):
+        """The Koopman model refit on the training plus throw-like data (fast Gaussian sums).
+
+        The throw-like records come first, so that the training minutes taken
+        from the records are those records and then the same step data as the
+        study's design.
+        """
+        p = self.p
+        scenario = p.scenario
+        jobs = [EpisodeJob(self.arm, self.markers, "gaussian", seed,
+                           {"duration_s": p.retrain_duration_s, "rate_hz": scenario.rate_hz,
+                            "gaussians": p.retrain_gaussians}) for seed in p.retrain_seeds]
+        extra = episodes(jobs, desc="throw-like data")
+        minutes = scenario.controller.training_minutes + len(jobs) * p.retrain_duration_s / 60
+        design = design_arm_controller(self.arm, extra + list(self.records),
+                                       dc.replace(scenario.controller, training_minutes=minutes),
+                                       scenario.rate_hz)
+        return design.model
+
     def recordings(self):
-        """Meshcat replays: one catch, and the last plan of each reachable bin's first throw."""
+        """Meshcat replays: one catch, and the last plan of the first throw into each of the
+        first ``throw_replays`` thrown bins."""
         from pydrake.geometry import Meshcat
 
         p = self.p
@@ -228,7 +271,7 @@ class _Run(Study):
         shown = set()
         for centre, result in self.throw_results:
             b = result.label.split("[")[0]
-            if b in shown:
+            if b in shown or len(shown) == p.throw_replays:
                 continue
             shown.add(b)
             if result.plan is None:

@@ -38,5 +38,12 @@ bin_height_m: -1.0                 # rim height (the mount is at z = 0)
 bin_radius_m: 0.05
 throw_trials: 2                    # per bin (marker noise seeds differ)
 klqr_trials: 1                     # per bin, the first plan tracked with Koopman-LQR
+# Retraining on throw-like data: fast smooth random inputs (the Gaussian sums of Sec. 4.2.5 over
+# a short record, so each bump lasts 0.2-1 s, like a throw's swing) added to the training.
+retrain_trials: 1                  # per bin, the first plan made on the retrained model
+retrain_seeds: [301, 302]
+retrain_duration_s: 20.0
+retrain_gaussians: 50
+throw_replays: 4                   # bins whose first throw is replayed in Meshcat
 horizon_steps: 36
 max_corrections: 3

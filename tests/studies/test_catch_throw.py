@@ -55,7 +55,8 @@ MET = {"catch_success_rate_dir1": 0.9, "catch_success_rate_dir2": 0.85,
        "throw_reach_bound_m": 2.0, "throw_first_attempt_success_rate": 0.6,
        "throw_first_miss_mm_median": 40.0, "throw_release_velocity_error_mps_median": 0.1,
        "throw_success_rate_after_corrections": 0.9, "throw_corrections_max": 2,
-       "throw_klqr_tracking_success_rate": 0.75}
+       "throw_klqr_tracking_success_rate": 0.75,
+       "throw_retrained_first_attempt_success_rate": 0.5}
 
 
 def text(**changes):
@@ -93,6 +94,11 @@ def test_the_throw_prose_follows_the_bound_and_the_rates():
     assert "worse than open loop" in short
     assert "2 bins lie beyond it" in short and "rules out no bin" not in short
     assert "not run here" in text(throw_klqr_tracking_success_rate=None)
+    assert "worse than the step-trained model" in met
+    assert "better than the step-trained model" in text(
+        throw_retrained_first_attempt_success_rate=0.75)
+    assert "Retraining the model on throw-like data was not run" in text(
+        throw_retrained_first_attempt_success_rate=None)
 
 
 @pytest.mark.parametrize("key", sorted(MET))
