@@ -16,7 +16,8 @@ robot1_ball:
   <<: *robot1
   ball: {mass_g: 3.7, diameter_cm: 4.0, capture_radius_cm: 3.0, hold_stiffness_n_per_m: 300.0,
          hold_damping_ratio: 0.7, string_length_cm: 60.0, string_stiffness_n_per_m: 300.0,
-         string_damping_ratio: 0.3}
+         string_damping_ratio: 0.3, contact_stiffness_n_per_m: 400.0,
+         contact_dissipation_s_per_m: 5.0, friction: 0.5}
   pivot_m: [0.12, 0.0, 0.17]        # the string hangs the ball about 0.12 m off the axis
 robot2:
   arm: robot2

@@ -13,7 +13,8 @@ scenario:
                reference: tiled}
 ball: {mass_g: 3.7, diameter_cm: 4.0, capture_radius_cm: 3.0, hold_stiffness_n_per_m: 300.0,
        hold_damping_ratio: 0.7, string_length_cm: 60.0, string_stiffness_n_per_m: 300.0,
-       string_damping_ratio: 0.3}
+       string_damping_ratio: 0.3, contact_stiffness_n_per_m: 400.0,
+       contact_dissipation_s_per_m: 5.0, friction: 0.5}
 # Catch (Fig. 4.11, Movie S3: "the soft arm stays in the neutral position while the ball is
 # outside the workspace ... once visible, [it] rapidly responds"). The catcher is not told the
 # pivot: it estimates the swing from noisy ball positions over a window while the ball is in view.

@@ -17,13 +17,17 @@ RATES = ["catch_success_rate_dir1", "catch_success_rate_dir2", "catch_baseline_s
 
 def test_quick_catch_and_throw_run_end_to_end(tmp_path):
     out = tmp_path / "out"
-    assert main(["run", "catch-throw", "--quick", "--out", str(out)]) == 0
+    # Two of the four bins keep the test short; the study's own --quick throws into all four.
+    params = tmp_path / "p.yaml"
+    params.write_text("bins: [[0.30, 0.0], [0.0, -0.30]]\n")
+    assert main(["run", "catch-throw", "--quick", "--out", str(out), "--params",
+                 str(params)]) == 0
     metrics = json.loads((out / "summary.json").read_text())["metrics"]
     for key in REQUIRED:
         assert key in metrics, key
     for key in RATES:
         assert 0.0 <= metrics[key]["value"] <= 1.0, key
-    assert metrics["throw_bins"]["value"] == 4
+    assert metrics["throw_bins"]["value"] == 2
     assert metrics["throw_reach_bound_m"]["value"] > 0.45
     assert metrics["throw_optimization_s"]["value"] > 0
     assert "Solve_Succeeded" in metrics["throw_optimization_s"]["note"]

@@ -42,7 +42,7 @@ def test_station_ports_without_and_with_the_ball():
                                       pivot_m=[0.3, 0.0, 0.0])).diagram
     assert port_names(ball, True) == {"duty", "tip_force", "release"}
     assert port_names(ball, False) == {"markers", "pressures", "tip_state", "tip_pose",
-                                       "ball_state", "captured", "gap"}
+                                       "ball_state", "captured", "gap", "ball_contact_steps"}
 
 
 def test_station_needs_a_pivot_with_a_ball():
