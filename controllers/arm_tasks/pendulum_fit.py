@@ -24,7 +24,12 @@ raises when the lines are too close to parallel. How long a window: for a
 0.6 m string seen at 60 Hz with 2 mm noise, half a second (a third of a
 period) leaves the length uncertain by up to 4 cm and a prediction one second
 ahead off by up to 2 cm; three quarters of a second brings both under 1 cm
-(tests/controllers/test_pendulum_fit.py).
+(tests/controllers/test_pendulum_fit.py). ``run_catch`` sees less: 0.3 s
+through the bottom of the swing with 0.5 mm tracking noise, which predicts
+the ball 0.6 s on within the magnet's 3 cm capture radius.
+
+``predict_pendulum`` is the motion both the fit and the catch's prediction
+integrate: a ball on a taut string, RK4, kept on the string's sphere.
 """
 
 import dataclasses as dc

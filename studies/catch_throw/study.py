@@ -127,7 +127,7 @@ class _Run(Study):
                         f"{len(errors)} missed catches with an intercept plan")
         self.metric("catch_ball_arm_contact_trials",
                     sum(r.contact_steps > 0 for r in catches), "",
-                    "catches in which the ball touched a body other than the magnet's hold",
+                    "catches in which the ball touched another body",
                     f"of {len(catches)}; point contact of the ball's collision sphere against "
                     "every body with collision geometry")
         self.figures.append(catch_figure(self.out_dir, results))

@@ -85,6 +85,8 @@ def test_the_catch_prose_blames_what_was_measured():
     assert "prediction's error more than the arm's tracking" in flipped
     assert "struck" in text(catch_ball_arm_contact_trials=3)
     assert "In no catch" in text()
+    assert "well inside the 3 cm capture radius" in text()
+    assert "a large part of the 3 cm" in text(catch_pivot_error_mm_median=20.0)
 
 
 def test_the_throw_prose_follows_the_bound_and_the_rates():
