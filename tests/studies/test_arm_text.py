@@ -42,8 +42,13 @@ CONTROL = dict(
 CATCH = dict(
     catch_success_rate_dir1=0.5, catch_success_rate_dir2=0.25, catch_time_median_dir1_s=1.2,
     catch_tip_speed_median_dir1_mps=0.05, catch_tip_speed_median_dir2_mps=0.08,
-    throw_success_rate_bin1=1.0, throw_success_rate_bin2=0.5,
-    throw_landing_error_mm_median=30.0, throw_correction_iterations=1.5)
+    catch_baseline_success_rate=0.5, catch_pivot_error_mm_median=4.0,
+    catch_ball_arm_contact_trials=1, catch_miss_tracking_error_mm_median=80.0,
+    catch_miss_prediction_error_mm_median=9.0, throw_bins=4, throw_reach_bound_m=2.0,
+    throw_first_attempt_success_rate=0.25, throw_first_miss_mm_median=120.0,
+    throw_release_velocity_error_mps_median=0.5, throw_success_rate_after_corrections=0.75,
+    throw_corrections_max=2, throw_klqr_tracking_success_rate=0.25,
+    throw_retrained_first_attempt_success_rate=0.0)
 
 
 def _with(base, **changes):
@@ -196,18 +201,18 @@ def test_catch_waits_only_when_something_was_caught_slowly():
                     catch_tip_speed_median_dir1_mps=None, catch_tip_speed_median_dir2_mps=None)
     text = catch_text(nothing, params)
     assert "waits there" not in text and "Nothing was caught" in text
-    assert "None of the 20 swings per direction is caught" in text
+    assert "None of the 10 swings per direction is caught" in text
     fast = catch_text(_with(CATCH, catch_tip_speed_median_dir1_mps=0.9), params)
     assert "waits there" not in fast and "still moving" in fast
 
 
 def test_throw_follows_the_numbers():
     params = CatchParams()
-    assert "after 1.5 corrections" in catch_text(CATCH, params)
-    text = catch_text(_with(CATCH, throw_success_rate_bin1=0.0, throw_success_rate_bin2=0.0,
-                            throw_correction_iterations=None), params)
-    assert "lands none within the bin radius (median miss 30 mm)" in text
-    assert "corrections on average" not in text
+    text = catch_text(CATCH, params)
+    assert "25% short of the 50% goal" in text and "5% short of the 80% goal" in text
+    met = catch_text(_with(CATCH, throw_first_attempt_success_rate=0.5,
+                           throw_success_rate_after_corrections=0.8), params)
+    assert "meeting the 50% goal" in met and "meeting the 80% goal" in met
 
 
 @pytest.mark.parametrize("text, params", [(plant_text, PlantParams()),
