@@ -5,9 +5,11 @@ magnet at the arm's tip. Here:
 
 - the ball is a free body in the arm's plant (``AddBall``);
 - ``TipMagnet`` captures it when its centre comes within the capture radius
-  of the tip point, then holds it there with a stiff spring-damper between
-  ball and tip (equal and opposite forces), and lets go for good when its
-  ``release`` input goes above 0.5;
+  of the tip point, then holds it against the tip's face (its centre one
+  ball radius beyond the tip point, along the tip's axis, so that the ball
+  rests on a tip with collision geometry instead of sinking into it) with a
+  stiff spring-damper between ball and tip (equal and opposite forces), and
+  lets go for good when its ``release`` input goes above 0.5;
 - ``PendulumString`` hangs the ball from a pivot on a string: a tension-only
   spring-damper that goes slack when the ball is closer than the string's
   length, and is cut once the magnet holds the ball;
@@ -179,6 +181,11 @@ class TipMagnet(LeafSystem):
         self._tip = int(tip_body_index)
         self._ball = int(ball_body_index)
         self._offset = np.asarray(tip_offset, dtype=float)
+        if not np.linalg.norm(self._offset) > 0:
+            raise ValueError(f"tip_offset must point from the tip body's origin to its tip, "
+                             f"got {tip_offset}")
+        # Where the held ball's centre sits, in the tip body's frame.
+        self._hold = self._offset * (1 + params.radius / np.linalg.norm(self._offset))
         self._k = params.hold_stiffness_n_per_m
         self._c = _damping(params.hold_damping_ratio, self._k, params.mass)
         self._poses = self.DeclareAbstractInputPort("body_poses",
@@ -196,17 +203,19 @@ class TipMagnet(LeafSystem):
         self.DeclareVectorOutputPort("gap", BasicVector(1), self._calc_gap)
 
     def _points(self, context):
+        """(tip point, hold point, hold offset from the tip body's origin, ball centre), world."""
         poses = self._poses.Eval(context)
         X_tip, X_ball = poses[self._tip], poses[self._ball]
-        offset_W = X_tip.rotation().multiply(self._offset)
-        return X_tip.translation() + offset_W, offset_W, X_ball.translation()
+        hold_W = X_tip.rotation().multiply(self._hold)
+        return (X_tip @ self._offset, X_tip.translation() + hold_W, hold_W,
+                X_ball.translation())
 
     def _update(self, context, state):
         captured, released = context.get_discrete_state(self._state).get_value()
         if captured and self._release.Eval(context)[0] > 0.5:
             captured, released = 0.0, 1.0
         elif not captured and not released:
-            tip, _, ball = self._points(context)
+            tip, _, _, ball = self._points(context)
             if np.linalg.norm(ball - tip) < self._p.capture_radius_cm * 1e-2:
                 captured = 1.0
         state.set_value(self._state, [captured, released])
@@ -218,25 +227,25 @@ class TipMagnet(LeafSystem):
         output.SetFromVector([context.get_discrete_state(self._state).get_value()[0]])
 
     def _calc_gap(self, context, output):
-        tip, _, ball = self._points(context)
+        tip, _, _, ball = self._points(context)
         output.SetFromVector([np.linalg.norm(ball - tip)])
 
     def _calc_forces(self, context, output):
         if not self.captured(context):
             output.set_value([])
             return
-        tip, offset_W, ball = self._points(context)
+        _, hold, hold_W, ball = self._points(context)
         velocities = self._velocities.Eval(context)
-        v_tip = _point_velocity(velocities[self._tip], offset_W)
+        v_hold = _point_velocity(velocities[self._tip], hold_W)
         v_ball = velocities[self._ball].translational()
-        force = self._k * (tip - ball) + self._c * (v_tip - v_ball)
+        force = self._k * (hold - ball) + self._c * (v_hold - v_ball)
         on_ball = ExternallyAppliedSpatialForce()
         on_ball.body_index = self._ball_index
         on_ball.p_BoBq_B = np.zeros(3)
         on_ball.F_Bq_W = SpatialForce(np.zeros(3), force)
         on_tip = ExternallyAppliedSpatialForce()
         on_tip.body_index = self._tip_index
-        on_tip.p_BoBq_B = self._offset
+        on_tip.p_BoBq_B = self._hold
         on_tip.F_Bq_W = SpatialForce(np.zeros(3), -force)
         output.set_value([on_ball, on_tip])
 

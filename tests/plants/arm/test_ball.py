@@ -37,8 +37,11 @@ def test_magnet_captures_inside_its_radius_and_holds():
     sim.Initialize()
     sim.AdvanceTo(0.5)
     assert out(parts, context, "captured")[0] == 1.0
-    # Held: still within a centimetre of the tip after half a second under gravity.
-    assert out(parts, context, "gap")[0] < 0.01
+    # Held against the tip's face: its centre one ball radius (2 cm) past the tip point,
+    # within a few millimetres, after half a second under gravity.
+    assert out(parts, context, "gap")[0] == pytest.approx(BallParams().radius, abs=0.005)
+    tip = out(parts, context, "tip_state")[:3]
+    assert out(parts, context, "ball_state")[2] < tip[2]       # below the hanging tip
 
 
 def test_magnet_ignores_a_ball_outside_and_releases_on_command():
