@@ -142,9 +142,22 @@ def _tip(z, tip: slice, n: int, back: int = 0):
     return z[start + tip.start:start + tip.stop]
 
 
+def _ball(z, tip: slice, n: int, back: int, offset: float):
+    """The held ball's centre: ``offset`` (m) beyond the tip marker along the chord from the
+    marker before it (the tip's axis, to the chord's angle), ``back`` samples ago."""
+    import casadi as ca
+
+    position = _tip(z, tip, n, back)
+    if offset == 0:
+        return position
+    start = back * n + tip.start
+    chord = position - z[start - 3:start]
+    return position + offset * chord / ca.norm_2(chord)
+
+
 def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
                release_steps=None, tip: slice | None = None, smooth: float = 1.0,
-               tolerance_m: float = 1e-3) -> ThrowPlan:
+               tolerance_m: float = 1e-3, ball_offset_m: float = 0.0) -> ThrowPlan:
     """Inputs and release step that land the ball on ``bin_xy`` (see the module docstring).
 
     Args:
@@ -158,9 +171,14 @@ def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
         tip: the state coordinates of the tip marker (default: the last three).
         smooth: weight of the input-change penalty against the input deviation.
         tolerance_m: the landing constraint is met within this.
+        ball_offset_m: the held ball's centre lies this far beyond the tip marker,
+            along the chord from the marker before it (the magnet holds the ball
+            on the tip's face); its flight starts there, with that point's
+            velocity (which the tip's turning adds to).
 
     Raises:
-        ValueError: if no candidate gives a feasible plan (the bin is out of reach).
+        ValueError: if no candidate gives a feasible plan (the bin is out of reach),
+            or ``ball_offset_m`` is set with no marker before the tip's.
     """
     import casadi as ca
 
@@ -170,6 +188,9 @@ def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
         raise ValueError(f"horizon must be >= 2 steps, got {horizon}")
     n, p = model.state_dim, model.input_dim
     tip = tip if tip is not None else slice(n - 3, n)
+    if ball_offset_m < 0 or (ball_offset_m > 0 and tip.start < 3):
+        raise ValueError(f"ball_offset_m must be >= 0 m and needs a marker before the tip's, "
+                         f"got {ball_offset_m} with the tip at coordinates {tip}")
     low, high = duty_range
     mid = 0.5 * (low + high)
     dt = model.dt
@@ -190,8 +211,8 @@ def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
             z = ca.mtimes(ca.DM(A), z) + ca.mtimes(ca.DM(B), u.T)
             cost += smooth * ca.sumsqr(u - previous) + 1e-3 * ca.sumsqr(u - mid)
             previous = u
-        position = _tip(z, tip, n)
-        velocity = (position - _tip(z, tip, n, back=1)) / dt
+        position = _ball(z, tip, n, 0, ball_offset_m)
+        velocity = (position - _ball(z, tip, n, 1, ball_offset_m)) / dt
         landing = position + velocity * T
         landing[2] = landing[2] - 0.5 * GRAVITY * T**2
         opti.minimize(cost)
@@ -415,7 +436,7 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
     for iteration in range(s.max_corrections + 1):
         try:
             plan = plan_throw(trial.model, z0, aim, s.bin_height_m, s.horizon_steps,
-                              trial.arm.duty_range)
+                              trial.arm.duty_range, ball_offset_m=s.ball.radius)
         except ValueError as err:
             return ThrowResult(trial.label, False, str(err), attempts, iteration)
         if trial.tracking is None:

@@ -134,3 +134,34 @@ def test_reach_bound_adds_the_flight_to_the_farthest_tip():
     assert r.bound_m == pytest.approx(0.2 + r.flight_m)
     with pytest.raises(ValueError, match="records"):
         reach_bound([], -1.0)
+
+
+def test_a_plan_for_a_ball_on_the_tips_face_lands_that_ball():
+    """Two markers: a fixed one and a tip that integrates its inputs; the ball sits 2 cm past
+    the tip along the chord between them, so the tip's turning adds to its velocity."""
+    eye, zero = np.eye(3), np.zeros((3, 3))
+    # x = [marker before the tip (fixed), tip]; one delay.
+    step = np.block([[eye, zero], [zero, 1.8 * eye]])
+    back = np.block([[zero, zero], [zero, -0.8 * eye]])
+    A = np.block([[step, back], [np.eye(6), np.zeros((6, 6))]])
+    B = np.zeros((12, 2))
+    B[3:6] = 0.002 * np.array([[1.0, -1.0], [0.0, 0.0], [0.5, 0.5]])
+    model = KoopmanModel(A, B, Observables(1).output_matrix(6), Observables(1), 1 / 60)
+    z0 = np.tile([0.0, 0.0, -0.3, 0.0, 0.0, -0.4], 2)
+    plan = plan_throw(model, z0, [0.15, 0.0], -0.8, horizon=30, duty_range=[0.3, 0.85],
+                      ball_offset_m=0.02)
+
+    def ball(x):
+        chord = x[3:6] - x[:3]
+        return x[3:6] + 0.02 * chord / np.linalg.norm(chord)
+
+    z = model.simulate(z0, plan.inputs)
+    position, previous = ball(z[-1, :6]), ball(z[-1, 6:])
+    landing = landing_point(position, (position - previous) * 60, -0.8)
+    assert np.linalg.norm(landing[:2] - [0.15, 0.0]) < 1.5e-3
+    # Flown from the tip marker instead, the same throw lands elsewhere.
+    tip = landing_point(z[-1, 3:6], (z[-1, 3:6] - z[-1, 9:12]) * 60, -0.8)
+    assert np.linalg.norm(tip[:2] - landing[:2]) > 5e-3
+    with pytest.raises(ValueError, match="ball_offset_m"):
+        plan_throw(small_model(), np.zeros(6), [0.15, 0.0], -0.3, horizon=12,
+                   duty_range=[0.3, 0.85], ball_offset_m=0.02)
