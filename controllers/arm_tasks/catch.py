@@ -181,6 +181,7 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
         loop.visualizer.StartRecording()
     rng = np.random.default_rng(trial.seed)
     dt = trial.design.model.dt
+    # estimate_pendulum's fewest samples: its 7-sample local fits and two more.
     window = max(int(round(s.window_s / dt)), 9)
     neutral = np.array([0.0, 0.0, -trial.arm.length])
     seen_t, seen_p = [], []
@@ -244,10 +245,10 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
         loop.visualizer.PublishRecording()
     velocity = np.concatenate([r.tip_velocity for r in records])
     success = held[0] >= s.hold_s
-    if plan["reason"]:
-        reason = plan["reason"]
-    elif success:
+    if success:
         reason = ""
+    elif plan["reason"]:
+        reason = plan["reason"]
     elif held[1] is None:
         reason = "the tip missed the ball"
     else:
