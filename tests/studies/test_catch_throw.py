@@ -100,6 +100,10 @@ def test_the_throw_prose_follows_the_bound_and_the_rates():
     assert "worse than open loop" in short
     assert "2 bins lie beyond it" in short and "rules out no bin" not in short
     assert "not run here" in text(throw_klqr_tracking_success_rate=None)
+    assert "No throw into bins 1, 2 landed" in text(throw_success_rate_bin1=0.0,
+                                                    throw_success_rate_bin2=0.0,
+                                                    throw_success_rate_bin3=1.0)
+    assert "No throw into" not in text(throw_success_rate_bin1=0.5)
     assert "worse than the step-trained model" in met
     assert "better than the step-trained model" in text(
         throw_retrained_first_attempt_success_rate=0.75)
