@@ -43,11 +43,16 @@ def reach_figure(out_dir: Path, reach, bins, bin_radius_m: float) -> Figure:
         ax.plot(x + bin_radius_m * np.cos(angle), y + bin_radius_m * np.sin(angle),
                 color="tab:green" if inside else "tab:red", lw=1.5)
         ax.annotate(f"bin {b}", (x, y), ha="center", va="center", fontsize=8)
+    # Framed on the bins and the tip's reach; a bound far beyond them is drawn off the frame.
+    span = 1.4 * max(max(np.hypot(x, y) for x, y in bins) + bin_radius_m, reach.radius_m)
+    ax.set_xlim(-span, span)
+    ax.set_ylim(-span, span)
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.legend(fontsize=7, loc="upper left")
-    ax.set_title(f"peak tip speed {reach.peak_speed_mps:.2f} m/s: bins within the bound green, "
+    ax.set_title(f"peak tip speed {reach.peak_speed_mps:.2f} m/s, bound {reach.bound_m:.2f} m"
+                 f"{' (off the frame)' if reach.bound_m > span else ''}: bins within it green, "
                  "beyond it red", fontsize=8)
     return save(fig, out_dir, "reach.png", "The fixed bins and the ballistic reach bound (peak "
                 "tip speed at the best angle from the highest tip), computed before any throw")
