@@ -5,12 +5,18 @@ magnet at the arm's tip. Here:
 
 - the ball is a free body in the arm's plant (``AddBall``);
 - ``TipMagnet`` captures it when its centre comes within the capture radius
-  of the tip point, then holds it there with a stiff spring-damper between
-  ball and tip (equal and opposite forces), and lets go for good when its
-  ``release`` input goes above 0.5;
+  of the tip point, then holds it against the tip's face (its centre one
+  ball radius beyond the tip point, along the tip's axis, so that the ball
+  rests on a tip with collision geometry instead of sinking into it) with a
+  stiff spring-damper between ball and tip (equal and opposite forces), and
+  lets go for good when its ``release`` input goes above 0.5;
 - ``PendulumString`` hangs the ball from a pivot on a string: a tension-only
   spring-damper that goes slack when the ball is closer than the string's
-  length, and is cut once the magnet holds the ball.
+  length, and is cut once the magnet holds the ball;
+- the ball has a collision sphere with a point-contact material (stiffness,
+  Hunt-Crossley dissipation, Coulomb friction), so it strikes any body that
+  has collision geometry; ``BallContactMonitor`` counts the plant steps on
+  which the ball touches another body, from the plant's contact results.
 
 Forces are explicit (computed from the state at the start of each step), so
 the spring stiffness is kept under m / dt^2 of the ball.
@@ -20,10 +26,10 @@ import dataclasses as dc
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.geometry import Sphere
+from pydrake.geometry import AddContactMaterial, ProximityProperties, Sphere
 from pydrake.math import RigidTransform
 from pydrake.multibody.math import SpatialForce, SpatialVelocity
-from pydrake.multibody.plant import ExternallyAppliedSpatialForce
+from pydrake.multibody.plant import ContactResults, CoulombFriction, ExternallyAppliedSpatialForce
 from pydrake.multibody.tree import SpatialInertia
 from pydrake.systems.framework import BasicVector, LeafSystem
 
@@ -40,6 +46,11 @@ class BallParams:
         capture_radius_cm: the magnet captures a ball centre this close to the tip.
         hold_stiffness_n_per_m, hold_damping_ratio: the captured ball's spring to the tip.
         string_length_cm, string_stiffness_n_per_m, string_damping_ratio: the pendulum.
+        contact_stiffness_n_per_m: the ball's point-contact stiffness (chosen: a
+            4 cm celluloid shell on the soft arm sinks ~0.1 mm under its weight).
+        contact_dissipation_s_per_m: Hunt-Crossley dissipation (chosen: a
+            ping pong ball bounces, a shell on fabric little).
+        friction: Coulomb coefficient, static and dynamic (chosen).
     """
 
     mass_g: float = 3.7
@@ -50,6 +61,9 @@ class BallParams:
     string_length_cm: float = 60.0
     string_stiffness_n_per_m: float = 300.0
     string_damping_ratio: float = 0.3
+    contact_stiffness_n_per_m: float = 400.0
+    contact_dissipation_s_per_m: float = 5.0
+    friction: float = 0.5
 
     @property
     def mass(self) -> float:
@@ -62,10 +76,11 @@ class BallParams:
 
 def validate_ball(p: BallParams, time_step_s: float) -> None:
     for key in ("mass_g", "diameter_cm", "capture_radius_cm", "hold_stiffness_n_per_m",
-                "string_length_cm", "string_stiffness_n_per_m"):
+                "string_length_cm", "string_stiffness_n_per_m", "contact_stiffness_n_per_m"):
         require_positive(key, getattr(p, key))
-    require_nonnegative("hold_damping_ratio", p.hold_damping_ratio)
-    require_nonnegative("string_damping_ratio", p.string_damping_ratio)
+    for key in ("hold_damping_ratio", "string_damping_ratio", "contact_dissipation_s_per_m",
+                "friction"):
+        require_nonnegative(key, getattr(p, key))
     limit = 0.5 * p.mass / time_step_s**2
     for key in ("hold_stiffness_n_per_m", "string_stiffness_n_per_m"):
         if getattr(p, key) > limit:
@@ -73,14 +88,70 @@ def validate_ball(p: BallParams, time_step_s: float) -> None:
                              f"at a {1e3 * time_step_s:g} ms step: keep it under {limit:.0f} N/m")
 
 
+def ball_contact_properties(params: BallParams) -> ProximityProperties:
+    """The ball's point-contact material (stiffness, dissipation, friction)."""
+    props = ProximityProperties()
+    AddContactMaterial(params.contact_dissipation_s_per_m, params.contact_stiffness_n_per_m,
+                       CoulombFriction(params.friction, params.friction), props)
+    return props
+
+
 def AddBall(plant, params: BallParams, name: str = "ball"):
-    """Adds the ball as a free body (before ``plant.Finalize()``); returns the body."""
+    """Adds the ball as a free body with its collision sphere (before ``plant.Finalize()``).
+
+    Returns:
+        The ball's body.
+    """
     model = plant.AddModelInstance(name)
     body = plant.AddRigidBody(name, model,
                               SpatialInertia.SolidSphereWithMass(params.mass, params.radius))
     plant.RegisterVisualGeometry(body, RigidTransform(), Sphere(params.radius), name,
                                  np.array([1.0, 0.55, 0.1, 1.0]))
+    plant.RegisterCollisionGeometry(body, RigidTransform(), Sphere(params.radius), name,
+                                    ball_contact_properties(params))
     return body
+
+
+def ball_contact_count(results: ContactResults, ball_body_index) -> int:
+    """Point contacts in ``results`` between the ball's body and any other body."""
+    count = 0
+    for i in range(results.num_point_pair_contacts()):
+        info = results.point_pair_contact_info(i)
+        if ball_body_index in (info.bodyA_index(), info.bodyB_index()):
+            count += 1
+    return count
+
+
+class BallContactMonitor(LeafSystem):
+    """Counts the plant steps on which the ball touches another body.
+
+    Sampled at every plant step (a bounce off the arm lasts a few of them,
+    less than a control period), so no touch between two reads of the count
+    is missed.
+
+    Input port: ``contact_results`` (the plant's). Output port:
+    ``contact_steps`` (steps with at least one ball contact so far).
+    """
+
+    def __init__(self, ball_body_index, time_step_s: float):
+        super().__init__()
+        require_positive("time_step_s", time_step_s)
+        self._ball = ball_body_index
+        self._results = self.DeclareAbstractInputPort("contact_results",
+                                                      AbstractValue.Make(ContactResults()))
+        self._steps = self.DeclareDiscreteState(1)
+        self.DeclarePeriodicDiscreteUpdateEvent(time_step_s, 0.0, self._update)
+        self.DeclareVectorOutputPort("contact_steps", BasicVector(1), self._calc_steps,
+                                     {self.xd_ticket()})
+
+    def _update(self, context, state):
+        steps = context.get_discrete_state(self._steps).get_value()[0]
+        if ball_contact_count(self._results.Eval(context), self._ball):
+            steps += 1.0
+        state.set_value(self._steps, [steps])
+
+    def _calc_steps(self, context, output):
+        output.SetFromVector(context.get_discrete_state(self._steps).get_value())
 
 
 def _damping(ratio, stiffness, mass):
@@ -110,6 +181,11 @@ class TipMagnet(LeafSystem):
         self._tip = int(tip_body_index)
         self._ball = int(ball_body_index)
         self._offset = np.asarray(tip_offset, dtype=float)
+        if not np.linalg.norm(self._offset) > 0:
+            raise ValueError(f"tip_offset must point from the tip body's origin to its tip, "
+                             f"got {tip_offset}")
+        # Where the held ball's centre sits, in the tip body's frame.
+        self._hold = self._offset * (1 + params.radius / np.linalg.norm(self._offset))
         self._k = params.hold_stiffness_n_per_m
         self._c = _damping(params.hold_damping_ratio, self._k, params.mass)
         self._poses = self.DeclareAbstractInputPort("body_poses",
@@ -127,17 +203,19 @@ class TipMagnet(LeafSystem):
         self.DeclareVectorOutputPort("gap", BasicVector(1), self._calc_gap)
 
     def _points(self, context):
+        """(tip point, hold point, hold offset from the tip body's origin, ball centre), world."""
         poses = self._poses.Eval(context)
         X_tip, X_ball = poses[self._tip], poses[self._ball]
-        offset_W = X_tip.rotation().multiply(self._offset)
-        return X_tip.translation() + offset_W, offset_W, X_ball.translation()
+        hold_W = X_tip.rotation().multiply(self._hold)
+        return (X_tip @ self._offset, X_tip.translation() + hold_W, hold_W,
+                X_ball.translation())
 
     def _update(self, context, state):
         captured, released = context.get_discrete_state(self._state).get_value()
         if captured and self._release.Eval(context)[0] > 0.5:
             captured, released = 0.0, 1.0
         elif not captured and not released:
-            tip, _, ball = self._points(context)
+            tip, _, _, ball = self._points(context)
             if np.linalg.norm(ball - tip) < self._p.capture_radius_cm * 1e-2:
                 captured = 1.0
         state.set_value(self._state, [captured, released])
@@ -149,25 +227,25 @@ class TipMagnet(LeafSystem):
         output.SetFromVector([context.get_discrete_state(self._state).get_value()[0]])
 
     def _calc_gap(self, context, output):
-        tip, _, ball = self._points(context)
+        tip, _, _, ball = self._points(context)
         output.SetFromVector([np.linalg.norm(ball - tip)])
 
     def _calc_forces(self, context, output):
         if not self.captured(context):
             output.set_value([])
             return
-        tip, offset_W, ball = self._points(context)
+        _, hold, hold_W, ball = self._points(context)
         velocities = self._velocities.Eval(context)
-        v_tip = _point_velocity(velocities[self._tip], offset_W)
+        v_hold = _point_velocity(velocities[self._tip], hold_W)
         v_ball = velocities[self._ball].translational()
-        force = self._k * (tip - ball) + self._c * (v_tip - v_ball)
+        force = self._k * (hold - ball) + self._c * (v_hold - v_ball)
         on_ball = ExternallyAppliedSpatialForce()
         on_ball.body_index = self._ball_index
         on_ball.p_BoBq_B = np.zeros(3)
         on_ball.F_Bq_W = SpatialForce(np.zeros(3), force)
         on_tip = ExternallyAppliedSpatialForce()
         on_tip.body_index = self._tip_index
-        on_tip.p_BoBq_B = self._offset
+        on_tip.p_BoBq_B = self._hold
         on_tip.F_Bq_W = SpatialForce(np.zeros(3), -force)
         output.set_value([on_ball, on_tip])
 
