@@ -15,6 +15,11 @@ Gaussian sum: 150 Gaussians of random centre, width and sign superimposed
 per muscle and scaled into the duty range, a smooth signal that explores the
 configuration space without overshoot (Sec. 4.2.5).
 
+Holds: ``fixed`` holds every step for ``hold_s``; ``settle`` (Sec. 4.3.5 as
+the brief reads it) holds each step until the simulated tip has moved slower
+than ``settle_speed_mps`` for ``settle_s``, at most ``hold_s``, and draws new
+steps until the episode has run ``steps`` x ``hold_s`` (the same minutes).
+
 ``StepTraining`` holds the settings of the held steps (a YAML ``training:``
 block) and ``validate_step_training`` checks them.
 """
@@ -27,19 +32,25 @@ from plants.common.validation import require_positive
 
 CO_CONTRACTION = ("independent", "complementary", "floor")
 LEVELS = ("duty", "pressure")
+HOLDS = ("fixed", "settle")
 
 
 @dc.dataclass
 class StepTraining:
-    """Held random steps (Sec. 4.3.5); one episode is ``steps`` x ``hold_s``.
+    """Held random steps (Sec. 4.3.5); one episode lasts ``steps`` x ``hold_s``.
 
     Attributes:
-        steps: steps per episode.
-        hold_s: how long each step is held.
-        settle_s: the last part of each hold that counts as settled.
+        steps: steps per episode (with ``hold: settle``, the episode's length
+            in caps: more, shorter steps fit).
+        hold_s: how long each step is held (``settle``: at most).
+        settle_s: the last part of each hold that counts as settled
+            (``settle``: how long the tip must stay slow).
         co_contraction: ``independent``, ``complementary`` or ``floor``.
         levels: ``duty`` (uniform duty cycles, the dissertation) or
             ``pressure`` (uniform steady pressures).
+        hold: ``fixed`` or ``settle`` (module docstring).
+        settle_speed_mps: the tip speed (m/s) below which ``settle`` calls
+            the arm at rest.
     """
 
     steps: int = 50
@@ -47,13 +58,18 @@ class StepTraining:
     settle_s: float = 1.0
     co_contraction: str = "complementary"
     levels: str = "duty"
+    hold: str = "fixed"
+    settle_speed_mps: float = 0.01
 
     def options(self, rate_hz: float) -> dict:
         """Keyword arguments of ``plants.arm.training.step_episode``."""
         options = dict(steps=self.steps, hold_s=self.hold_s, rate_hz=rate_hz,
                        settle_s=self.settle_s, co_contraction=self.co_contraction)
-        if self.levels != "duty":  # the default stays out, so cached episodes keep their keys
+        # Defaults stay out, so cached episodes keep their keys.
+        if self.levels != "duty":
             options["levels"] = self.levels
+        if self.hold != "fixed":
+            options.update(hold=self.hold, settle_speed_mps=self.settle_speed_mps)
         return options
 
 
@@ -69,6 +85,12 @@ def validate_step_training(t: StepTraining, key: str = "training") -> None:
                          f"got {t.co_contraction!r}")
     if t.levels not in LEVELS:
         raise ValueError(f"{key}.levels must be one of {LEVELS}, got {t.levels!r}")
+    if t.hold not in HOLDS:
+        raise ValueError(f"{key}.hold must be one of {HOLDS}, got {t.hold!r}")
+    require_positive(f"{key}.settle_speed_mps", t.settle_speed_mps)
+    if t.hold == "settle" and not t.settle_s > 0:
+        raise ValueError(f"{key}.settle_s must be > 0 with hold: settle (how long the tip "
+                         f"must stay slow), got {t.settle_s}")
 
 
 def _pairs_ok(pairs, muscles: int):
@@ -78,10 +100,9 @@ def _pairs_ok(pairs, muscles: int):
                              f"among {muscles}")
 
 
-def step_inputs(rng: np.random.Generator, muscles: int, steps: int, hold_s: float,
-                rate_hz: float, duty_range, settle_s: float = 1.0,
-                co_contraction: str = "independent", pairs=(), level_map=None):
-    """Held random steps at ``rate_hz``.
+def step_levels(rng: np.random.Generator, muscles: int, steps: int, duty_range,
+                co_contraction: str = "independent", pairs=(), level_map=None) -> np.ndarray:
+    """The duty cycles of ``steps`` random steps, (steps, muscles).
 
     Args:
         level_map: optional function from a uniform share s in [0, 1] to a
@@ -90,16 +111,9 @@ def step_inputs(rng: np.random.Generator, muscles: int, steps: int, hold_s: floa
             duty cycle, uniform duty cycles mostly land on the flat ends;
             mapping uniform pressures back to duty cycles spreads the steps
             over the workspace instead.
-
-    Returns:
-        (inputs (T, muscles), settled (T,) bool, step index (T,) int).
     """
     if steps < 1:
         raise ValueError(f"steps must be >= 1, got {steps}")
-    require_positive("hold_s", hold_s)
-    require_positive("rate_hz", rate_hz)
-    if not 0 <= settle_s < hold_s:
-        raise ValueError(f"settle_s must lie in [0, hold_s), got {settle_s}")
     if co_contraction not in CO_CONTRACTION:
         raise ValueError(f"co_contraction must be one of {CO_CONTRACTION}, got {co_contraction!r}")
     _pairs_ok(pairs, muscles)
@@ -114,6 +128,22 @@ def step_inputs(rng: np.random.Generator, muscles: int, steps: int, hold_s: floa
             floor_a = rng.random(steps) < 0.5
             levels[floor_a, a] = low
             levels[~floor_a, b] = low
+    return levels
+
+
+def step_inputs(rng: np.random.Generator, muscles: int, steps: int, hold_s: float,
+                rate_hz: float, duty_range, settle_s: float = 1.0,
+                co_contraction: str = "independent", pairs=(), level_map=None):
+    """Held random steps at ``rate_hz``, each held ``hold_s`` (``step_levels`` draws them).
+
+    Returns:
+        (inputs (T, muscles), settled (T,) bool, step index (T,) int).
+    """
+    require_positive("hold_s", hold_s)
+    require_positive("rate_hz", rate_hz)
+    if not 0 <= settle_s < hold_s:
+        raise ValueError(f"settle_s must lie in [0, hold_s), got {settle_s}")
+    levels = step_levels(rng, muscles, steps, duty_range, co_contraction, pairs, level_map)
     per_step = int(round(hold_s * rate_hz))
     settled_from = per_step - int(round(settle_s * rate_hz))
     inputs = np.repeat(levels, per_step, axis=0)
