@@ -2,7 +2,8 @@
 
 Pure numpy / scipy. Start with ``Episode`` (data), ``Observables`` (the
 lifting) and ``fit_hdmdc``; ``spectrum`` and ``reduce_model`` give modes and
-reduced models, ``fit_static_operator`` the static pregain map.
+reduced models, ``fit_static_operator`` the static pregain map, ``reduced_lqr`` an LQR on a
+reduced model (Fig. 4.1 bottom).
 ``controllers.koopman.evaluation`` holds the evaluations of the dissertation's
 figures (error sweeps over samples, observables and delays, mode counts in a
 band, reduced-model and reconstruction checks); ``peers`` compares the fit
@@ -31,6 +32,7 @@ from controllers.koopman.observables import Observables
 from controllers.koopman.spectrum import (
     KoopmanSpectrum,
     ReducedModel,
+    output_weighted_power,
     reduce_model,
     select_modes,
     spectrum,
@@ -43,6 +45,7 @@ __all__ = [
     "length_normalized_rms_pct", "step_normalized_rms",
     "FitInfo", "KoopmanModel", "RankDeficientWarning", "fit_hdmdc", "snapshot_matrices",
     "solve_least_squares", "solve_normal_equations", "Observables",
-    "KoopmanSpectrum", "ReducedModel", "reduce_model", "select_modes", "spectrum",
+    "KoopmanSpectrum", "ReducedModel", "output_weighted_power", "reduce_model", "select_modes",
+    "spectrum",
     "StaticOperator", "fit_static_operator", "static_data",
 ]

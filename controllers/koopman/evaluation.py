@@ -26,7 +26,12 @@ from controllers.koopman.hdmdc import (
     snapshot_matrices,
 )
 from controllers.koopman.observables import Observables
-from controllers.koopman.spectrum import KoopmanSpectrum, reduce_model
+from controllers.koopman.spectrum import (
+    KoopmanSpectrum,
+    output_weighted_power,
+    reduce_model,
+    select_modes,
+)
 from controllers.koopman.static import StaticOperator, static_data
 
 
@@ -50,6 +55,24 @@ def step_error(model, episodes, floor: float) -> float:
     """
     pred, actual, prev = model.one_step(episodes)
     return step_normalized_rms(pred, actual, prev, floor)
+
+
+def no_motion_errors(episodes, observables: Observables, floor: float,
+                     length: float) -> tuple[float, float]:
+    """The errors of predicting no motion, x+ = x, on the samples a model is scored on.
+
+    The baseline next to every one-step e_RMS: a model that does not beat it
+    has learned nothing about where the arm goes next.
+
+    Returns:
+        (Sec. 4.2.6 error, which is 1 by its definition whenever a sample
+        moved more than ``floor`` (m); App. A error in percent of ``length``).
+    """
+    Z, Zn, _, _ = snapshot_matrices(episodes, observables)
+    n = episodes[0].state_dim
+    previous, actual = Z[:, :n], Zn[:, :n]
+    return (step_normalized_rms(previous, actual, previous, floor),
+            length_normalized_rms_pct(previous, actual, length))
 
 
 def length_error_pct(model, episodes, length: float) -> float:
@@ -202,6 +225,60 @@ def check_reduced_model(model: KoopmanModel, spec: KoopmanSpectrum, modes, valid
         float(np.linalg.cond(spec.modes)))
 
 
+SELECTIONS = ("power", "output")
+
+
+@dc.dataclass
+class ModeCurve:
+    """One-step error of reduced models against their mode count.
+
+    Attributes:
+        counts: the requested mode counts (a pick may add a conjugate partner).
+        orders: the reduced models' actual orders, by (selection, projection).
+        errors: their Sec. 4.2.6 errors on the evaluation data, by (selection, projection).
+        full_error: the full model's error on the same data.
+    """
+
+    counts: list[int]
+    orders: dict
+    errors: dict
+    full_error: float
+
+    def ratio(self, count: int) -> dict:
+        """Error over the full model's at ``count`` modes, by (selection, projection)."""
+        i = self.counts.index(count)
+        return {key: row[i] / self.full_error for key, row in self.errors.items()}
+
+
+def mode_curve(model: KoopmanModel, spec: KoopmanSpectrum, train, evaluation, counts,
+               floor: float, projections=("biorthogonal", "pseudo_inverse")) -> ModeCurve:
+    """Reduced models on 1 ... all modes, chosen on ``train``, scored on ``evaluation``.
+
+    Modes are ranked by their mean power over the training lift (``power``)
+    or by that power times their size in the output (``output``,
+    ``output_weighted_power``); each ranking is reduced with each of
+    ``projections`` (``reduce_model``).
+
+    Args:
+        counts: mode counts, each in [1, lifted dimension].
+        floor: the step floor of the error (m).
+    """
+    counts = [int(c) for c in counts]
+    if not counts or not all(1 <= c <= model.lifted_dim for c in counts):
+        raise ValueError(f"counts must lie in [1, {model.lifted_dim}], got {counts}")
+    power = spec.mode_power(snapshot_matrices(train, model.observables)[0], "mean")
+    rankings = {"power": power, "output": output_weighted_power(spec, power, model.C)}
+    orders, errors = {}, {}
+    for selection, ranking in rankings.items():
+        chosen = [select_modes(spec, ranking, c) for c in counts]
+        for projection in projections:
+            roms = [reduce_model(model, spec, modes, projection) for modes in chosen]
+            orders[selection, projection] = [rom.order for rom in roms]
+            errors[selection, projection] = np.array(
+                [step_error(rom, evaluation, floor) for rom in roms])
+    return ModeCurve(counts, orders, errors, step_error(model, evaluation, floor))
+
+
 @dc.dataclass
 class SegmentReconstruction:
     """A multi-step prediction of one episode from its first d + 1 states.
@@ -209,6 +286,8 @@ class SegmentReconstruction:
     Attributes:
         predicted, measured: x from sample d on, (T - d, n).
         error_pct: their App. A error (percent of the arm length).
+        still_pct: the same error of the no-motion baseline, the arm held
+            where the rollout starts (the measured state at sample d).
         swing_ratio: predicted over measured peak-to-peak swing of the tip's
             x and y (the last marker's first two coordinates, summed).
     """
@@ -216,6 +295,7 @@ class SegmentReconstruction:
     predicted: np.ndarray
     measured: np.ndarray
     error_pct: float
+    still_pct: float
     swing_ratio: float
 
 
@@ -228,8 +308,9 @@ def reconstruct(model, episode: Episode, length: float) -> SegmentReconstruction
     tip_p, tip_a = pred[:, -3:-1], actual[:, -3:-1]
     swing = (np.ptp(tip_p[:, 0]) + np.ptp(tip_p[:, 1])) / (
         np.ptp(tip_a[:, 0]) + np.ptp(tip_a[:, 1]))
+    still = np.broadcast_to(actual[0], actual.shape)
     return SegmentReconstruction(pred, actual, length_normalized_rms_pct(pred, actual, length),
-                                 float(swing))
+                                 length_normalized_rms_pct(still, actual, length), float(swing))
 
 
 def steady_output(model: KoopmanModel, inputs) -> np.ndarray:

@@ -16,8 +16,10 @@ written in real form: with lambda = s + i w, a = 2 Re phi and b = -2 Im phi,
 so the reduced (A~, B~, C~) are real.
 
 Lifting into the reduced coordinates: the dissertation's V^-1 restricted to
-the kept modes (``biorthogonal``, the exact modal coordinates) or the least
-squares fit of the kept modes to z (``least_squares``, psi = T^+ z). They
+the kept modes (``biorthogonal``, the exact modal coordinates), the least
+squares fit of the kept modes to z (``least_squares``, psi = T^+ z, with the
+modal B~), or the text's formula with V^-1 read as the pseudo-inverse of the
+kept modes (``pseudo_inverse``: A~ = T^+ A T, B~ = T^+ B, psi = T^+ z). They
 agree when every mode is kept. When A is far from normal (an ill-conditioned
 V), many dropped modes of small power can still cancel to a large part of
 z, and then the biorthogonal lift reconstructs z poorly.
@@ -98,6 +100,22 @@ def conjugate_partner(eigenvalues: np.ndarray, i: int) -> int | None:
     return int(np.argmin(distance))
 
 
+def output_weighted_power(spec: KoopmanSpectrum, power: np.ndarray,
+                          C: np.ndarray) -> np.ndarray:
+    """Mode power times the size of the mode in the output, |phi_i| ||C v_i||.
+
+    A mode of large power can be invisible in the measured state x = C z
+    (the delay slots of a lifted state cancel in it); weighting by ||C v_i||
+    ranks the modes by how much of x they carry.
+    """
+    power = np.asarray(power, dtype=float)
+    if power.shape != spec.eigenvalues.shape:
+        raise ValueError(f"power must have shape {spec.eigenvalues.shape}, got {power.shape}")
+    if C.shape[1] != len(spec.modes):
+        raise ValueError(f"C must have {len(spec.modes)} columns, got {C.shape}")
+    return power * np.linalg.norm(C @ spec.modes, axis=0)
+
+
 def select_modes(spec: KoopmanSpectrum, power: np.ndarray, count: int) -> np.ndarray:
     """Indices of the ``count`` most powerful modes, closed under conjugate pairs.
 
@@ -161,7 +179,7 @@ class ReducedModel:
         return np.array(out), episode.states[d:]
 
 
-PROJECTIONS = ("biorthogonal", "least_squares")
+PROJECTIONS = ("biorthogonal", "least_squares", "pseudo_inverse")
 
 
 def reduce_model(model: KoopmanModel, spec: KoopmanSpectrum, modes,
@@ -206,7 +224,9 @@ def reduce_model(model: KoopmanModel, spec: KoopmanSpectrum, modes,
     P = np.concatenate(P_rows)
     T = np.concatenate(T_cols, axis=1)
     B = P @ model.B
-    if projection == "least_squares":
+    if projection in ("least_squares", "pseudo_inverse"):
         P = np.linalg.pinv(T)
+    if projection == "pseudo_inverse":
+        A, B = P @ model.A @ T, P @ model.B
     return ReducedModel(A, B, model.C @ T, P, T, np.array(sorted(done)), model.observables,
                         model.dt)

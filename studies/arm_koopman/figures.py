@@ -132,3 +132,63 @@ def _unit_circle(ax, dt, rays):
     ax.set_aspect("equal")
     ax.set_xlabel("Re lambda")
     ax.set_ylabel("Im lambda")
+
+
+def coverage_figure(out_dir: Path, tips: dict[str, np.ndarray]) -> Figure:
+    """The simulated tip positions each training set visits: top view and side view."""
+    fig, axes = new_figure(ncols=2, nrows=len(tips), width=4.2, height=3.8)
+    for row, (label, tip) in zip(axes, tips.items()):
+        for ax, (i, j, names) in zip(row, ((0, 1, "x, y"), (0, 2, "x, z"))):
+            ax.plot(100 * tip[:, i], 100 * tip[:, j], ",", color="tab:blue", alpha=0.4)
+            ax.set_xlabel(f"tip {names.split(', ')[0]} (cm)")
+            ax.set_ylabel(f"tip {names.split(', ')[1]} (cm)")
+            ax.set_aspect("equal")
+            ax.set_title(f"{label}: {names}", fontsize=8)
+    return save(fig, out_dir, "training_coverage.png",
+                "Workspace coverage: the simulated tip positions of every training sample, from "
+                "above (left) and from the side (right)")
+
+
+def mode_curve_figure(out_dir: Path, who: str, curve, no_motion: float) -> Figure:
+    """One-step error against the reduced model's mode count, per selection and projection."""
+    fig, axes = new_figure(width=6.0)
+    ax = axes[0, 0]
+    for (selection, projection), row in curve.errors.items():
+        ax.semilogy(curve.orders[selection, projection], row, "o-" if selection == "power"
+                    else "s--", label=f"{selection} ranking, {projection}")
+    ax.axhline(curve.full_error, color="k", lw=0.8, label="full model")
+    ax.axhline(no_motion, color="0.5", ls=":", label="no motion (x+ = x)")
+    ax.set_xlabel("states of the reduced model")
+    ax.set_ylabel("one-step e_RMS, held out (Sec. 4.2.6)")
+    ax.set_title(f"{who}: reduced models")
+    ax.legend(fontsize=7)
+    return save(fig, out_dir, "mode_curve.png",
+                "Error against the number of Koopman modes kept: modes ranked on the training "
+                "half, errors on the held-out half; the full model and the no-motion baseline "
+                "for reference")
+
+
+def rom_lqr_figure(out_dir: Path, who: str, run: dict, target, error) -> Figure:
+    """Fig. 4.1 bottom: the tip's path to the target, the commanded inputs, the tip error."""
+    fig, axes = new_figure(ncols=3, width=4.0, height=3.6)
+    tip = 100 * run["tip"]
+    ax = axes[0, 0]
+    ax.plot(tip[:, 0], tip[:, 2], color="tab:orange", lw=1.0, label="tip path")
+    ax.plot(*tip[0, [0, 2]], "o", color="tab:purple", label="initial")
+    ax.plot(*tip[-1, [0, 2]], "o", color="tab:blue", label="final")
+    ax.plot(100 * target[0], 100 * target[2], "x", color="tab:red", ms=9, label="target")
+    ax.set_xlabel("tip x (cm)")
+    ax.set_ylabel("tip z (cm)")
+    ax.set_aspect("equal")
+    ax.legend(fontsize=7)
+    ax.set_title(f"{who}: LQR on the reduced model", fontsize=9)
+    axes[0, 1].plot(run["time"], run["duty"])
+    axes[0, 1].set_xlabel("time (s)")
+    axes[0, 1].set_ylabel("commanded duty cycle")
+    axes[0, 2].plot(run["time"], 1e3 * np.asarray(error))
+    axes[0, 2].set_xlabel("time (s)")
+    axes[0, 2].set_ylabel("tip distance to target (mm)")
+    return save(fig, out_dir, "rom_lqr.png",
+                "Fig. 4.1 bottom analogue: LQR on the reduced Koopman model drives the arm from "
+                "rest (purple) through a transient to its final pose (blue), next to the target "
+                "(red); commanded inputs and tip error at right")

@@ -23,24 +23,33 @@ class Params:
 
     Attributes:
         arms_file: the arms file (null: plants/arm/arms.yaml).
-        arms: one or two arm names in ``arms_file``. The first takes Robot 1's
-            part (App. A and Sec. 4.3: circles, delays vs training minutes,
-            reconstruction, static operator, timing), the last Robot 2's
-            (Sec. 4.2: observables on a Gaussian-sum validation run, modes,
-            the reduced model, the peer cross-checks).
+        arms: one or two arm names in ``arms_file``, the arms of Sec. 4.3,
+            each trained on ``training``. The first takes Robot 1's part
+            (App. A and Sec. 4.3: circles, delays vs training minutes,
+            reconstruction, static operator, timing); the last is trained
+            too, for its workspace coverage.
+        sec42_arm: the arm of Sec. 4.2 (observables, modes, the reduced model
+            and its LQR, the peer cross-checks); null: the last of ``arms``.
         markers: marker sets by arm name; an arm not listed gets
             ``plants.arm.params.default_markers`` at ``rate_hz``.
+        training: the Sec. 4.3 steps of ``arms``.
+        sec42_gaussian_s, sec42_steps: the Sec. 4.2 record, a Gaussian-sum
+            run and a run of held steps; the first half of each trains, the
+            second half validates.
     """
 
     arms_file: Optional[str] = None
     arms: list[str] = dc.field(default_factory=lambda: ["robot1", "robot2"])
+    sec42_arm: Optional[str] = None
     rate_hz: float = field(60.0, check=positive)
     markers: dict[str, MarkerParams] = dc.field(default_factory=lambda: {
         "robot1": MarkerParams(), "robot2": MarkerParams(layout="muscles", count=5)})
     training: StepTraining = dc.field(default_factory=StepTraining)
     robot1_training_episodes: int = field(2, check=integer_at_least(1))
     robot2_training_episodes: int = field(1, check=integer_at_least(1))
-    robot2_validation_s: float = field(150.0, check=positive)
+    sec42_gaussian_s: float = field(240.0, check=positive)
+    sec42_steps: StepTraining = dc.field(default_factory=lambda: StepTraining(
+        steps=40, co_contraction="independent"))
     step_floor_mm: float = field(2.0, check=positive)
     sample_counts: list[int] = field(default_factory=lambda: [1000, 4000, 18000],
                                      check=(nonempty, integer_at_least(1)))
@@ -50,6 +59,11 @@ class Params:
                               check=(nonempty, integer_at_least(0)))
     early_delays: int = field(10, check=integer_at_least(0))
     reduced_modes: int = field(35, check=integer_at_least(1))
+    mode_counts: list[int] = field(default_factory=lambda: [5, 10, 20, 35, 50, 70, 100, 200],
+                                   check=(nonempty, integer_at_least(1)))
+    rom_lqr_s: float = field(8.0, check=positive)
+    rom_lqr_q_tip: float = field(1e4, check=positive)
+    rom_lqr_r: float = field(1.0, check=positive)
     minutes: list[float] = dc.field(default_factory=lambda: [1, 2, 5, 10])
     sweep_delays: list[int] = field(default_factory=lambda: [0, 1, 2, 5, 10],
                                     check=(nonempty, integer_at_least(0)))
@@ -76,6 +90,7 @@ def validate(params: Params) -> None:
                          f"got {params.arms}")
     validate_fields(params)
     validate_step_training(params.training)
+    validate_step_training(params.sec42_steps, "sec42_steps")
     t = params.training
     if 1 not in params.monomial_orders:
         raise ValueError(f"monomial_orders must include 1 (the state-only model), "
@@ -89,8 +104,8 @@ def validate(params: Params) -> None:
             if not 0 < v <= budget + 1e-9:
                 raise ValueError(f"{key} entries must lie in (0, {budget:g}] (the Robot 1 "
                                  f"training minutes), got {v!r}")
-    load_arms(params.arms, params.arms_file)
-    for name in params.arms:
+    load_arms(study_arms(params), params.arms_file)
+    for name in study_arms(params):
         if name not in params.markers:
             continue
         m = params.markers[name]
@@ -98,3 +113,13 @@ def validate(params: Params) -> None:
             raise ValueError(f"markers.{name}.rate_hz must equal rate_hz ({params.rate_hz:g}), "
                              f"got {m.rate_hz:g}")
         validate_markers(m, f"markers.{name}")
+
+
+def sec42_arm(params: Params) -> str:
+    """The name of the Sec. 4.2 arm (``sec42_arm``, else the last of ``arms``)."""
+    return params.sec42_arm if params.sec42_arm is not None else params.arms[-1]
+
+
+def study_arms(params: Params) -> list[str]:
+    """Every arm the study runs: ``arms`` and the Sec. 4.2 arm, each once."""
+    return list(dict.fromkeys([*params.arms, sec42_arm(params)]))

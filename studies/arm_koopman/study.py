@@ -1,33 +1,40 @@
 """Study ``arm-koopman``: Koopman models of the simulated soft arms (Sec. 4.2.6, 4.3, App. A).
 
-The first arm of ``arms`` takes Robot 1's part and the last Robot 2's (see
-``Params``); in the code ``r1`` and ``r2`` name those parts, and the metric keys
-carry the arm's short name (``r1``, ``r2`` or the arm's own).
+The first arm of ``arms`` takes Robot 1's part, and ``sec42_arm`` (default:
+the last of ``arms``) the Sec. 4.2 parts (see ``Params``); in the code ``r1``
+and ``s42`` name those parts, and the metric keys carry the arm's short name
+(``r1``, ``r2`` or the arm's own).
 """
 
 import dataclasses as dc
 from pathlib import Path
 
 import numpy as np
+from pydrake.systems.analysis import Simulator
 
 from controllers.koopman import (
     Observables,
     fit_hdmdc,
     fit_static_operator,
     from_arm_record,
+    output_weighted_power,
     peers,
+    reduce_model,
     select_modes,
     skip_samples,
     snapshot_matrices,
     spectrum,
     split_samples,
 )
+from controllers.koopman.episodes import Episode
 from controllers.koopman.evaluation import (
     budget_sweep,
     check_reduced_model,
     first_within,
     fit_quietly,
     held_out_static_error,
+    mode_curve,
+    no_motion_errors,
     observables_errors,
     oscillatory_modes_in_band,
     reconstruct,
@@ -37,18 +44,24 @@ from controllers.koopman.evaluation import (
     steady_output,
 )
 from controllers.koopman.pipeline import model_pipeline
+from controllers.koopman.reduced_lqr import ReducedLqrController, design_reduced_lqr
 from plants.arm import data as arm_data
 from plants.arm.data import EpisodeJob
 from plants.arm.params import default_markers, display_name, load_arms, short_name
 from plants.arm.sensors import tip_tangent_angle_deg
+from plants.arm.station import ArmScenario, MakeArmStation
+from plants.arm.training import saturated_samples
 from studies.arm_koopman.figures import (
     control_eigenvalues_figure,
+    coverage_figure,
     delays_minutes_figure,
     early_eigenvalues_figure,
+    mode_curve_figure,
     reconstruction_figure,
+    rom_lqr_figure,
     sweep_figure,
 )
-from studies.arm_koopman.params import Params, validate
+from studies.arm_koopman.params import Params, sec42_arm, study_arms, validate
 from studies.arm_koopman.text import differences
 from studies.framework import Study, register
 from studies.timing import best_time
@@ -57,27 +70,29 @@ NAME = "arm-koopman"
 
 
 def role_arms(params: Params) -> tuple:
-    """(name, arm, markers) of the arm in Robot 1's part, then of the one in Robot 2's."""
-    arms = load_arms(params.arms, params.arms_file)
+    """(name, arm, markers) of the arm in Robot 1's part, the last of ``arms``, the Sec. 4.2 arm."""
+    arms = load_arms(study_arms(params), params.arms_file)
     return tuple((name, arms[name], params.markers.get(name)
                   or default_markers(arms[name], params.rate_hz))
-                 for name in (params.arms[0], params.arms[-1]))
+                 for name in (params.arms[0], params.arms[-1], sec42_arm(params)))
 
 
 def data_jobs(params: Params, seed: int) -> dict[str, list[EpisodeJob]]:
     """Every simulated episode the study needs, by role."""
-    (_, r1, m1), (_, r2, m2) = role_arms(params)
-    t = params.training
-    steps = t.options(params.rate_hz)
+    (_, r1, m1), (name2, r2, m2), (_, s42, m42) = role_arms(params)
+    steps = params.training.options(params.rate_hz)
     seeds = np.random.SeedSequence(seed).generate_state(64)
+    second = name2 != params.arms[0]
     jobs = {
         "r1_train": [EpisodeJob(r1, m1, "steps", int(seeds[i]), steps)
                      for i in range(params.robot1_training_episodes)],
         "r2_train": [EpisodeJob(r2, m2, "steps", int(seeds[20 + i]), steps)
-                     for i in range(params.robot2_training_episodes)],
-        "r2_valid": [EpisodeJob(r2, m2, "gaussian", int(seeds[40]),
-                                dict(duration_s=params.robot2_validation_s,
-                                     rate_hz=params.rate_hz))],
+                     for i in range(params.robot2_training_episodes if second else 0)],
+        "sec42_steps": [EpisodeJob(s42, m42, "steps", int(seeds[39]),
+                                   params.sec42_steps.options(params.rate_hz))],
+        "sec42_gaussian": [EpisodeJob(s42, m42, "gaussian", int(seeds[40]),
+                                      dict(duration_s=params.sec42_gaussian_s,
+                                           rate_hz=params.rate_hz))],
         "r1_circles": [EpisodeJob(r1, m1, "circle", int(seeds[41 + i]),
                                   dict(frequencies_hz=list(params.circle_frequencies_hz),
                                        cycles=params.circle_cycles, amplitude=float(a),
@@ -98,12 +113,53 @@ def _episodes(records, name):
     return [from_arm_record(r, "markers", f"{name}[{i}]") for i, r in enumerate(records)]
 
 
+def halves(episode: Episode) -> tuple[Episode, Episode]:
+    """The first and the second half of ``episode`` in time (Sec. 4.2.5: train, validate)."""
+    half = episode.length // 2
+    return episode.head(half), skip_samples([episode], half)[0]
+
+
+def run_reduced_lqr(arm, markers, design, target, duration_s: float, rate_hz: float,
+                    seed: int) -> dict:
+    """Fig. 4.1 bottom: the arm under ``ReducedLqrController`` from rest toward ``target``.
+
+    Returns:
+        dict of arrays sampled at ``rate_hz``: time (s), tip (simulated, m),
+        duty (the commanded inputs).
+    """
+    station = MakeArmStation(ArmScenario(arm=arm.name, markers=markers, seed=seed), arm=arm,
+                             controller=ReducedLqrController(design))
+    simulator = Simulator(station.diagram)
+    context = simulator.get_mutable_context()
+    station.diagram.GetInputPort("reference").FixValue(context, np.asarray(target, float))
+    station.diagram.GetInputPort("tip_force").FixValue(context, np.zeros(3))
+    simulator.Initialize()
+    tip_port = station.diagram.GetOutputPort("tip_state")
+    duty_port = station.diagram.GetOutputPort("duty")
+    out = {"time": [], "tip": [], "duty": []}
+    for k in range(1, int(round(duration_s * rate_hz)) + 1):
+        simulator.AdvanceTo(k / rate_hz)
+        out["time"].append(context.get_time())
+        out["tip"].append(tip_port.Eval(context)[:3].copy())
+        out["duty"].append(duty_port.Eval(context).copy())
+    return {key: np.asarray(v) for key, v in out.items()}
+
+
+def step_targets(episodes) -> np.ndarray:
+    """The tip marker's mean position over each settled step of ``episodes`` (K, 3)."""
+    tips = []
+    for e in episodes:
+        for label in np.unique(e.step[e.settled]):
+            tips.append(e.states[e.settled & (e.step == label), -3:].mean(axis=0))
+    return np.array(tips)
+
+
 @register(NAME)
 class _Run(Study):
     TITLE = "Koopman models of the soft arms: observables, modes, static operator (Ch. 4)"
     Params = Params
-    PARTS = ("observables_sweep", "spectra", "reduced", "delays_and_minutes", "reconstruction",
-             "static_and_timing")
+    PARTS = ("coverage", "observables_sweep", "spectra", "reduced", "rom_lqr",
+             "delays_and_minutes", "reconstruction", "static_and_timing")
     validate = staticmethod(validate)
 
     @staticmethod
@@ -111,22 +167,30 @@ class _Run(Study):
         """``--quick``: every path on minutes of data."""
         t = dc.replace(params.training, steps=8, hold_s=3.0, settle_s=0.5)
         return dc.replace(
-            params, training=t, robot2_validation_s=20.0,
-            sample_counts=[300, 600, 1400], monomial_orders=[1, 2, 3], delays=[0, 1, 2, 4],
-            early_delays=4, reduced_modes=12, sweep_delays=[0, 1, 2, 3],
+            params, training=t, sec42_gaussian_s=20.0,
+            sec42_steps=dc.replace(params.sec42_steps, steps=8, hold_s=3.0, settle_s=0.5),
+            sample_counts=[300, 600, 1200], monomial_orders=[1, 2, 3], delays=[0, 1, 2, 4],
+            early_delays=4, reduced_modes=12, mode_counts=[4, 12, 30], rom_lqr_s=3.0,
+            sweep_delays=[0, 1, 2, 3],
             minutes=[0.2, 0.4, 0.8], control_minutes=0.4,
             circle_frequencies_hz=[0.4, 1.1], circle_cycles=1.0, circle_lead_s=1.0)
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
-        (self.name1, self.r1, self.markers1), (self.name2, self.r2, _) = role_arms(self.p)
-        self.key1, self.key2 = short_name(self.name1), short_name(self.name2)
-        self.who1, self.who2 = display_name(self.name1), display_name(self.name2)
+        (self.name1, self.r1, self.markers1), (self.name2, self.r2, _), (
+            self.name42, self.s42, self.markers42) = role_arms(self.p)
+        self.key1, self.key2, self.key42 = (short_name(n) for n in (self.name1, self.name2,
+                                                                    self.name42))
+        self.who1, self.who2, self.who42 = (display_name(n) for n in (self.name1, self.name2,
+                                                                      self.name42))
         self.dt = 1.0 / self.p.rate_hz
-        data = load_data(self.p, seed)
+        self.data = data = load_data(self.p, seed)
         self.r1_train = _episodes(data["r1_train"], f"{self.name1} steps")
-        self.r2_train = _episodes(data["r2_train"], f"{self.name2} steps")
-        self.r2_valid = _episodes(data["r2_valid"], f"{self.name2} gaussian")
+        # Sec. 4.2.5: half of the record trains, the other half validates.
+        parts = [halves(e) for e in _episodes(data["sec42_steps"], f"{self.name42} steps")
+                 + _episodes(data["sec42_gaussian"], f"{self.name42} gaussian")]
+        self.s42_train = [first for first, _ in parts]
+        self.s42_valid = [second for _, second in parts]
         levels = list(self.p.circle_amplitudes)
         self.circles = {lvl: from_arm_record(r, "markers", f"circle {lvl}")
                         for lvl, r in zip(levels, data["r1_circles"])}
@@ -142,16 +206,43 @@ class _Run(Study):
     def differences(self) -> str:
         return _differences(self)
 
+    def coverage(self):
+        """Workspace coverage of the training data: saturated inputs, visited tip positions."""
+        sets = [(f"{self.who1}, Sec. 4.3 steps", "training_saturated_fraction", self.r1,
+                 self.data["r1_train"])]
+        if self.data["r2_train"]:
+            sets.append((f"{self.who2}, Sec. 4.3 steps",
+                         f"{self.key2}_training_saturated_fraction", self.r2,
+                         self.data["r2_train"]))
+        sets.append((f"{self.who42}, Sec. 4.2 steps and Gaussians (training half)",
+                     "sec42_training_saturated_fraction", self.s42,
+                     [{k: r[k][:len(r["inputs"]) // 2] for k in ("inputs", "tip")}
+                      for r in self.data["sec42_steps"] + self.data["sec42_gaussian"]]))
+        t = self.p.training
+        hold = (f"each held until the tip moved slower than {t.settle_speed_mps:g} m/s for "
+                f"{t.settle_s:g} s, at most {t.hold_s:g} s" if t.hold == "settle"
+                else f"each held {t.hold_s:g} s")
+        maps = {}
+        for label, key, arm, records in sets:
+            inputs = np.concatenate([r["inputs"] for r in records])
+            fraction = float(saturated_samples(inputs, arm).mean())
+            self.metric(key, fraction, "", f"{label}: fraction of samples on a saturated input",
+                        f"some input's steady valve pressure within 2 % of its span from an "
+                        f"end of the duty range ({arm.valve} valves); {len(inputs)} samples"
+                        + (f"; {hold}, levels uniform in {t.levels}" if "4.3" in label else ""))
+            maps[label] = np.concatenate([r["tip"] for r in records])
+        self.figures.append(coverage_figure(self.out_dir, maps))
+
     def observables_sweep(self):
-        """Figs. 4.4-4.5: e_RMS vs training samples, monomials vs delays (Robot 2)."""
-        available = sum(e.length for e in self.r2_train)
+        """Figs. 4.4-4.5: e_RMS vs training samples, monomials vs delays (Sec. 4.2 arm)."""
+        available = sum(e.length for e in self.s42_train)
         counts = sorted({min(c, available) for c in self.p.sample_counts})
         families = {"monomials": [Observables(0, q) for q in self.p.monomial_orders],
                     "delays": [Observables(d, 1) for d in self.p.delays]}
-        errors = {family: sample_sweep(self.r2_train, self.r2_valid, choices, counts, self.dt,
+        errors = {family: sample_sweep(self.s42_train, self.s42_valid, choices, counts, self.dt,
                                        self.floor, self.min_len)
                   for family, choices in families.items()}
-        self.figures.append(sweep_figure(self.out_dir, self.who2, self.r2_train[0].state_dim,
+        self.figures.append(sweep_figure(self.out_dir, self.who42, self.s42_train[0].state_dim,
                                          counts, families, errors))
         last = {(family, obs): row[-1] for family, choices in families.items()
                 for obs, row in zip(choices, errors[family])}
@@ -159,34 +250,35 @@ class _Run(Study):
         best_mono = min(last[("monomials", o)] for o in families["monomials"] if o.order > 1) \
             if len(families["monomials"]) > 1 else state
         most = max(self.p.delays)
-        self.metric(f"{self.key2}_erms_state_only", float(state), "",
-                    f"{self.who2}: e_RMS, state only",
-                    f"{counts[-1]} training samples; validation: {self.r2_valid[0].length} "
-                    f"Gaussian-sum samples; steps under {self.p.step_floor_mm:g} mm left out")
-        self.metric(f"{self.key2}_erms_best_monomial", float(best_mono), "",
-                    f"{self.who2}: e_RMS, best monomial order > 1",
+        self.metric(f"{self.key42}_erms_state_only", float(state), "",
+                    f"{self.who42}: e_RMS, state only",
+                    f"{counts[-1]} training samples; validation: the second halves of the "
+                    f"Sec. 4.2 record ({sum(e.length for e in self.s42_valid)} samples of steps "
+                    f"and Gaussians); steps under {self.p.step_floor_mm:g} mm left out")
+        self.metric(f"{self.key42}_erms_best_monomial", float(best_mono), "",
+                    f"{self.who42}: e_RMS, best monomial order > 1",
                     f"orders {self.p.monomial_orders[1:]}")
-        self.metric(f"{self.key2}_erms_delay{most}",
+        self.metric(f"{self.key42}_erms_delay{most}",
                     float(last[("delays", Observables(most, 1))]), "",
-                    f"{self.who2}: e_RMS, {most} delays", "")
+                    f"{self.who42}: e_RMS, {most} delays", "")
         delays_help = bool(last[("delays", Observables(most, 1))] < state)
-        self.metric(f"{self.key2}_delays_help", delays_help, "",
-                    f"{self.who2}: delays lower the error",
+        self.metric(f"{self.key42}_delays_help", delays_help, "",
+                    f"{self.who42}: delays lower the error",
                     "the most delays against the state only, all training samples")
-        self.metric(f"{self.key2}_monomials_help", bool(best_mono < state), "",
-                    f"{self.who2}: monomials lower the error", "")
+        self.metric(f"{self.key42}_monomials_help", bool(best_mono < state), "",
+                    f"{self.who42}: monomials lower the error", "")
 
     def spectra(self):
         """Fig. 4.6 (Robot 2, 10 delays, mean mode power) and Fig. 4.8A-B (Robot 1)."""
         obs = Observables(self.p.early_delays, 1)
-        model = fit_quietly(self.r2_train, obs, self.dt)
+        model = fit_quietly(self.s42_train, obs, self.dt)
         spec = spectrum(model)
-        power = spec.mode_power(snapshot_matrices(self.r2_train, obs)[0], "mean")
+        power = spec.mode_power(snapshot_matrices(self.s42_train, obs)[0], "mean")
         chosen = select_modes(spec, power, self.p.reduced_modes)
         self.early = (model, spec, chosen)
         self.figures.append(early_eigenvalues_figure(
             self.out_dir, self.dt, spec, power, chosen,
-            f"{self.who2}, {obs.label()}: {model.lifted_dim} eigenvalues"))
+            f"{self.who42}, {obs.label()}: {model.lifted_dim} eigenvalues"))
         # Fig. 4.8 A-B: Robot 1, state only vs two delays, shaded by log max power.
         panels, band = [], {}
         for d in (0, self.p.control_delays):
@@ -206,13 +298,22 @@ class _Run(Study):
                     "")
 
     def reduced(self):
-        """The reduced model on the most powerful modes against the full model (Sec. 4.2.6)."""
+        """The reduced model against the full model and the mode count (Sec. 4.2.6)."""
         model, spec, chosen = self.early
-        c = check_reduced_model(model, spec, chosen, self.r2_valid, self.floor, self.r2.length)
+        length = self.s42.length
+        c = check_reduced_model(model, spec, chosen, self.s42_valid, self.floor, length)
+        still, still_pct = no_motion_errors(self.s42_valid, model.observables, self.floor,
+                                            length)
+        held_out = (f"{self.who42}, {model.observables.label()}, {model.lifted_dim} lifted "
+                    f"states; held-out second halves of the Sec. 4.2 record")
+        self.metric("e_rms_full_model", c.full_error, "",
+                    "the full model's one-step e_RMS (Sec. 4.2.6) on held-out data", held_out)
+        self.metric("e_rms_no_motion_baseline", still, "",
+                    "e_RMS of predicting no motion (x+ = x) on the same samples",
+                    f"1 by the error's definition; in % of the arm length {still_pct:.3g} %")
         self.metric("rom35_error_ratio", c.modal_error / c.full_error, "",
                     f"{c.order}-mode model's one-step e_RMS over the full model's",
-                    f"{self.who2}, {model.observables.label()}, {model.lifted_dim} lifted states; "
-                    f"full {c.full_error:.3g}, reduced {c.modal_error:.3g}")
+                    f"{held_out}; full {c.full_error:.3g}, reduced {c.modal_error:.3g}")
         self.metric("rom35_lsq_error_ratio", c.least_squares_error / c.full_error, "",
                     f"the same {c.order} modes, lifted by least squares: error over the full "
                     "model's", f"reduced {c.least_squares_error:.3g}; psi = T^+ z instead of the "
@@ -223,8 +324,72 @@ class _Run(Study):
                     f"{c.mode_matrix_condition:.3g}")
         self.metric("rom35_mode_matrix_condition", c.mode_matrix_condition, "",
                     "condition number of the mode matrix V of the full model",
-                    f"{self.who2}, {model.observables.label()}; large: dropped modes still "
+                    f"{self.who42}, {model.observables.label()}; large: dropped modes still "
                     "carry much of z")
+        counts = sorted({min(k, model.lifted_dim) for k in self.p.mode_counts}
+                        | {self.p.reduced_modes})
+        curve = mode_curve(model, spec, self.s42_train, self.s42_valid, counts, self.floor)
+        self.curve = curve
+        ratios = curve.ratio(self.p.reduced_modes)
+        best = min(ratios, key=ratios.get)
+        self.rom_variant = best
+        self.metric("rom35_error_ratio_best", float(ratios[best]), "",
+                    f"{self.p.reduced_modes}-mode model over the full model, best of the "
+                    "selections and projections", f"{held_out}; best: {best[0]}-ranked modes, "
+                    f"{best[1]} projection; " + ", ".join(
+                        f"{sel}/{proj} {r:.3g}" for (sel, proj), r in ratios.items()))
+        self.metric("rom35_pinv_error_ratio", float(ratios["power", "pseudo_inverse"]), "",
+                    f"{self.p.reduced_modes} most powerful modes, the text's A~ = V^-1 A V, "
+                    "B~ = V^-1 B read with the pseudo-inverse: error over the full model's",
+                    held_out)
+        self.metric("rom35_output_weighted_error_ratio",
+                    float(min(ratios["output", p] for p in ("biorthogonal", "pseudo_inverse"))),
+                    "", f"{self.p.reduced_modes} modes ranked by power times ||C v||: error over "
+                    "the full model's, the better projection", held_out)
+        self.figures.append(mode_curve_figure(self.out_dir, self.who42, curve, still))
+        header = "| modes | " + " | ".join(f"{sel} / {proj}" for sel, proj in curve.errors) + " |"
+        lines = [header, "|" + " --- |" * (len(curve.errors) + 1)]
+        for i, count in enumerate(curve.counts):
+            cells = [f"{row[i] / curve.full_error:.3g}" for row in curve.errors.values()]
+            lines.append(f"| {count} | " + " | ".join(cells) + " |")
+        self.sections.append((
+            "Reduced model against its mode count (Sec. 4.2.6)",
+            f"{held_out}. One-step e_RMS of each reduced model over the full model's "
+            f"({curve.full_error:.3g}; predicting no motion: {still:.3g}). Modes ranked on the "
+            "training half by mean power (`power`) or by power times their size in the output "
+            "(`output`); lifted by the modal coordinates V^-1 z (`biorthogonal`) or by the "
+            "text's formula read as a pseudo-inverse (`pseudo_inverse`).\n\n" + "\n".join(lines)))
+
+    def rom_lqr(self):
+        """Fig. 4.1 bottom: LQR on the reduced model drives the Sec. 4.2 arm to a target."""
+        model, spec, _ = self.early
+        selection, projection = self.rom_variant
+        power = spec.mode_power(snapshot_matrices(self.s42_train, model.observables)[0], "mean")
+        ranking = power if selection == "power" else output_weighted_power(spec, power, model.C)
+        rom = reduce_model(model, spec, select_modes(spec, ranking, self.p.reduced_modes),
+                           projection)
+        design = design_reduced_lqr(rom, self.s42.duty_range, self.p.rom_lqr_q_tip,
+                                    self.p.rom_lqr_r)
+        # The target: a settled pose of the held-out steps, the one of median reach.
+        targets = step_targets([e for e in self.s42_valid if e.settled is not None
+                                and e.settled.any()])
+        rest = np.array([0.0, 0.0, -self.s42.length])
+        reach = np.linalg.norm(targets - rest, axis=1)
+        target = targets[np.argsort(reach)[len(reach) // 2]]
+        run = run_reduced_lqr(self.s42, self.markers42, design, target, self.p.rom_lqr_s,
+                              self.p.rate_hz, self.seed)
+        error = np.linalg.norm(run["tip"] - target, axis=1)
+        last = run["time"] >= run["time"][-1] - 1.0
+        final_mm = 1e3 * float(error[last].mean())
+        note = (f"{self.who42}, {rom.order}-state reduced model ({selection}-ranked modes, "
+                f"{projection} projection), Q = {self.p.rom_lqr_q_tip:g} on the tip, "
+                f"R = {self.p.rom_lqr_r:g} I; target: a held-out settled pose "
+                f"{1e3 * reach[np.argsort(reach)[len(reach) // 2]]:.0f} mm from the rest tip")
+        self.metric("rom_lqr_final_error_mm", final_mm, "mm",
+                    "tip distance to the target over the last second", note)
+        self.metric("rom_lqr_initial_error_mm", 1e3 * float(error[0]), "mm",
+                    "tip distance to the target at the start", "")
+        self.figures.append(rom_lqr_figure(self.out_dir, self.who42, run, target, error))
 
     def delays_and_minutes(self):
         """Fig. 4.13A: one-step error on the circles vs delays and training minutes (Robot 1)."""
@@ -248,6 +413,9 @@ class _Run(Study):
                        (5, "erms_delay5_pct"), (10, "erms_delay10_pct")):
             self.metric(key, control[d], "%", f"e_RMS, {d} delays" if d else "e_RMS, state only",
                         note)
+        still_pct = no_motion_errors(circles, Observables(0, 1), 0.0, length)[1]
+        self.metric("erms_no_motion_pct", still_pct, "%",
+                    "one-step e_RMS of predicting no motion on the circle runs", note)
         upto5 = [control[d] for d in sorted(control) if d <= 5]
         self.metric("delay_error_monotone_to_5", bool(np.all(np.diff(upto5) < 0)), "",
                     "error falls with every delay up to 5", note)
@@ -269,6 +437,7 @@ class _Run(Study):
         runs = {level: [reconstruct(model, seg, self.r1.length) for seg in segments]
                 for level, segments in self.circle_segments.items()}
         errors = np.array([[s.error_pct for s in run] for run in runs.values()])
+        still = np.array([[s.still_pct for s in run] for run in runs.values()])
         swing = np.array([[s.swing_ratio for s in run] for run in runs.values()])
         deflection = {}
         for level, circle in self.circles.items():
@@ -281,15 +450,17 @@ class _Run(Study):
                                                   freqs))
         header = "| deflection | " + " | ".join(f"{f:g} Hz" for f in freqs) + " |"
         lines = [header, "|" + " --- |" * (len(freqs) + 1)]
-        for level, e_row, s_row in zip(runs, errors, swing):
-            cells = [f"{e:.1f} % ({s:.2f})" for e, s in zip(e_row, s_row)]
+        for level, e_row, s_row, b_row in zip(runs, errors, swing, still):
+            cells = [f"{e:.1f} % ({s:.2f}; still {b:.1f} %)"
+                     for e, s, b in zip(e_row, s_row, b_row)]
             lines.append(f"| {level} | " + " | ".join(cells) + " |")
         self.sections.append((
             "Multi-step reconstruction of the circles (Fig. A.2)",
             f"Model: {d} delays, {self.p.control_minutes:g} training minutes of steps. Each cell "
             "gives the multi-step e_RMS in % of the arm length, the rollout restarted from the "
             "measured history at each frequency, and in brackets the ratio of predicted to "
-            "measured tip swing.\n\n" + "\n".join(lines)))
+            "measured tip swing and the no-motion baseline (the arm held where the rollout "
+            "starts).\n\n" + "\n".join(lines)))
         # Symmetric inputs hold the arm straight (the plant's tests check it); the tip
         # marker then hangs at z = -L. Where does the linear model put it?
         low, high = self.r1.duty_range
@@ -297,8 +468,16 @@ class _Run(Study):
         self.metric("model_straight_tip_height_error_cm", 100 * float(tip_z + self.r1.length),
                     "cm", "the model's steady tip height at the middle input, minus the true -L",
                     "(I - A)^-1 B u for the input that holds the real arm straight")
-        self.metric("reconstruction_rms_pct_max", float(errors.max()), "%",
-                    "worst multi-step reconstruction error over levels and frequencies", "")
+        worst = np.unravel_index(np.argmax(errors), errors.shape)
+        self.metric("reconstruction_error_pct_length_max", float(errors.max()), "%",
+                    "worst multi-step reconstruction error over every Fig. A.2 cell",
+                    f"{errors.size} cells ({len(runs)} deflections x {len(freqs)} frequencies); "
+                    f"worst at {list(runs)[worst[0]]}, {freqs[worst[1]]:g} Hz")
+        self.metric("reconstruction_no_motion_pct_max", float(still[worst]), "%",
+                    "the no-motion baseline in the worst cell", "the arm held where the "
+                    "rollout starts")
+        self.metric("reconstruction_cells_beating_no_motion", float((errors < still).mean()), "",
+                    "share of Fig. A.2 cells where the model beats holding still", "")
         self.metric("reconstruction_amplitude_ratio_fastest", float(swing[:, -1].mean()), "",
                     f"predicted over measured tip swing at {freqs[-1]:g} Hz, mean of levels",
                     "the dissertation: the reconstruction misses some amplitude when fast")
@@ -337,7 +516,7 @@ class _Run(Study):
         # Peers on Robot 2's steps: independent inputs, so [X_lift; U] has full rank and
         # the pseudo-inverse is unique (Robot 1's complementary antagonists are not).
         # PyDMD takes a single episode.
-        peer_data = split_samples(self.r2_train[:1], samples, self.min_len)
+        peer_data = split_samples(self.s42_train[:1], samples, self.min_len)
         ours = fit_hdmdc(peer_data, obs, self.dt)
         for key, peer in (("pydmd_rel_diff", peers.pydmd_ab), ("pykoop_rel_diff",
                                                                 peers.pykoop_ab)):
@@ -348,7 +527,7 @@ class _Run(Study):
                 continue
             self.metric(key, relative_difference(A, B, ours), "",
                         f"relative difference of A, B vs {key[:-9]}",
-                        f"{self.who2} steps, {ours.info.samples} samples, {obs.label()}, "
+                        f"{self.who42} steps, {ours.info.samples} samples, {obs.label()}, "
                         f"condition {ours.info.condition:.3g}")
 
 
