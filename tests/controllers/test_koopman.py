@@ -178,7 +178,7 @@ def test_reduced_model_of_all_modes_equals_the_full_model():
     model = fit_hdmdc(episodes, Observables(delays=2), dt=0.1)
     spec = spectrum(model)
     test = episodes_of(linear_system(6), count=1, T=60, seed=11)
-    for projection in ("biorthogonal", "least_squares"):
+    for projection in ("biorthogonal", "least_squares", "pseudo_inverse"):
         full = reduce_model(model, spec, range(model.lifted_dim), projection)
         for M in (full.A, full.B, full.C):
             assert np.isrealobj(M)
