@@ -44,7 +44,7 @@ class Params:
     rate_hz: float = field(60.0, check=positive)
     markers: dict[str, MarkerParams] = dc.field(default_factory=lambda: {
         "robot1": MarkerParams(), "robot2": MarkerParams(layout="muscles", count=5)})
-    training: StepTraining = dc.field(default_factory=StepTraining)
+    training: StepTraining = dc.field(default_factory=lambda: StepTraining(hold="settle"))
     robot1_training_episodes: int = field(2, check=integer_at_least(1))
     robot2_training_episodes: int = field(1, check=integer_at_least(1))
     sec42_gaussian_s: float = field(240.0, check=positive)

@@ -389,6 +389,10 @@ class _Run(Study):
                     "tip distance to the target over the last second", note)
         self.metric("rom_lqr_initial_error_mm", 1e3 * float(error[0]), "mm",
                     "tip distance to the target at the start", "")
+        low, high = self.s42.duty_range
+        pinned = np.any((run["duty"] <= low) | (run["duty"] >= high), axis=1)
+        self.metric("rom_lqr_saturated_fraction", float(pinned.mean()), "",
+                    "share of control samples with an input at an end of the duty range", "")
         self.figures.append(rom_lqr_figure(self.out_dir, self.who42, run, target, error))
 
     def delays_and_minutes(self):

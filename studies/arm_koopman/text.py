@@ -9,6 +9,7 @@ import math
 
 from plants.arm.params import default_markers, display_name, load_arms, short_name
 from plants.arm.plant import first_mode
+from studies.arm_koopman.params import sec42_arm
 from studies.prose import render
 
 # The study fits and times its pipeline on at most this many samples.
@@ -22,7 +23,7 @@ def differences(values: dict, params) -> str:
         values: {metric key: value} of an ``arm-koopman`` run.
         params: the parameters the run used (after ``--quick`` shrinking).
     """
-    first, last = params.arms[0], params.arms[-1]
+    first, last = params.arms[0], sec42_arm(params)
     arm = load_arms(params.arms, params.arms_file)[first]
     markers = params.markers.get(first) or default_markers(arm, params.rate_hz)
     t = params.training

@@ -93,6 +93,8 @@ arm-koopman:
   circle_deflection_high_deg: {paper: 110, source: "App. A, Fig. A.2", status: calibrated}
   fit_time_s: {paper: 0.5, source: "Abstract of Sec. 4.3 (as little as 0.5 s; under 1 s)", bound: upper}
   pipeline_time_s: {paper: 3, source: "Movie S4 (model and controller, about 3 s)", bound: upper}
+  # Sec. 4.2.5 keeps every training input inside the valves' active region.
+  sec42_training_saturated_fraction: {paper: 0, source: "Sec. 4.2.5 (inputs within u in [0.3, 0.85], the active region for the valves)", bound: upper, status: target}
 
 arm-control:
   peak_tip_speed_mps: {paper: 1.52, source: "Sec. 4.3.3, Table 4.1"}

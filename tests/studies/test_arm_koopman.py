@@ -11,6 +11,8 @@ REQUIRED = [
     "erms_state_only_pct", "erms_delay2_pct", "erms_delay5_pct", "erms_delay10_pct",
     "delay_error_monotone_to_5", "monomial_best_gain_pct", "minutes_to_converge",
     "rom35_error_ratio", "fit_time_s", "pipeline_time_s", "pydmd_rel_diff", "pykoop_rel_diff",
+    "training_saturated_fraction", "reconstruction_error_pct_length_max", "e_rms_full_model",
+    "e_rms_no_motion_baseline", "rom35_error_ratio_best", "rom_lqr_final_error_mm",
 ]
 
 
@@ -34,7 +36,12 @@ def test_summary(quick_run):
     model = KoopmanModel.load(out / "robot1_koopman.npz")
     assert model.observables.delays == 2 and model.A.shape == (36, 36)
     assert np.isfinite(model.A).all()
-    assert len(list(out.glob("*.png"))) == 5
+    assert len(list(out.glob("*.png"))) == 8
+    # Predicting no motion scores 1 on the Sec. 4.2.6 error by its definition.
+    assert m["e_rms_no_motion_baseline"] == 1.0
+    assert 0 <= m["training_saturated_fraction"] <= 1
+    # The best reduced model is no worse than the text's modal-coordinate one.
+    assert m["rom35_error_ratio_best"] <= m["rom35_error_ratio"]
     report = (out / "report.md").read_text()
     assert "Where we differ" in report and "Fig. A.2" in report
 
@@ -57,7 +64,8 @@ def test_third_arm_end_to_end(tmp_path):
     summary = json.loads((out / "summary.json").read_text())
     m = {k: v["value"] for k, v in summary["metrics"].items()}
     for key in ("robot3_erms_state_only", "robot3_delays_help", "robot3_modes_1_5hz_state_only",
-                "erms_delay2_pct", "circle_deflection_high_deg", "rom35_error_ratio"):
+                "erms_delay2_pct", "circle_deflection_high_deg", "rom35_error_ratio",
+                "rom_lqr_final_error_mm", "sec42_training_saturated_fraction"):
         assert m[key] is not None, key
     assert not any(k.startswith(("r1_", "r2_")) for k in m)
     model = KoopmanModel.load(out / "robot3_koopman.npz")
