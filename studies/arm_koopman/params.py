@@ -104,7 +104,13 @@ def validate(params: Params) -> None:
             if not 0 < v <= budget + 1e-9:
                 raise ValueError(f"{key} entries must lie in (0, {budget:g}] (the Robot 1 "
                                  f"training minutes), got {v!r}")
-    load_arms(study_arms(params), params.arms_file)
+    load_arms(params.arms, params.arms_file)
+    if params.sec42_arm is not None:
+        try:
+            load_arms([params.sec42_arm], params.arms_file)
+        except ValueError as err:
+            raise ValueError(f"sec42_arm {params.sec42_arm!r}: {err} (null: the last of "
+                             "arms)") from err
     for name in study_arms(params):
         if name not in params.markers:
             continue

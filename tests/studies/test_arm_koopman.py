@@ -54,10 +54,20 @@ def test_bad_params(tmp_path, capsys):
     assert "minutes" in capsys.readouterr().err
 
 
-def test_third_arm_end_to_end(tmp_path):
+def test_sec42_arm_must_be_in_the_arms_file(tmp_path, capsys):
     (tmp_path / "arms.yaml").write_text(THIRD_ARM)
     params = tmp_path / "p.yaml"
     params.write_text(f"arms_file: {tmp_path / 'arms.yaml'}\narms: [robot3]\n"
+                      "sec42_arm: helical\n")
+    assert main(["run", "arm-koopman", "--quick", "--out", str(tmp_path / "o"), "--params",
+                 str(params)]) == 2
+    assert "sec42_arm 'helical'" in capsys.readouterr().err
+
+
+def test_third_arm_end_to_end(tmp_path):
+    (tmp_path / "arms.yaml").write_text(THIRD_ARM)
+    params = tmp_path / "p.yaml"
+    params.write_text(f"arms_file: {tmp_path / 'arms.yaml'}\narms: [robot3]\nsec42_arm: null\n"
                       "circle_amplitudes: {high: 0.5}\n")
     out = tmp_path / "out"
     assert main(["run", "arm-koopman", "--quick", "--out", str(out), "--params", str(params)]) == 0
