@@ -62,7 +62,7 @@ class Params:
     mode_counts: list[int] = field(default_factory=lambda: [5, 10, 20, 35, 50, 70, 100, 200],
                                    check=(nonempty, integer_at_least(1)))
     rom_lqr_s: float = field(8.0, check=positive)
-    rom_lqr_q_tip: float = field(1e4, check=positive)
+    rom_lqr_q_tip: float = field(1.0, check=positive)
     rom_lqr_r: float = field(1.0, check=positive)
     minutes: list[float] = dc.field(default_factory=lambda: [1, 2, 5, 10])
     sweep_delays: list[int] = field(default_factory=lambda: [0, 1, 2, 5, 10],

@@ -145,13 +145,17 @@ def run_reduced_lqr(arm, markers, design, target, duration_s: float, rate_hz: fl
     return {key: np.asarray(v) for key, v in out.items()}
 
 
-def step_targets(episodes) -> np.ndarray:
-    """The tip marker's mean position over each settled step of ``episodes`` (K, 3)."""
-    tips = []
+def settled_steps(episodes) -> tuple[np.ndarray, np.ndarray]:
+    """Each settled step: the tip marker's mean position (K, 3) and its held input (K, p)."""
+    tips, inputs = [], []
     for e in episodes:
+        if e.settled is None:
+            continue
         for label in np.unique(e.step[e.settled]):
-            tips.append(e.states[e.settled & (e.step == label), -3:].mean(axis=0))
-    return np.array(tips)
+            mine = e.settled & (e.step == label)
+            tips.append(e.states[mine, -3:].mean(axis=0))
+            inputs.append(e.inputs[mine].mean(axis=0))
+    return np.array(tips), np.array(inputs)
 
 
 @register(NAME)
@@ -371,11 +375,17 @@ class _Run(Study):
         design = design_reduced_lqr(rom, self.s42.duty_range, self.p.rom_lqr_q_tip,
                                     self.p.rom_lqr_r)
         # The target: a settled pose of the held-out steps, the one of median reach.
-        targets = step_targets([e for e in self.s42_valid if e.settled is not None
-                                and e.settled.any()])
+        targets, held = settled_steps(self.s42_valid)
         rest = np.array([0.0, 0.0, -self.s42.length])
         reach = np.linalg.norm(targets - rest, axis=1)
         target = targets[np.argsort(reach)[len(reach) // 2]]
+        # Where the reduced model's steady state puts the tip under each held-out step's input.
+        steady_tips = (design.rom.C[design.tip] @ design.steady @ held.T).T
+        self.metric("rom_steady_tip_error_mm_median",
+                    1e3 * float(np.median(np.linalg.norm(steady_tips - targets, axis=1))), "mm",
+                    "the reduced model's steady tip under a held-out step's input, distance to "
+                    "where the arm settled (median)", f"{len(targets)} held-out settled steps; "
+                    "C (I - A)^-1 B u of the reduced model")
         run = run_reduced_lqr(self.s42, self.markers42, design, target, self.p.rom_lqr_s,
                               self.p.rate_hz, self.seed)
         error = np.linalg.norm(run["tip"] - target, axis=1)

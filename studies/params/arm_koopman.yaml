@@ -42,7 +42,7 @@ reduced_modes: 35                # Sec. 4.2.6
 mode_counts: [5, 10, 20, 35, 50, 70, 100, 200]   # the error-vs-modes curve
 # Fig. 4.1 bottom: LQR on the reduced model, from rest to a held-out settled pose
 rom_lqr_s: 8.0
-rom_lqr_q_tip: 1.0e4             # Q on the tip marker (m^-2), R = rom_lqr_r I
+rom_lqr_q_tip: 1.0               # Q = q C_tip^T C_tip on the tip marker (m^-2), R = rom_lqr_r I
 rom_lqr_r: 1.0
 # Fig. 4.13A (Robot 1): delays 0-10 and training minutes 1-10, on the circles
 minutes: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]

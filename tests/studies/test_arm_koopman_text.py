@@ -10,7 +10,8 @@ from tests.studies.test_arm_text import KOOPMAN
 VALUES = dict(KOOPMAN, training_saturated_fraction=0.56, e_rms_full_model=0.973,
               e_rms_no_motion_baseline=1.0, rom35_error_ratio_best=4.6,
               rom_lqr_final_error_mm=45.0, rom_lqr_initial_error_mm=300.0,
-              rom_lqr_saturated_fraction=0.6, reconstruction_error_pct_length_max=28.0,
+              rom_lqr_saturated_fraction=0.6, rom_steady_tip_error_mm_median=150.0,
+              reconstruction_error_pct_length_max=28.0,
               reconstruction_cells_beating_no_motion=0.5)
 
 
@@ -53,10 +54,14 @@ def test_reduced_lqr_sentence_follows_the_final_error_and_its_cause():
     params = Params()
     text = differences(VALUES, params)
     assert "leaves the tip 45 mm from it" in text and "60 % of the samples" in text
-    text = differences(_with(rom_lqr_saturated_fraction=0.0), params)
-    assert "the reduced model's own steady error" in text and "asks for more" not in text
+    assert "a median 150 mm from where the arm settled" in text
+    text = differences(_with(rom_lqr_saturated_fraction=0.0, rom_steady_tip_error_mm_median=5.0),
+                       params)
+    assert "end of the duty range in" not in text
+    assert "where the arm settled" not in text
     text = differences(_with(rom_lqr_final_error_mm=8.0), params)
     assert "closely aligned with the target as in Fig. 4.1" in text
+    assert "where the arm settled" not in text
 
 
 def test_fig_a2_cells_are_compared_with_holding_still():
