@@ -268,14 +268,18 @@ def mode_curve(model: KoopmanModel, spec: KoopmanSpectrum, train, evaluation, co
         raise ValueError(f"counts must lie in [1, {model.lifted_dim}], got {counts}")
     power = spec.mode_power(snapshot_matrices(train, model.observables)[0], "mean")
     rankings = {"power": power, "output": output_weighted_power(spec, power, model.C)}
+    # One lift of the evaluation data serves every reduced model (as ReducedModel.one_step).
+    Z, Zn, U, _ = snapshot_matrices(evaluation, model.observables)
+    actual, previous = Zn @ model.C.T, Z @ model.C.T
     orders, errors = {}, {}
     for selection, ranking in rankings.items():
         chosen = [select_modes(spec, ranking, c) for c in counts]
         for projection in projections:
             roms = [reduce_model(model, spec, modes, projection) for modes in chosen]
             orders[selection, projection] = [rom.order for rom in roms]
-            errors[selection, projection] = np.array(
-                [step_error(rom, evaluation, floor) for rom in roms])
+            errors[selection, projection] = np.array([step_normalized_rms(
+                (Z @ rom.projection.T @ rom.A.T + U @ rom.B.T) @ rom.C.T, actual, previous,
+                floor) for rom in roms])
     return ModeCurve(counts, orders, errors, step_error(model, evaluation, floor))
 
 
