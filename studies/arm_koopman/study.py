@@ -49,6 +49,7 @@ from plants.arm import data as arm_data
 from plants.arm.data import EpisodeJob
 from plants.arm.params import default_markers, display_name, load_arms, short_name
 from plants.arm.sensors import tip_tangent_angle_deg
+from plants.arm.simulation import ArmSimulation
 from plants.arm.station import ArmScenario, MakeArmStation
 from plants.arm.training import saturated_samples
 from studies.arm_koopman.figures import (
@@ -378,7 +379,8 @@ class _Run(Study):
         targets, held = settled_steps(self.s42_valid)
         rest = np.array([0.0, 0.0, -self.s42.length])
         reach = np.linalg.norm(targets - rest, axis=1)
-        target = targets[np.argsort(reach)[len(reach) // 2]]
+        pick = np.argsort(reach)[len(reach) // 2]
+        target = targets[pick]
         # Where the reduced model's steady state puts the tip under each held-out step's input.
         steady_tips = (design.rom.C[design.tip] @ design.steady @ held.T).T
         self.metric("rom_steady_tip_error_mm_median",
@@ -403,6 +405,15 @@ class _Run(Study):
         pinned = np.any((run["duty"] <= low) | (run["duty"] >= high), axis=1)
         self.metric("rom_lqr_saturated_fraction", float(pinned.mean()), "",
                     "share of control samples with an input at an end of the duty range", "")
+        # Is the target a function of the input? Hold the target step's own input from rest.
+        replay = ArmSimulation(self.s42, self.markers42, seed=self.seed).run(
+            np.tile(held[pick], (int(round(self.p.rom_lqr_s * self.p.rate_hz)), 1)),
+            self.p.rate_hz)
+        replay_mm = 1e3 * float(np.linalg.norm(replay["tip"][last] - target, axis=1).mean())
+        self.metric("rom_lqr_target_input_replay_error_mm", replay_mm, "mm",
+                    "the target step's own input held from rest: tip distance to the target "
+                    "over the last second", "large: the arm's pose under that input depends on "
+                    "where it came from, so no static map reaches the target")
         self.figures.append(rom_lqr_figure(self.out_dir, self.who42, run, target, error))
 
     def delays_and_minutes(self):

@@ -11,6 +11,7 @@ VALUES = dict(KOOPMAN, training_saturated_fraction=0.56, e_rms_full_model=0.973,
               e_rms_no_motion_baseline=1.0, rom35_error_ratio_best=4.6,
               rom_lqr_final_error_mm=45.0, rom_lqr_initial_error_mm=300.0,
               rom_lqr_saturated_fraction=0.6, rom_steady_tip_error_mm_median=150.0,
+              rom_lqr_target_input_replay_error_mm=16.0,
               reconstruction_error_pct_length_max=28.0,
               reconstruction_cells_beating_no_motion=0.5)
 
@@ -55,6 +56,10 @@ def test_reduced_lqr_sentence_follows_the_final_error_and_its_cause():
     text = differences(VALUES, params)
     assert "leaves the tip 45 mm from it" in text and "60 % of the samples" in text
     assert "a median 150 mm from where the arm settled" in text
+    assert "within 16 mm of the target" in text and "the miss is the model's" in text
+    text = differences(_with(rom_lqr_target_input_replay_error_mm=90.0), params)
+    assert "leaves the tip\n90 mm away" not in text and "90 mm away" in text
+    assert "the miss is the model's" not in text
     text = differences(_with(rom_lqr_saturated_fraction=0.0, rom_steady_tip_error_mm_median=5.0),
                        params)
     assert "end of the duty range in" not in text
