@@ -24,17 +24,29 @@ robot2: &helical                 # the helical arm of Sec. 4.2.3, recycled as Ro
     - {angle_deg: 240.0, helix_deg: 40.0, diameter_cm: 1.25}
   antagonist_pairs: []           # the three helical muscles have no antagonists
   muscle_max_contraction: 0.35   # Sec. 4.3.5
-  # Fitted (plants.arm.calibration.fit_force_factor): one muscle at the top of
-  # the duty range, the others at the floor, bends the body 180 deg (Sec. 4.3.5).
+  # Chosen: a stretched muscle is a strap along its threads (plants/arm/muscles.py).
+  # The braid's threads at 45 deg would give ~1.2 kN per unit strain (30 kN/m
+  # membrane over the muscle's circumference); 300 N keeps the strap well
+  # below that bound, as the seams and the adhesive joints stretch first.
+  muscle_strap_stiffness_n: 300.0
+  # Fitted (plants.arm.calibration.fit_force_factor, calibrated): one muscle at
+  # the top of the duty range, the others at the floor, bends the body 180 deg
+  # (Sec. 4.3.5), with the strap, the mount joint driven and the regulators.
   muscle_force_factor: 0.223
-  muscle_pressure_max_kpa: 200.0 # Sec. 4.2.4: supply pressure
-  # Sec. 4.2.4: an input and an exhaust proportional flow valve per muscle,
-  # exhaust command 1 - u, exhausting to vacuum (see plants/arm/muscles.py).
-  valve: flow_pair
+  # App. A: Festo VEAB-L-26-D2-Q4-V1-1R1 proportional pressure regulators,
+  # 0.01 to 2 bar output range; exhaust ports on vacuum (App. A).
+  valve: regulator
+  muscle_pressure_max_kpa: 200.0 # App. A: top of the 0.01-2 bar range
+  regulator_min_kpa: 1.0         # App. A: bottom of the 0.01-2 bar range
   # Chosen: a lab vacuum pump's ~20 kPa absolute; the text gives no level.
   exhaust_pressure_kpa: -80.0
-  valve_time_constant_ms: 10.0   # Sec. 4.3.5: valves respond in under 10 ms
-  duty_range: [0.3, 0.85]        # Sec. 4.2.4
+  # Sec. 4.3.5: the VEAB responds in under 10 ms; a first-order lag of 10 ms
+  # is that bound. Not modelled: its 0.75 % full-scale accuracy and 0.4 %
+  # repeatability (Sec. 4.3.5), under 2 kPa.
+  valve_time_constant_ms: 10.0
+  # App. A: the myRIO's 0-5 V, amplified to the valves' 0-10 V input: the
+  # command spans the regulator's whole input.
+  duty_range: [0.0, 1.0]
   # Chosen for speed (bench entry arm_schedules): a 2 ms plant step and the
   # valves and muscle force updated every 4 ms, held in between, keep the tip
   # of a 2 s full step within ~1.2 mm RMS of the 1 ms full-rate plant.
@@ -56,4 +68,15 @@ robot1:
     - {angle_deg: 90.0, helix_deg: 0.0, diameter_cm: 1.5}
     - {angle_deg: 270.0, helix_deg: 0.0, diameter_cm: 1.5}
   antagonist_pairs: [[0, 1], [2, 3]]
-  muscle_force_factor: 0.383     # fitted likewise, to 110 deg (Sec. 4.3.5)
+  muscle_force_factor: 0.383     # fitted likewise (calibrated), to 110 deg (Sec. 4.3.5)
+
+helical_sec42:                   # the helical arm of Sec. 4.2 on its Clippard flow valves
+  <<: *helical
+  name: helical_sec42
+  length_cm: 53.0                # the body of Robot 2 (Sec. 4.3.5 recycles it)
+  # Sec. 4.2.4: an input and an exhaust proportional flow valve per muscle
+  # (Clippard DV-2M-12), exhaust command v = 1 - u, exhausting to vacuum; each
+  # valve's mean orifice is its duty cycle (plants/arm/muscles.py).
+  valve: flow_pair
+  muscle_pressure_max_kpa: 200.0 # Sec. 4.2.3: 60 L/min at 200 kPa supply
+  duty_range: [0.3, 0.85]        # Sec. 4.2.4: the valves' active region

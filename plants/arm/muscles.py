@@ -12,46 +12,64 @@ eps_max (zero force): cos(theta_0) = 1 / (sqrt(3) (1 - eps_max)); the
 dissertation gives eps_max = 35 % (Sec. 4.3.5). eta, the share of the ideal
 force that a fabric muscle delivers, is not given and is fitted per arm.
 
+Strap. The law above pulls nothing when the muscle is stretched
+(eps < 0) and unpressurised, but a fabric muscle stretched past its rest
+length is a strap along its threads: it pulls k_s (-eps) whatever its
+pressure (``ArmParams.muscle_strap_stiffness_n``). Without it a muscle on
+the outside of a bend stretches freely and two muscles fold the body
+through itself.
+
 Valves. Each muscle's pressure follows its valves' steady pressure with a
 first-order lag. Two valve models (``ArmParams.valve``):
 
-- ``flow_pair`` (default): an inlet and an exhaust proportional flow valve
-  per muscle, as in Sec. 4.2.4 (Clippard DV-2M-12, one input-exhaust pair
-  per muscle, exhaust command v = 1 - u, exhaust to vacuum). Each valve's
-  orifice opens linearly over the active region [u_low, u_high] of its own
-  command. With turbulent orifice flow q = a sqrt(2 dp / rho) through both,
-  the muscle settles where inflow equals outflow:
+- ``regulator``: a proportional pressure regulator per muscle, as the
+  K-LQR arms of Sec. 4.3.5 / App. A ran (Festo VEAB-L-26-D2-Q4-V1-1R1: a
+  0.01-2 bar range, response under 10 ms, exhaust port on vacuum). Its set
+  point is linear in the command over the duty range, from the range's
+  lowest set point to its highest; with the exhaust on vacuum, venting is
+  as fast as filling, so one lag serves both directions, and the pressure
+  never goes below the set point's floor (it regulates, it does not pump
+  the muscle down to vacuum).
+- ``flow_pair``: an inlet and an exhaust proportional flow valve per
+  muscle, as in Sec. 4.2.4 (Clippard DV-2M-12, one input-exhaust pair per
+  muscle, exhaust command v = 1 - u, exhaust to vacuum). Each valve is
+  driven by a duty cycle, open that share of the time, so its mean orifice
+  is proportional to its command. With turbulent orifice flow
+  q = a sqrt(2 dp / rho) through both, the muscle settles where inflow
+  equals outflow:
 
-      s_in^2 (P_s - P) = s_out^2 (P - P_v)
-      P = (s_in^2 P_s + s_out^2 P_v) / (s_in^2 + s_out^2),
+      u^2 (P_s - P) = (1 - u)^2 (P - P_v)
+      P = (u^2 P_s + (1 - u)^2 P_v) / (u^2 + (1 - u)^2),
 
-  with s_in = s(u), s_out = s(1 - u), P_s the supply and P_v the exhaust
-  (vacuum) gauge pressure. P is sigmoidal in u: it stays at P_v until the
-  inlet opens, rises once the inflow beats the vacuum, and reaches P_s when
-  the exhaust closes (u >= 1 - u_low). Below atmospheric the fabric muscle
-  is flat and pulls nothing.
-- ``pressure``: a proportional pressure regulator (App. A: Festo VEAB),
-  whose set point is u mapped linearly from [u_low, u_high] onto [0, P_s].
+  with P_s the supply and P_v the exhaust (vacuum) gauge pressure. P moves
+  over the whole active region u in [0.3, 0.85] of Sec. 4.2.4 (-37 kPa to
+  192 kPa for 200 kPa supply and -80 kPa vacuum), crossing atmospheric at
+  u = 1 / (1 + sqrt(P_s / -P_v)); below atmospheric the fabric muscle is
+  flat and pulls nothing.
 
-Forces. A muscle runs along the body at a radius, through attachment points
-at the top of every segment and at the tip; between two successive points it
-pulls both with its tension, equal and opposite. A helical muscle's
-attachment angle turns along the body, so its pull also twists the arm.
+Forces. A muscle runs along the body at a radius, from its anchor on the
+mount through attachment points at the bottom of every segment (the last is
+the tip); between two successive points it pulls both with its tension,
+equal and opposite. The anchor is fixed, so the first piece also bends the
+mount joint. A helical muscle's attachment angle turns along the body, so
+its pull also twists the arm.
 
 On the plant. ``MuscleActuation`` gives the muscles' generalized force in
 one numpy pass from the joint angles. By virtual work a muscle of tension T
-and path length L(q) exerts tau = -T dL/dq. The piece between the tops of
-segments k and k + 1 depends only on the joint angles q_{k+1} between them:
-in segment k's frame it is d = R(q_{k+1}) p_{k+1} + h_k, with p the
-attachment points in their segments and h_k = (0, 0, -l) - p_k (the hinge
-seen from p_k). For a joint with axis u through the hinge,
-d|d|/dq = u . ((R p) x d) / |d| = u . ((R p) x h_k) / |d|. So every joint's
-torque is local, with no chain kinematics and no Jacobian; R p and u are
-written out for the plant's revolutes about x, y (and z). Only an external
-tip force needs the whole chain (``ChainKinematics``).
-``SpatialMuscleReference`` is the same force as ExternallyAppliedSpatialForce
-objects on the segments from the plant's body poses: slower, kept as an
-independent reference for the tests and the bench.
+and path length L(q) exerts tau = -T dL/dq. Piece k runs from point k (on
+the mount for k = 0, else at the bottom of segment k - 1) to point k + 1 at
+the bottom of segment k, and depends only on segment k's joint angles q_k:
+in the frame of point k's owner it is d = R(q_k) p_{k+1} + h_k, with p the
+attachment points in their segments and h_k the hinge of segment k seen
+from point k, which is (-p_k,x, -p_k,y, 0) for every k. For a joint with
+axis u through the hinge, d|d|/dq = u . ((R p) x d) / |d|
+= u . ((R p) x h_k) / |d|. So every joint's torque is local, with no chain
+kinematics and no Jacobian; R p and u are written out for the plant's
+revolutes about x, y (and z). Only an external tip force needs the whole
+chain (``ChainKinematics``). ``SpatialMuscleReference`` is the same force
+as ExternallyAppliedSpatialForce objects on the segments from the plant's
+body poses: slower, kept as an independent reference for the tests and the
+bench.
 
 Rates. At ``muscle_update_ms == time_step_ms`` the generalized force is
 computed from the current state at every plant step. At a slower update it
@@ -72,7 +90,7 @@ from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 
-from plants.common.validation import require_in_range, require_positive
+from plants.common.validation import require_in_range, require_nonnegative, require_positive
 
 
 def braid_angle(max_contraction):
@@ -81,7 +99,8 @@ def braid_angle(max_contraction):
     return np.arccos(1.0 / (np.sqrt(3.0) * (1.0 - eps)))
 
 
-def muscle_tension(pressure, contraction, diameter, max_contraction, force_factor=1.0):
+def muscle_tension(pressure, contraction, diameter, max_contraction, force_factor=1.0,
+                   strap_stiffness=0.0):
     """Tension (N) of a muscle at gauge ``pressure`` (Pa) and ``contraction`` (-).
 
     Args:
@@ -90,21 +109,25 @@ def muscle_tension(pressure, contraction, diameter, max_contraction, force_facto
         diameter: muscle diameter D (m).
         max_contraction: free contraction eps_max.
         force_factor: eta, share of the ideal McKibben force.
+        strap_stiffness: k_s (N per unit strain), the pull of the stretched
+            fabric (eps < 0) at any pressure.
     """
     pressure = np.asarray(pressure, dtype=float)
     if np.any(pressure < 0) or not np.all(np.isfinite(pressure)):
         raise ValueError(f"pressure must be finite and >= 0, got {pressure!r}")
     diameter = require_positive("diameter", diameter)
     force_factor = require_positive("force_factor", force_factor)
+    strap_stiffness = require_nonnegative("strap_stiffness", strap_stiffness)
     theta = braid_angle(max_contraction)
     return _tension(pressure, contraction, force_factor * np.pi * diameter**2 / 4.0,
-                    3.0 / np.tan(theta) ** 2, 1.0 / np.sin(theta) ** 2)
+                    3.0 / np.tan(theta) ** 2, 1.0 / np.sin(theta) ** 2, strap_stiffness)
 
 
-def _tension(pressure, contraction, area, cot2, csc2):
-    """The law above without argument checks: area = eta pi D^2 / 4, 3 cot^2, csc^2."""
+def _tension(pressure, contraction, area, cot2, csc2, strap):
+    """The law above without argument checks: area = eta pi D^2 / 4, 3 cot^2, csc^2, k_s."""
+    contraction = np.asarray(contraction, dtype=float)
     shape = cot2 * (1.0 - contraction) ** 2 - csc2
-    return pressure * area * np.maximum(shape, 0.0)
+    return pressure * area * np.maximum(shape, 0.0) + strap * np.maximum(-contraction, 0.0)
 
 
 def _cross(a, b):
@@ -116,34 +139,34 @@ def _cross(a, b):
     return out
 
 
-def pressure_setpoint(duty, duty_range, max_pressure):
-    """Regulator set point (Pa) for duty cycles ``duty``: linear over the active region."""
-    return max_pressure * valve_opening(duty, duty_range)
-
-
 def valve_opening(command, duty_range):
-    """Share (0-1) of a proportional valve's orifice open at ``command``."""
+    """Share (0-1) of the way across the duty range at ``command``, clipped."""
     low, high = duty_range
     return np.clip((np.asarray(command, dtype=float) - low) / (high - low), 0.0, 1.0)
 
 
-def flow_pair_pressure(duty, duty_range, supply_pressure, exhaust_pressure):
+def regulator_setpoint(command, duty_range, min_pressure, max_pressure):
+    """Regulator set point (Pa): linear from ``min_pressure`` to ``max_pressure`` over the range."""
+    return min_pressure + (max_pressure - min_pressure) * valve_opening(command, duty_range)
+
+
+def flow_pair_pressure(duty, supply_pressure, exhaust_pressure):
     """Steady gauge pressure (Pa) behind an inlet valve at ``duty`` and an exhaust at 1 - duty.
 
-    Orifice flow balance (module docstring). Needs duty_range[0] < 0.5, so
-    that at least one valve is open for every command.
+    Orifice flow balance with each valve's mean orifice proportional to its
+    duty cycle (module docstring).
     """
-    inlet = valve_opening(duty, duty_range) ** 2
-    outlet = valve_opening(1.0 - np.asarray(duty, dtype=float), duty_range) ** 2
+    duty = np.clip(np.asarray(duty, dtype=float), 0.0, 1.0)
+    inlet, outlet = duty**2, (1.0 - duty) ** 2
     return (inlet * supply_pressure + outlet * exhaust_pressure) / (inlet + outlet)
 
 
 def valve_pressure(duty, arm):
     """Steady muscle pressure (Pa) the arm's valves settle to at ``duty``."""
     if arm.valve == "flow_pair":
-        return flow_pair_pressure(duty, arm.duty_range, arm.muscle_pressure_max,
-                                  arm.exhaust_pressure)
-    return pressure_setpoint(duty, arm.duty_range, arm.muscle_pressure_max)
+        return flow_pair_pressure(duty, arm.muscle_pressure_max, arm.exhaust_pressure)
+    return np.maximum(regulator_setpoint(duty, arm.duty_range, arm.regulator_min,
+                                         arm.muscle_pressure_max), arm.exhaust_pressure)
 
 
 def _axis_rotations(axis: str, angles) -> np.ndarray:
@@ -248,23 +271,24 @@ class _Muscles(LeafSystem):
         self._n = len(arm.muscles)
         count = arm.segment_count
         self._length = arm.segment_length
-        # Attachment points on each segment's frame: at its top (z = 0), and
-        # for the last segment also at its bottom (the tip).
-        s_top = np.arange(count) * self._length
+        # The anchor on the mount (world frame, z = 0), then one point at the
+        # bottom of each segment (z = -length in its frame); the last is the tip.
+        s_points = np.arange(count + 1) * self._length
         radius = arm.body_radius + np.array([m.diameter_cm for m in arm.muscles]) * 1e-2 / 2
         angles = np.array([[np.deg2rad(m.angle_deg + m.helix_deg * s / arm.length)
-                            for s in np.append(s_top, arm.length)] for m in arm.muscles])
+                            for s in s_points] for m in arm.muscles])
         self._points = radius[:, None, None] * np.stack([np.cos(angles), np.sin(angles),
                                                          np.zeros_like(angles)], axis=-1)
-        self._points[:, -1, 2] = -self._length  # the tip point hangs at the last segment's end
+        self._points[:, 1:, 2] = -self._length
         # Rest length: the path through the points with the arm hanging straight.
         straight = self._points.copy()
-        straight[:, :, 2] = -np.append(s_top, arm.length)
+        straight[:, :, 2] = -s_points
         self._rest_length = np.linalg.norm(np.diff(straight, axis=1), axis=-1).sum(axis=1)
         diameters = np.array([m.diameter_cm for m in arm.muscles]) * 1e-2
         theta = braid_angle(arm.muscle_max_contraction)
         self._law = (arm.muscle_force_factor * np.pi * diameters**2 / 4.0,
-                     3.0 / np.tan(theta) ** 2, 1.0 / np.sin(theta) ** 2)
+                     3.0 / np.tan(theta) ** 2, 1.0 / np.sin(theta) ** 2,
+                     arm.muscle_strap_stiffness_n)
         self._period = period_s
         self._decay = np.exp(-1e3 * period_s / arm.valve_time_constant_ms)
         self._duty_port = self.DeclareVectorInputPort("duty", self._n)
@@ -363,12 +387,10 @@ class MuscleActuation(_Muscles):
         self._v = np.asarray(velocity_indices, dtype=int)
         self._q = kinematics.position_indices
         self._nq, self._nv = num_positions, num_velocities
-        # Attachment points at the tops of segments 1 ... S - 1 (z = 0 in their
-        # frames), and h_k = (0, 0, -length) - p_k from each one above.
-        self._top = self._points[:, 1:-1, :2].transpose(2, 0, 1).copy()
-        self._hinge = (-self._points[:, :-2, 0], -self._points[:, :-2, 1], -self._length)
-        # The last piece runs within the last segment: a constant length.
-        self._last_piece = np.linalg.norm(self._points[:, -1] - self._points[:, -2], axis=-1)
+        # Each piece's far end p_{k+1} (x, y; z = -length in segment k), and
+        # h_k = (-p_k,x, -p_k,y, 0), the hinge of segment k seen from point k.
+        self._ends = self._points[:, 1:, :2].transpose(2, 0, 1).copy()
+        self._hinge = (-self._points[:, :-1, 0], -self._points[:, :-1, 1])
         self._state_port = self.DeclareVectorInputPort("state", num_positions + num_velocities)
         if held:
             # The held force stands for the steps t + h ... t + T: evaluate it mid-hold.
@@ -397,22 +419,22 @@ class MuscleActuation(_Muscles):
             pressures: muscle gauge pressures (Pa).
             tip_force: external force on the tip point (N, world).
         """
-        angles = np.asarray(q, dtype=float)[self._q[1:]]
+        angles = np.asarray(q, dtype=float)[self._q]
         c, s = np.cos(angles), np.sin(angles)
         (mx, my, mz), lengths = self._pieces(c, s)
-        contraction = 1.0 - (lengths.sum(axis=1) + self._last_piece) / self._rest_length
+        contraction = 1.0 - lengths.sum(axis=1) / self._rest_length
         tension = _tension(np.maximum(np.asarray(pressures, dtype=float), 0.0), contraction,
                            *self._law)
-        # C = -sum_m T_m (R p) x h / |d|, parent frame; tau = u . C for each joint.
+        # C = -sum_m T_m (R p) x h / |d|, parent frame (h_z = 0); tau = u . C per joint.
         weight = -tension[:, None] / lengths
-        hx, hy, hz = self._hinge
-        cx = (weight * (my * hz - mz * hy)).sum(axis=0)
-        cy = (weight * (mz * hx - mx * hz)).sum(axis=0)
+        hx, hy = self._hinge
+        cx = (weight * (-mz * hy)).sum(axis=0)
+        cy = (weight * (mz * hx)).sum(axis=0)
         cz = (weight * (mx * hy - my * hx)).sum(axis=0)
         # Axes in the parent frame: x; R_x(q_x) y; R_x(q_x) R_y(q_y) z.
         cos_x, sin_x, cos_y, sin_y = c[:, 0], s[:, 0], c[:, 1], s[:, 1]
         tau = np.zeros(self._nv)
-        v = self._v[1:]
+        v = self._v
         tau[v[:, 0]] = cx
         tau[v[:, 1]] = cos_x * cy + sin_x * cz
         if self._twist:
@@ -426,26 +448,27 @@ class MuscleActuation(_Muscles):
         return tau
 
     def _pieces(self, c, s):
-        """The joint-spanning pieces from the top of segment k to the top of k + 1.
+        """The pieces from point k to the bottom of segment k, for every segment k.
 
         Args:
-            c, s: cos and sin of the joint angles of segments 1 ... S - 1 (S - 1, A).
+            c, s: cos and sin of the joint angles of every segment (S, A).
 
         Returns:
-            R p_{k+1} as its x, y, z arrays (M, S - 1) in segment k's frame, and
-            the pieces' lengths |d| (M, S - 1).
+            R p_{k+1} as its x, y, z arrays (M, S) in the frame of point k's
+            owner, and the pieces' lengths |d| (M, S).
         """
-        px, py = self._top
+        px, py = self._ends
         if self._twist:
             px, py = px * c[:, 2] - py * s[:, 2], px * s[:, 2] + py * c[:, 2]
-        # R_x(q_x) R_y(q_y) (px, py, 0).
-        lift = px * s[:, 1]
-        mx = px * c[:, 1]
-        my = py * c[:, 0] + lift * s[:, 0]
-        mz = py * s[:, 0] - lift * c[:, 0]
-        hx, hy, hz = self._hinge
-        dx, dy, dz = mx + hx, my + hy, mz + hz
-        return (mx, my, mz), np.sqrt(dx * dx + dy * dy + dz * dz)
+        # R_x(q_x) R_y(q_y) (px, py, -length).
+        pz = -self._length
+        mx = px * c[:, 1] + pz * s[:, 1]
+        lower = pz * c[:, 1] - px * s[:, 1]
+        my = py * c[:, 0] - lower * s[:, 0]
+        mz = py * s[:, 0] + lower * c[:, 0]
+        hx, hy = self._hinge
+        dx, dy = mx + hx, my + hy
+        return (mx, my, mz), np.sqrt(dx * dx + dy * dy + mz * mz)
 
     def _pressures(self, context):
         return context.get_discrete_state(self._pressure).get_value()
@@ -473,9 +496,9 @@ class MuscleActuation(_Muscles):
 
     def _calc_contractions(self, context, output):
         x = self._state_port.Eval(context)
-        angles = x[:self._nq][self._q[1:]]
+        angles = x[:self._nq][self._q]
         lengths = self._pieces(np.cos(angles), np.sin(angles))[1]
-        output.SetFromVector(1.0 - (lengths.sum(axis=1) + self._last_piece) / self._rest_length)
+        output.SetFromVector(1.0 - lengths.sum(axis=1) / self._rest_length)
 
 
 class SpatialMuscleReference(_Muscles):
@@ -498,8 +521,6 @@ class SpatialMuscleReference(_Muscles):
 
     def __init__(self, arm, segment_body_indices):
         super().__init__(arm, 1e-3 * arm.time_step_ms)
-        count = arm.segment_count
-        self._owner = np.minimum(np.arange(count + 1), count - 1)  # segment of each point
         self._bodies = list(segment_body_indices)
         self._body_ints = [int(b) for b in self._bodies]
         self._poses_port = self.DeclareAbstractInputPort("body_poses",
@@ -512,10 +533,14 @@ class SpatialMuscleReference(_Muscles):
                                      self._calc_contractions)
 
     def _points_in_world(self, rotations, origins):
-        """Attachment offsets R p (M, S + 1, 3) from their segments' origins, and positions."""
-        owner = self._owner
-        offsets = np.einsum("kij,mkj->mki", rotations[owner], self._points)
-        return offsets, offsets + origins[owner][None]
+        """Attachment offsets R p (M, S + 1, 3) from their owners' origins, and positions.
+
+        The anchor's owner is the world (the mount); point k >= 1 is segment k - 1's.
+        """
+        rotations = np.concatenate([np.eye(3)[None], rotations])
+        origins = np.concatenate([np.zeros((1, 3)), origins])
+        offsets = np.einsum("kij,mkj->mki", rotations, self._points)
+        return offsets, offsets + origins[None]
 
     def _pulls(self, world, pressure):
         """Net muscle force on every attachment point (M, S + 1, 3), N, and the contractions.
@@ -555,9 +580,8 @@ class SpatialMuscleReference(_Muscles):
         net, _ = self._pulls(world, pressure)
         torques = _cross(offsets, net).sum(axis=0)
         forces = net.sum(axis=0)
-        # Points 0..S-1 belong to segments 0..S-1; the last point (the tip) to S-1.
-        wrench = np.concatenate([torques[:-1], forces[:-1]], axis=1)
-        wrench[-1] += np.concatenate([torques[-1], forces[-1]])
+        # Point k >= 1 belongs to segment k - 1; the anchor's pull goes into the mount.
+        wrench = np.concatenate([torques[1:], forces[1:]], axis=1)
         tip_force = self._tip_force_port.Eval(context)
         if np.any(tip_force):
             tip_offset = rotations[-1] @ np.array([0.0, 0.0, -self._length])

@@ -16,7 +16,7 @@ from plants.common.units import CM, GRAM, KPA
 from plants.common.validation import require_in_range, require_nonnegative, require_positive
 
 ARM_PARAMS_FILE = Path(__file__).parent / "arms.yaml"
-VALVES = ("flow_pair", "pressure")
+VALVES = ("flow_pair", "regulator")
 # Drake's discrete solvers that integrate the body's joint stiffness implicitly
 # (MultibodyPlantConfig.discrete_contact_approximation). TAMSI applies it
 # explicitly and diverges at the arms' stiffness (NaN within 2 s at 1 ms).
@@ -62,17 +62,23 @@ class ArmParams:
         antagonist_pairs: pairs of muscle indices that oppose each other
             (for co-contraction in training inputs).
         muscle_max_contraction: free contraction of a muscle (zero force).
+        muscle_strap_stiffness_n: pull per unit stretch (N) of a muscle
+            stretched past its rest length, pressurised or not: the fabric
+            tube is then a strap along its threads (see ``muscles``).
         muscle_force_factor: fitted share of the ideal McKibben force that
             the fabric muscle delivers (see ``muscles.muscle_tension``).
         muscle_pressure_max_kpa: supply pressure, the muscle pressure at the
             top of the duty range.
         valve: ``flow_pair`` (inlet and exhaust flow valves, exhaust command
-            1 - u; sigmoidal pressure) or ``pressure`` (a regulator, linear);
-            see ``muscles`` for both.
-        exhaust_pressure_kpa: gauge pressure behind the exhaust valves
-            (``flow_pair``; negative for vacuum).
+            1 - u; sigmoidal pressure) or ``regulator`` (a proportional
+            pressure regulator, set point linear in the command); see
+            ``muscles`` for both.
+        exhaust_pressure_kpa: gauge pressure behind the exhaust ports
+            (negative for vacuum); the muscle pressure never falls below it.
+        regulator_min_kpa: the regulator's lowest set point (``regulator``),
+            at the bottom of the duty range.
         valve_time_constant_ms: first-order lag of each muscle's pressure.
-        duty_range: [low, high] duty cycles of the valves' active region.
+        duty_range: [low, high] commands of the valves' active region.
         time_step_ms: discrete step of the MultibodyPlant (SAP).
         muscle_update_ms: period of the valves and of the muscles' force on
             the plant: equal to ``time_step_ms`` (evaluated at every plant
@@ -97,10 +103,12 @@ class ArmParams:
     muscles: list[MuscleParams] = dc.field(default_factory=list)
     antagonist_pairs: list[list[int]] = dc.field(default_factory=list)
     muscle_max_contraction: float = 0.35
+    muscle_strap_stiffness_n: float = 300.0
     muscle_force_factor: float = 1.0
     muscle_pressure_max_kpa: float = 200.0
     valve: str = "flow_pair"
     exhaust_pressure_kpa: float = -80.0
+    regulator_min_kpa: float = 1.0
     valve_time_constant_ms: float = 10.0
     duty_range: list[float] = dc.field(default_factory=lambda: [0.3, 0.85])
     time_step_ms: float = 1.0
@@ -148,6 +156,10 @@ class ArmParams:
     def exhaust_pressure(self) -> float:
         return self.exhaust_pressure_kpa * KPA
 
+    @property
+    def regulator_min(self) -> float:
+        return self.regulator_min_kpa * KPA
+
 
 def validate_arm(p: ArmParams) -> None:
     """Raises ValueError naming the field for any bad arm parameter."""
@@ -170,6 +182,7 @@ def validate_arm(p: ArmParams) -> None:
         raise ValueError(f"discrete_contact_approximation must be one of "
                          f"{CONTACT_APPROXIMATIONS}, got {p.discrete_contact_approximation!r}")
     require_nonnegative("tip_mass_g", p.tip_mass_g)
+    require_nonnegative("muscle_strap_stiffness_n", p.muscle_strap_stiffness_n)
     require_in_range("muscle_max_contraction", p.muscle_max_contraction, 0.01, 0.9)
     if not p.muscles:
         raise ValueError("muscles must list at least one muscle, got none")
@@ -187,12 +200,11 @@ def validate_arm(p: ArmParams) -> None:
         raise ValueError(f"duty_range must be [low, high] within [0, 1], got {p.duty_range!r}")
     if p.valve not in VALVES:
         raise ValueError(f"valve must be one of {VALVES}, got {p.valve!r}")
-    if p.valve == "flow_pair":
-        require_in_range("exhaust_pressure_kpa", p.exhaust_pressure_kpa, -101.325, 0.0,
-                         closed_high=True)
-        if p.duty_range[0] >= 0.5:
-            raise ValueError(f"duty_range low must be < 0.5 with valve 'flow_pair' (else inlet "
-                             f"and exhaust are both shut at some command), got {p.duty_range!r}")
+    require_in_range("exhaust_pressure_kpa", p.exhaust_pressure_kpa, -101.325, 0.0,
+                     closed_high=True)
+    if p.valve == "regulator":
+        require_in_range("regulator_min_kpa", p.regulator_min_kpa, p.exhaust_pressure_kpa,
+                         p.muscle_pressure_max_kpa)
 
 
 def arm_names(filename: str | Path | None = None) -> list[str]:

@@ -107,12 +107,16 @@ def test_a_settled_arm_feels_the_full_rate_force_when_held():
 def test_valve_lag_decays_over_the_update_period(update_ms):
     arm = dc.replace(ARMS["robot1"], segment_count=4, muscle_update_ms=update_ms)
     sim = ArmSimulation(arm, MarkerParams(count=2, noise_mm=0.0))
-    sim.diagram.get_input_port(0).FixValue(sim.context, [0.85, 0.3, 0.3, 0.3])
+    duty = [0.85, 0.3, 0.3, 0.3]
+    sim.diagram.get_input_port(0).FixValue(sim.context, duty)
+    # The regulators' set point at 0.85 (no longer the full supply, since the
+    # regulator's command spans [0, 1]); the pressures start at zero.
+    target = valve_pressure(np.array(duty), arm)[0]
     decay = np.exp(-update_ms / arm.valve_time_constant_ms)
     for updates in (1, 3, 6):
         # Updates at t = 0, T, 2T, ...: ``updates`` of them by the middle of the last period.
         sim.simulator.AdvanceTo((updates - 0.5) * update_ms * 1e-3)
-        assert sim.outputs()["pressures"][0] == pytest.approx(2e5 * (1 - decay**updates))
+        assert sim.outputs()["pressures"][0] == pytest.approx(target * (1 - decay**updates))
 
 
 @pytest.mark.parametrize(
