@@ -32,7 +32,7 @@ robot2: &helical                 # the helical arm of Sec. 4.2.3, recycled as Ro
   # Fitted (plants.arm.calibration.fit_force_factor, calibrated): one muscle at
   # the top of the duty range, the others at the floor, bends the body 180 deg
   # (Sec. 4.3.5), with the strap, the mount joint driven and the regulators.
-  muscle_force_factor: 0.223
+  muscle_force_factor: 0.343
   # App. A: Festo VEAB-L-26-D2-Q4-V1-1R1 proportional pressure regulators,
   # 0.01 to 2 bar output range; exhaust ports on vacuum (App. A).
   valve: regulator
@@ -52,7 +52,16 @@ robot2: &helical                 # the helical arm of Sec. 4.2.3, recycled as Ro
   # of a 2 s full step within ~1.2 mm RMS of the 1 ms full-rate plant.
   time_step_ms: 2.0
   muscle_update_ms: 4.0
-  discrete_contact_approximation: lagged  # no contact: sap and similar give the same path
+  discrete_contact_approximation: lagged
+  # Non-adjacent segments collide: a sphere of the body's largest diameter at
+  # each segment's middle (plants/arm/plant.py).
+  self_contact: true
+  contact_diameter_cm: 3.8       # Sec. 4.3.5: Robot 2's maximum diameter
+  # Chosen: stiff enough that the muscles' few newtons press the fabric in
+  # well under 1 mm; a light dissipation and fabric-on-fabric friction.
+  contact_stiffness_n_per_m: 50000.0
+  contact_dissipation_s_per_m: 2.0
+  contact_friction: 0.5
 
 robot1:
   <<: *helical
@@ -68,7 +77,8 @@ robot1:
     - {angle_deg: 90.0, helix_deg: 0.0, diameter_cm: 1.5}
     - {angle_deg: 270.0, helix_deg: 0.0, diameter_cm: 1.5}
   antagonist_pairs: [[0, 1], [2, 3]]
-  muscle_force_factor: 0.383     # fitted likewise (calibrated), to 110 deg (Sec. 4.3.5)
+  contact_diameter_cm: 6.25      # Sec. 4.3.5: body plus two inflated muscles
+  muscle_force_factor: 0.588     # fitted likewise (calibrated), to 110 deg (Sec. 4.3.5)
 
 helical_sec42:                   # the helical arm of Sec. 4.2 on its Clippard flow valves
   <<: *helical

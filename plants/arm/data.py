@@ -26,7 +26,7 @@ from plants.arm.training import circle_episode, gaussian_episode, step_episode
 from plants.common.parallel import process_map
 
 # Bump when the simulation changes in a way the parameters do not show.
-SIMULATION_VERSION = 2
+SIMULATION_VERSION = 3
 KINDS = {"steps": step_episode, "gaussian": gaussian_episode, "circle": circle_episode}
 EPISODE_ARRAYS = ("time", "inputs", "markers", "tip", "tip_velocity", "pressures", "settled",
                   "step")

@@ -85,8 +85,14 @@ class ArmParams:
             step) or a whole multiple of it, at most half the valve time
             constant (held between updates; see ``plants.arm.muscles``).
         discrete_contact_approximation: Drake's discrete solver model, one of
-            ``CONTACT_APPROXIMATIONS`` (the arm has no contact; this picks how
-            SAP treats the joints' stiffness and damping).
+            ``CONTACT_APPROXIMATIONS`` (it also picks how SAP treats the
+            joints' stiffness and damping).
+        self_contact: whether non-adjacent segments collide (a sphere of
+            ``contact_diameter_cm`` at each segment's middle, point contact).
+        contact_diameter_cm: the body's largest diameter, muscles inflated.
+        contact_stiffness_n_per_m: point-contact stiffness of the body.
+        contact_dissipation_s_per_m: its Hunt-Crossley dissipation.
+        contact_friction: its Coulomb friction coefficient.
     """
 
     name: str = "arm"
@@ -114,6 +120,11 @@ class ArmParams:
     time_step_ms: float = 1.0
     muscle_update_ms: float = 1.0
     discrete_contact_approximation: str = "lagged"
+    self_contact: bool = True
+    contact_diameter_cm: float = 6.0
+    contact_stiffness_n_per_m: float = 5.0e4
+    contact_dissipation_s_per_m: float = 2.0
+    contact_friction: float = 0.5
 
     # SI views ----------------------------------------------------------
     @property
@@ -168,7 +179,8 @@ def validate_arm(p: ArmParams) -> None:
     for key in ("length_cm", "body_diameter_cm", "body_mass_g", "body_pressure_kpa",
                 "membrane_stiffness_n_per_m", "twist_membrane_stiffness_n_per_m",
                 "damping_ratio", "muscle_force_factor", "muscle_pressure_max_kpa",
-                "valve_time_constant_ms", "time_step_ms", "muscle_update_ms"):
+                "valve_time_constant_ms", "time_step_ms", "muscle_update_ms",
+                "contact_diameter_cm", "contact_stiffness_n_per_m"):
         require_positive(key, getattr(p, key))
     ratio = p.muscle_update_ms / p.time_step_ms
     if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
@@ -183,6 +195,8 @@ def validate_arm(p: ArmParams) -> None:
                          f"{CONTACT_APPROXIMATIONS}, got {p.discrete_contact_approximation!r}")
     require_nonnegative("tip_mass_g", p.tip_mass_g)
     require_nonnegative("muscle_strap_stiffness_n", p.muscle_strap_stiffness_n)
+    require_nonnegative("contact_dissipation_s_per_m", p.contact_dissipation_s_per_m)
+    require_nonnegative("contact_friction", p.contact_friction)
     require_in_range("muscle_max_contraction", p.muscle_max_contraction, 0.01, 0.9)
     if not p.muscles:
         raise ValueError("muscles must list at least one muscle, got none")

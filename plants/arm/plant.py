@@ -8,22 +8,38 @@ twist, as implicit PD actuators toward straight, which SAP integrates stably
 at 1-2 ms steps even for light segments. An inflated tube cannot carry more
 than its collapse moment pi P r^3 (Comer and Levy 1963; eq. 2.4 of the vine
 chapter): the bending actuators' effort is capped there, so a body bent past
-it folds at nearly constant moment. (The sigmoidal static map comes from the
-valves, see ``muscles``.) The structural damping is joint damping
-(implicit), set so the first bending mode has the arm's damping ratio.
-Muscles and valves are ``MuscleActuation``, on the plant's applied
-generalized force; markers are ``MarkerSensor``. The arm has no collision
-geometry, so the plant skips sampling its output ports (the outputs are
-computed from the current state when read; nothing reads contact results).
+it folds at nearly constant moment. The cap is per joint axis (SAP limits
+each actuator's effort on its own), so a bend between the axes may carry up
+to sqrt(2) times the collapse moment. The structural damping is joint
+damping (implicit), set so the first bending mode has the arm's damping
+ratio. Muscles and valves are ``MuscleActuation``, on the plant's applied
+generalized force; markers are ``MarkerSensor``.
+
+Self-contact (``ArmParams.self_contact``). Each segment carries a collision
+sphere of the body's largest diameter at its middle, with point contact
+(``arm_contact_properties``). The segments are joined through massless
+hinge links, so Drake's filter of parent-child pairs does not see adjacent
+segments as joined: their spheres are filtered explicitly, and only
+non-adjacent segments touch. The plant still skips sampling its output
+ports: each output (contact results too) is computed from the current
+state when read, and the station reads none of the contact outputs.
 """
 
 import dataclasses as dc
 
 import numpy as np
-from pydrake.geometry import Cylinder, Sphere
+from pydrake.geometry import (
+    AddContactMaterial,
+    CollisionFilterDeclaration,
+    Cylinder,
+    GeometrySet,
+    ProximityProperties,
+    Sphere,
+)
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import (
     AddMultibodyPlant,
+    CoulombFriction,
     ExternallyAppliedSpatialForceMultiplexer,
     MultibodyPlantConfig,
 )
@@ -77,7 +93,53 @@ def collapse_moment(arm: ArmParams) -> float:
     return np.pi * arm.body_pressure_kpa * 1e3 * arm.body_radius**3
 
 
-def _build_structure(plant, arm: ArmParams, damping: float):
+def arm_contact_properties(arm: ArmParams) -> ProximityProperties:
+    """Point-contact material of the arm's body (stiffness, dissipation, friction).
+
+    Give another body's geometry (a ball, say) the same kind of properties
+    so the two meet by point contact.
+    """
+    properties = ProximityProperties()
+    friction = CoulombFriction(arm.contact_friction, arm.contact_friction)
+    AddContactMaterial(dissipation=arm.contact_dissipation_s_per_m,
+                       point_stiffness=arm.contact_stiffness_n_per_m, friction=friction,
+                       properties=properties)
+    return properties
+
+
+def segment_centres(arm: ArmParams, plant, context, segments) -> np.ndarray:
+    """(S, 3) world positions of the segments' middles, the centres of their contact spheres."""
+    middle = [0.0, 0.0, -arm.segment_length / 2]
+    return np.array([plant.EvalBodyPoseInWorld(context, body).multiply(middle)
+                     for body in segments])
+
+
+def self_overlap(arm: ArmParams, centres) -> float:
+    """Deepest overlap (m, >= 0) of the contact spheres of non-adjacent segments.
+
+    Args:
+        centres: (S, 3) or (T, S, 3) sphere centres (``segment_centres``).
+    """
+    centres = np.asarray(centres, dtype=float)
+    gaps = np.linalg.norm(centres[..., :, None, :] - centres[..., None, :, :], axis=-1)
+    count = centres.shape[-2]
+    apart = np.triu(np.ones((count, count), dtype=bool), k=2)
+    return float(max(0.0, (arm.contact_diameter_cm * 1e-2 - gaps[..., apart]).max()))
+
+
+def _add_self_contact(plant, scene_graph, arm: ArmParams, segments) -> None:
+    properties = arm_contact_properties(arm)
+    middle = RigidTransform([0, 0, -arm.segment_length / 2])
+    radius = arm.contact_diameter_cm * 1e-2 / 2
+    ids = [plant.RegisterCollisionGeometry(body, middle, Sphere(radius), f"contact_{i}",
+                                           properties)
+           for i, body in enumerate(segments)]
+    manager = scene_graph.collision_filter_manager()
+    for first, second in zip(ids[:-1], ids[1:]):
+        manager.Apply(CollisionFilterDeclaration().ExcludeWithin(GeometrySet([first, second])))
+
+
+def _build_structure(plant, scene_graph, arm: ArmParams, damping: float):
     model = plant.AddModelInstance(arm.name)
     length, radius = arm.segment_length, arm.body_radius
     hinge = SpatialInertia.SolidSphereWithMass(1e-4 * arm.segment_mass, radius / 4)
@@ -112,6 +174,8 @@ def _build_structure(plant, arm: ArmParams, damping: float):
         limit = np.inf if twist else collapse_moment(arm)
         actuator = plant.AddJointActuator(f"{joint.name()}_body", joint, effort_limit=limit)
         actuator.set_controller_gains(PdControllerGains(p=stiffness, d=0.0))
+    if arm.self_contact:
+        _add_self_contact(plant, scene_graph, arm, segments)
     return model, segments, joints
 
 
@@ -141,8 +205,9 @@ def _modes(plant, context) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 def _structure_only(arm: ArmParams, damping: float):
     builder = DiagramBuilder()
-    plant, _ = AddMultibodyPlant(MultibodyPlantConfig(time_step=arm.time_step_ms * 1e-3), builder)
-    _build_structure(plant, arm, damping)
+    plant, scene_graph = AddMultibodyPlant(
+        MultibodyPlantConfig(time_step=arm.time_step_ms * 1e-3), builder)
+    _build_structure(plant, scene_graph, arm, damping)
     plant.Finalize()
     return plant, plant.CreateDefaultContext()
 
@@ -222,7 +287,7 @@ def AddPneumaticArm(builder, arm: ArmParams, add_bodies=None, extra_force_inputs
                          f"got {muscle_forces!r}")
     damping = joint_damping_for(arm)
     plant, scene_graph = AddMultibodyPlant(arm_plant_config(arm), builder)
-    model, segments, joints = _build_structure(plant, arm, damping)
+    model, segments, joints = _build_structure(plant, scene_graph, arm, damping)
     extras = add_bodies(plant) if add_bodies is not None else None
     plant.Finalize()
     na = plant.num_actuated_dofs(model)
