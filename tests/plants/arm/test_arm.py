@@ -9,7 +9,7 @@ from plants.arm.muscles import (
     braid_angle,
     flow_pair_pressure,
     muscle_tension,
-    pressure_setpoint,
+    regulator_setpoint,
     valve_pressure,
 )
 from plants.arm.params import ArmParams, MuscleParams, load_arm, validate_arm
@@ -42,33 +42,53 @@ def test_bad_pressure_for_tension():
         muscle_tension(-1.0, 0.0, 0.0125, 0.35)
 
 
-def test_pressure_setpoint_maps_the_active_region():
-    p = pressure_setpoint([0.2, 0.3, 0.575, 0.85, 0.95], [0.3, 0.85], 2e5)
-    np.testing.assert_allclose(p, [0.0, 0.0, 1e5, 2e5, 2e5])
+def test_strap_pulls_a_stretched_muscle_at_any_pressure():
+    # 2 % stretch at k_s = 300 N: 6 N unpressurised; a contracted muscle at zero
+    # pressure pulls nothing; under pressure the strap adds to the McKibben pull.
+    assert muscle_tension(0.0, -0.02, 0.0125, 0.35, strap_stiffness=300.0) == pytest.approx(6.0)
+    assert muscle_tension(0.0, 0.1, 0.0125, 0.35, strap_stiffness=300.0) == 0.0
+    inflated = muscle_tension(1e5, -0.02, 0.0125, 0.35)
+    assert muscle_tension(1e5, -0.02, 0.0125, 0.35, strap_stiffness=300.0) == pytest.approx(
+        inflated + 6.0)
+    with pytest.raises(ValueError, match="strap_stiffness"):
+        muscle_tension(0.0, -0.02, 0.0125, 0.35, strap_stiffness=-1.0)
+
+
+def test_regulator_setpoint_hand_values():
+    # VEAB D2: 1 kPa to 200 kPa over the command [0, 1], clipped outside it.
+    p = regulator_setpoint([-0.1, 0.0, 0.25, 0.5, 1.0, 1.2], [0.0, 1.0], 1e3, 2e5)
+    np.testing.assert_allclose(p, [1e3, 1e3, 50750.0, 100500.0, 2e5, 2e5])
+
+
+def test_regulator_floor_is_its_lowest_set_point_not_the_vacuum():
+    robot2 = load_arm("robot2")
+    assert robot2.valve == "regulator" and robot2.exhaust_pressure < 0
+    # The exhaust on vacuum only speeds the venting: at the bottom of the
+    # command the muscle sits at the range's 1 kPa, not at -80 kPa.
+    assert valve_pressure(0.0, robot2) == pytest.approx(1e3)
+    below = dc.replace(robot2, regulator_min_kpa=-90.0)
+    with pytest.raises(ValueError, match="regulator_min_kpa"):
+        validate_arm(below)
 
 
 def test_flow_pair_pressure_hand_values():
-    # Active region [0.3, 0.85], supply 200 kPa, vacuum -80 kPa.
-    args = ([0.3, 0.5, 0.575, 0.7, 0.85], [0.3, 0.85], 2e5, -8e4)
-    # u = 0.3: inlet shut, exhaust (0.7) open 0.4/0.55; u = 0.5: both open 0.2/0.55;
-    # u = 0.575: openings 0.275 and 0.125 (of 0.55), squared 0.0756 and 0.0156;
-    # u >= 0.7: exhaust shut.
-    expected = [-8e4, 6e4, (0.075625 * 2e5 - 0.015625 * 8e4) / 0.09125, 2e5, 2e5]
-    np.testing.assert_allclose(flow_pair_pressure(*args), expected)
-    u = np.linspace(0.3, 0.85, 56)
-    p = flow_pair_pressure(u, *args[1:])
-    assert np.all(np.diff(p) >= -1e-9 * 2e5)  # monotone up to round-off
-    # Sigmoidal: flat at both ends, steepest inside the active region.
-    slope = np.gradient(p, u)
-    assert slope[0] < 0.1 * slope.max() and slope[-1] == 0.0
-    assert 0.4 < u[np.argmax(slope)] < 0.7
+    # Supply 200 kPa, vacuum -80 kPa; orifices proportional to u and 1 - u.
+    u = np.array([0.0, 0.3, 0.5, 0.85, 1.0])
+    expected = [-8e4, (0.09 * 2e5 - 0.49 * 8e4) / 0.58, 6e4,
+                (0.7225 * 2e5 - 0.0225 * 8e4) / 0.745, 2e5]
+    np.testing.assert_allclose(flow_pair_pressure(u, 2e5, -8e4), expected)
+    # Atmospheric where u / (1 - u) = sqrt(80 / 200).
+    crossing = 1 / (1 + np.sqrt(2e5 / 8e4))
+    assert flow_pair_pressure(crossing, 2e5, -8e4) == pytest.approx(0.0, abs=1e-6)
+    # The pressure moves over the whole active region [0.3, 0.85] of Sec. 4.2.4.
+    p = flow_pair_pressure(np.linspace(0.3, 0.85, 56), 2e5, -8e4)
+    assert np.all(np.diff(p) > 0)
 
 
-def test_valve_models_agree_at_the_ends_of_the_range():
-    regulator = dc.replace(ROBOT1, valve="pressure")
-    assert valve_pressure(0.85, ROBOT1) == valve_pressure(0.85, regulator) == 2e5
-    assert valve_pressure(0.3, regulator) == 0.0
-    assert valve_pressure(0.3, ROBOT1) == pytest.approx(ROBOT1.exhaust_pressure)
+def test_sec42_arm_runs_the_flow_pair_and_the_k_lqr_arms_the_regulators():
+    assert load_arm("helical_sec42").valve == "flow_pair"
+    assert load_arm("helical_sec42").duty_range == [0.3, 0.85]
+    assert load_arm("robot1").valve == load_arm("robot2").valve == "regulator"
 
 
 class ArmFixture:
@@ -90,27 +110,33 @@ class ArmFixture:
         return self.arm.muscles.segment_wrenches(self.muscle_context)
 
 
-def test_muscle_forces_are_internal_and_vanish_without_pressure():
+def test_muscle_forces_pull_against_the_mount_and_vanish_without_pressure():
     f = ArmFixture(ROBOT1)
     f.set_pressures([0, 0, 0, 0])
     assert np.allclose(f.wrenches(), 0.0)
     f.set_pressures([1.5e5, 0, 0, 0])
     w = f.wrenches()
     assert np.abs(w).max() > 1.0
-    # Every piece pulls its two ends equally and oppositely: the forces sum to zero.
-    np.testing.assert_allclose(w[:, 3:].sum(axis=0), 0.0, atol=1e-9)
+    # Every piece pulls its two ends equally and oppositely, and the first end
+    # is the anchor on the mount: the straight arm's segments are pulled up by
+    # the tension, the mount down by as much.
+    muscle = ROBOT1.muscles[0]
+    tension = muscle_tension(1.5e5, 0.0, muscle.diameter_cm * 1e-2,
+                             ROBOT1.muscle_max_contraction, ROBOT1.muscle_force_factor)
+    np.testing.assert_allclose(w[:, 3:].sum(axis=0), [0.0, 0.0, tension], atol=1e-9)
     forces = f.arm.muscles.GetOutputPort("spatial_forces").Eval(f.muscle_context)
     assert len(forces) == ROBOT1.segment_count
 
 
-def test_muscle_forces_leave_the_mount_joints_unloaded():
-    # Internal forces: no torque on the whole arm about the mount.
+def test_muscles_anchored_on_the_mount_bend_the_mount_joints():
+    # The anchor is fixed to the mount, so the first piece turns segment 0:
+    # muscle 1 (at +x) tilts it toward +x, about -y, and muscle 3 (+y) about +x.
     f = ArmFixture(dc.replace(ROBOT1, time_step_ms=1.0, muscle_update_ms=1.0), "generalized")
     f.set_pressures([1.5e5, 0, 4e4, 0])
     tau = f.arm.muscles.GetOutputPort("generalized_force").Eval(f.muscle_context)
-    mount = [j.velocity_start() for j in f.arm.joints[:2]]
-    np.testing.assert_allclose(tau[mount], 0.0, atol=1e-12)
-    assert np.abs(tau).max() > 0.1
+    about_x, about_y = (tau[j.velocity_start()] for j in f.arm.joints[:2])
+    assert about_y < -0.1 and about_x > 0.01
+    assert about_y < 3 * -about_x
 
 
 def test_tip_force_reaches_the_tip_body():
@@ -118,7 +144,9 @@ def test_tip_force_reaches_the_tip_body():
     f.set_pressures([0, 0, 0, 0])
     f.diagram.get_input_port(1).FixValue(f.context, [1.0, 0.0, 0.0])
     w = f.wrenches()
-    np.testing.assert_allclose(w[-1, 3:], [1.0, 0.0, 0.0])
+    # atol: the straight arm's contraction is zero up to round-off, which the
+    # strap turns into ~1e-13 N along z.
+    np.testing.assert_allclose(w[-1, 3:], [1.0, 0.0, 0.0], atol=1e-9)
     assert np.allclose(w[:-1], 0.0)
 
 
@@ -196,7 +224,8 @@ def test_same_seed_same_data():
 
 def test_out_of_range_inputs_are_clipped_and_counted():
     sim = ArmSimulation(ROBOT1, MARKERS)
-    sim.run(np.tile([0.95, 0.1, 0.5, 0.5], (3, 1)), 60.0)
+    # The regulators' command range is [0, 1].
+    sim.run(np.tile([1.2, -0.1, 0.5, 0.5], (3, 1)), 60.0)
     assert sim.clipped_inputs() > 0
     with pytest.raises(ValueError, match="finite"):
         sim.run(np.full((2, 4), np.nan), 60.0)
@@ -250,7 +279,10 @@ def test_step_and_gaussian_inputs():
         (dict(antagonist_pairs=[[0, 7]]), "antagonist_pairs"),
         (dict(valve="solenoid"), "valve"),
         (dict(exhaust_pressure_kpa=-120.0), "exhaust_pressure_kpa"),
-        (dict(duty_range=[0.5, 0.9]), "duty_range"),
+        (dict(duty_range=[0.9, 0.5]), "duty_range"),
+        (dict(regulator_min_kpa=300.0), "regulator_min_kpa"),
+        (dict(contact_diameter_cm=0.0), "contact_diameter_cm"),
+        (dict(muscle_strap_stiffness_n=-1.0), "muscle_strap_stiffness_n"),
     ],
 )
 def test_bad_arm_params(change, field):
