@@ -124,7 +124,7 @@ def self_overlap(arm: ArmParams, centres) -> float:
     gaps = np.linalg.norm(centres[..., :, None, :] - centres[..., None, :, :], axis=-1)
     count = centres.shape[-2]
     apart = np.triu(np.ones((count, count), dtype=bool), k=2)
-    return float(max(0.0, (arm.contact_diameter_cm * 1e-2 - gaps[..., apart]).max()))
+    return float((arm.contact_diameter_cm * 1e-2 - gaps[..., apart]).max(initial=0.0))
 
 
 def _add_self_contact(plant, scene_graph, arm: ArmParams, segments) -> None:
