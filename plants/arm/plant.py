@@ -139,7 +139,12 @@ def _add_self_contact(plant, scene_graph, arm: ArmParams, segments) -> None:
         manager.Apply(CollisionFilterDeclaration().ExcludeWithin(GeometrySet([first, second])))
 
 
-def _build_structure(plant, scene_graph, arm: ArmParams, damping: float):
+def build_structure(plant, scene_graph, arm: ArmParams, damping: float):
+    """Adds the arm's segments, joints, body PD actuators and contact geometry to ``plant``.
+
+    Returns:
+        (model instance, segment bodies mount to tip, joints in chain order).
+    """
     model = plant.AddModelInstance(arm.name)
     length, radius = arm.segment_length, arm.body_radius
     hinge = SpatialInertia.SolidSphereWithMass(1e-4 * arm.segment_mass, radius / 4)
@@ -207,7 +212,7 @@ def _structure_only(arm: ArmParams, damping: float):
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlant(
         MultibodyPlantConfig(time_step=arm.time_step_ms * 1e-3), builder)
-    _build_structure(plant, scene_graph, arm, damping)
+    build_structure(plant, scene_graph, arm, damping)
     plant.Finalize()
     return plant, plant.CreateDefaultContext()
 
@@ -287,7 +292,7 @@ def AddPneumaticArm(builder, arm: ArmParams, add_bodies=None, extra_force_inputs
                          f"got {muscle_forces!r}")
     damping = joint_damping_for(arm)
     plant, scene_graph = AddMultibodyPlant(arm_plant_config(arm), builder)
-    model, segments, joints = _build_structure(plant, scene_graph, arm, damping)
+    model, segments, joints = build_structure(plant, scene_graph, arm, damping)
     extras = add_bodies(plant) if add_bodies is not None else None
     plant.Finalize()
     na = plant.num_actuated_dofs(model)

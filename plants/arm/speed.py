@@ -16,13 +16,20 @@ import dataclasses as dc
 import time
 
 import numpy as np
+from pydrake.multibody.plant import AddMultibodyPlant
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
 
 from plants.arm.calibration import full_actuation
 from plants.arm.params import ArmParams, validate_arm
-from plants.arm.plant import AddPneumaticArm, collapse_moment
+from plants.arm.plant import (
+    AddPneumaticArm,
+    arm_plant_config,
+    build_structure,
+    collapse_moment,
+    joint_damping_for,
+)
 from plants.common.validation import require_positive
 
 
@@ -202,31 +209,34 @@ def timed_plant_only(arm: ArmParams, seconds: float,
                      moment_fraction: float) -> tuple[float, float, np.ndarray]:
     """(CPU s, wall s, tip position m) of the arm's MultibodyPlant stepped on its own.
 
-    The plant of ``AddPneumaticArm`` gets its own context with every input
-    fixed: straight rest targets for its joint PD actuators, zero actuation,
-    no spatial forces, and a constant generalized force bending each joint
+    The arm's structure (``plants.arm.plant``, with its self-contact geometry
+    on a SceneGraph) in a diagram of its own, every plant input fixed:
+    straight rest targets for its joint PD actuators, zero actuation, no
+    spatial forces, and a constant generalized force bending each joint
     toward +x by ``moment_fraction`` of the collapse moment. No Python system
     runs during the stepping.
     """
     builder = DiagramBuilder()
-    handles = AddPneumaticArm(builder, arm)
-    _owner = builder.Build()  # the diagram owns the plant: keep it while we step
-    plant = handles.plant
-    context = plant.CreateDefaultContext()
+    plant, scene_graph = AddMultibodyPlant(arm_plant_config(arm), builder)
+    model, segments, joints = build_structure(plant, scene_graph, arm, joint_damping_for(arm))
+    plant.Finalize()
+    diagram = builder.Build()
+    root = diagram.CreateDefaultContext()
+    context = plant.GetMyMutableContextFromRoot(root)
     actuated = plant.num_actuated_dofs()
-    plant.get_desired_state_input_port(handles.model).FixValue(context, np.zeros(2 * actuated))
+    plant.get_desired_state_input_port(model).FixValue(context, np.zeros(2 * actuated))
     plant.get_actuation_input_port().FixValue(context, np.zeros(actuated))
     tau = np.zeros(plant.num_velocities())
-    for joint in handles.joints:
+    for joint in joints:
         if joint.name().endswith("_y"):
             # a rotation about -y swings the hanging body toward +x
             tau[joint.velocity_start()] = -moment_fraction * collapse_moment(arm)
     plant.get_applied_generalized_force_input_port().FixValue(context, tau)
-    simulator = Simulator(plant, context)
+    simulator = Simulator(diagram, root)
     simulator.Initialize()
     cpu, wall = time.process_time(), time.perf_counter()
     simulator.AdvanceTo(seconds)
     cpu, wall = time.process_time() - cpu, time.perf_counter() - wall
-    tip = plant.EvalBodyPoseInWorld(context, handles.segments[-1]).multiply(
+    tip = plant.EvalBodyPoseInWorld(context, segments[-1]).multiply(
         [0.0, 0.0, -arm.segment_length])
     return cpu, wall, tip

@@ -23,8 +23,9 @@ def arms_file(tmp_path):
     return path
 
 
-def test_default_file_lists_both_robots():
-    assert set(arm_names()) == {"robot1", "robot2"}
+def test_default_file_lists_both_robots_and_the_sec42_arm():
+    # helical_sec42: Robot 2's body on the Clippard flow valves of Sec. 4.2.
+    assert set(arm_names()) == {"robot1", "robot2", "helical_sec42"}
     arms = load_arms(["robot2", "robot1"])
     assert list(arms) == ["robot2", "robot1"]
     assert len(arms["robot1"].muscles) == 4 and len(arms["robot2"].muscles) == 3
