@@ -1,16 +1,19 @@
 """Characterising an arm: steady poses, its static map, a step response, held steps.
 
-The experiments behind Fig. 4.1 (top) and Fig. 4.8C of Haggerty 2023 and the
-step response of Sec. 4.3, each a function of the arm's parameters that
-returns plain data (no plotting).
+The experiments behind Fig. 4.1 (top) and Fig. 4.8C of Haggerty 2023, the
+step response of Sec. 4.3, the steady bend over an input grid and the
+self-contact check, each a function of the arm's parameters that returns
+plain data (no plotting).
 """
 
 import dataclasses as dc
+import itertools
 
 import numpy as np
 
-from plants.arm.calibration import full_actuation, steady_pose
+from plants.arm.calibration import curvature_deg, full_actuation, steady_pose
 from plants.arm.params import ArmParams
+from plants.arm.plant import segment_centres, self_overlap
 from plants.arm.sensors import MarkerParams
 from plants.arm.simulation import ArmSimulation
 from plants.common.validation import require_positive
@@ -72,54 +75,125 @@ def steady_poses(arm: ArmParams, settle_s: float) -> list[SteadyPose]:
 
 @dc.dataclass
 class StaticMap:
-    """Steady tip deflection against the differential input of one antagonist pair.
+    """Steady tip deflection against a normalised input (Fig. 4.8C).
 
     Attributes:
-        pair: the two muscles (indices), driven complementary about mid-range.
-        differential: (u1 - u2) / (u_high - u_low), from -1 to 1.
-        deflection: steady tip x (m) at each differential input.
+        muscles: the driven muscles: an antagonist pair, driven complementary
+            about mid-range, or one muscle alone (an arm without pairs).
+        command: the normalised input from -1 to 1: (u1 - u2) / (u_high - u_low)
+            for a pair, 2 (u - u_low) / (u_high - u_low) - 1 for one muscle.
+        deflection: steady tip x (m) for a pair; the tip's horizontal distance
+            from the mount's axis (m) for one muscle.
         line: slope and intercept of the least-squares line through the points.
         r2: its coefficient of determination (1 for a linear map).
     """
 
-    pair: tuple[int, int]
-    differential: np.ndarray
+    muscles: tuple[int, ...]
+    command: np.ndarray
     deflection: np.ndarray
     line: np.ndarray
     r2: float
 
     @property
     def fitted(self) -> np.ndarray:
-        """The line at each differential input (m)."""
-        return np.polyval(self.line, self.differential)
+        """The line at each input (m)."""
+        return np.polyval(self.line, self.command)
 
 
 def static_map(arm: ArmParams, points: int, settle_s: float) -> StaticMap:
-    """Fig. 4.8C: the static input-to-deflection map of the arm's first antagonist pair.
+    """Fig. 4.8C: the static input-to-deflection map of the arm.
+
+    The arm's first antagonist pair, driven complementary about mid-range;
+    an arm without pairs drives muscle 1 alone over the duty range, the
+    others at the floor.
 
     Args:
-        arm: an arm with at least one antagonist pair.
-        points: differential inputs evenly spaced over [-1, 1] (>= 2).
+        arm: the arm.
+        points: inputs evenly spaced over [-1, 1] (>= 2).
         settle_s: hold time of each input before reading the tip (s).
     """
-    if not arm.antagonist_pairs:
-        raise ValueError(f"arm {arm.name!r} has no antagonist_pairs; a static map needs one")
     if points < 2:
         raise ValueError(f"points must be >= 2, got {points}")
     low, high = arm.duty_range
     mid, half = (low + high) / 2, (high - low) / 2
-    first, second = arm.antagonist_pairs[0]
-    differential = np.linspace(-1.0, 1.0, points)
+    command = np.linspace(-1.0, 1.0, points)
+    pair = arm.antagonist_pairs[0] if arm.antagonist_pairs else None
     deflection = []
-    for d in differential:
+    for c in command:
         duty = np.full(len(arm.muscles), low)
-        duty[first], duty[second] = mid + d * half, mid - d * half
-        deflection.append(steady_pose(arm, duty, settle_s)["tip"][0])
+        if pair is not None:
+            duty[pair[0]], duty[pair[1]] = mid + c * half, mid - c * half
+            deflection.append(steady_pose(arm, duty, settle_s)["tip"][0])
+        else:
+            duty[0] = mid + c * half
+            deflection.append(np.linalg.norm(steady_pose(arm, duty, settle_s)["tip"][:2]))
     deflection = np.array(deflection)
-    line = np.polyfit(differential, deflection, 1)
-    residual = deflection - np.polyval(line, differential)
+    line = np.polyfit(command, deflection, 1)
+    residual = deflection - np.polyval(line, command)
     r2 = 1 - residual @ residual / np.sum((deflection - deflection.mean()) ** 2)
-    return StaticMap((first, second), differential, deflection, line, float(r2))
+    return StaticMap(tuple(pair) if pair is not None else (0,), command, deflection, line,
+                     float(r2))
+
+
+@dc.dataclass
+class InputGrid:
+    """Steady poses over every combination of ``levels`` duty cycles per muscle.
+
+    Attributes:
+        duty: (K, muscles) the held inputs.
+        bend_deg: (K,) total bending of each steady pose (deg).
+        tip_distance: (K,) distance of the tip from the mount (m).
+    """
+
+    duty: np.ndarray
+    bend_deg: np.ndarray
+    tip_distance: np.ndarray
+
+
+def input_grid(arm: ArmParams, levels: int, settle_s: float) -> InputGrid:
+    """Holds each input of a full grid (``levels`` per muscle, over the duty range) from rest.
+
+    One simulation, reset to its initial state before each input.
+    """
+    if levels < 2:
+        raise ValueError(f"levels must be >= 2, got {levels}")
+    require_positive("settle_s", settle_s)
+    values = np.linspace(*arm.duty_range, levels)
+    duty = np.array(list(itertools.product(values, repeat=len(arm.muscles))))
+    sim = ArmSimulation(arm, MarkerParams(count=arm.segment_count, noise_mm=0.0))
+    start = sim.simulator.get_context().Clone()
+    steps = int(round(settle_s * 60.0))
+    bends, tips = [], []
+    for row in duty:
+        sim.simulator.get_mutable_context().SetTimeStateAndParametersFrom(start)
+        # The input is not part of the state: set it before the initialization
+        # events compute the first held muscle force, else the last input leaks in.
+        sim.diagram.GetInputPort("duty").FixValue(sim.context, row)
+        sim.simulator.Initialize()
+        record = sim.run(np.tile(row, (steps, 1)), 60.0)
+        bends.append(curvature_deg(sim))
+        tips.append(np.linalg.norm(record["tip"][-1]))
+    return InputGrid(duty, np.array(bends), np.array(tips))
+
+
+def self_penetration(arm: ArmParams, seconds: float, hold_s: float, rate_hz: float,
+                     seed: int) -> float:
+    """Deepest overlap (m) of non-adjacent segments' contact spheres under held random steps.
+
+    Training-like inputs: ``seconds / hold_s`` duty vectors, uniform over the
+    duty range, each held ``hold_s``; the overlap is read at every sample.
+    """
+    require_positive("hold_s", hold_s)
+    count = max(1, int(round(seconds / hold_s)))
+    inputs = held_steps(arm, count * hold_s, rate_hz, seed, count)
+    sim = ArmSimulation(arm, MarkerParams(count=arm.segment_count, noise_mm=0.0))
+    segments = sim.station.arm.segments
+    worst = 0.0
+    for row in inputs:
+        sim.run(row[None], rate_hz)
+        worst = max(worst, self_overlap(arm, segment_centres(arm, sim.plant, sim.plant_context,
+                                                             segments)))
+    return worst
 
 
 @dc.dataclass

@@ -5,8 +5,10 @@ import pytest
 
 from plants.arm.characterisation import (
     held_steps,
+    input_grid,
     pose_inputs,
     second_muscle,
+    self_penetration,
     static_map,
     steady_poses,
     step_response,
@@ -49,18 +51,46 @@ def test_steady_poses_bend_under_one_muscle_and_hang_straight_at_rest():
 
 def test_static_map_is_odd_about_mid_range():
     m = static_map(ROBOT1, points=3, settle_s=1.0)
-    assert m.pair == (0, 1)
-    np.testing.assert_allclose(m.differential, [-1.0, 0.0, 1.0])
+    assert m.muscles == (0, 1)
+    np.testing.assert_allclose(m.command, [-1.0, 0.0, 1.0])
     assert m.deflection[1] == pytest.approx(0.0, abs=1e-6)
     assert m.deflection[0] == pytest.approx(-m.deflection[2], rel=1e-6)
     assert m.deflection[2] > 0.02
     # Three points on an odd curve lie on a line through the middle one.
     assert m.r2 == pytest.approx(1.0, abs=1e-9)
     np.testing.assert_allclose(m.fitted, m.deflection, atol=1e-9)
-    with pytest.raises(ValueError, match="antagonist_pairs"):
-        static_map(ROBOT2, points=3, settle_s=1.0)
     with pytest.raises(ValueError, match="points"):
         static_map(ROBOT1, points=1, settle_s=1.0)
+
+
+def test_static_map_of_an_arm_without_pairs_drives_one_muscle():
+    arm = dc.replace(ROBOT2, segment_count=6)
+    m = static_map(arm, points=3, settle_s=1.0)
+    assert m.muscles == (0,)
+    # From the floor the tip hangs on the axis; it moves out as the muscle fills.
+    assert m.deflection[0] == pytest.approx(0.0, abs=1e-3)
+    assert 0.02 < m.deflection[1] < m.deflection[2]
+
+
+def test_input_grid_covers_every_combination_from_rest():
+    arm = dc.replace(ROBOT1, segment_count=6, muscles=ROBOT1.muscles[:2],
+                     antagonist_pairs=[[0, 1]])
+    grid = input_grid(arm, levels=2, settle_s=0.5)
+    low, high = arm.duty_range
+    np.testing.assert_allclose(grid.duty, [[low, low], [low, high], [high, low], [high, high]])
+    # Rest and equal antagonists hang straight; one muscle alone bends it,
+    # the same from either side (each run starts from rest).
+    assert grid.bend_deg[0] < 1.0 and grid.bend_deg[3] < 1.0
+    assert grid.bend_deg[1] > 20.0
+    assert grid.bend_deg[1] == pytest.approx(grid.bend_deg[2], rel=1e-6)
+    assert grid.tip_distance[0] == pytest.approx(arm.length, rel=1e-6)
+
+
+def test_self_penetration_is_zero_for_a_hanging_arm_and_reads_every_sample():
+    arm = dc.replace(ROBOT2, segment_count=6, duty_range=[0.0, 0.05])
+    assert self_penetration(arm, seconds=0.2, hold_s=0.1, rate_hz=60.0, seed=0) == 0.0
+    with pytest.raises(ValueError, match="hold_s"):
+        self_penetration(arm, seconds=0.2, hold_s=0.0, rate_hz=60.0, seed=0)
 
 
 def test_step_response_moves_the_tip_and_differences_at_the_mocap_rate():
