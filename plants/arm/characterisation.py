@@ -82,8 +82,9 @@ class StaticMap:
             about mid-range, or one muscle alone (an arm without pairs).
         command: the normalised input from -1 to 1: (u1 - u2) / (u_high - u_low)
             for a pair, 2 (u - u_low) / (u_high - u_low) - 1 for one muscle.
-        deflection: steady tip x (m) for a pair; the tip's horizontal distance
-            from the mount's axis (m) for one muscle.
+        deflection: steady tip x (m) for a pair; for one muscle, the angle
+            (rad) between the mount's axis (-z) and the line from the mount to
+            the tip, which keeps growing as the body curls past 90 deg.
         line: slope and intercept of the least-squares line through the points.
         r2: its coefficient of determination (1 for a linear map).
     """
@@ -126,7 +127,8 @@ def static_map(arm: ArmParams, points: int, settle_s: float) -> StaticMap:
             deflection.append(steady_pose(arm, duty, settle_s)["tip"][0])
         else:
             duty[0] = mid + c * half
-            deflection.append(np.linalg.norm(steady_pose(arm, duty, settle_s)["tip"][:2]))
+            tip = steady_pose(arm, duty, settle_s)["tip"]
+            deflection.append(np.arctan2(np.linalg.norm(tip[:2]), -tip[2]))
     deflection = np.array(deflection)
     line = np.polyfit(command, deflection, 1)
     residual = deflection - np.polyval(line, command)

@@ -25,25 +25,38 @@ def poses_figure(out_dir: Path, poses: dict[str, list[SteadyPose]]) -> Figure:
     return save(fig, out_dir, "poses.png", "Fig. 4.1 (top) analogue: steady poses, side view")
 
 
-def static_map_figure(out_dir: Path, valves_name: str, valve: str, duty: np.ndarray,
-                      pressure: np.ndarray, maps: dict[str, StaticMap]) -> Figure:
-    """Valve pressure (Pa, gauge) against duty, then each arm's static map."""
+def static_map_figure(out_dir: Path, first: str, duty: np.ndarray,
+                      pressures: dict[str, np.ndarray], maps: dict[str, StaticMap],
+                      flow_map: StaticMap) -> Figure:
+    """Valve pressure against the command under both valve models, then each arm's map.
+
+    The first arm's map is drawn on its own valves and on the flow pair.
+    """
     fig, axes = new_figure(ncols=1 + len(maps))
-    axes[0, 0].plot(duty, pressure / KPA)
+    for valve, pressure in pressures.items():
+        axes[0, 0].plot(duty, pressure / KPA, label=valve)
     axes[0, 0].axhline(0.0, color="0.6", lw=0.8)
-    axes[0, 0].set_xlabel("duty cycle u (exhaust 1 - u)")
+    axes[0, 0].set_xlabel("command u (flow pair: exhaust 1 - u)")
     axes[0, 0].set_ylabel("steady muscle pressure (kPa, gauge)")
-    axes[0, 0].set_title(f"{valves_name} valves: {valve}")
+    axes[0, 0].set_title("valve models")
+    axes[0, 0].legend()
     for ax, (name, m) in zip(axes[0, 1:], maps.items()):
-        ax.plot(m.differential, 100 * m.deflection, "o-", label="Drake, steady")
-        ax.plot(m.differential, 100 * m.fitted, "--", label="linear fit")
-        ax.set_xlabel("differential input (u1 - u2) / (u_high - u_low)")
-        ax.set_ylabel("tip deflection x (cm)")
-        ax.set_title(f"{name} static map (linear R^2 = {m.r2:.3f})")
-        ax.legend()
+        pair = len(m.muscles) == 2
+        # A pair's map is tip x (m, drawn in cm); one muscle's the tip's angle (rad, in deg).
+        scale = 100.0 if pair else np.degrees(1.0)
+        ax.plot(m.command, scale * m.deflection, "o-", label=f"Drake, steady (R^2 = {m.r2:.3f})")
+        ax.plot(m.command, scale * m.fitted, "--", label="linear fit")
+        if name == first:
+            ax.plot(flow_map.command, scale * flow_map.deflection, "s-",
+                    label=f"on the flow pair (R^2 = {flow_map.r2:.3f})")
+        ax.set_xlabel("differential input (u1 - u2) / (u_high - u_low)" if pair else
+                      "muscle 1 input, 2 (u - u_low) / (u_high - u_low) - 1")
+        ax.set_ylabel("tip deflection x (cm)" if pair else "tip angle from the axis (deg)")
+        ax.set_title(f"{name} static map")
+        ax.legend(fontsize=7)
     return save(fig, out_dir, "static_map.png",
-                "Fig. 4.8C analogue: valve pressure vs duty, and the static "
-                "input-to-deflection map")
+                "Fig. 4.8C analogue: valve pressure vs command under both valve models, and "
+                "the static input-to-deflection maps")
 
 
 def steps_figure(out_dir: Path, responses: dict[str, StepResponse]) -> Figure:

@@ -36,6 +36,12 @@ class Params:
             on the first, the Gaussian-sum example on the last.
         markers: marker sets by arm name; an arm not listed gets
             ``plants.arm.params.default_markers`` from its segment count.
+        flow_pair_duty_range: the active region of the flow valves (Sec.
+            4.2.4) for the static map of the first arm on them.
+        grid_arms: arms whose steady bend is measured over a full input grid.
+        grid_levels: duty levels per muscle in that grid.
+        penetration_s: length of the held random steps (each
+            ``training.hold_s``) over which each arm's self-overlap is read.
     """
 
     arms_file: Optional[str] = None
@@ -49,6 +55,10 @@ class Params:
     training: Training = dc.field(default_factory=Training)
     gaussian_s: float = field(20.0, check=positive)
     recording_s: float = field(3.0, check=positive)
+    flow_pair_duty_range: list[float] = dc.field(default_factory=lambda: [0.3, 0.85])
+    grid_arms: list[str] = dc.field(default_factory=lambda: ["robot2"])
+    grid_levels: int = field(4, check=integer_at_least(2))
+    penetration_s: float = field(30.0, check=positive)
 
 
 def validate(params: Params) -> None:
@@ -62,6 +72,13 @@ def validate(params: Params) -> None:
     if not 0 <= t.settle_s < t.hold_s:
         raise ValueError(f"training.settle_s must lie in [0, hold_s), got {t.settle_s}")
     load_arms(params.arms, params.arms_file)
+    unknown = [name for name in params.grid_arms if name not in params.arms]
+    if unknown:
+        raise ValueError(f"grid_arms must name arms of the study {params.arms}, got {unknown}")
+    span = params.flow_pair_duty_range
+    if len(span) != 2 or not 0.0 <= span[0] < span[1] <= 1.0:
+        raise ValueError(f"flow_pair_duty_range must be [low, high] within [0, 1], got "
+                         f"{params.flow_pair_duty_range!r}")
     for name in params.arms:
         if name in params.markers:
             validate_markers(params.markers[name], f"markers.{name}")

@@ -2,10 +2,13 @@
 
 For each arm named in the parameters (Robot 1 and Robot 2 by default): steady
 poses under single and paired muscle inputs (Fig. 4.1 top), the static
-input-to-deflection map of its first antagonist pair (Fig. 4.8C), a step
-response and the first bending modes from the physical parameters. Then five
-minutes of step training data on the first arm (saved), a Gaussian-sum
-excitation on the last, a Meshcat replay and the diagram.
+input-to-deflection map (Fig. 4.8C) under the arm's valves and, for the
+first arm, under the flow valves of Sec. 4.2 too, a step response and the
+first bending modes from the physical parameters; the deepest self-overlap
+under held random steps and, for the grid arms, the steady bend over every
+input combination. Then five minutes of step training data on the first arm
+(saved), a Gaussian-sum excitation on the last, a Meshcat replay and the
+diagram.
 """
 
 import dataclasses as dc
@@ -16,7 +19,9 @@ import numpy as np
 
 from plants.arm.characterisation import (
     held_steps,
+    input_grid,
     second_muscle,
+    self_penetration,
     static_map,
     steady_poses,
     step_response,
@@ -46,7 +51,7 @@ NAME = "arm-plant"
 class _Run(Study):
     TITLE = "Pneumatic soft arms in Drake: plants, sensors, training data (Ch. 4)"
     Params = Params
-    PARTS = ("modes", "poses", "static_map", "steps", "training", "recording")
+    PARTS = ("modes", "poses", "static_map", "self_contact", "steps", "training", "recording")
     validate = staticmethod(validate)
 
     @staticmethod
@@ -57,7 +62,8 @@ class _Run(Study):
             params, settle_s=params.settle_s / 2,
             static_map_points=max(5, params.static_map_points // 2),
             training=dc.replace(t, steps=5, hold_s=min(t.hold_s, 2.0)),
-            gaussian_s=params.gaussian_s / 4, recording_s=params.recording_s / 3)
+            gaussian_s=params.gaussian_s / 4, recording_s=params.recording_s / 3,
+            grid_levels=min(params.grid_levels, 3), penetration_s=params.penetration_s / 3)
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
@@ -86,21 +92,71 @@ class _Run(Study):
         self.figures.append(poses_figure(self.out_dir, poses))
 
     def static_map(self):
-        """Steady tip deflection against the differential input of each arm's first pair."""
-        paired = {name: arm for name, arm in self.arms.items() if arm.antagonist_pairs}
-        valves = next(iter(paired.values()), next(iter(self.arms.values())))
-        duty = np.linspace(*valves.duty_range, 200)
+        """Steady tip deflection against the input, under each arm's valves (Fig. 4.8C).
+
+        Each arm's first antagonist pair, complementary about mid-range (one
+        muscle alone for an arm without pairs); the first arm also on the
+        flow valves of Sec. 4.2.4, to compare the two valve models.
+        """
         points = max(5, self.p.static_map_points)
-        maps = {name: static_map(arm, points, self.settle) for name, arm in paired.items()}
+        maps = {name: static_map(arm, points, self.settle) for name, arm in self.arms.items()}
+        first = self.trained
+        flow = dc.replace(self.arms[first], valve="flow_pair",
+                          duty_range=list(self.p.flow_pair_duty_range))
+        flow_map = static_map(flow, points, self.settle)
+        valves = {name: arm.valve for name, arm in self.arms.items()}
+        self.metric("valve_model", ", ".join(f"{n}: {v}" for n, v in valves.items())
+                    if len(set(valves.values())) > 1 else next(iter(valves.values())), "",
+                    "the valves of the studied arms (plants/arm/arms.yaml)",
+                    "regulator: proportional pressure regulators (Festo VEAB, App. A); "
+                    "flow_pair: inlet and exhaust flow valves (Clippard, Sec. 4.2.4)")
         for name, m in maps.items():
-            low, high = self.arms[name].duty_range
-            first, second = m.pair
+            arm = self.arms[name]
+            low, high = arm.duty_range
+            drive = (f"muscles {m.muscles[0] + 1} and {m.muscles[1] + 1} complementary about "
+                     f"{(low + high) / 2:g}" if len(m.muscles) == 2 else
+                     f"muscle {m.muscles[0] + 1} alone over [{low:g}, {high:g}]")
             self.metric(f"{short_name(name)}_static_map_linear_r2", m.r2, "",
-                        "R^2 of a straight line through tip deflection vs differential input",
-                        f"{name}, muscles {first + 1} and {second + 1} complementary about "
-                        f"{(low + high) / 2:g}; {points} inputs")
-        self.figures.append(static_map_figure(self.out_dir, valves.name, valves.valve, duty,
-                                              valve_pressure(duty, valves), maps))
+                        "R^2 of a straight line through steady tip deflection vs input",
+                        f"{name} on its {arm.valve} valves, {drive}; {points} inputs")
+        self.metric(f"{short_name(first)}_static_map_linear_r2_flow_pair", flow_map.r2, "",
+                    f"{first}: the same map on the flow valves of Sec. 4.2.4",
+                    f"inlet at u, exhaust at 1 - u, over [{self.p.flow_pair_duty_range[0]:g}, "
+                    f"{self.p.flow_pair_duty_range[1]:g}]; a deviation shown for comparison")
+        reference = self.arms[first]
+        duty = np.linspace(0.0, 1.0, 201)
+        pressures = {"regulator": valve_pressure(duty, dc.replace(reference, valve="regulator")),
+                     "flow_pair": valve_pressure(duty, flow)}
+        self.figures.append(static_map_figure(self.out_dir, first, duty, pressures, maps,
+                                              flow_map))
+
+    def self_contact(self):
+        """Self-overlap under held random steps, and the steady bend over an input grid."""
+        hold = self.p.training.hold_s
+        seconds = self.p.penetration_s
+        worst = {name: self_penetration(arm, seconds, hold, self.p.training.rate_hz, self.seed)
+                 for name, arm in self.arms.items()}
+        deepest = max(worst, key=worst.get)
+        self.metric("self_penetration_mm_max", 1e3 * worst[deepest], "mm",
+                    "deepest overlap of non-adjacent segments' contact spheres",
+                    f"{deepest}; {seconds:g} s of random steps held {hold:g} s per arm, read at "
+                    f"every {self.p.training.rate_hz:g} Hz sample; spheres of the body's largest "
+                    "diameter, point contact")
+        levels = self.p.grid_levels
+        for name in self.p.grid_arms:
+            arm = self.arms[name]
+            grid = input_grid(arm, levels, self.settle)
+            key = short_name(name)
+            top = int(np.argmax(grid.bend_deg))
+            self.metric(f"{key}_max_curvature_any_input_deg", float(grid.bend_deg[top]), "deg",
+                        f"{name}: the largest steady bend over an input grid",
+                        f"{levels} levels per muscle ({len(grid.duty)} inputs), each held "
+                        f"{self.settle:g} s from rest; largest at u = "
+                        f"{np.round(grid.duty[top], 2).tolist()}")
+            self.metric(f"{key}_min_tip_distance_over_length",
+                        float(grid.tip_distance.min() / arm.length), "",
+                        f"{name}: the closest the settled tip comes to the mount, over L",
+                        "over the same grid")
 
     def steps(self):
         rate = self.p.step_rate_hz

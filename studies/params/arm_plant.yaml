@@ -18,3 +18,7 @@ training:                        # Sec. 4.3.5: ~50 steps in 5 minutes at 60 Hz
   co_contraction: complementary
 gaussian_s: 20.0                 # length of the Gaussian-sum example (Sec. 4.2.5)
 recording_s: 3.0                 # Meshcat replay of the start of a training run
+flow_pair_duty_range: [0.3, 0.85]  # Sec. 4.2.4: the flow valves' active region (first arm's second map)
+grid_arms: [robot2]              # steady bend over every input combination (the text's "nearly 180 deg")
+grid_levels: 4                   # duty levels per muscle: 4^3 = 64 inputs for Robot 2
+penetration_s: 30.0              # held random steps (training.hold_s each) for the self-overlap

@@ -67,9 +67,9 @@ def test_static_map_of_an_arm_without_pairs_drives_one_muscle():
     arm = dc.replace(ROBOT2, segment_count=6)
     m = static_map(arm, points=3, settle_s=1.0)
     assert m.muscles == (0,)
-    # From the floor the tip hangs on the axis; it moves out as the muscle fills.
+    # From the floor the tip hangs on the axis; it swings out as the muscle fills.
     assert m.deflection[0] == pytest.approx(0.0, abs=1e-3)
-    assert 0.02 < m.deflection[1] < m.deflection[2]
+    assert 0.1 < m.deflection[1] < m.deflection[2]
 
 
 def test_input_grid_covers_every_combination_from_rest():
