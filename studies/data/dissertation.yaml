@@ -79,6 +79,10 @@ arm-plant:
   r1_time_to_max_deflection_s: {paper: 0.5, source: "Fig. 4.7 (under half a second)", bound: upper}
   r2_time_to_max_deflection_s: {paper: 0.5, source: "Fig. 4.7 (under half a second)", bound: upper}
   training_samples_5min: {paper: 18000, source: "Sec. 4.3.1", status: by construction}  # 60 Hz x 300 s
+  valve_model: {paper: regulator, source: "Sec. 4.3.5 and App. A (Festo VEAB regulators)", status: by construction}
+  # Fig. 4.8C is "sigmoidal"; a line fits a sigmoid poorly (issue 20: R^2 <= 0.95).
+  r1_static_map_linear_r2: {paper: 0.95, source: "Fig. 4.8C (sigmoidal deflection response)", bound: upper, tolerance: 0.0}
+  r2_max_curvature_any_input_deg: {paper: 180, source: "Sec. 4.3.5 (approximately 180 deg fully actuated)"}
 
 arm-koopman:
   r2_delays_help: {paper: true, source: "Sec. 4.2.6, Fig. 4.5"}

@@ -10,7 +10,9 @@ from tests.studies.arm_inputs import THIRD_ARM
 REQUIRED = [
     "r1_max_curvature_deg", "r2_max_curvature_deg", "r1_first_mode_hz", "r2_first_mode_hz",
     "r1_time_to_max_deflection_s", "r1_static_map_linear_r2", "r1_peak_tip_accel_mps2",
-    "training_samples_5min", "rtf_robot1", "rtf_robot2",
+    "training_samples_5min", "rtf_robot1", "rtf_robot2", "valve_model",
+    "r2_static_map_linear_r2", "r1_static_map_linear_r2_flow_pair", "self_penetration_mm_max",
+    "r2_max_curvature_any_input_deg", "r2_min_tip_distance_over_length",
 ]
 
 
@@ -30,7 +32,13 @@ def test_summary(quick_run):
     assert abs(m["r2_max_curvature_deg"] - 180) < 20
     assert 1 < m["r1_first_mode_hz"] < 5 and 1 < m["r2_first_mode_hz"] < 5
     assert m["r1_time_to_max_deflection_s"] < 0.5
-    assert m["r1_static_map_linear_r2"] < 0.95  # sigmoidal: a straight line fits poorly
+    # Under the regulators (App. A) the static map is nearly linear; the flow
+    # valves of Sec. 4.2.4 bend it further from a line.
+    assert m["valve_model"] == "regulator"
+    assert m["r1_static_map_linear_r2_flow_pair"] < m["r1_static_map_linear_r2"]
+    # Issue 20's acceptance: no passing through itself, "approximately 180 deg".
+    assert m["self_penetration_mm_max"] <= 1.0
+    assert m["r2_max_curvature_any_input_deg"] <= 200.0
     assert m["r1_peak_tip_accel_mps2"] > 9.81
     assert m["training_samples_5min"] == 18000
 
@@ -45,6 +53,14 @@ def test_training_file_and_replay(quick_run):
     assert len(list(out.glob("*.png"))) == 5
 
 
+def test_grid_arms_must_be_studied(tmp_path, capsys):
+    params = tmp_path / "p.yaml"
+    params.write_text("arms: [robot1]\n")
+    assert main(["run", "arm-plant", "--quick", "--out", str(tmp_path / "o"),
+                 "--params", str(params)]) == 2
+    assert "grid_arms" in capsys.readouterr().err
+
+
 def test_bad_co_contraction(tmp_path, capsys):
     params = tmp_path / "p.yaml"
     params.write_text("training:\n  co_contraction: sometimes\n")
@@ -56,13 +72,15 @@ def test_bad_co_contraction(tmp_path, capsys):
 def test_third_arm_end_to_end(tmp_path):
     (tmp_path / "arms.yaml").write_text(THIRD_ARM)
     params = tmp_path / "p.yaml"
-    params.write_text(f"arms_file: {tmp_path / 'arms.yaml'}\narms: [robot3]\n")
+    params.write_text(f"arms_file: {tmp_path / 'arms.yaml'}\narms: [robot3]\n"
+                      "grid_arms: [robot3]\n")
     out = tmp_path / "out"
     assert main(["run", "arm-plant", "--quick", "--out", str(out), "--params", str(params)]) == 0
     summary = json.loads((out / "summary.json").read_text())
     m = {k: v["value"] for k, v in summary["metrics"].items()}
     for key in ("robot3_max_curvature_deg", "robot3_first_mode_hz", "robot3_static_map_linear_r2",
-                "robot3_time_to_max_deflection_s", "rtf_robot3", "rtf_robot3_gaussian"):
+                "robot3_time_to_max_deflection_s", "rtf_robot3", "rtf_robot3_gaussian",
+                "robot3_max_curvature_any_input_deg", "robot3_static_map_linear_r2_flow_pair"):
         assert m[key] is not None, key
     assert not any(k.startswith(("r1_", "r2_")) for k in m)
     episode, meta = load_episode(out / "training_robot3.npz")

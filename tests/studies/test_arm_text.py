@@ -76,6 +76,38 @@ def test_plant_static_map_sigmoid_only_when_the_fit_is_poor():
     assert "flat at both ends" not in text and "nearly linear" in text
 
 
+def test_plant_regulator_map_is_called_linear_only_when_a_line_fits():
+    params = PlantParams()
+    text = plant_text(_with(PLANT, r1_static_map_linear_r2=0.99,
+                            r1_static_map_linear_r2_flow_pair=0.94), params)
+    assert "under its pressure regulators (App. A) the map is nearly linear" in text
+    assert "R^2 = 0.940, further from a line" in text
+    text = plant_text(_with(PLANT, r1_static_map_linear_r2=0.9,
+                            r1_static_map_linear_r2_flow_pair=0.97), params)
+    assert "nearly linear" not in text and "although its pressure regulators" in text
+    assert "no further from a line" in text
+
+
+def test_plant_valves_name_the_model_in_use():
+    params = PlantParams()
+    text = plant_text(_with(PLANT, valve_model="regulator"), params)
+    assert "runs on proportional pressure regulators" in text
+    assert "Valves" not in plant_text(PLANT, params)
+
+
+def test_plant_self_contact_and_largest_bend_follow_the_numbers():
+    params = PlantParams()
+    held = _with(PLANT, self_penetration_mm_max=0.2, r2_max_curvature_any_input_deg=185.0,
+                 r2_min_tip_distance_over_length=0.62)
+    text = plant_text(held, params)
+    assert "overlap at most 0.20 mm" in text and "does not pass through" in text
+    assert "at most 185 deg, within" in text and "0.62 of its length" in text
+    text = plant_text(_with(held, self_penetration_mm_max=12.0,
+                            r2_max_curvature_any_input_deg=358.0), params)
+    assert "does not pass through" not in text and "up to 12.0 mm, more than the 1 mm" in text
+    assert "within the text's" not in text and "past the text's" in text
+
+
 def test_plant_names_a_third_arm(tmp_path):
     arms = tmp_path / "arms.yaml"
     arms.write_text("robot3:\n  name: robot3\n  segment_count: 4\n"
@@ -234,10 +266,15 @@ def _each_missing(base, *, nan=False):
 
 def test_plant_template_renders_with_any_metric_missing(tmp_path):
     arms = tmp_path / "arms.yaml"
-    arms.write_text("robot1:\n  name: robot1\n  segment_count: 4\n  valve: pressure\n"
+    # The other valve model than the default regulators.
+    arms.write_text("robot1:\n  name: robot1\n  segment_count: 4\n  valve: flow_pair\n"
                     "  muscles: [{angle_deg: 0.0}]\n")
+    # With the valve, map, self-contact and grid metrics of issue 20.
+    full = _with(PLANT, valve_model="regulator", r1_static_map_linear_r2_flow_pair=0.94,
+                 r2_static_map_linear_r2=0.99, self_penetration_mm_max=0.1,
+                 r2_max_curvature_any_input_deg=189.0, r2_min_tip_distance_over_length=0.62)
     for params in (PlantParams(), PlantParams(arms_file=str(arms), arms=["robot1"])):
-        for values in _each_missing(PLANT):
+        for values in _each_missing(full):
             assert "None" not in plant_text(values, params)
 
 
