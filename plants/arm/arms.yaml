@@ -53,6 +53,12 @@ robot2: &helical                 # the helical arm of Sec. 4.2.3, recycled as Ro
   time_step_ms: 2.0
   muscle_update_ms: 4.0
   discrete_contact_approximation: lagged
+  # Chosen: SAP's exact per-axis limit. The cap on the moment's magnitude
+  # (body_moment_cap: magnitude) is the better law but follows the bend one
+  # step late; it takes the 2 ms / 4 ms schedule's full step 3.7-7.5 mm RMS
+  # from the 1 ms plant, against 1.5-1.8 mm per axis (plants/arm/plant.py),
+  # and Robot 2 needs muscle_force_factor 0.332 with it.
+  body_moment_cap: per_axis
   # Non-adjacent segments collide: a sphere of the body's largest diameter at
   # each segment's middle (plants/arm/plant.py).
   self_contact: true

@@ -21,6 +21,7 @@ VALVES = ("flow_pair", "regulator")
 # (MultibodyPlantConfig.discrete_contact_approximation). TAMSI applies it
 # explicitly and diverges at the arms' stiffness (NaN within 2 s at 1 ms).
 CONTACT_APPROXIMATIONS = ("sap", "lagged", "similar")
+MOMENT_CAPS = ("per_axis", "magnitude")
 
 
 @dc.dataclass
@@ -87,6 +88,11 @@ class ArmParams:
         discrete_contact_approximation: Drake's discrete solver model, one of
             ``CONTACT_APPROXIMATIONS`` (it also picks how SAP treats the
             joints' stiffness and damping).
+        body_moment_cap: how the body's bending moment is held to the collapse
+            moment: ``per_axis`` (SAP's effort limit on each bending
+            actuator, exact in the step) or ``magnitude`` (on the moment's
+            magnitude, by moving the joints' PD targets; see
+            ``plants.arm.plant``).
         self_contact: whether non-adjacent segments collide (a sphere of
             ``contact_diameter_cm`` at each segment's middle, point contact).
         contact_diameter_cm: the body's largest diameter, muscles inflated.
@@ -120,6 +126,7 @@ class ArmParams:
     time_step_ms: float = 1.0
     muscle_update_ms: float = 1.0
     discrete_contact_approximation: str = "lagged"
+    body_moment_cap: str = "per_axis"
     self_contact: bool = True
     contact_diameter_cm: float = 6.0
     contact_stiffness_n_per_m: float = 5.0e4
@@ -193,6 +200,9 @@ def validate_arm(p: ArmParams) -> None:
     if p.discrete_contact_approximation not in CONTACT_APPROXIMATIONS:
         raise ValueError(f"discrete_contact_approximation must be one of "
                          f"{CONTACT_APPROXIMATIONS}, got {p.discrete_contact_approximation!r}")
+    if p.body_moment_cap not in MOMENT_CAPS:
+        raise ValueError(f"body_moment_cap must be one of {MOMENT_CAPS}, got "
+                         f"{p.body_moment_cap!r}")
     require_nonnegative("tip_mass_g", p.tip_mass_g)
     require_nonnegative("muscle_strap_stiffness_n", p.muscle_strap_stiffness_n)
     require_nonnegative("contact_dissipation_s_per_m", p.contact_dissipation_s_per_m)

@@ -4,16 +4,28 @@ The body is N rigid segments joined by bending joints (two revolutes, about
 x and y) and, for a helical arm, a twist revolute about the body axis. The
 pressurised fabric body gives each joint a stiffness EI / segment length in
 bending (EI = E t pi r^3 for a membrane tube) and GJ / segment length in
-twist, as implicit PD actuators toward straight, which SAP integrates stably
-at 1-2 ms steps even for light segments. An inflated tube cannot carry more
-than its collapse moment pi P r^3 (Comer and Levy 1963; eq. 2.4 of the vine
-chapter): the bending actuators' effort is capped there, so a body bent past
-it folds at nearly constant moment. The cap is per joint axis (SAP limits
-each actuator's effort on its own), so a bend between the axes may carry up
-to sqrt(2) times the collapse moment. The structural damping is joint
-damping (implicit), set so the first bending mode has the arm's damping
-ratio. Muscles and valves are ``MuscleActuation``, on the plant's applied
-generalized force; markers are ``MarkerSensor``.
+twist, as implicit PD actuators, which SAP integrates stably at 1-2 ms steps
+even for light segments. An inflated tube cannot carry more than its
+collapse moment M_c = pi P r^3 (Comer and Levy 1963; eq. 2.4 of the vine
+chapter), so a body bent past it folds at constant moment. Two ways to hold
+it (``ArmParams.body_moment_cap``):
+
+- ``per_axis``: SAP's effort limit on each bending actuator, exact within
+  the implicit step, but on each axis alone: a bend between the axes may
+  carry up to sqrt(2) M_c.
+- ``magnitude``: ``BodyMomentCap`` moves each bending joint's PD target
+  along its bend once the moment K |(q_x, q_y)| would pass M_c, so the
+  moment keeps the bend's direction with magnitude M_c whatever it is. The
+  target follows the bend one plant step late, which damps a collapsed
+  joint by about K h (as the implicit step damps a straight one), so a
+  collapsed fold depends more on the step: a full step of Robot 1 on the
+  2 ms / 4 ms schedule strays 7.5 mm RMS from the 1 ms plant, against
+  1.8 mm with the per-axis limit (Robot 2: 3.7 against 1.5 mm).
+
+The structural damping is joint damping (implicit), set so the first
+bending mode has the arm's damping ratio. Muscles and valves are
+``MuscleActuation``, on the plant's applied generalized force; markers are
+``MarkerSensor``.
 
 Self-contact (``ArmParams.self_contact``). Each segment carries a collision
 sphere of the body's largest diameter at its middle, with point contact
@@ -50,7 +62,7 @@ from pydrake.multibody.tree import (
     SpatialInertia,
     UnitInertia,
 )
-from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.framework import DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import ConstantVectorSource
 
 from plants.arm.muscles import ChainKinematics, MuscleActuation, SpatialMuscleReference
@@ -91,6 +103,68 @@ def _joint_axes(arm: ArmParams) -> list[str]:
 def collapse_moment(arm: ArmParams) -> float:
     """pi P r^3 (N m): the largest moment the pressurised body carries."""
     return np.pi * arm.body_pressure_kpa * 1e3 * arm.body_radius**3
+
+
+def capped_targets(bend, stiffness: float, moment: float) -> np.ndarray:
+    """PD targets (rad) that hold each joint's bending moment within ``moment`` in magnitude.
+
+    Args:
+        bend: (S, 2) bending joint angles (q_x, q_y) of each segment (rad).
+        stiffness: the joints' bending stiffness K (N m/rad).
+        moment: the collapse moment M_c (N m).
+
+    Returns:
+        (S, 2) targets q_d: zero while K |q| <= M_c, else q - (M_c / K) q / |q|,
+        so that the PD moment K (q_d - q) has magnitude M_c along -q.
+    """
+    bend = np.asarray(bend, dtype=float)
+    size = np.linalg.norm(bend, axis=-1, keepdims=True)
+    excess = np.maximum(size - moment / stiffness, 0.0)
+    return np.where(size > 0, excess * bend / np.where(size > 0, size, 1.0), 0.0)
+
+
+class BodyMomentCap(LeafSystem):
+    """The body's PD targets: straight, moved along a bend past the collapse moment.
+
+    Input port ``state`` (the plant's); output ``desired_state`` for the arm's
+    model instance (targets, then zero target rates, in actuator order). The
+    targets are a discrete state updated every ``period_s`` from the state
+    then (``capped_targets``) and held in between, like the muscle force; the
+    twist joints' targets stay zero.
+
+    Args:
+        arm: the ArmParams.
+        bending_positions: (S, 2) indices of each segment's x and y joints in q.
+        target_indices: (S, 2) indices of the same joints among the actuators.
+        num_states: size of the plant's state.
+        num_actuated: actuated joints of the arm's model instance.
+        period_s: update period (s).
+    """
+
+    def __init__(self, arm: ArmParams, bending_positions, target_indices, num_states: int,
+                 num_actuated: int, period_s: float):
+        super().__init__()
+        self._positions = np.asarray(bending_positions, dtype=int)
+        self._targets = np.asarray(target_indices, dtype=int)
+        self._stiffness = arm.bending_stiffness / arm.segment_length
+        self._moment = collapse_moment(arm)
+        self._onset = (self._moment / self._stiffness) ** 2  # |q|^2 at the collapse moment
+        self._state_port = self.DeclareVectorInputPort("state", num_states)
+        self._desired = self.DeclareDiscreteState(2 * num_actuated)
+        self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
+        self.DeclareInitializationDiscreteUpdateEvent(self._update)
+        self.DeclareStateOutputPort("desired_state", self._desired)
+
+    def _update(self, context, state):
+        bend = self._state_port.Eval(context)[self._positions]
+        below = (bend * bend).sum(axis=1).max() <= self._onset
+        held = context.get_discrete_state(self._desired).get_value()
+        if below and not held.any():
+            return  # straight targets already held: the update leaves them (the common case)
+        desired = np.zeros(held.size)
+        if not below:
+            desired[self._targets] = capped_targets(bend, self._stiffness, self._moment)
+        state.set_value(self._desired, desired)
 
 
 def arm_contact_properties(arm: ArmParams) -> ProximityProperties:
@@ -176,8 +250,11 @@ def build_structure(plant, scene_graph, arm: ArmParams, damping: float):
     for joint in joints:
         twist = joint.name().endswith("_z")
         stiffness = (arm.torsional_stiffness if twist else arm.bending_stiffness) / length
-        limit = np.inf if twist else collapse_moment(arm)
-        actuator = plant.AddJointActuator(f"{joint.name()}_body", joint, effort_limit=limit)
+        # With the magnitude cap, BodyMomentCap holds the moment, not the actuator.
+        per_axis = not twist and arm.body_moment_cap == "per_axis"
+        actuator = plant.AddJointActuator(f"{joint.name()}_body", joint,
+                                          effort_limit=collapse_moment(arm) if per_axis
+                                          else np.inf)
         actuator.set_controller_gains(PdControllerGains(p=stiffness, d=0.0))
     if arm.self_contact:
         _add_self_contact(plant, scene_graph, arm, segments)
@@ -296,15 +373,27 @@ def AddPneumaticArm(builder, arm: ArmParams, add_bodies=None, extra_force_inputs
     extras = add_bodies(plant) if add_bodies is not None else None
     plant.Finalize()
     na = plant.num_actuated_dofs(model)
-    rest = builder.AddSystem(ConstantVectorSource(np.zeros(2 * na)))
-    rest.set_name("straight_rest")
-    builder.Connect(rest.get_output_port(), plant.get_desired_state_input_port(model))
+    axes = _joint_axes(arm)
+    chain = [joints[i:i + len(axes)] for i in range(0, len(joints), len(axes))]
+    if arm.body_moment_cap == "magnitude":
+        # Actuators were added in joint order, one per joint: actuator j drives joints[j].
+        order = {joint.index(): j for j, joint in enumerate(joints)}
+        # The targets lag the state by up to one update, which damps a collapsed
+        # joint by about K times that lag: update them at every plant step.
+        targets = builder.AddSystem(BodyMomentCap(
+            arm, [[row[0].position_start(), row[1].position_start()] for row in chain],
+            [[order[row[0].index()], order[row[1].index()]] for row in chain],
+            plant.num_multibody_states(), na, 1e-3 * arm.time_step_ms))
+        targets.set_name("body_moment_cap")
+        builder.Connect(plant.get_state_output_port(), targets.GetInputPort("state"))
+    else:
+        targets = builder.AddSystem(ConstantVectorSource(np.zeros(2 * na)))
+        targets.set_name("straight_rest")
+    builder.Connect(targets.get_output_port(), plant.get_desired_state_input_port(model))
     zero = builder.AddSystem(ConstantVectorSource(np.zeros(na)))
     builder.Connect(zero.get_output_port(), plant.get_actuation_input_port(model))
     spatial = []
     if muscle_forces == "generalized":
-        axes = _joint_axes(arm)
-        chain = [joints[i:i + len(axes)] for i in range(0, len(joints), len(axes))]
         kinematics = ChainKinematics(axes, arm.segment_length,
                                      [[j.position_start() for j in row] for row in chain])
         muscles = builder.AddSystem(MuscleActuation(

@@ -13,7 +13,7 @@ from plants.arm.muscles import (
     valve_pressure,
 )
 from plants.arm.params import ArmParams, MuscleParams, load_arm, validate_arm
-from plants.arm.plant import AddPneumaticArm, collapse_moment, first_mode
+from plants.arm.plant import AddPneumaticArm, capped_targets, collapse_moment, first_mode
 from plants.arm.sensors import MarkerParams, MarkerSensor
 from plants.arm.simulation import ArmSimulation, ArmSimulationError
 from plants.arm.training import step_episode
@@ -283,6 +283,7 @@ def test_step_and_gaussian_inputs():
         (dict(regulator_min_kpa=300.0), "regulator_min_kpa"),
         (dict(contact_diameter_cm=0.0), "contact_diameter_cm"),
         (dict(muscle_strap_stiffness_n=-1.0), "muscle_strap_stiffness_n"),
+        (dict(body_moment_cap="sometimes"), "body_moment_cap"),
     ],
 )
 def test_bad_arm_params(change, field):
@@ -311,3 +312,51 @@ def test_tip_tangent_angle():
                                [0.0, 90.0, 180.0], atol=1e-9)
     with pytest.raises(ValueError, match="two markers"):
         tip_tangent_angle_deg(np.zeros((1, 3)))
+
+
+def test_capped_targets_hold_the_moment_magnitude_at_collapse():
+    # K = 2 N m/rad, M_c = 0.5 N m: the cap starts at |q| = 0.25 rad.
+    bend = np.array([[0.1, 0.0], [0.3, 0.4], [0.0, -1.0]])
+    targets = capped_targets(bend, 2.0, 0.5)
+    # |q| = 0.5: the target moves 0.25 rad along the bend; |q| = 1: 0.75 rad.
+    np.testing.assert_allclose(targets, [[0, 0], [0.15, 0.2], [0, -0.75]], atol=1e-12)
+    moments = 2.0 * np.linalg.norm(bend - targets, axis=1)
+    np.testing.assert_allclose(moments[1:3], 0.5)
+    # On the diagonal, 0.283 rad: each axis alone is under the cap (0.4 N m) but
+    # the magnitude is over it, so the target moves.
+    diagonal = capped_targets([[0.2, 0.2]], 2.0, 0.5)
+    assert np.linalg.norm(diagonal) == pytest.approx(np.hypot(0.2, 0.2) - 0.25)
+
+
+def test_body_moment_cap_feeds_the_plant_its_targets():
+    builder = DiagramBuilder()
+    arm = dc.replace(ROBOT1, body_moment_cap="magnitude")
+    handles = AddPneumaticArm(builder, arm)
+    builder.ExportInput(handles.muscles.GetInputPort("duty"), "duty")
+    builder.ExportInput(handles.muscles.GetInputPort("tip_force"), "tip_force")
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    plant = handles.plant
+    plant_context = plant.GetMyMutableContextFromRoot(context)
+    q = np.zeros(plant.num_positions())
+    # Segment 2 bent 0.3 rad about x and about y: 0.42 rad, past the cap.
+    x_joint, y_joint = handles.joints[4], handles.joints[5]
+    q[x_joint.position_start()] = q[y_joint.position_start()] = 0.3
+    plant.SetPositions(plant_context, q)
+    diagram.GetInputPort("duty").FixValue(context, np.zeros(4))
+    diagram.GetInputPort("tip_force").FixValue(context, np.zeros(3))
+    diagram.ExecuteInitializationEvents(context)
+    cap = diagram.GetSubsystemByName("body_moment_cap")
+    desired = cap.GetOutputPort("desired_state").Eval(cap.GetMyContextFromRoot(context))
+    stiffness = arm.bending_stiffness / arm.segment_length
+    expected = capped_targets([[0.3, 0.3]], stiffness, collapse_moment(arm))[0]
+    np.testing.assert_allclose(desired[[4, 5]], expected)
+    assert np.all(expected > 0)
+    desired[[4, 5]] = 0.0
+    assert not desired.any()
+    # The per-axis cap (the default) keeps straight targets and SAP's limit.
+    assert ROBOT1.body_moment_cap == "per_axis"
+    straight = AddPneumaticArm(DiagramBuilder(), ROBOT1)
+    limits = [straight.plant.get_joint_actuator(i).effort_limit()
+              for i in straight.plant.GetJointActuatorIndices()]
+    np.testing.assert_allclose(limits, collapse_moment(ROBOT1))
