@@ -57,7 +57,7 @@ class Params:
     recording_s: float = field(3.0, check=positive)
     flow_pair_duty_range: list[float] = dc.field(default_factory=lambda: [0.3, 0.85])
     grid_arms: list[str] = dc.field(default_factory=lambda: ["robot2"])
-    grid_levels: int = field(4, check=integer_at_least(2))
+    grid_levels: int = field(3, check=integer_at_least(2))
     penetration_s: float = field(30.0, check=positive)
 
 

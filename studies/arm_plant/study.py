@@ -56,14 +56,14 @@ class _Run(Study):
 
     @staticmethod
     def shrink(params: Params) -> Params:
-        """``--quick``: shorter settling, fewer map points and steps, shorter runs."""
+        """``--quick``: shorter settling, fewer map points, steps and grid levels, shorter runs."""
         t = params.training
         return dc.replace(
             params, settle_s=params.settle_s / 2,
             static_map_points=max(5, params.static_map_points // 2),
             training=dc.replace(t, steps=5, hold_s=min(t.hold_s, 2.0)),
             gaussian_s=params.gaussian_s / 4, recording_s=params.recording_s / 3,
-            grid_levels=min(params.grid_levels, 3), penetration_s=params.penetration_s / 3)
+            grid_levels=2, penetration_s=params.penetration_s / 3)
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)

@@ -20,5 +20,5 @@ gaussian_s: 20.0                 # length of the Gaussian-sum example (Sec. 4.2.
 recording_s: 3.0                 # Meshcat replay of the start of a training run
 flow_pair_duty_range: [0.3, 0.85]  # Sec. 4.2.4: the flow valves' active region (first arm's second map)
 grid_arms: [robot2]              # steady bend over every input combination (the text's "nearly 180 deg")
-grid_levels: 4                   # duty levels per muscle: 4^3 = 64 inputs for Robot 2
+grid_levels: 3                   # duty levels per muscle: 3^3 = 27 inputs for Robot 2 (quick: 2)
 penetration_s: 30.0              # held random steps (training.hold_s each) for the self-overlap
