@@ -63,7 +63,7 @@ class _Run(Study):
             static_map_points=max(5, params.static_map_points // 2),
             training=dc.replace(t, steps=5, hold_s=min(t.hold_s, 2.0)),
             gaussian_s=params.gaussian_s / 4, recording_s=params.recording_s / 3,
-            grid_levels=2, penetration_s=params.penetration_s / 3)
+            grid_levels=2, penetration_s=min(params.penetration_s, 4.0))
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
