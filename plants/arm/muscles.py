@@ -165,8 +165,7 @@ def valve_pressure(duty, arm):
     """Steady muscle pressure (Pa) the arm's valves settle to at ``duty``."""
     if arm.valve == "flow_pair":
         return flow_pair_pressure(duty, arm.muscle_pressure_max, arm.exhaust_pressure)
-    return np.maximum(regulator_setpoint(duty, arm.duty_range, arm.regulator_min,
-                                         arm.muscle_pressure_max), arm.exhaust_pressure)
+    return regulator_setpoint(duty, arm.duty_range, arm.regulator_min, arm.muscle_pressure_max)
 
 
 def _axis_rotations(axis: str, angles) -> np.ndarray:
