@@ -49,7 +49,8 @@ robot2: &helical                 # the helical arm of Sec. 4.2.3, recycled as Ro
   duty_range: [0.0, 1.0]
   # Chosen for speed (bench entry arm_schedules): a 2 ms plant step and the
   # valves and muscle force updated every 4 ms, held in between, keep the tip
-  # of a 2 s full step within ~1.2 mm RMS of the 1 ms full-rate plant.
+  # of a 2 s full step within ~1.5 mm (Robot 2) and ~1.8 mm (Robot 1) RMS of
+  # the 1 ms full-rate plant.
   time_step_ms: 2.0
   muscle_update_ms: 4.0
   discrete_contact_approximation: lagged
@@ -96,3 +97,5 @@ helical_sec42:                   # the helical arm of Sec. 4.2 on its Clippard f
   valve: flow_pair
   muscle_pressure_max_kpa: 200.0 # Sec. 4.2.3: 60 L/min at 200 kPa supply
   duty_range: [0.3, 0.85]        # Sec. 4.2.4: the valves' active region
+  # Robot 2's fitted force factor: at u = 0.85 the pair holds 192 kPa, not the
+  # regulators' 200, so one muscle bends this arm 171 deg rather than 180.
