@@ -8,6 +8,7 @@ plain data (no plotting).
 
 import dataclasses as dc
 import itertools
+import os
 
 import numpy as np
 
@@ -16,6 +17,7 @@ from plants.arm.params import ArmParams
 from plants.arm.plant import segment_centres, self_overlap
 from plants.arm.sensors import MarkerParams
 from plants.arm.simulation import ArmSimulation
+from plants.common.parallel import process_map
 from plants.common.validation import require_positive
 
 
@@ -152,16 +154,29 @@ class InputGrid:
     tip_distance: np.ndarray
 
 
-def input_grid(arm: ArmParams, levels: int, settle_s: float) -> InputGrid:
+def input_grid(arm: ArmParams, levels: int, settle_s: float,
+               workers: int | None = None) -> InputGrid:
     """Holds each input of a full grid (``levels`` per muscle, over the duty range) from rest.
 
-    One simulation, reset to its initial state before each input.
+    The inputs are split over ``workers`` processes (default: one per core;
+    1 runs here), each one simulation reset to its initial state before
+    each input.
     """
     if levels < 2:
         raise ValueError(f"levels must be >= 2, got {levels}")
     require_positive("settle_s", settle_s)
     values = np.linspace(*arm.duty_range, levels)
     duty = np.array(list(itertools.product(values, repeat=len(arm.muscles))))
+    count = min(len(duty), workers or os.cpu_count() or 1)
+    chunks = [(arm, rows, settle_s) for rows in np.array_split(duty, count)]
+    parts = process_map(_grid_poses, chunks, f"{arm.name} input grid", "chunk", count)
+    return InputGrid(duty, np.concatenate([p[0] for p in parts]),
+                     np.concatenate([p[1] for p in parts]))
+
+
+def _grid_poses(job) -> tuple[np.ndarray, np.ndarray]:
+    """(bends in deg, tip distances in m) of one chunk of ``input_grid``'s inputs."""
+    arm, duty, settle_s = job
     sim = ArmSimulation(arm, MarkerParams(count=arm.segment_count, noise_mm=0.0))
     start = sim.simulator.get_context().Clone()
     steps = int(round(settle_s * 60.0))
@@ -175,7 +190,7 @@ def input_grid(arm: ArmParams, levels: int, settle_s: float) -> InputGrid:
         record = sim.run(np.tile(row, (steps, 1)), 60.0)
         bends.append(curvature_deg(sim))
         tips.append(np.linalg.norm(record["tip"][-1]))
-    return InputGrid(duty, np.array(bends), np.array(tips))
+    return np.array(bends), np.array(tips)
 
 
 def self_penetration(arm: ArmParams, seconds: float, hold_s: float, rate_hz: float,

@@ -75,7 +75,7 @@ def test_static_map_of_an_arm_without_pairs_drives_one_muscle():
 def test_input_grid_covers_every_combination_from_rest():
     arm = dc.replace(ROBOT1, segment_count=6, muscles=ROBOT1.muscles[:2],
                      antagonist_pairs=[[0, 1]])
-    grid = input_grid(arm, levels=2, settle_s=0.5)
+    grid = input_grid(arm, levels=2, settle_s=0.5, workers=1)
     low, high = arm.duty_range
     np.testing.assert_allclose(grid.duty, [[low, low], [low, high], [high, low], [high, high]])
     # Rest and equal antagonists hang straight; one muscle alone bends it,
