@@ -16,11 +16,12 @@ from plants.common.units import CM, GRAM, KPA
 from plants.common.validation import require_in_range, require_nonnegative, require_positive
 
 ARM_PARAMS_FILE = Path(__file__).parent / "arms.yaml"
-VALVES = ("flow_pair", "pressure")
+VALVES = ("flow_pair", "regulator")
 # Drake's discrete solvers that integrate the body's joint stiffness implicitly
 # (MultibodyPlantConfig.discrete_contact_approximation). TAMSI applies it
 # explicitly and diverges at the arms' stiffness (NaN within 2 s at 1 ms).
 CONTACT_APPROXIMATIONS = ("sap", "lagged", "similar")
+MOMENT_CAPS = ("per_axis", "magnitude")
 
 
 @dc.dataclass
@@ -62,25 +63,42 @@ class ArmParams:
         antagonist_pairs: pairs of muscle indices that oppose each other
             (for co-contraction in training inputs).
         muscle_max_contraction: free contraction of a muscle (zero force).
+        muscle_strap_stiffness_n: pull per unit stretch (N) of a muscle
+            stretched past its rest length, pressurised or not: the fabric
+            tube is then a strap along its threads (see ``muscles``).
         muscle_force_factor: fitted share of the ideal McKibben force that
             the fabric muscle delivers (see ``muscles.muscle_tension``).
         muscle_pressure_max_kpa: supply pressure, the muscle pressure at the
             top of the duty range.
         valve: ``flow_pair`` (inlet and exhaust flow valves, exhaust command
-            1 - u; sigmoidal pressure) or ``pressure`` (a regulator, linear);
-            see ``muscles`` for both.
-        exhaust_pressure_kpa: gauge pressure behind the exhaust valves
-            (``flow_pair``; negative for vacuum).
+            1 - u; sigmoidal pressure) or ``regulator`` (a proportional
+            pressure regulator, set point linear in the command); see
+            ``muscles`` for both.
+        exhaust_pressure_kpa: gauge pressure behind the exhaust ports
+            (negative for vacuum); the muscle pressure never falls below it.
+        regulator_min_kpa: the regulator's lowest set point (``regulator``),
+            at the bottom of the duty range.
         valve_time_constant_ms: first-order lag of each muscle's pressure.
-        duty_range: [low, high] duty cycles of the valves' active region.
+        duty_range: [low, high] commands of the valves' active region.
         time_step_ms: discrete step of the MultibodyPlant (SAP).
         muscle_update_ms: period of the valves and of the muscles' force on
             the plant: equal to ``time_step_ms`` (evaluated at every plant
             step) or a whole multiple of it, at most half the valve time
             constant (held between updates; see ``plants.arm.muscles``).
         discrete_contact_approximation: Drake's discrete solver model, one of
-            ``CONTACT_APPROXIMATIONS`` (the arm has no contact; this picks how
-            SAP treats the joints' stiffness and damping).
+            ``CONTACT_APPROXIMATIONS`` (it also picks how SAP treats the
+            joints' stiffness and damping).
+        body_moment_cap: how the body's bending moment is held to the collapse
+            moment: ``per_axis`` (SAP's effort limit on each bending
+            actuator, exact in the step) or ``magnitude`` (on the moment's
+            magnitude, by moving the joints' PD targets; see
+            ``plants.arm.plant``).
+        self_contact: whether non-adjacent segments collide (a sphere of
+            ``contact_diameter_cm`` at each segment's middle, point contact).
+        contact_diameter_cm: the body's largest diameter, muscles inflated.
+        contact_stiffness_n_per_m: point-contact stiffness of the body.
+        contact_dissipation_s_per_m: its Hunt-Crossley dissipation.
+        contact_friction: its Coulomb friction coefficient.
     """
 
     name: str = "arm"
@@ -97,15 +115,23 @@ class ArmParams:
     muscles: list[MuscleParams] = dc.field(default_factory=list)
     antagonist_pairs: list[list[int]] = dc.field(default_factory=list)
     muscle_max_contraction: float = 0.35
+    muscle_strap_stiffness_n: float = 300.0
     muscle_force_factor: float = 1.0
     muscle_pressure_max_kpa: float = 200.0
     valve: str = "flow_pair"
     exhaust_pressure_kpa: float = -80.0
+    regulator_min_kpa: float = 1.0
     valve_time_constant_ms: float = 10.0
     duty_range: list[float] = dc.field(default_factory=lambda: [0.3, 0.85])
     time_step_ms: float = 1.0
     muscle_update_ms: float = 1.0
     discrete_contact_approximation: str = "lagged"
+    body_moment_cap: str = "per_axis"
+    self_contact: bool = True
+    contact_diameter_cm: float = 6.0
+    contact_stiffness_n_per_m: float = 5.0e4
+    contact_dissipation_s_per_m: float = 2.0
+    contact_friction: float = 0.5
 
     # SI views ----------------------------------------------------------
     @property
@@ -148,6 +174,10 @@ class ArmParams:
     def exhaust_pressure(self) -> float:
         return self.exhaust_pressure_kpa * KPA
 
+    @property
+    def regulator_min(self) -> float:
+        return self.regulator_min_kpa * KPA
+
 
 def validate_arm(p: ArmParams) -> None:
     """Raises ValueError naming the field for any bad arm parameter."""
@@ -156,7 +186,8 @@ def validate_arm(p: ArmParams) -> None:
     for key in ("length_cm", "body_diameter_cm", "body_mass_g", "body_pressure_kpa",
                 "membrane_stiffness_n_per_m", "twist_membrane_stiffness_n_per_m",
                 "damping_ratio", "muscle_force_factor", "muscle_pressure_max_kpa",
-                "valve_time_constant_ms", "time_step_ms", "muscle_update_ms"):
+                "valve_time_constant_ms", "time_step_ms", "muscle_update_ms",
+                "contact_diameter_cm", "contact_stiffness_n_per_m"):
         require_positive(key, getattr(p, key))
     ratio = p.muscle_update_ms / p.time_step_ms
     if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
@@ -169,7 +200,13 @@ def validate_arm(p: ArmParams) -> None:
     if p.discrete_contact_approximation not in CONTACT_APPROXIMATIONS:
         raise ValueError(f"discrete_contact_approximation must be one of "
                          f"{CONTACT_APPROXIMATIONS}, got {p.discrete_contact_approximation!r}")
+    if p.body_moment_cap not in MOMENT_CAPS:
+        raise ValueError(f"body_moment_cap must be one of {MOMENT_CAPS}, got "
+                         f"{p.body_moment_cap!r}")
     require_nonnegative("tip_mass_g", p.tip_mass_g)
+    require_nonnegative("muscle_strap_stiffness_n", p.muscle_strap_stiffness_n)
+    require_nonnegative("contact_dissipation_s_per_m", p.contact_dissipation_s_per_m)
+    require_nonnegative("contact_friction", p.contact_friction)
     require_in_range("muscle_max_contraction", p.muscle_max_contraction, 0.01, 0.9)
     if not p.muscles:
         raise ValueError("muscles must list at least one muscle, got none")
@@ -187,12 +224,11 @@ def validate_arm(p: ArmParams) -> None:
         raise ValueError(f"duty_range must be [low, high] within [0, 1], got {p.duty_range!r}")
     if p.valve not in VALVES:
         raise ValueError(f"valve must be one of {VALVES}, got {p.valve!r}")
-    if p.valve == "flow_pair":
-        require_in_range("exhaust_pressure_kpa", p.exhaust_pressure_kpa, -101.325, 0.0,
-                         closed_high=True)
-        if p.duty_range[0] >= 0.5:
-            raise ValueError(f"duty_range low must be < 0.5 with valve 'flow_pair' (else inlet "
-                             f"and exhaust are both shut at some command), got {p.duty_range!r}")
+    require_in_range("exhaust_pressure_kpa", p.exhaust_pressure_kpa, -101.325, 0.0,
+                     closed_high=True)
+    if p.valve == "regulator":
+        require_in_range("regulator_min_kpa", p.regulator_min_kpa, p.exhaust_pressure_kpa,
+                         p.muscle_pressure_max_kpa)
 
 
 def arm_names(filename: str | Path | None = None) -> list[str]:
