@@ -120,7 +120,8 @@ class ThrowPlan:
         inputs: (N, p) duty cycles.
         release_step: the input step after which the magnet lets go.
         flight_s: planned flight time.
-        tip: (N + 1, 3) planned tip positions; tip_velocity at release.
+        tip: (N + 1, 3) planned tip positions (heights on the bowl when planned with one);
+            tip_velocity at release.
         cost: the objective; status: IPOPT's return status.
         seconds: wall time of the whole search.
         candidates: release steps tried, and which were feasible.
@@ -142,22 +143,34 @@ def _tip(z, tip: slice, n: int, back: int = 0):
     return z[start + tip.start:start + tip.stop]
 
 
-def _ball(z, tip: slice, n: int, back: int, offset: float):
-    """The held ball's centre: ``offset`` (m) beyond the tip marker along the chord from the
-    marker before it (the tip's axis, to the chord's angle), ``back`` samples ago."""
+def _on_bowl(position, bowl):
+    """``position`` with its height replaced by ``bowl`` at its distance from the axis
+    (unchanged without a bowl)."""
     import casadi as ca
 
-    position = _tip(z, tip, n, back)
+    if bowl is None:
+        return position
+    r2 = position[0]**2 + position[1]**2
+    return ca.vertcat(position[0], position[1], -bowl.length + bowl.a * r2 + bowl.b * r2**2)
+
+
+def _ball(z, tip: slice, n: int, back: int, offset: float, bowl=None):
+    """The held ball's centre: ``offset`` (m) beyond the tip marker along the chord from the
+    marker before it (the tip's axis, to the chord's angle), ``back`` samples ago; with a
+    ``bowl``, the tip marker's height is the bowl's at its (x, y)."""
+    import casadi as ca
+
+    position = _on_bowl(_tip(z, tip, n, back), bowl)
     if offset == 0:
         return position
     start = back * n + tip.start
-    chord = position - z[start - 3:start]
+    chord = _tip(z, tip, n, back) - z[start - 3:start]
     return position + offset * chord / ca.norm_2(chord)
 
 
 def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
                release_steps=None, tip: slice | None = None, smooth: float = 1.0,
-               tolerance_m: float = 1e-3, ball_offset_m: float = 0.0) -> ThrowPlan:
+               tolerance_m: float = 1e-3, ball_offset_m: float = 0.0, bowl=None) -> ThrowPlan:
     """Inputs and release step that land the ball on ``bin_xy`` (see the module docstring).
 
     Args:
@@ -175,6 +188,13 @@ def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
             along the chord from the marker before it (the magnet holds the ball
             on the tip's face); its flight starts there, with that point's
             velocity (which the tip's turning adds to).
+        bowl: the tip's reachable surface z(r) (``controllers.koopman_lqr.Bowl``);
+            given, the tip's height (and so its rise rate) is the bowl's at the
+            model's (x, y). A model linear in its inputs moves the height in
+            proportion to the bending, so it has the tip sink on one side of
+            the axis, where the arm's tip rises bending either way; the release
+            height and vertical velocity set the flight time. None keeps the
+            model's height.
 
     Raises:
         ValueError: if no candidate gives a feasible plan (the bin is out of reach),
@@ -211,8 +231,8 @@ def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
             z = ca.mtimes(ca.DM(A), z) + ca.mtimes(ca.DM(B), u.T)
             cost += smooth * ca.sumsqr(u - previous) + 1e-3 * ca.sumsqr(u - mid)
             previous = u
-        position = _ball(z, tip, n, 0, ball_offset_m)
-        velocity = (position - _ball(z, tip, n, 1, ball_offset_m)) / dt
+        position = _ball(z, tip, n, 0, ball_offset_m, bowl)
+        velocity = (position - _ball(z, tip, n, 1, ball_offset_m, bowl)) / dt
         landing = position + velocity * T
         landing[2] = landing[2] - 0.5 * GRAVITY * T**2
         opti.minimize(cost)
@@ -242,7 +262,11 @@ def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
     value, k, inputs, flight, status = best
     z = model.simulate(np.asarray(z0, float), inputs)
     tips = z[:, tip]
-    velocity = (tips[-1] - z[-1][n + tip.start:n + tip.stop]) / dt
+    before = z[-1][n + tip.start:n + tip.stop]
+    if bowl is not None:
+        tips[:, 2] = bowl(np.hypot(tips[:, 0], tips[:, 1]))
+        before = np.append(before[:2], bowl(np.hypot(*before[:2])))
+    velocity = (tips[-1] - before) / dt
     return ThrowPlan(inputs, int(k), flight, tips, velocity, value, status,
                      time.perf_counter() - start, tried)
 
@@ -277,6 +301,8 @@ class ThrowTrial:
     Attributes:
         tracking: a KoopmanLqrDesign to track each planned tip path with
             (``track_throw``); None runs the planned inputs open loop.
+        bowl: the tip's reachable surface the plans take the tip's height from
+            (``plan_throw``); None takes it from the model.
     """
 
     arm: object
@@ -287,6 +313,7 @@ class ThrowTrial:
     seed: int = 0
     label: str = ""
     tracking: object = None
+    bowl: object = None
 
 
 @dc.dataclass
@@ -436,7 +463,8 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
     for iteration in range(s.max_corrections + 1):
         try:
             plan = plan_throw(trial.model, z0, aim, s.bin_height_m, s.horizon_steps,
-                              trial.arm.duty_range, ball_offset_m=s.ball.radius)
+                              trial.arm.duty_range, ball_offset_m=s.ball.radius,
+                              bowl=trial.bowl)
         except ValueError as err:
             return ThrowResult(trial.label, False, str(err), attempts, iteration)
         if trial.tracking is None:
@@ -469,13 +497,14 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
 
 def throw_trials(arm, markers, model, settings: ThrowSettings, bins, trials: int,
                  rng: np.random.Generator, tracking=None, prefix: str = "bin",
-                 numbers=None) -> list[ThrowTrial]:
+                 numbers=None, bowl=None) -> list[ThrowTrial]:
     """``trials`` throws into each fixed bin (labels ``bin1[i]``, ``bin2[i]``, ...).
 
     The bins do not move between trials; each trial draws its noise seed from
     ``rng``. With ``tracking`` (a KoopmanLqrDesign) the plans are tracked
     in closed loop; ``prefix`` starts the labels and ``numbers`` numbers the
-    bins in them (default 1, 2, ...).
+    bins in them (default 1, 2, ...); ``bowl`` is the tip's reachable surface
+    the plans take the tip's height from (``plan_throw``).
     """
     numbers = list(range(1, len(bins) + 1)) if numbers is None else list(numbers)
     if len(numbers) != len(bins):
@@ -484,7 +513,8 @@ def throw_trials(arm, markers, model, settings: ThrowSettings, bins, trials: int
     for b, centre in zip(numbers, bins):
         for i in range(trials):
             jobs.append(ThrowTrial(arm, markers, model, settings, np.asarray(centre, float),
-                                   int(rng.integers(2**31)), f"{prefix}{b}[{i}]", tracking))
+                                   int(rng.integers(2**31)), f"{prefix}{b}[{i}]", tracking,
+                                   bowl))
     return jobs
 
 

@@ -149,15 +149,16 @@ class _Run(Study):
                     f"radius {r.radius_m:.2f} m")
         self.figures.append(reach_figure(self.out_dir, r, p.bins, p.bin_radius_m))
         jobs = throw_trials(self.arm, self.markers, self.design.model, self.throw_settings,
-                            reachable, p.throw_trials, self.rng, numbers=numbers)
+                            reachable, p.throw_trials, self.rng, numbers=numbers,
+                            bowl=self.bowl)
         first_only = dc.replace(self.throw_settings, max_corrections=0)
         jobs += throw_trials(self.arm, self.markers, self.design.model, first_only, reachable,
                              p.klqr_trials, self.rng, tracking=self.design, prefix="klqr",
-                             numbers=numbers)
+                             numbers=numbers, bowl=self.bowl)
         if p.retrain_trials:
             jobs += throw_trials(self.arm, self.markers, self.retrained_model(), first_only,
                                  reachable, p.retrain_trials, self.rng, prefix="retrained",
-                                 numbers=numbers)
+                                 numbers=numbers, bowl=self.bowl)
         results = process_map(run_throw, jobs, "throws", "trial")
         opened = [x for x in results if x.label.startswith("bin")]
         tracked = [x for x in results if x.label.startswith("klqr")]

@@ -165,3 +165,38 @@ def test_a_plan_for_a_ball_on_the_tips_face_lands_that_ball():
     with pytest.raises(ValueError, match="ball_offset_m"):
         plan_throw(small_model(), np.zeros(6), [0.15, 0.0], -0.3, horizon=12,
                    duty_range=[0.3, 0.85], ball_offset_m=0.02)
+
+
+def test_with_a_bowl_throws_either_way_along_an_axis_leave_alike():
+    """A model whose tip sinks as it moves toward +x and rises toward -x (linear in the
+    inputs, as a Koopman model fitted off the axis is) plans mirrored throws to mirrored
+    bins only when the height comes from the bowl, which rises both ways."""
+    from controllers.koopman_lqr import Bowl
+
+    eye, zero = np.eye(3), np.zeros((3, 3))
+    A = np.block([[1.8 * eye, -0.8 * eye], [eye, zero]])
+    B = np.zeros((6, 2))
+    # Input 0 pushes the tip to +x and down, input 1 to -x and up: z is odd in the bending.
+    B[:3] = 0.008 * np.array([[1.0, -1.0], [0.0, 0.0], [-0.3, 0.3]])
+    model = KoopmanModel(A, B, Observables(1).output_matrix(3), Observables(1), 1 / 60)
+    bowl = Bowl(0.45, 1.2, 14.0)
+    z0 = np.tile([0.0, 0.0, -0.45], 2)
+    # Mirrored inputs about mid-range hold the tip still: only the difference bends it.
+    low, high = 0.3, 0.85
+    releases = {}
+    for use_bowl in (False, True):
+        for sign in (1, -1):
+            plan = plan_throw(model, z0, [sign * 0.3, 0.0], -1.0, horizon=24,
+                              duty_range=[low, high], bowl=bowl if use_bowl else None)
+            releases[use_bowl, sign] = plan
+    for sign in (1, -1):
+        plan = releases[True, sign]
+        # The planned heights are the bowl's, and the planned flight lands in the bin.
+        np.testing.assert_allclose(plan.tip[:, 2], bowl(np.hypot(plan.tip[:, 0], plan.tip[:, 1])))
+        landing = landing_point(plan.tip[-1], plan.tip_velocity, -1.0)
+        assert np.linalg.norm(landing[:2] - [sign * 0.3, 0.0]) < 1.5e-3
+    # On the bowl both throws leave rising alike; on the model's height the +x throw
+    # leaves sinking and the -x throw rising.
+    up, down = releases[True, 1].tip_velocity[2], releases[True, -1].tip_velocity[2]
+    assert up > 0 and down > 0 and abs(up - down) < 0.02
+    assert releases[False, 1].tip_velocity[2] < 0 < releases[False, -1].tip_velocity[2]
