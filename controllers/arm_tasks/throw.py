@@ -170,7 +170,8 @@ def _ball(z, tip: slice, n: int, back: int, offset: float, bowl=None):
 
 def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
                release_steps=None, tip: slice | None = None, smooth: float = 1.0,
-               tolerance_m: float = 1e-3, ball_offset_m: float = 0.0, bowl=None) -> ThrowPlan:
+               tolerance_m: float = 1e-3, ball_offset_m: float = 0.0, bowl=None,
+               at_rest: bool = False) -> ThrowPlan:
     """Inputs and release step that land the ball on ``bin_xy`` (see the module docstring).
 
     Args:
@@ -195,6 +196,11 @@ def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
             the axis, where the arm's tip rises bending either way; the release
             height and vertical velocity set the flight time. None keeps the
             model's height.
+        at_rest: ``z0`` is the arm settled at mid-range inputs. The plan then
+            rolls the model out about that rest, z+ = z0 + A (z - z0) + B (u - mid):
+            a settled arm stays put, so whatever the fitted model would drift
+            from it at mid-range inputs is an error of the model's fixed point
+            and is left out of the plan.
 
     Raises:
         ValueError: if no candidate gives a feasible plan (the bin is out of reach),
@@ -217,18 +223,21 @@ def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
     if release_steps is None:
         release_steps = range(max(2, horizon // 3), horizon + 1, 3)
     A, B = model.A, model.B
+    z0 = np.asarray(z0, float)
+    # The constant that makes (z0, mid) a fixed point of the roll-out.
+    drift = z0 - A @ z0 - B @ np.full(p, mid) if at_rest else np.zeros_like(z0)
     start = time.perf_counter()
     best, tried = None, {}
     for k in release_steps:
         opti = ca.Opti()
         U = opti.variable(k, p)
         T = opti.variable()
-        z = ca.DM(np.asarray(z0, float))
+        z = ca.DM(z0)
         cost = 0
         previous = ca.DM(np.full(p, mid)).T
         for i in range(k):
             u = U[i, :]
-            z = ca.mtimes(ca.DM(A), z) + ca.mtimes(ca.DM(B), u.T)
+            z = ca.mtimes(ca.DM(A), z) + ca.mtimes(ca.DM(B), u.T) + ca.DM(drift)
             cost += smooth * ca.sumsqr(u - previous) + 1e-3 * ca.sumsqr(u - mid)
             previous = u
         position = _ball(z, tip, n, 0, ball_offset_m, bowl)
@@ -260,7 +269,10 @@ def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
         raise ValueError(f"no feasible throw to bin {tuple(bin_xy)} within {horizon} steps "
                          f"(release steps tried: {sorted(tried)}): out of reach")
     value, k, inputs, flight, status = best
-    z = model.simulate(np.asarray(z0, float), inputs)
+    z = [z0]
+    for u in inputs:
+        z.append(A @ z[-1] + B @ u + drift)
+    z = np.array(z)
     tips = z[:, tip]
     before = z[-1][n + tip.start:n + tip.stop]
     if bowl is not None:
@@ -464,7 +476,7 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
         try:
             plan = plan_throw(trial.model, z0, aim, s.bin_height_m, s.horizon_steps,
                               trial.arm.duty_range, ball_offset_m=s.ball.radius,
-                              bowl=trial.bowl)
+                              bowl=trial.bowl, at_rest=True)
         except ValueError as err:
             return ThrowResult(trial.label, False, str(err), attempts, iteration)
         if trial.tracking is None:

@@ -200,3 +200,30 @@ def test_with_a_bowl_throws_either_way_along_an_axis_leave_alike():
     up, down = releases[True, 1].tip_velocity[2], releases[True, -1].tip_velocity[2]
     assert up > 0 and down > 0 and abs(up - down) < 0.02
     assert releases[False, 1].tip_velocity[2] < 0 < releases[False, -1].tip_velocity[2]
+
+
+def test_a_plan_at_rest_leaves_out_the_models_drift_from_the_rest():
+    """A model whose rest is not its fixed point at mid-range inputs (both inputs push the
+    tip along +y): planned at rest, only the inputs' deviations from mid-range move it."""
+    eye, zero = np.eye(3), np.zeros((3, 3))
+    A = np.block([[1.8 * eye, -0.8 * eye], [eye, zero]])
+    B = np.zeros((6, 2))
+    B[:3] = 0.008 * np.array([[1.0, -1.0], [0.5, 0.5], [0.0, 0.0]])
+    model = KoopmanModel(A, B, Observables(1).output_matrix(3), Observables(1), 1 / 60)
+    z0 = np.tile([0.0, 0.0, -0.45], 2)
+    low, high = 0.3, 0.85
+    mid = 0.5 * (low + high)
+    # Left alone at mid-range inputs the model runs off along +y.
+    assert model.simulate(z0, np.full((24, 2), mid))[-1, 1] > 0.1
+    plan = plan_throw(model, z0, [0.3, 0.0], -1.0, horizon=24, duty_range=[low, high],
+                      at_rest=True)
+    # The plan's path is the roll-out of the deviations from mid-range about the rest ...
+    z = model.simulate(np.zeros(6), plan.inputs - mid) + z0
+    np.testing.assert_allclose(plan.tip, z[:, :3], atol=1e-12)
+    np.testing.assert_allclose(plan.tip_velocity, (z[-1, :3] - z[-1, 3:]) * 60, atol=1e-9)
+    # ... and its ball lands in the bin.
+    landing = landing_point(plan.tip[-1], plan.tip_velocity, -1.0)
+    assert np.linalg.norm(landing[:2] - [0.3, 0.0]) < 1.5e-3
+    # Planned on the drifting model, the drift carries the ball off past any inputs' reach.
+    with pytest.raises(ValueError, match="out of reach"):
+        plan_throw(model, z0, [0.3, 0.0], -1.0, horizon=24, duty_range=[low, high])
