@@ -15,7 +15,8 @@ feasible plan of least cost wins.
 
 ``execute_throw`` runs a plan open loop on the Drake arm holding the ball,
 ``track_throw`` runs it instead by tracking the planned tip path with
-Koopman-LQR, and ``run_throw`` plans, executes and corrects the aim by the miss.
+Koopman-LQR, and ``run_throw`` plans, executes and corrects the aim by the miss
+(``next_aim``).
 
 Before any throw, ``reach_bound`` bounds how far the arm can throw at all: a
 ball let go at the arm's peak tip speed, at the best angle, from the highest
@@ -461,6 +462,25 @@ def track_throw(arm, markers, design, settings: ThrowSettings, plan: ThrowPlan,
                           record.tip_velocity[-1])
 
 
+def next_aim(bin_xy, aim, landing, previous=None) -> np.ndarray:
+    """The aim of the next throw after one aimed at ``aim`` landed at ``landing`` (x, y), m.
+
+    The aim moves by the miss over the landing gain, how far the landing moved
+    per metre the aim moved between the last two throws (a secant; 1 for the
+    first correction). ``previous`` is (aim, landing) of the throw before.
+    """
+    aim, landing = np.asarray(aim, float), np.asarray(landing, float)
+    gain = 1.0
+    if previous is not None:
+        shifted = np.linalg.norm(aim - previous[0])
+        if shifted > 0:
+            # A model that underrates the arm's speed gives a gain above 1, and capping
+            # it at 1 would overshoot every correction by the excess; the bounds only keep
+            # one noisy secant from flinging the aim (low) or freezing it (high).
+            gain = float(np.clip(np.linalg.norm(landing - previous[1]) / shifted, 0.2, 5.0))
+    return aim + (np.asarray(bin_xy, float) - landing) / gain
+
+
 def run_throw(trial: ThrowTrial) -> ThrowResult:
     """Plan on the Koopman model, run on the Drake arm, correct the aim by the miss."""
     s = trial.settings
@@ -493,15 +513,8 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
                                          result.release_velocity - plan.tip_velocity))))
         if np.linalg.norm(miss) <= s.bin_radius_m:
             return ThrowResult(trial.label, True, "", attempts, iteration, plan)
-        # Secant step: the landing moves by about ``gain`` times the aim's move.
-        if previous is not None:
-            moved = np.linalg.norm(result.landing - previous[1])
-            shifted = np.linalg.norm(aim - previous[0])
-            gain = float(np.clip(moved / shifted, 0.2, 1.0)) if shifted > 0 else 1.0
-        else:
-            gain = 1.0
-        previous = (aim.copy(), result.landing.copy())
-        aim = aim + miss / gain
+        aim, previous = (next_aim(trial.bin_xy, aim, result.landing, previous),
+                         (aim, result.landing))
     return ThrowResult(trial.label, False, f"still {1000 * attempts[-1].error:.0f} mm off "
                        f"after {s.max_corrections} corrections", attempts, s.max_corrections,
                        plan)

@@ -227,3 +227,25 @@ def test_a_plan_at_rest_leaves_out_the_models_drift_from_the_rest():
     # Planned on the drifting model, the drift carries the ball off past any inputs' reach.
     with pytest.raises(ValueError, match="out of reach"):
         plan_throw(model, z0, [0.3, 0.0], -1.0, horizon=24, duty_range=[low, high])
+
+
+def test_the_aim_converges_on_an_arm_that_throws_farther_than_planned():
+    """Landings 1.5 times as far as the aim plus a lateral offset (a model that underrates
+    the arm's speed): the secant measures the gain of 1.5 and the third throw lands."""
+    from controllers.arm_tasks.throw import next_aim
+
+    bin_xy = np.array([0.3, 0.0])
+
+    def landing(aim):
+        return 1.5 * aim + np.array([0.0, 0.02])
+
+    aim, previous, misses = bin_xy.copy(), None, []
+    for _ in range(3):
+        down = landing(aim)
+        misses.append(np.linalg.norm(down - bin_xy))
+        aim, previous = next_aim(bin_xy, aim, down, previous), (aim, down)
+    # The first correction knows no gain and overshoots by half; the second lands.
+    assert misses[1] == pytest.approx(0.5 * misses[0])
+    assert misses[2] < 1e-12
+    # Without a previous throw the aim moves by the whole miss.
+    np.testing.assert_allclose(next_aim(bin_xy, bin_xy, [0.4, 0.0]), [0.2, 0.0])
