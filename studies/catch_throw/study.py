@@ -47,15 +47,15 @@ class _Run(Study):
 
     @staticmethod
     def shrink(params: Params) -> Params:
-        """``--quick``: one swing per direction, one throw per bin with one correction, no
-        K-LQR or retrained-model throws, one throw replay, shorter plans, a minute of
-        training."""
+        """``--quick``: one swing per direction, one throw per bin with two corrections (the
+        second is the first to use a measured landing gain), no K-LQR or retrained-model
+        throws, one throw replay, shorter plans, a minute of training."""
         scenario = dc.replace(
             params.scenario,
             training=dc.replace(params.scenario.training, steps=16, hold_s=3.0, settle_s=0.5),
             controller=dc.replace(params.scenario.controller, training_minutes=0.8))
         return dc.replace(params, catch_trials=1, throw_trials=1, klqr_trials=0,
-                          retrain_trials=0, max_corrections=1, horizon_steps=24,
+                          retrain_trials=0, max_corrections=2, horizon_steps=24,
                           throw_replays=1, scenario=scenario)
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
