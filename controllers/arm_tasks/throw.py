@@ -348,8 +348,9 @@ class ThrowExecution:
 
 @dc.dataclass
 class ThrowAttempt:
-    """One plan and its execution: planning time (s), IPOPT status, miss (m), paths, and
-    how far the tip's velocity at the release was from the plan's (m/s)."""
+    """One plan and its execution: planning time (s), IPOPT status, miss (m), paths, how far
+    the tip's velocity at the release was from the plan's (m/s) and where the ball crossed
+    the rim's height (x, y), m."""
 
     plan_s: float
     status: str
@@ -358,6 +359,7 @@ class ThrowAttempt:
     tip: np.ndarray | None = None
     ball: np.ndarray | None = None
     velocity_error_mps: float | None = None
+    landing: np.ndarray | None = None
 
 
 @dc.dataclass
@@ -510,7 +512,8 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
         miss = np.asarray(trial.bin_xy) - result.landing
         attempts.append(ThrowAttempt(plan.seconds, plan.status, float(np.linalg.norm(miss)),
                                      plan.tip, result.tip, result.ball, float(np.linalg.norm(
-                                         result.release_velocity - plan.tip_velocity))))
+                                         result.release_velocity - plan.tip_velocity)),
+                                     result.landing))
         if np.linalg.norm(miss) <= s.bin_radius_m:
             return ThrowResult(trial.label, True, "", attempts, iteration, plan)
         aim, previous = (next_aim(trial.bin_xy, aim, result.landing, previous),

@@ -193,6 +193,15 @@ class _Run(Study):
                     float(np.median(speeds)) if speeds else None, "m/s",
                     "first throws: the tip's velocity at the release off the plan's (median)",
                     "the Drake arm's against the Koopman model's, open loop")
+        ranges = [float(np.dot(x.attempts[0].landing, c) / np.dot(c, c))
+                  for c, x in self.throw_results
+                  if x.attempts and x.attempts[0].landing is not None]
+        self.metric("throw_first_range_ratio_median",
+                    float(np.median(ranges)) if ranges else None, "",
+                    "first throws: how far the ball came down along the bin's direction, over "
+                    "the bin's distance (median)",
+                    f"{len(ranges)} first throws that came down; 1 is on range, above 1 the "
+                    "ball flew farther than the Koopman model planned")
         s = summarize_throws(opened)
         self.metric("throw_success_rate_after_corrections",
                     s.success_rate if opened else None, "",

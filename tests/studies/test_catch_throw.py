@@ -60,7 +60,8 @@ MET = {"catch_success_rate_dir1": 0.9, "catch_success_rate_dir2": 0.85,
        "throw_first_miss_mm_median": 40.0, "throw_release_velocity_error_mps_median": 0.1,
        "throw_success_rate_after_corrections": 0.9, "throw_corrections_max": 2,
        "throw_klqr_tracking_success_rate": 0.75,
-       "throw_retrained_first_attempt_success_rate": 0.5}
+       "throw_retrained_first_attempt_success_rate": 0.5,
+       "throw_first_range_ratio_median": 1.3}
 
 
 def text(**changes):
@@ -109,6 +110,15 @@ def test_the_throw_prose_follows_the_bound_and_the_rates():
         throw_retrained_first_attempt_success_rate=0.75)
     assert "Retraining the model on throw-like data was not run" in text(
         throw_retrained_first_attempt_success_rate=None)
+
+
+def test_the_throw_prose_says_whether_first_throws_overshoot():
+    assert "1.30 times the bin's distance out" in text() and "overshoot" in text()
+    short = text(throw_first_range_ratio_median=0.7)
+    assert "falls short" in short and "overshoot" not in short
+    level = text(throw_first_range_ratio_median=1.02)
+    assert "on range, 1.02 times" in level and "overshoot" not in level
+    assert "times the bin's distance" not in text(throw_first_range_ratio_median=None)
 
 
 @pytest.mark.parametrize("key", sorted(MET))
