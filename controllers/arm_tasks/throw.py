@@ -15,7 +15,8 @@ feasible plan of least cost wins.
 
 ``execute_throw`` runs a plan open loop on the Drake arm holding the ball,
 ``track_throw`` runs it instead by tracking the planned tip path with
-Koopman-LQR, and ``run_throw`` plans, executes and corrects the aim by the miss.
+Koopman-LQR, and ``run_throw`` plans, executes and corrects the aim by the miss
+(``next_aim``).
 
 Before any throw, ``reach_bound`` bounds how far the arm can throw at all: a
 ball let go at the arm's peak tip speed, at the best angle, from the highest
@@ -120,7 +121,8 @@ class ThrowPlan:
         inputs: (N, p) duty cycles.
         release_step: the input step after which the magnet lets go.
         flight_s: planned flight time.
-        tip: (N + 1, 3) planned tip positions; tip_velocity at release.
+        tip: (N + 1, 3) planned tip positions (heights on the bowl when planned with one);
+            tip_velocity at release.
         cost: the objective; status: IPOPT's return status.
         seconds: wall time of the whole search.
         candidates: release steps tried, and which were feasible.
@@ -142,22 +144,35 @@ def _tip(z, tip: slice, n: int, back: int = 0):
     return z[start + tip.start:start + tip.stop]
 
 
-def _ball(z, tip: slice, n: int, back: int, offset: float):
-    """The held ball's centre: ``offset`` (m) beyond the tip marker along the chord from the
-    marker before it (the tip's axis, to the chord's angle), ``back`` samples ago."""
+def _on_bowl(position, bowl):
+    """``position`` with its height replaced by ``bowl`` at its distance from the axis
+    (unchanged without a bowl)."""
     import casadi as ca
 
-    position = _tip(z, tip, n, back)
+    if bowl is None:
+        return position
+    r2 = position[0]**2 + position[1]**2
+    return ca.vertcat(position[0], position[1], -bowl.length + bowl.a * r2 + bowl.b * r2**2)
+
+
+def _ball(z, tip: slice, n: int, back: int, offset: float, bowl=None):
+    """The held ball's centre: ``offset`` (m) beyond the tip marker along the chord from the
+    marker before it (the tip's axis, to the chord's angle), ``back`` samples ago; with a
+    ``bowl``, the tip marker's height is the bowl's at its (x, y)."""
+    import casadi as ca
+
+    position = _on_bowl(_tip(z, tip, n, back), bowl)
     if offset == 0:
         return position
     start = back * n + tip.start
-    chord = position - z[start - 3:start]
+    chord = _tip(z, tip, n, back) - z[start - 3:start]
     return position + offset * chord / ca.norm_2(chord)
 
 
 def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
                release_steps=None, tip: slice | None = None, smooth: float = 1.0,
-               tolerance_m: float = 1e-3, ball_offset_m: float = 0.0) -> ThrowPlan:
+               tolerance_m: float = 1e-3, ball_offset_m: float = 0.0, bowl=None,
+               at_rest: bool = False) -> ThrowPlan:
     """Inputs and release step that land the ball on ``bin_xy`` (see the module docstring).
 
     Args:
@@ -175,6 +190,18 @@ def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
             along the chord from the marker before it (the magnet holds the ball
             on the tip's face); its flight starts there, with that point's
             velocity (which the tip's turning adds to).
+        bowl: the tip's reachable surface z(r) (``controllers.koopman_lqr.Bowl``);
+            given, the tip's height (and so its rise rate) is the bowl's at the
+            model's (x, y). A model linear in its inputs moves the height in
+            proportion to the bending, so it has the tip sink on one side of
+            the axis, where the arm's tip rises bending either way; the release
+            height and vertical velocity set the flight time. None keeps the
+            model's height.
+        at_rest: ``z0`` is the arm settled at mid-range inputs. The plan then
+            rolls the model out about that rest, z+ = z0 + A (z - z0) + B (u - mid):
+            a settled arm stays put, so whatever the fitted model would drift
+            from it at mid-range inputs is an error of the model's fixed point
+            and is left out of the plan.
 
     Raises:
         ValueError: if no candidate gives a feasible plan (the bin is out of reach),
@@ -197,22 +224,25 @@ def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
     if release_steps is None:
         release_steps = range(max(2, horizon // 3), horizon + 1, 3)
     A, B = model.A, model.B
+    z0 = np.asarray(z0, float)
+    # The constant that makes (z0, mid) a fixed point of the roll-out.
+    drift = z0 - A @ z0 - B @ np.full(p, mid) if at_rest else np.zeros_like(z0)
     start = time.perf_counter()
     best, tried = None, {}
     for k in release_steps:
         opti = ca.Opti()
         U = opti.variable(k, p)
         T = opti.variable()
-        z = ca.DM(np.asarray(z0, float))
+        z = ca.DM(z0)
         cost = 0
         previous = ca.DM(np.full(p, mid)).T
         for i in range(k):
             u = U[i, :]
-            z = ca.mtimes(ca.DM(A), z) + ca.mtimes(ca.DM(B), u.T)
+            z = ca.mtimes(ca.DM(A), z) + ca.mtimes(ca.DM(B), u.T) + ca.DM(drift)
             cost += smooth * ca.sumsqr(u - previous) + 1e-3 * ca.sumsqr(u - mid)
             previous = u
-        position = _ball(z, tip, n, 0, ball_offset_m)
-        velocity = (position - _ball(z, tip, n, 1, ball_offset_m)) / dt
+        position = _ball(z, tip, n, 0, ball_offset_m, bowl)
+        velocity = (position - _ball(z, tip, n, 1, ball_offset_m, bowl)) / dt
         landing = position + velocity * T
         landing[2] = landing[2] - 0.5 * GRAVITY * T**2
         opti.minimize(cost)
@@ -240,9 +270,16 @@ def plan_throw(model, z0, bin_xy, z_land: float, horizon: int, duty_range,
         raise ValueError(f"no feasible throw to bin {tuple(bin_xy)} within {horizon} steps "
                          f"(release steps tried: {sorted(tried)}): out of reach")
     value, k, inputs, flight, status = best
-    z = model.simulate(np.asarray(z0, float), inputs)
+    z = [z0]
+    for u in inputs:
+        z.append(A @ z[-1] + B @ u + drift)
+    z = np.array(z)
     tips = z[:, tip]
-    velocity = (tips[-1] - z[-1][n + tip.start:n + tip.stop]) / dt
+    before = z[-1][n + tip.start:n + tip.stop]
+    if bowl is not None:
+        tips[:, 2] = bowl(np.hypot(tips[:, 0], tips[:, 1]))
+        before = np.append(before[:2], bowl(np.hypot(*before[:2])))
+    velocity = (tips[-1] - before) / dt
     return ThrowPlan(inputs, int(k), flight, tips, velocity, value, status,
                      time.perf_counter() - start, tried)
 
@@ -277,6 +314,8 @@ class ThrowTrial:
     Attributes:
         tracking: a KoopmanLqrDesign to track each planned tip path with
             (``track_throw``); None runs the planned inputs open loop.
+        bowl: the tip's reachable surface the plans take the tip's height from
+            (``plan_throw``); None takes it from the model.
     """
 
     arm: object
@@ -287,6 +326,7 @@ class ThrowTrial:
     seed: int = 0
     label: str = ""
     tracking: object = None
+    bowl: object = None
 
 
 @dc.dataclass
@@ -308,8 +348,9 @@ class ThrowExecution:
 
 @dc.dataclass
 class ThrowAttempt:
-    """One plan and its execution: planning time (s), IPOPT status, miss (m), paths, and
-    how far the tip's velocity at the release was from the plan's (m/s)."""
+    """One plan and its execution: planning time (s), IPOPT status, miss (m), paths, how far
+    the tip's velocity at the release was from the plan's (m/s) and where the ball crossed
+    the rim's height (x, y), m."""
 
     plan_s: float
     status: str
@@ -318,6 +359,7 @@ class ThrowAttempt:
     tip: np.ndarray | None = None
     ball: np.ndarray | None = None
     velocity_error_mps: float | None = None
+    landing: np.ndarray | None = None
 
 
 @dc.dataclass
@@ -422,6 +464,25 @@ def track_throw(arm, markers, design, settings: ThrowSettings, plan: ThrowPlan,
                           record.tip_velocity[-1])
 
 
+def next_aim(bin_xy, aim, landing, previous=None) -> np.ndarray:
+    """The aim of the next throw after one aimed at ``aim`` landed at ``landing`` (x, y), m.
+
+    The aim moves by the miss over the landing gain, how far the landing moved
+    per metre the aim moved between the last two throws (a secant; 1 for the
+    first correction). ``previous`` is (aim, landing) of the throw before.
+    """
+    aim, landing = np.asarray(aim, float), np.asarray(landing, float)
+    gain = 1.0
+    if previous is not None:
+        shifted = np.linalg.norm(aim - previous[0])
+        if shifted > 0:
+            # A model that underrates the arm's speed gives a gain above 1, and capping
+            # it at 1 would overshoot every correction by the excess; the bounds only keep
+            # one noisy secant from flinging the aim (low) or freezing it (high).
+            gain = float(np.clip(np.linalg.norm(landing - previous[1]) / shifted, 0.2, 5.0))
+    return aim + (np.asarray(bin_xy, float) - landing) / gain
+
+
 def run_throw(trial: ThrowTrial) -> ThrowResult:
     """Plan on the Koopman model, run on the Drake arm, correct the aim by the miss."""
     s = trial.settings
@@ -436,7 +497,8 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
     for iteration in range(s.max_corrections + 1):
         try:
             plan = plan_throw(trial.model, z0, aim, s.bin_height_m, s.horizon_steps,
-                              trial.arm.duty_range, ball_offset_m=s.ball.radius)
+                              trial.arm.duty_range, ball_offset_m=s.ball.radius,
+                              bowl=trial.bowl, at_rest=True)
         except ValueError as err:
             return ThrowResult(trial.label, False, str(err), attempts, iteration)
         if trial.tracking is None:
@@ -450,18 +512,12 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
         miss = np.asarray(trial.bin_xy) - result.landing
         attempts.append(ThrowAttempt(plan.seconds, plan.status, float(np.linalg.norm(miss)),
                                      plan.tip, result.tip, result.ball, float(np.linalg.norm(
-                                         result.release_velocity - plan.tip_velocity))))
+                                         result.release_velocity - plan.tip_velocity)),
+                                     result.landing))
         if np.linalg.norm(miss) <= s.bin_radius_m:
             return ThrowResult(trial.label, True, "", attempts, iteration, plan)
-        # Secant step: the landing moves by about ``gain`` times the aim's move.
-        if previous is not None:
-            moved = np.linalg.norm(result.landing - previous[1])
-            shifted = np.linalg.norm(aim - previous[0])
-            gain = float(np.clip(moved / shifted, 0.2, 1.0)) if shifted > 0 else 1.0
-        else:
-            gain = 1.0
-        previous = (aim.copy(), result.landing.copy())
-        aim = aim + miss / gain
+        aim, previous = (next_aim(trial.bin_xy, aim, result.landing, previous),
+                         (aim, result.landing))
     return ThrowResult(trial.label, False, f"still {1000 * attempts[-1].error:.0f} mm off "
                        f"after {s.max_corrections} corrections", attempts, s.max_corrections,
                        plan)
@@ -469,13 +525,14 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
 
 def throw_trials(arm, markers, model, settings: ThrowSettings, bins, trials: int,
                  rng: np.random.Generator, tracking=None, prefix: str = "bin",
-                 numbers=None) -> list[ThrowTrial]:
+                 numbers=None, bowl=None) -> list[ThrowTrial]:
     """``trials`` throws into each fixed bin (labels ``bin1[i]``, ``bin2[i]``, ...).
 
     The bins do not move between trials; each trial draws its noise seed from
     ``rng``. With ``tracking`` (a KoopmanLqrDesign) the plans are tracked
     in closed loop; ``prefix`` starts the labels and ``numbers`` numbers the
-    bins in them (default 1, 2, ...).
+    bins in them (default 1, 2, ...); ``bowl`` is the tip's reachable surface
+    the plans take the tip's height from (``plan_throw``).
     """
     numbers = list(range(1, len(bins) + 1)) if numbers is None else list(numbers)
     if len(numbers) != len(bins):
@@ -484,7 +541,8 @@ def throw_trials(arm, markers, model, settings: ThrowSettings, bins, trials: int
     for b, centre in zip(numbers, bins):
         for i in range(trials):
             jobs.append(ThrowTrial(arm, markers, model, settings, np.asarray(centre, float),
-                                   int(rng.integers(2**31)), f"{prefix}{b}[{i}]", tracking))
+                                   int(rng.integers(2**31)), f"{prefix}{b}[{i}]", tracking,
+                                   bowl))
     return jobs
 
 

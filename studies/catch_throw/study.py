@@ -47,15 +47,15 @@ class _Run(Study):
 
     @staticmethod
     def shrink(params: Params) -> Params:
-        """``--quick``: one swing per direction, one throw per bin with one correction, no
-        K-LQR or retrained-model throws, one throw replay, shorter plans, a minute of
-        training."""
+        """``--quick``: one swing per direction, one throw per bin with two corrections (the
+        second is the first to use a measured landing gain), no K-LQR or retrained-model
+        throws, one throw replay, shorter plans, a minute of training."""
         scenario = dc.replace(
             params.scenario,
             training=dc.replace(params.scenario.training, steps=16, hold_s=3.0, settle_s=0.5),
             controller=dc.replace(params.scenario.controller, training_minutes=0.8))
         return dc.replace(params, catch_trials=1, throw_trials=1, klqr_trials=0,
-                          retrain_trials=0, max_corrections=1, horizon_steps=24,
+                          retrain_trials=0, max_corrections=2, horizon_steps=24,
                           throw_replays=1, scenario=scenario)
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
@@ -149,15 +149,16 @@ class _Run(Study):
                     f"radius {r.radius_m:.2f} m")
         self.figures.append(reach_figure(self.out_dir, r, p.bins, p.bin_radius_m))
         jobs = throw_trials(self.arm, self.markers, self.design.model, self.throw_settings,
-                            reachable, p.throw_trials, self.rng, numbers=numbers)
+                            reachable, p.throw_trials, self.rng, numbers=numbers,
+                            bowl=self.bowl)
         first_only = dc.replace(self.throw_settings, max_corrections=0)
         jobs += throw_trials(self.arm, self.markers, self.design.model, first_only, reachable,
                              p.klqr_trials, self.rng, tracking=self.design, prefix="klqr",
-                             numbers=numbers)
+                             numbers=numbers, bowl=self.bowl)
         if p.retrain_trials:
             jobs += throw_trials(self.arm, self.markers, self.retrained_model(), first_only,
                                  reachable, p.retrain_trials, self.rng, prefix="retrained",
-                                 numbers=numbers)
+                                 numbers=numbers, bowl=self.bowl)
         results = process_map(run_throw, jobs, "throws", "trial")
         opened = [x for x in results if x.label.startswith("bin")]
         tracked = [x for x in results if x.label.startswith("klqr")]
@@ -192,6 +193,15 @@ class _Run(Study):
                     float(np.median(speeds)) if speeds else None, "m/s",
                     "first throws: the tip's velocity at the release off the plan's (median)",
                     "the Drake arm's against the Koopman model's, open loop")
+        ranges = [float(np.dot(x.attempts[0].landing, c) / np.dot(c, c))
+                  for c, x in self.throw_results
+                  if x.attempts and x.attempts[0].landing is not None]
+        self.metric("throw_first_range_ratio_median",
+                    float(np.median(ranges)) if ranges else None, "",
+                    "first throws: how far the ball came down along the bin's direction, over "
+                    "the bin's distance (median)",
+                    f"{len(ranges)} first throws that came down; 1 is on range, above 1 the "
+                    "ball flew farther than the Koopman model planned")
         s = summarize_throws(opened)
         self.metric("throw_success_rate_after_corrections",
                     s.success_rate if opened else None, "",
