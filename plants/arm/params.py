@@ -289,13 +289,15 @@ def default_markers(arm: ArmParams, rate_hz: float = 60.0) -> MarkerParams:
 
 def short_name(name: str) -> str:
     """The prefix of an arm's metric keys: ``r1`` and ``r2`` for the dissertation's
-    Robot 1 and Robot 2, the arm's own name for any other."""
-    return {"robot1": "r1", "robot2": "r2"}.get(name, name)
+    Robot 1 and Robot 2 (``helical_sec42`` is Robot 2's body on the Sec. 4.2 valves),
+    the arm's own name for any other."""
+    return {"robot1": "r1", "robot2": "r2", "helical_sec42": "r2"}.get(name, name)
 
 
 def display_name(name: str) -> str:
     """``Robot 1`` and ``Robot 2`` for the dissertation's arms, any other arm by its name."""
-    return {"robot1": "Robot 1", "robot2": "Robot 2"}.get(name, name)
+    return {"robot1": "Robot 1", "robot2": "Robot 2",
+            "helical_sec42": "Robot 2 (Sec. 4.2 flow valves)"}.get(name, name)
 
 
 def _arms_file(filename) -> tuple[Path, dict]:

@@ -5,8 +5,8 @@ robot1: &robot1
   arm: robot1
   markers: {layout: backbone, count: 4, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
   rate_hz: 60.0
-  training: {steps: 50, hold_s: 6.0, settle_s: 1.0, co_contraction: complementary,
-             levels: pressure}
+  training: {steps: 30, hold_s: 10.0, settle_s: 1.0, co_contraction: complementary,
+             levels: duty, hold: settle, settle_speed_mps: 0.01}
   training_seeds: [1369798745, 2153889110]
   # The dissertation's controller (Sec. 4.3.5).
   controller: {delays: 2, training_minutes: 5.0, q_tip: 1.0, q_other: 1.0, r: 3.0,
@@ -23,8 +23,8 @@ robot2:
   arm: robot2
   markers: {layout: muscles, count: 5, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
   rate_hz: 60.0
-  training: {steps: 50, hold_s: 6.0, settle_s: 1.0, co_contraction: complementary,
-             levels: pressure}
+  training: {steps: 30, hold_s: 10.0, settle_s: 1.0, co_contraction: complementary,
+             levels: duty, hold: settle, settle_speed_mps: 0.01}
   training_seeds: [3408867410]
   controller: {delays: 2, training_minutes: 5.0, q_tip: 1.0, q_other: 1.0, r: 3.0,
                reference: tiled}

@@ -36,7 +36,8 @@ class Params:
     rate_hz: float = field(60.0, check=positive)
     markers: dict[str, MarkerParams] = dc.field(default_factory=lambda: {
         "robot1": MarkerParams(), "robot2": MarkerParams(layout="muscles", count=5)})
-    training: StepTraining = dc.field(default_factory=lambda: StepTraining(levels="pressure"))
+    training: StepTraining = dc.field(default_factory=lambda: StepTraining(steps=30, hold_s=10.0,
+                                                                       hold="settle"))
     training_episodes: dict[str, int] = dc.field(default_factory=lambda: {"robot1": 2})
     dissertation: KoopmanLqrParams = dc.field(default_factory=lambda: KoopmanLqrParams(
         q_other=1.0, r=3.0, reference="tiled"))

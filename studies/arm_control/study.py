@@ -89,12 +89,13 @@ class _Run(Study):
 
     @staticmethod
     def shrink(params: Params) -> Params:
-        """``--quick``: every path on a minute of data."""
-        t = dc.replace(params.training, steps=16, hold_s=3.0, settle_s=0.5)
+        """``--quick``: every path on a minute or so of data (Robot 2's steps take ~5 s to
+        settle, so 1.3 minutes give it the ten settled poses its reference map needs)."""
+        t = dc.replace(params.training, steps=8, hold_s=10.0, settle_s=0.5)
         return dc.replace(
             params, training=t, training_episodes={params.arms[0]: 2},
-            dissertation=dc.replace(params.dissertation, training_minutes=0.8),
-            improved=dc.replace(params.improved, training_minutes=0.8),
+            dissertation=dc.replace(params.dissertation, training_minutes=1.3),
+            improved=dc.replace(params.improved, training_minutes=1.3),
             circle_radii_mm=[180], circle_frequencies_hz=[0.5, 1.1], circle_min_s=2.0,
             circle_hold_s=1.0, baseline_frequencies_hz=[1.1], pointing_targets=2,
             pointing_hold_s=2.0, sweep_delays=[0, 2], sweep_minutes=[0.4, 0.8],

@@ -43,7 +43,8 @@ class Params:
     sec42_arm: Optional[str] = None
     rate_hz: float = field(60.0, check=positive)
     markers: dict[str, MarkerParams] = dc.field(default_factory=lambda: {
-        "robot1": MarkerParams(), "robot2": MarkerParams(layout="muscles", count=5)})
+        "robot1": MarkerParams(), "robot2": MarkerParams(layout="muscles", count=5),
+        "helical_sec42": MarkerParams(layout="muscles", count=5)})
     training: StepTraining = dc.field(default_factory=lambda: StepTraining(hold="settle"))
     robot1_training_episodes: int = field(2, check=integer_at_least(1))
     robot2_training_episodes: int = field(1, check=integer_at_least(1))
@@ -75,7 +76,7 @@ class Params:
     circle_cycles: float = field(2.0, check=positive)
     circle_lead_s: float = field(3.0, check=in_range(0.0, 60.0))
     circle_amplitudes: dict[str, float] = field(
-        default_factory=lambda: {"low": 0.08, "medium": 0.13, "high": 0.5},
+        default_factory=lambda: {"low": 0.155, "medium": 0.27, "high": 1.0},
         check=(nonempty, each(in_range(1e-6, 1.0, closed_high=True))))
 
 

@@ -52,7 +52,7 @@ class _Run(Study):
         throws, one throw replay, shorter plans, a minute of training."""
         scenario = dc.replace(
             params.scenario,
-            training=dc.replace(params.scenario.training, steps=16, hold_s=3.0, settle_s=0.5),
+            training=dc.replace(params.scenario.training, steps=8, hold_s=10.0, settle_s=0.5),
             controller=dc.replace(params.scenario.controller, training_minutes=0.8))
         return dc.replace(params, catch_trials=1, throw_trials=1, klqr_trials=0,
                           retrain_trials=0, max_corrections=2, horizon_steps=24,

@@ -8,15 +8,15 @@ rate_hz: 60.0
 markers:                         # per arm; an arm not listed gets a backbone marker every third segment
   robot1: {layout: backbone, count: 4, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
   robot2: {layout: muscles, count: 5, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
-training:                        # held random steps (Sec. 4.3.5), one episode = 5 minutes
-  steps: 50
-  hold_s: 6.0
+training:                        # Sec. 4.3.5: steps of random magnitude to the regulators,
+  steps: 30                      # each held until the tip is slower than settle_speed_mps for
+  hold_s: 10.0                   # settle_s, at most hold_s (Robot 2 rings for ~5 s at its
+                                 # 0.1 damping ratio); one episode = 30 x 10 s = 5 minutes
   settle_s: 1.0
   co_contraction: complementary
-  # Step heights uniform in steady muscle pressure, not in duty cycle: the
-  # valves' sigmoid puts most uniform duty cycles on its flat ends, leaving the
-  # middle of the workspace without settled poses (see the report).
-  levels: pressure
+  levels: duty                   # uniform commands (on the regulators, uniform set points)
+  hold: settle
+  settle_speed_mps: 0.01
 training_episodes:               # per arm (an arm not listed: 1 episode)
   robot1: 2                      # 10 minutes, for the training-minutes sweep (Fig. 4.13B)
 # The dissertation's controller (Sec. 4.3.5): 2 delays, 5 minutes, diagonal Q on

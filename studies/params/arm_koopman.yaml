@@ -7,19 +7,20 @@ arms_file: null
 arms: [robot1, robot2]
 # The arm of Sec. 4.2 (observables, modes, the reduced model and its LQR); null: the
 # last of `arms`. (Sec. 4.2's helical arm on the Clippard flow pair: helical_sec42.)
-sec42_arm: robot2
+sec42_arm: helical_sec42
 rate_hz: 60.0
 markers:                         # arms not listed: a backbone marker every third segment
   robot1: {layout: backbone, count: 4, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
   robot2: {layout: muscles, count: 5, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
+  helical_sec42: {layout: muscles, count: 5, rate_hz: 60.0, noise_mm: 0.5, latency_samples: 0}
 # Sec. 4.3.5: steps of random magnitude, each held until the motion settles
 # (the simulated tip slower than settle_speed_mps for settle_s), at most hold_s;
 # one episode = steps x hold_s = 5 minutes. Options, deviations from the text:
 # hold: fixed (every step held hold_s), levels: pressure (uniform steady pressures),
 # co_contraction: independent | floor.
 training:
-  steps: 50
-  hold_s: 6.0
+  steps: 30
+  hold_s: 10.0                   # the cap: Robot 2 rings for ~5 s at its 0.1 damping ratio
   settle_s: 1.0
   co_contraction: complementary
   levels: duty
@@ -55,4 +56,7 @@ circle_frequencies_hz: [0.1, 0.2, 0.4, 0.8, 1.0, 1.1]
 circle_cycles: 2.0
 circle_lead_s: 3.0
 # Share of half the duty range; chosen for about 15, 25 and 110 deg of tip angle (App. A).
-circle_amplitudes: {low: 0.08, medium: 0.13, high: 0.5}
+# On the regulators Robot 1's circles bend it 14.5, 23.4 and 101 deg at 0.15, 0.25 and
+# 1.0 (measured on circle episodes of plants.arm.data); 110 deg is beyond a circle:
+# at 1.0 one muscle of a pair is at full pressure, the other pair at half, co-contracting.
+circle_amplitudes: {low: 0.155, medium: 0.27, high: 1.0}

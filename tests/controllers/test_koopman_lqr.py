@@ -197,8 +197,10 @@ def test_bad_params(change, field):
 def arm_design():
     arm = load_arm("robot1")
     markers = MarkerParams(count=4)
-    record = step_episode(arm, markers, 3, steps=14, hold_s=2.5, rate_hz=60.0, settle_s=0.5,
-                          co_contraction="complementary", levels="pressure")
+    # 50 s of steps: on the regulators the muscles span 0-200 kPa, and a 35 s model left the
+    # held tip of test_closed_loop_holds_a_static_reference 3.0 cm off (2.5 cm with 50 s).
+    record = step_episode(arm, markers, 3, steps=20, hold_s=2.5, rate_hz=60.0, settle_s=0.5,
+                          co_contraction="complementary")
     design = design_koopman_lqr([from_arm_record(record)], KoopmanLqrParams(), 1 / 60)
     return arm, markers, design
 
@@ -236,9 +238,10 @@ def test_closed_loop_holds_a_static_reference(arm_design):
     assert not record.diverged and record.tip.shape == (240, 3)
     error = np.linalg.norm(record.tip[-60:, :2] - target[:2], axis=1)
     # After 3 s, the last second stays within 3 cm of the target in x-y
-    # (radius 13 cm; the model saw 35 s of steps).
+    # (radius 13 cm; the model saw 50 s of steps).
     assert error.max() < 0.03
-    assert np.all((record.duty >= 0.3) & (record.duty <= 0.85))
+    low, high = arm.duty_range
+    assert np.all((record.duty >= low) & (record.duty <= high))
 
 
 def test_direct_linearization_and_its_lqr():

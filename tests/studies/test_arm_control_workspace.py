@@ -80,3 +80,14 @@ def test_prose_compares_each_arm_with_its_own_deflection():
     assert "at most 100 deg at a reached target, short of the dissertation's 180" in text
     assert "Across the workspace" not in differences({}, params)
     assert "Y and Z" in differences({"circle_yz_rms_mm_max": 12.0}, params)
+
+
+def test_training_prose_names_a_deviation_from_the_text():
+    import dataclasses as dc
+
+    params = Params()
+    assert "the dissertation's recipe (Sec. 4.3.5)" in differences({}, params)
+    fixed = dc.replace(params, training=dc.replace(params.training, hold="fixed",
+                                                   levels="pressure"))
+    text = differences({}, fixed)
+    assert "A deviation" in text and "steady muscle pressure" in text and "held 6 s" in text
