@@ -7,9 +7,12 @@ lifted state and R = r I; G = U_static X_static^+ is the static Koopman
 operator. A tip reference becomes a lifted reference in two steps:
 
 1. x_ref = M(p_ref): the full marker configuration for a tip position, a
-   polynomial in the tip's (x, y) fitted by least squares to the settled
+   polynomial in the tip's (x, y, z) fitted by least squares to the settled
    training poses (each held step's mean), so that a reference lies on the
-   arm's own family of steady shapes;
+   arm's own family of steady shapes. The height is needed past about 90 deg
+   of bend, where the tip swings back toward the axis and (x, y) alone no
+   longer tells two poses apart (``reference_inputs: xy`` keeps the map of
+   (x, y) only);
 2. z_ref for the LQR: either the reference's own recent history in the
    delay slots, [x_ref(t), x_ref(t - dt), ...] (``history``, the default),
    or x_ref repeated (``tiled``). With ``tiled`` a moving reference looks
@@ -26,6 +29,7 @@ noise sensitive), and ``lqr: false`` (the static pregain alone).
 """
 
 import dataclasses as dc
+import itertools
 import time
 import warnings
 
@@ -60,8 +64,14 @@ class KoopmanLqrParams:
         integral_weight: > 0 adds integrators of the tip's x-y error (LQI) with this
             weight (x-y only: the tip's height follows from them on the arm's bowl).
         reference: ``history`` or ``tiled`` (module docstring).
-        reference_degree: degree of the polynomial tip -> configuration map.
-        duty_range: [low, high] the output is clipped to.
+        reference_degree: degree of the polynomial tip -> configuration map. On
+            Robot 1's settled poses a quadratic in (x, y, z) holds targets to
+            108 deg of bend within 30 mm, a cubic to 131 deg but off its poses (the
+            circles on the fitted bowl) it bends away: 16 % of the radius on a
+            180 mm circle against 7 %; a cubic in (x, y) stops at 98 deg.
+        reference_inputs: ``xyz`` or ``xy``, the tip coordinates that map.
+        duty_range: [low, high] the output is clipped to; None: the range of
+            the training inputs (``design_arm_controller``: the arm's).
     """
 
     delays: int = 2
@@ -73,8 +83,12 @@ class KoopmanLqrParams:
     lqr: bool = True
     integral_weight: float = 0.0
     reference: str = "history"
-    reference_degree: int = 3
-    duty_range: list[float] = dc.field(default_factory=lambda: [0.3, 0.85])
+    reference_degree: int = 2
+    reference_inputs: str = "xyz"
+    duty_range: list[float] | None = None
+
+
+REFERENCE_INPUTS = ("xyz", "xy")
 
 
 def validate_lqr_params(p: KoopmanLqrParams, prefix: str = "") -> None:
@@ -93,36 +107,52 @@ def validate_lqr_params(p: KoopmanLqrParams, prefix: str = "") -> None:
     if int(p.reference_degree) != p.reference_degree or not 1 <= p.reference_degree <= 5:
         raise ValueError(f"{prefix}reference_degree must be an integer in [1, 5], "
                          f"got {p.reference_degree!r}")
-    if len(p.duty_range) != 2 or not 0 <= p.duty_range[0] < p.duty_range[1] <= 1:
+    if p.reference_inputs not in REFERENCE_INPUTS:
+        raise ValueError(f"{prefix}reference_inputs must be one of {REFERENCE_INPUTS}, "
+                         f"got {p.reference_inputs!r}")
+    if p.duty_range is not None and (
+            len(p.duty_range) != 2 or not 0 <= p.duty_range[0] < p.duty_range[1] <= 1):
         raise ValueError(f"{prefix}duty_range must be [low, high] in [0, 1], got {p.duty_range}")
 
 
-def _poly_features(xy: np.ndarray, degree: int) -> np.ndarray:
-    xy = np.atleast_2d(xy)
-    cols = [xy[:, 0] ** i * xy[:, 1] ** (k - i) for k in range(degree + 1) for i in range(k + 1)]
-    return np.stack(cols, axis=1)
+def _poly_features(points: np.ndarray, degree: int) -> np.ndarray:
+    """Every monomial of the columns of ``points`` (2 or 3) up to ``degree``."""
+    points = np.atleast_2d(points)
+    powers = [e for e in itertools.product(range(degree + 1), repeat=points.shape[1])
+              if sum(e) <= degree]
+    powers.sort(key=lambda e: (sum(e), e))
+    return np.stack([np.prod(points ** np.array(e), axis=1) for e in powers], axis=1)
 
 
 @dc.dataclass
 class ReferenceMap:
-    """x_ref = M(p_tip): settled marker configurations as a polynomial in the tip's (x, y)."""
+    """x_ref = M(p_tip): settled marker configurations as a polynomial in the tip's position.
+
+    Attributes:
+        coefficients: (terms, n) of the monomials of the tip coordinates used.
+        degree: the polynomial's degree.
+        tip: the state coordinates of the tip marker.
+        axes: how many tip coordinates map: 3 (x, y, z) or 2 (x, y).
+    """
 
     coefficients: np.ndarray
     degree: int
     tip: slice
+    axes: int = 3
 
     @classmethod
-    def fit(cls, settled_states: np.ndarray, degree: int, tip: slice) -> "ReferenceMap":
-        features = _poly_features(settled_states[:, tip][:, :2], degree)
+    def fit(cls, settled_states: np.ndarray, degree: int, tip: slice,
+            axes: int = 3) -> "ReferenceMap":
+        features = _poly_features(settled_states[:, tip][:, :axes], degree)
         if len(features) < features.shape[1]:
             raise ValueError(f"{len(features)} settled poses cannot fit a degree-{degree} "
                              f"reference map ({features.shape[1]} terms)")
         coefficients = solve_least_squares(features, settled_states)[0]
-        return cls(coefficients, degree, tip)
+        return cls(coefficients, degree, tip, axes)
 
     def __call__(self, tip_position) -> np.ndarray:
-        return (_poly_features(np.asarray(tip_position, float)[:2][None], self.degree)
-                @ self.coefficients)[0]
+        point = np.asarray(tip_position, float)[:self.axes][None]
+        return (_poly_features(point, self.degree) @ self.coefficients)[0]
 
 
 @dc.dataclass
@@ -208,7 +238,11 @@ def design_koopman_lqr(episodes, params: KoopmanLqrParams, dt: float,
     tip = tip if tip is not None else slice(n - 3, n)
     G = fit_static_operator(episodes, obs).G if params.pregain else np.zeros((p, m))
     settled = static_data(episodes, Observables(0, 1))[0]
-    reference_map = ReferenceMap.fit(settled, int(params.reference_degree), tip)
+    reference_map = ReferenceMap.fit(settled, int(params.reference_degree), tip,
+                                     len(params.reference_inputs))
+    if params.duty_range is None:
+        inputs = np.concatenate([e.inputs for e in episodes])
+        params = dc.replace(params, duty_range=[float(inputs.min()), float(inputs.max())])
     K = np.zeros((p, m))
     Ki = np.zeros((p, 2))
     radius = float(np.abs(np.linalg.eigvals(model.A)).max())

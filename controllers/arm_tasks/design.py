@@ -1,5 +1,7 @@
 """The Koopman-LQR design of an arm from its training records."""
 
+import dataclasses as dc
+
 from controllers.koopman import from_arm_record, split_samples
 from controllers.koopman_lqr import KoopmanLqrDesign, KoopmanLqrParams, design_koopman_lqr
 
@@ -11,13 +13,15 @@ def design_arm_controller(arm, records, params: KoopmanLqrParams,
     Args:
         arm: the arm's parameters (its length anchors the tip's bowl).
         records: training records (``plants.arm.data.training_episodes``).
-        params: the design parameters.
+        params: the design parameters (``duty_range`` None: the arm's).
         rate_hz: the records' sampling rate, the controller's rate.
 
     Returns:
         The design, with the tip's reachable surface (``design.bowl``) fitted
         to the settled tips of every record.
     """
+    if params.duty_range is None:
+        params = dc.replace(params, duty_range=list(arm.duty_range))
     episodes = [from_arm_record(r, name=f"{arm.name}[{i}]") for i, r in enumerate(records)]
     samples = int(round(params.training_minutes * 60 * rate_hz))
     # A last piece needs a dozen samples beyond its delays to give snapshot pairs.

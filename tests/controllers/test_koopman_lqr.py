@@ -29,7 +29,7 @@ def hand_design(K=None, G=None, reference="history", duty_range=(0.3, 0.85)):
                          Observables(d), 1 / 60)
     # Features [1, y, x, y^2, x y, x^2] -> x_ref = (x, y, 0).
     identity = ReferenceMap(np.vstack([np.zeros(3), np.eye(3)[[1, 0]], np.zeros((3, 3))]), 2,
-                            slice(0, 3))
+                            slice(0, 3), axes=2)
     params = KoopmanLqrParams(delays=d, reference=reference, duty_range=list(duty_range))
     return KoopmanLqrDesign(params, model, np.zeros((p, m)) if K is None else K, np.zeros((p, 2)),
                             np.zeros((p, m)) if G is None else G, identity, 0.0, 0.9)
@@ -260,3 +260,34 @@ def test_direct_linearization_and_its_lqr():
     record = controller.hold(arm, [0.1, 0.0, -0.44], 3.0)
     assert not record.diverged
     assert np.linalg.norm(record.tip[-1, :2] - [0.1, 0.0]) < 0.01
+
+
+def test_reference_map_tells_apart_poses_with_the_same_xy():
+    """Past 90 deg the tip swings back toward the axis: two settled poses share (x, y) but not
+    the height. A map of (x, y) alone averages them; with z it returns each."""
+    low = np.array([0.0, 0.0, -0.4, 0.10, 0.0, -0.30])     # [mid marker, tip]
+    high = np.array([0.1, 0.0, -0.3, 0.10, 0.0, -0.05])
+    poses = []
+    for dx, dy in [(0, 0), (0.01, 0), (0, 0.01), (-0.01, 0), (0, -0.01), (0.01, 0.01)]:
+        shift = np.array([dx, dy, 0.0] * 2)
+        poses += [low + shift, high + shift]
+    settled = np.array(poses)
+    tip = slice(3, 6)
+    both = ReferenceMap.fit(settled, 1, tip)
+    np.testing.assert_allclose(both(high[3:]), high, atol=1e-9)
+    np.testing.assert_allclose(both(low[3:]), low, atol=1e-9)
+    flat = ReferenceMap.fit(settled, 1, tip, axes=2)
+    np.testing.assert_allclose(flat(high[3:]), (low + high) / 2, atol=1e-9)
+
+
+def test_design_clips_to_the_training_inputs_unless_told():
+    rng = np.random.default_rng(0)
+    u = np.repeat(rng.uniform(0.2, 0.7, (12, 2)), 20, axis=0)
+    x = np.column_stack([u @ [[0.1, 0.0], [0.0, 0.1]], -0.4 + 0.01 * u[:, :1]])
+    episode = Episode(x, u, settled=np.tile(np.arange(20) >= 15, 12), step=np.repeat(
+        np.arange(12), 20))
+    design = design_koopman_lqr([episode], KoopmanLqrParams(delays=0, reference_degree=1), 1 / 60)
+    assert design.params.duty_range == pytest.approx([u.min(), u.max()])
+    told = design_koopman_lqr([episode], KoopmanLqrParams(delays=0, reference_degree=1,
+                                                          duty_range=[0.0, 1.0]), 1 / 60)
+    assert told.params.duty_range == [0.0, 1.0]
