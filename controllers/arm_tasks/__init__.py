@@ -29,8 +29,8 @@
   (``summarize_catches`` -> ``CatchSummary``);
 - throwing: ``flight_time``, ``landing_point``, the reach bound
   (``ballistic_reach``, ``reach_bound`` -> ``ReachBound``), the CasADi planner
-  ``plan_throw``, ``execute_throw`` (open loop), ``track_throw`` (Koopman-LQR)
-  and ``run_throw`` (``ThrowSettings``,
+  ``plan_throw``, ``execute_throw`` (open loop), ``track_throw`` (Koopman-LQR),
+  ``next_aim`` (the correction) and ``run_throw`` (``ThrowSettings``,
   ``ThrowTrial`` -> ``ThrowResult``); batches (``throw_trials``), their
   measures (``summarize_throws`` -> ``ThrowSummary``) and the bin's rim
   (``bin_rim``);
@@ -103,6 +103,7 @@ from controllers.arm_tasks.throw import (
     execute_throw,
     flight_time,
     landing_point,
+    next_aim,
     plan_throw,
     reach_bound,
     run_throw,
@@ -126,7 +127,7 @@ __all__ = [
     "PendulumEstimate", "estimate_pendulum",
     "ReachBound", "ThrowAttempt", "ThrowExecution", "ThrowPlan", "ThrowResult", "ThrowSettings",
     "ThrowSummary", "ThrowTrial", "ballistic_reach", "bin_rim", "execute_throw", "flight_time",
-    "landing_point", "plan_throw", "reach_bound", "run_throw", "summarize_throws", "throw_trials",
-    "track_throw",
+    "landing_point", "next_aim", "plan_throw", "reach_bound", "run_throw", "summarize_throws",
+    "throw_trials", "track_throw",
     "replay_catch", "replay_throw", "replay_tracking",
 ]
