@@ -13,8 +13,11 @@ the tip reaches at that radius.
 arm waits at the neutral pose under Koopman-LQR, estimates the swing once the
 window is full, goes to the intercept (or, for the static-hold baseline, to
 the predicted lowest point of the swing, with no timing) and stays there. A
-catch is read off the simulated state: the ball's centre stays within the
-magnet's capture radius of the tip for at least ``hold_s``.
+ball that strikes the arm while in view is no longer on its free swing, so
+the window restarts after every contact: the estimate is made only from
+observations since the last one. A catch is read off the simulated state:
+the ball's centre stays within the magnet's capture radius of its face for
+at least ``hold_s``.
 """
 
 import dataclasses as dc
@@ -63,7 +66,8 @@ class CatchSettings:
         lead_s: the arm's time to reach the intercept.
         span_s: how long after the first reachable point others are weighed
             (``intercept``'s ``span``).
-        hold_s: a catch holds the ball within the capture radius this long.
+        hold_s: a catch holds the ball within the capture radius of the magnet's
+            face this long.
         catch_s: the longest a swing is run.
     """
 
@@ -117,7 +121,10 @@ class CatchResult:
         capture_time, tip_speed: when the hold began and the tip's speed then
             (s, m/s; None without a catch).
         held_s: the longest the ball stayed within the capture radius (s).
-        contact_steps: plant steps on which the ball touched another body.
+        contact_steps: plant steps on which the ball touched another body (other
+            than its seat on the magnet while held).
+        struck_in_view: the ball touched the arm (or anything) while in view
+            before the swing was estimated, which restarted the window.
         tracking_error_mm, prediction_error_mm: at the planned intercept time, the
             tip's and the ball's distances from the intercept point (None
             without an intercept plan inside the run).
@@ -134,17 +141,18 @@ class CatchResult:
     tip_speed: float | None = None
     held_s: float = 0.0
     contact_steps: int = 0
+    struck_in_view: bool = False
     mode: str = "intercept"
     tracking_error_mm: float | None = None
     prediction_error_mm: float | None = None
 
 
-def longest_hold(times, tip, ball, radius_m: float) -> tuple[float, int | None]:
-    """(duration, first sample) of the longest run with the ball within ``radius_m`` of the tip.
+def longest_hold(times, gaps, radius_m: float) -> tuple[float, int | None]:
+    """(duration, first sample) of the longest run with the ball within ``radius_m`` of the magnet.
 
     Args:
         times: (T,) sample times (s), equally spaced.
-        tip, ball: (T, 3) positions (m).
+        gaps: (T,) distances of the ball's centre from the magnet's face (m).
         radius_m: the capture radius.
 
     Returns:
@@ -152,7 +160,7 @@ def longest_hold(times, tip, ball, radius_m: float) -> tuple[float, int | None]:
         or (0, None) if the ball never came that close.
     """
     times = np.asarray(times, float)
-    near = np.linalg.norm(np.asarray(ball) - np.asarray(tip), axis=1) <= radius_m
+    near = np.asarray(gaps, float) <= radius_m
     if not near.any():
         return 0.0, None
     step = float(np.mean(np.diff(times))) if times.size > 1 else 0.0
@@ -185,6 +193,10 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
     window = max(int(round(s.window_s / dt)), 9)
     neutral = np.array([0.0, 0.0, -trial.arm.length])
     seen_t, seen_p = [], []
+    # The magnet's gap, sampled where the supervisor runs; and the plant steps with
+    # a ball contact so far, to restart the window after each contact.
+    gap_t, gaps = [], []
+    contacts = {"steps": 0.0, "struck_in_view": False}
     plan = {"target": None, "time": None, "pivot": None,
             "reason": "the ball never stayed in view for the whole window"}
 
@@ -208,9 +220,20 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
             plan["target"], plan["time"], plan["reason"] = hit[1], k * dt + hit[0], ""
 
     def reference(k, loop):
+        gap_t.append(loop.context.get_time())
+        gaps.append(loop.output("gap")[0])
+        steps = loop.output("ball_contact_steps")[0]
+        struck = steps > contacts["steps"]
+        contacts["steps"] = steps
         if plan["target"] is None:
             ball = loop.output("ball_state")
-            if np.hypot(ball[0], ball[1]) <= s.visible_radius_m:
+            if struck:
+                # A struck ball is off its free swing: no observation before the
+                # contact belongs to the pendulum after it.
+                contacts["struck_in_view"] |= bool(seen_t)
+                seen_t.clear()
+                seen_p.clear()
+            elif np.hypot(ball[0], ball[1]) <= s.visible_radius_m:
                 seen_t.append(loop.context.get_time())
                 seen_p.append(ball[:3] + s.ball_noise_mm * 1e-3 * rng.standard_normal(3))
                 if len(seen_t) >= window:
@@ -232,10 +255,7 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
             records.append(loop.run(lambda k, lp, o=offset: reference(o + k, lp),
                                     periods=periods))
             offset += periods
-            time = np.concatenate([r.time for r in records])
-            tip = np.concatenate([r.tip for r in records])
-            ball = np.concatenate([r.ball for r in records])[:, :3]
-            held = longest_hold(time, tip, ball, radius)
+            held = longest_hold(gap_t, gaps, radius)
             if held[0] >= s.hold_s:
                 break
     except ArmSimulationError as err:
@@ -243,6 +263,9 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
     if meshcat is not None:
         loop.visualizer.StopRecording()
         loop.visualizer.PublishRecording()
+    time = np.concatenate([r.time for r in records])
+    tip = np.concatenate([r.tip for r in records])
+    ball = np.concatenate([r.ball for r in records])[:, :3]
     velocity = np.concatenate([r.tip_velocity for r in records])
     success = held[0] >= s.hold_s
     if success:
@@ -258,15 +281,17 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
                          else 1e3 * float(np.linalg.norm(plan["pivot"] - trial.pivot)),
                          tip, ball, held_s=held[0],
                          contact_steps=int(loop.output("ball_contact_steps")[0]),
-                         mode=trial.mode)
+                         struck_in_view=contacts["struck_in_view"], mode=trial.mode)
     if plan["time"] is not None:
         k = int(np.searchsorted(time, plan["time"]))
         if k < len(time):
             result.tracking_error_mm = 1e3 * float(np.linalg.norm(tip[k] - plan["target"]))
             result.prediction_error_mm = 1e3 * float(np.linalg.norm(ball[k] - plan["target"]))
     if success:
-        result.capture_time = float(time[held[1]])
-        result.tip_speed = float(np.linalg.norm(velocity[held[1]]))
+        # gap sample i is the state at the end of record i - 1.
+        first = max(held[1] - 1, 0)
+        result.capture_time = float(gap_t[held[1]])
+        result.tip_speed = float(np.linalg.norm(velocity[first]))
     return result
 
 

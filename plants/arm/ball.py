@@ -5,18 +5,21 @@ magnet at the arm's tip. Here:
 
 - the ball is a free body in the arm's plant (``AddBall``);
 - ``TipMagnet`` captures it when its centre comes within the capture radius
-  of the tip point, then holds it against the tip's face (its centre one
-  ball radius beyond the tip point, along the tip's axis, so that the ball
-  rests on a tip with collision geometry instead of sinking into it) with a
-  stiff spring-damper between ball and tip (equal and opposite forces), and
-  lets go for good when its ``release`` input goes above 0.5;
+  of the magnet's face, then holds it against the face (its centre one ball
+  radius beyond the face, along the tip's axis) with a stiff spring-damper
+  between ball and tip (equal and opposite forces), and lets go for good when
+  its ``release`` input goes above 0.5. The face is where the tip's collision
+  geometry ends along its axis (``plants.arm.station.magnet_face_offset``), so
+  a ball can reach the magnet and a held ball rests on the arm instead of
+  sinking into it and fighting the magnet;
 - ``PendulumString`` hangs the ball from a pivot on a string: a tension-only
   spring-damper that goes slack when the ball is closer than the string's
   length, and is cut once the magnet holds the ball;
 - the ball has a collision sphere with a point-contact material (stiffness,
   Hunt-Crossley dissipation, Coulomb friction), so it strikes any body that
   has collision geometry; ``BallContactMonitor`` counts the plant steps on
-  which the ball touches another body, from the plant's contact results.
+  which the ball touches another body, from the plant's contact results,
+  other than the held ball's seat on the tip.
 
 Forces are explicit (computed from the state at the start of each step), so
 the spring stiffness is kept under m / dt^2 of the ball.
@@ -43,7 +46,7 @@ class BallParams:
     Attributes:
         mass_g: ping pong ball (2.7 g) and its magnet (chosen: 1 g).
         diameter_cm: a ping pong ball's 4 cm.
-        capture_radius_cm: the magnet captures a ball centre this close to the tip.
+        capture_radius_cm: the magnet captures a ball centre this close to its face.
         hold_stiffness_n_per_m, hold_damping_ratio: the captured ball's spring to the tip.
         string_length_cm, string_stiffness_n_per_m, string_damping_ratio: the pendulum.
         contact_stiffness_n_per_m: the ball's point-contact stiffness (chosen: a
@@ -112,33 +115,40 @@ def AddBall(plant, params: BallParams, name: str = "ball"):
     return body
 
 
-def ball_contact_count(results: ContactResults, ball_body_index) -> int:
-    """Point contacts in ``results`` between the ball's body and any other body."""
+def ball_contact_count(results: ContactResults, ball_body_index, ignore=()) -> int:
+    """Point contacts in ``results`` between the ball's body and any body not in ``ignore``."""
     count = 0
     for i in range(results.num_point_pair_contacts()):
         info = results.point_pair_contact_info(i)
-        if ball_body_index in (info.bodyA_index(), info.bodyB_index()):
-            count += 1
+        pair = (info.bodyA_index(), info.bodyB_index())
+        if ball_body_index in pair:
+            other = pair[1] if pair[0] == ball_body_index else pair[0]
+            count += other not in ignore
     return count
 
 
 class BallContactMonitor(LeafSystem):
-    """Counts the plant steps on which the ball touches another body.
+    """Counts the plant steps on which the ball touches the arm or anything else, unheld.
 
     Sampled at every plant step (a bounce off the arm lasts a few of them,
     less than a control period), so no touch between two reads of the count
-    is missed.
+    is missed. While the magnet holds the ball, its contact with the tip body
+    is the ball's seat on the magnet's face (the hold's spring already stands
+    for it) and is not counted; a held ball striking any other body is.
 
-    Input port: ``contact_results`` (the plant's). Output port:
-    ``contact_steps`` (steps with at least one ball contact so far).
+    Input ports: ``contact_results`` (the plant's), ``captured`` (1 while the
+    magnet holds the ball). Output port: ``contact_steps`` (steps with at least
+    one counted ball contact so far).
     """
 
-    def __init__(self, ball_body_index, time_step_s: float):
+    def __init__(self, ball_body_index, tip_body_index, time_step_s: float):
         super().__init__()
         require_positive("time_step_s", time_step_s)
         self._ball = ball_body_index
+        self._tip = tip_body_index
         self._results = self.DeclareAbstractInputPort("contact_results",
                                                       AbstractValue.Make(ContactResults()))
+        self._captured = self.DeclareVectorInputPort("captured", 1)
         self._steps = self.DeclareDiscreteState(1)
         self.DeclarePeriodicDiscreteUpdateEvent(time_step_s, 0.0, self._update)
         self.DeclareVectorOutputPort("contact_steps", BasicVector(1), self._calc_steps,
@@ -146,7 +156,8 @@ class BallContactMonitor(LeafSystem):
 
     def _update(self, context, state):
         steps = context.get_discrete_state(self._steps).get_value()[0]
-        if ball_contact_count(self._results.Eval(context), self._ball):
+        ignore = (self._tip,) if self._captured.Eval(context)[0] > 0.5 else ()
+        if ball_contact_count(self._results.Eval(context), self._ball, ignore):
             steps += 1.0
         state.set_value(self._steps, [steps])
 
@@ -169,10 +180,14 @@ class TipMagnet(LeafSystem):
     ``release`` (1: > 0.5 lets go, and the magnet will not catch again).
     Output ports: ``spatial_forces`` (on the ball and the tip body),
     ``captured`` (1 while holding), ``gap`` (distance from the ball centre to
-    the tip point, m).
+    the magnet's face, m).
+
+    Args:
+        face_offset: from the tip body's origin to the centre of the magnet's
+            face (m, tip body frame); the tip's axis points along it.
     """
 
-    def __init__(self, params: BallParams, tip_body_index, tip_offset, ball_body_index,
+    def __init__(self, params: BallParams, tip_body_index, face_offset, ball_body_index,
                  time_step_s: float):
         super().__init__()
         validate_ball(params, time_step_s)
@@ -180,10 +195,10 @@ class TipMagnet(LeafSystem):
         self._tip_index, self._ball_index = tip_body_index, ball_body_index
         self._tip = int(tip_body_index)
         self._ball = int(ball_body_index)
-        self._offset = np.asarray(tip_offset, dtype=float)
+        self._offset = np.asarray(face_offset, dtype=float)
         if not np.linalg.norm(self._offset) > 0:
-            raise ValueError(f"tip_offset must point from the tip body's origin to its tip, "
-                             f"got {tip_offset}")
+            raise ValueError(f"face_offset must point from the tip body's origin to the "
+                             f"magnet's face, got {face_offset}")
         # Where the held ball's centre sits, in the tip body's frame.
         self._hold = self._offset * (1 + params.radius / np.linalg.norm(self._offset))
         self._k = params.hold_stiffness_n_per_m
@@ -203,7 +218,7 @@ class TipMagnet(LeafSystem):
         self.DeclareVectorOutputPort("gap", BasicVector(1), self._calc_gap)
 
     def _points(self, context):
-        """(tip point, hold point, hold offset from the tip body's origin, ball centre), world."""
+        """(face point, hold point, hold offset from the tip body's origin, ball centre), world."""
         poses = self._poses.Eval(context)
         X_tip, X_ball = poses[self._tip], poses[self._ball]
         hold_W = X_tip.rotation().multiply(self._hold)

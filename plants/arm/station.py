@@ -213,7 +213,8 @@ def MakeArmStation(scenario: ArmScenario, meshcat=None, *, arm: ArmParams | None
     observers = [sensor, tip]
     if ball is not None:
         body = handles.extras
-        magnet = builder.AddSystem(TipMagnet(ball, bodies[-1], tip_offset, body.index(), dt))
+        magnet = builder.AddSystem(TipMagnet(ball, bodies[-1], magnet_face_offset(arm),
+                                             body.index(), dt))
         magnet.set_name("tip_magnet")
         string = builder.AddSystem(PendulumString(ball, scenario.pivot_m, body.index(), dt))
         string.set_name("pendulum_string")
@@ -223,10 +224,11 @@ def MakeArmStation(scenario: ArmScenario, meshcat=None, *, arm: ArmParams | None
         builder.Connect(magnet.GetOutputPort("spatial_forces"), handles.force_inputs[0])
         builder.Connect(string.GetOutputPort("spatial_forces"), handles.force_inputs[1])
         builder.Connect(magnet.GetOutputPort("captured"), string.GetInputPort("cut"))
-        contacts = builder.AddSystem(BallContactMonitor(body.index(), dt))
+        contacts = builder.AddSystem(BallContactMonitor(body.index(), bodies[-1], dt))
         contacts.set_name("ball_contacts")
         builder.Connect(plant.get_contact_results_output_port(),
                         contacts.GetInputPort("contact_results"))
+        builder.Connect(magnet.GetOutputPort("captured"), contacts.GetInputPort("captured"))
         station.ball, station.magnet, station.string = body, magnet, string
     for system in observers:
         builder.Connect(plant.get_body_poses_output_port(), system.GetInputPort("body_poses"))
@@ -279,6 +281,23 @@ def _connect_controller(builder, controller, sensor, duty, arm, markers) -> None
     for i in range(controller.num_output_ports()):
         port = controller.get_output_port(i)
         builder.ExportOutput(port, port.get_name())
+
+
+def magnet_face_offset(arm: ArmParams) -> np.ndarray:
+    """From the tip body's origin to the tip magnet's face (m, tip body frame).
+
+    The face is where the tip's collision geometry ends along the tip's axis:
+    the tip point, or, with self-contact, the far side of the last segment's
+    contact sphere if it reaches past the tip point (a sphere of the body's
+    largest diameter centred at the segment's middle: Robot 1's reaches 1.2 cm
+    past it). The real magnet sits on the tip's face; the sphere stands in for
+    the segment's side, so the magnet is put on its surface, where a ball can
+    reach it and a held ball rests on the arm.
+    """
+    reach = arm.segment_length
+    if arm.self_contact:
+        reach = max(reach, arm.segment_length / 2 + arm.contact_diameter_cm * 1e-2 / 2)
+    return np.array([0.0, 0.0, -reach])
 
 
 def set_ball(station: ArmStation, root_context, position, velocity=(0.0, 0.0, 0.0)) -> None:
