@@ -32,6 +32,55 @@ from plants.arm.simulation import ArmSimulationError
 MODES = ("intercept", "static")
 
 
+class HoldSurface:
+    """Where a held ball's centre can be: the tip's reachable surface pushed out by the hold.
+
+    The magnet holds the ball ``offset_m`` past the tip point along the tip's
+    axis, which is taken as the bowl's downward normal at the tip's radius (a
+    constant-curvature tip moves nearly across its own axis: the two differ by
+    a sixth of the bending angle). So a ball is caught below the tip, not at
+    the tip point, and the tip is sent to the ball's point less the offset.
+
+    Args:
+        bowl: the tip's reachable surface z(r) (m).
+        offset_m: the held ball's centre beyond the tip point (m, >= 0).
+    """
+
+    _STEP_M = 1e-3  # central difference for the bowl's slope
+
+    def __init__(self, bowl, offset_m: float):
+        if not offset_m >= 0:
+            raise ValueError(f"offset_m must be >= 0 m, got {offset_m}")
+        self.bowl, self.offset_m = bowl, float(offset_m)
+
+    def _normal(self, radius):
+        """(radial, vertical) parts of the bowl's unit downward normal at ``radius``."""
+        radius = np.asarray(radius, float)
+        slope = (self.bowl(radius + self._STEP_M) - self.bowl(radius - self._STEP_M)) \
+            / (2 * self._STEP_M)
+        norm = np.sqrt(1 + slope**2)
+        return slope / norm, -1.0 / norm
+
+    def __call__(self, radius):
+        """The held ball's height (m) where its centre lies ``radius`` (m) from the axis."""
+        radial, vertical = self._normal(radius)
+        tip_radius = np.maximum(np.asarray(radius, float) - self.offset_m * radial, 0.0)
+        return self.bowl(tip_radius) + self.offset_m * vertical
+
+    def ball_radius(self, tip_radius: float) -> float:
+        """The held ball's distance from the axis (m) with the tip ``tip_radius`` (m) from it."""
+        radial, _ = self._normal(tip_radius)
+        return float(tip_radius + self.offset_m * radial)
+
+    def tip_for(self, ball) -> np.ndarray:
+        """The tip point (3,) that holds a ball centred at ``ball`` (3,), m."""
+        ball = np.asarray(ball, float)
+        radius = float(np.hypot(ball[0], ball[1]))
+        radial, vertical = self._normal(radius)
+        outward = ball[:2] / radius if radius > 0 else np.zeros(2)
+        return ball - self.offset_m * np.array([*(radial * outward), vertical])
+
+
 def intercept(times, positions, bowl, max_radius: float, tolerance: float, earliest: float,
               span: float = 0.0):
     """(time, point) of the predicted point to meet the ball at, or None if none is reachable.
@@ -63,6 +112,9 @@ class CatchSettings:
         window_s: consecutive observations in view before the swing is estimated
             (a window cut short by the ball leaving view starts again).
         reach_radius_m, reach_tolerance_m: the reachable surface (see ``intercept``).
+        hold_offset_m: the held ball's centre beyond the tip point, along the
+            tip's axis (``plants.arm.station.held_ball_offset``): the ball is
+            met there (``HoldSurface``).
         lead_s: the arm's time to reach the intercept.
         span_s: how long after the first reachable point others are weighed
             (``intercept``'s ``span``).
@@ -77,6 +129,7 @@ class CatchSettings:
     window_s: float = 0.3
     reach_radius_m: float = 0.22
     reach_tolerance_m: float = 0.01
+    hold_offset_m: float = 0.0
     lead_s: float = 0.4
     span_s: float = 0.3
     hold_s: float = 1.0
@@ -126,8 +179,9 @@ class CatchResult:
         struck_in_view: the ball touched the arm (or anything) while in view
             before the swing was estimated, which restarted the window.
         tracking_error_mm, prediction_error_mm: at the planned intercept time, the
-            tip's and the ball's distances from the intercept point (None
-            without an intercept plan inside the run).
+            tip's distance from the tip point that holds a ball at the intercept
+            point, and the ball's from the intercept point (None without an
+            intercept plan inside the run).
     """
 
     label: str
@@ -192,6 +246,7 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
     # estimate_pendulum's fewest samples: its 7-sample local fits and two more.
     window = max(int(round(s.window_s / dt)), 9)
     neutral = np.array([0.0, 0.0, -trial.arm.length])
+    surface = HoldSurface(trial.design.bowl, s.hold_offset_m)
     seen_t, seen_p = [], []
     # The magnet's gap, sampled where the supervisor runs; and the plant steps with
     # a ball contact so far, to restart the window after each contact.
@@ -208,16 +263,19 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
             return
         plan["pivot"] = est.pivot
         if trial.mode == "static":
-            plan["target"], plan["reason"] = est.pivot - [0.0, 0.0, est.length], ""
+            plan["target"] = surface.tip_for(est.pivot - [0.0, 0.0, est.length])
+            plan["reason"] = ""
             return
         times, path = predict_pendulum(est.pivot, est.position, est.velocity, 3.0, dt / 4)
-        hit = intercept(times, path, trial.design.bowl, s.reach_radius_m, s.reach_tolerance_m,
-                        s.lead_s, s.span_s)
+        hit = intercept(times, path, surface, surface.ball_radius(s.reach_radius_m),
+                        s.reach_tolerance_m, s.lead_s, s.span_s)
         if hit is None:
             plan["reason"] = "the predicted swing never enters the reachable workspace"
             plan["target"] = neutral
         else:
-            plan["target"], plan["time"], plan["reason"] = hit[1], k * dt + hit[0], ""
+            plan["target"] = surface.tip_for(hit[1])
+            plan["time"], plan["reason"] = k * dt + hit[0], ""
+            plan["ball"] = hit[1]
 
     def reference(k, loop):
         gap_t.append(loop.context.get_time())
@@ -286,7 +344,7 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
         k = int(np.searchsorted(time, plan["time"]))
         if k < len(time):
             result.tracking_error_mm = 1e3 * float(np.linalg.norm(tip[k] - plan["target"]))
-            result.prediction_error_mm = 1e3 * float(np.linalg.norm(ball[k] - plan["target"]))
+            result.prediction_error_mm = 1e3 * float(np.linalg.norm(ball[k] - plan["ball"]))
     if success:
         # gap sample i is the state at the end of record i - 1.
         first = max(held[1] - 1, 0)
@@ -321,13 +379,14 @@ def random_swing(rng: np.random.Generator, bowl, string_length_m: float, spread:
 
     The lowest point is uniform over the annulus ``spread.annulus`` of
     ``reach_radius_m`` (its bearing uniform), lifted by a uniform draw of
-    ``spread.lift_m`` above ``bowl`` there; the amplitude is uniform in
+    ``spread.lift_m`` above ``bowl`` there (the surface the ball is met on,
+    a ``HoldSurface``); the amplitude is uniform in
     ``spread.swing_deg``; the ball starts at rest at the turning point on the
     side away from the arm's axis, so it swings in towards the arm.
 
     Args:
         rng: draws, in order, the radius, the bearing, the lift and the amplitude.
-        bowl: the tip's reachable surface z(r) (m).
+        bowl: where a held ball's centre can be, z(r) (m).
         string_length_m: the string's length (m).
         spread: how the swing is randomized.
         direction: 1 swings along y, 2 along x.
@@ -373,7 +432,8 @@ def catch_trials(arm, markers, design, settings: CatchSettings, spread: SwingSpr
     jobs = []
     for direction in (1, 2):
         for i in range(trials):
-            pivot, start, velocity = random_swing(rng, design.bowl,
+            pivot, start, velocity = random_swing(rng, HoldSurface(design.bowl,
+                                                               settings.hold_offset_m),
                                                   settings.ball.string_length_cm * 1e-2,
                                                   spread, direction, settings.reach_radius_m,
                                                   settings.visible_radius_m)

@@ -300,6 +300,11 @@ def magnet_face_offset(arm: ArmParams) -> np.ndarray:
     return np.array([0.0, 0.0, -reach])
 
 
+def held_ball_offset(arm: ArmParams, ball: BallParams) -> float:
+    """How far past the tip point the magnet holds the ball's centre, along the tip's axis (m)."""
+    return float(np.linalg.norm(magnet_face_offset(arm))) - arm.segment_length + ball.radius
+
+
 def set_ball(station: ArmStation, root_context, position, velocity=(0.0, 0.0, 0.0)) -> None:
     """Places the ball (a free body) at ``position`` (m) with ``velocity`` (m/s), world."""
     if station.ball is None:

@@ -23,7 +23,9 @@ from controllers.arm_tasks import (
     summarize_throws,
     throw_trials,
 )
+from controllers.arm_tasks.catch import HoldSurface
 from plants.arm.data import EpisodeJob, episodes, training_episodes
+from plants.arm.station import held_ball_offset
 from plants.common.parallel import process_map
 from studies.catch_throw.figures import (
     catch_figure,
@@ -74,9 +76,10 @@ class _Run(Study):
         self.reach = reach_bound(records, p.bin_height_m)
         self.setup_s = time.perf_counter() - start
         self.rng = np.random.default_rng(seed)
-        self.catch_settings = CatchSettings(p.ball, p.visible_radius_m, p.ball_noise_mm,
-                                            p.window_s, p.reach_radius_m, p.reach_tolerance_m,
-                                            p.lead_s, p.span_s, p.hold_s, p.catch_s)
+        self.catch_settings = CatchSettings(
+            p.ball, p.visible_radius_m, p.ball_noise_mm, p.window_s, p.reach_radius_m,
+            p.reach_tolerance_m, held_ball_offset(self.arm, p.ball), p.lead_s, p.span_s,
+            p.hold_s, p.catch_s)
         self.throw_settings = ThrowSettings(p.ball, p.bin_height_m, p.bin_radius_m,
                                             p.horizon_steps, p.max_corrections)
         self.spread = SwingSpread(tuple(p.catch_annulus), tuple(p.catch_lift_m),
@@ -267,7 +270,8 @@ class _Run(Study):
 
         p = self.p
         links = []
-        pivot, start, velocity = random_swing(self.rng, self.bowl,
+        surface = HoldSurface(self.bowl, self.catch_settings.hold_offset_m)
+        pivot, start, velocity = random_swing(self.rng, surface,
                                               p.ball.string_length_cm * 1e-2, self.spread, 1,
                                               p.reach_radius_m, p.visible_radius_m)
         meshcat = Meshcat()
