@@ -77,12 +77,11 @@ def test_a_hold_is_the_longest_run_within_the_radius():
     from controllers.arm_tasks.catch import longest_hold
 
     t = np.arange(10) * 0.1
-    tip = np.zeros((10, 3))
-    ball = np.zeros((10, 3))
-    ball[[0, 3, 9], 0] = 0.1            # away at 0, 0.3 and 0.9 s
-    duration, first = longest_hold(t, tip, ball, 0.03)
+    gaps = np.zeros(10)
+    gaps[[0, 3, 9]] = 0.1               # away at 0, 0.3 and 0.9 s
+    duration, first = longest_hold(t, gaps, 0.03)
     assert duration == pytest.approx(0.5) and first == 4
-    assert longest_hold(t, tip, ball + [1.0, 0, 0], 0.03) == (0.0, None)
+    assert longest_hold(t, gaps + 1.0, 0.03) == (0.0, None)
 
 
 def test_a_ball_dropped_at_half_a_second_is_not_a_catch():
@@ -93,7 +92,7 @@ def test_a_ball_dropped_at_half_a_second_is_not_a_catch():
     from plants.arm.ball import BallParams
     from plants.arm.params import load_arm
     from plants.arm.sensors import MarkerParams
-    from plants.arm.station import ArmScenario, MakeArmStation, set_ball
+    from plants.arm.station import ArmScenario, MakeArmStation, held_ball_offset, set_ball
 
     arm = load_arm("robot1")
 
@@ -108,20 +107,24 @@ def test_a_ball_dropped_at_half_a_second_is_not_a_catch():
         release = parts.diagram.GetInputPort("release")
         release.FixValue(context, [0.0])
         tip = parts.diagram.GetOutputPort("tip_state").Eval(context)[:3]
-        set_ball(parts, context, tip + [0.0, 0.0, -0.01])
+        # Where the magnet holds it, below the hanging tip.
+        set_ball(parts, context, tip - [0.0, 0.0, held_ball_offset(arm, BallParams())])
         sim.Initialize()
-        times, tips, balls = [], [], []
+        times, gaps, contacts = [], [], []
         for k in range(1, 73):                      # 1.2 s at 60 Hz
             if k / 60 > release_s:
                 release.FixValue(context, [1.0])
             sim.AdvanceTo(k / 60)
             times.append(k / 60)
-            tips.append(parts.diagram.GetOutputPort("tip_state").Eval(context)[:3].copy())
-            balls.append(parts.diagram.GetOutputPort("ball_state").Eval(context)[:3].copy())
-        return longest_hold(times, tips, balls, 0.03)[0]
+            gaps.append(parts.diagram.GetOutputPort("gap").Eval(context)[0])
+            contacts.append(parts.diagram.GetOutputPort("ball_contact_steps").Eval(context)[0])
+        return longest_hold(times, gaps, 0.03)[0], contacts[-1]
 
-    assert held(release_s=10.0) >= 1.0
-    dropped = held(release_s=0.5)
+    hold, contacts = held(release_s=10.0)
+    assert hold >= 1.0
+    # Held on the last contact sphere's surface, the ball does not touch the arm otherwise.
+    assert contacts == 0
+    dropped, _ = held(release_s=0.5)
     assert 0.4 <= dropped < 1.0
 
 
@@ -138,3 +141,23 @@ def test_catch_summary_counts_successes_and_reasons():
     assert s.failures == ["the tip missed the ball"]
     none = summarize_catches(results[2:])
     assert none.success_rate == 0.0 and none.capture_time_median_s is None
+
+
+def test_hold_surface_pushes_the_bowl_out_along_its_normal():
+    from controllers.arm_tasks.catch import HoldSurface
+
+    flat = HoldSurface(lambda r: np.full_like(np.asarray(r, float), -0.4), 0.03)
+    # A flat bowl: the held ball hangs straight below the tip.
+    assert flat(0.1) == pytest.approx(-0.43)
+    np.testing.assert_allclose(flat.tip_for([0.1, 0.0, -0.43]), [0.1, 0.0, -0.4])
+    assert flat.ball_radius(0.2) == pytest.approx(0.2)
+    # A 45-degree cone z = -0.4 + r: the axis tilts out by 45 degrees.
+    cone = HoldSurface(lambda r: -0.4 + np.asarray(r, float), 0.03)
+    step = 0.03 / np.sqrt(2)
+    tip = np.array([0.0, 0.1, -0.3])
+    ball = tip + [0.0, step, -step]
+    assert cone.ball_radius(0.1) == pytest.approx(0.1 + step)
+    assert cone(0.1 + step) == pytest.approx(ball[2])
+    np.testing.assert_allclose(cone.tip_for(ball), tip, atol=1e-9)
+    with pytest.raises(ValueError, match="offset_m"):
+        HoldSurface(cone.bowl, -0.01)

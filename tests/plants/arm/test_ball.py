@@ -94,14 +94,18 @@ def test_bad_ball_params():
 
 
 def test_contact_monitor_counts_the_steps_a_ball_rests_on_a_body():
-    """A ball dropped on a fixed box of our own touches it; one held above it never does."""
+    """A ball dropped on a fixed box of our own touches it; one held above it never does.
+
+    Named as the tip body, the box is the held ball's seat on the magnet: its
+    contact counts only while the magnet does not hold the ball.
+    """
     from pydrake.geometry import Box
     from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
     from pydrake.systems.framework import DiagramBuilder
 
     from plants.arm.ball import AddBall, BallContactMonitor, ball_contact_properties
 
-    def drop(height_m):
+    def drop(height_m, held=False):
         dt = 1e-3
         builder = DiagramBuilder()
         plant, _ = AddMultibodyPlant(MultibodyPlantConfig(time_step=dt,
@@ -113,12 +117,15 @@ def test_contact_monitor_counts_the_steps_a_ball_rests_on_a_body():
                                         ball_contact_properties(params))
         ball = AddBall(plant, params)
         plant.Finalize()
-        monitor = builder.AddSystem(BallContactMonitor(ball.index(), dt))
+        monitor = builder.AddSystem(BallContactMonitor(ball.index(), plant.world_body().index(),
+                                                       dt))
         builder.Connect(plant.get_contact_results_output_port(),
                         monitor.GetInputPort("contact_results"))
         diagram = builder.Build()
         sim = Simulator(diagram)
         context = sim.get_mutable_context()
+        monitor.GetInputPort("captured").FixValue(monitor.GetMyMutableContextFromRoot(context),
+                                                  [1.0 if held else 0.0])
         plant.SetFreeBodyPose(plant.GetMyMutableContextFromRoot(context), ball,
                               RigidTransform([0.0, 0.0, height_m]))
         sim.AdvanceTo(0.5)
@@ -135,6 +142,9 @@ def test_contact_monitor_counts_the_steps_a_ball_rests_on_a_body():
     # Far above the box it falls freely for 0.5 s and touches nothing.
     steps, z = drop(2.0)
     assert steps == 0 and z < 2.0 - 1.0
+    # The same rest on the tip body while held is the magnet's seat, not a touch.
+    steps, z = drop(0.07, held=True)
+    assert steps == 0 and z == pytest.approx(0.02, abs=1e-3)
 
 
 def test_bad_contact_material():
