@@ -95,7 +95,8 @@ class _Run(Study):
                             p.catch_trials, self.rng)
         results = process_map(run_catch, jobs, "catches", "trial")
         catches = [r for r in results if r.mode == "intercept"]
-        held = f"held within {p.ball.capture_radius_cm:g} cm of the tip for {p.hold_s:g} s"
+        held = (f"held within {p.ball.capture_radius_cm:g} cm of the magnet's face for "
+                f"{p.hold_s:g} s")
         swings = (f"lowest point uniform over {p.catch_annulus[0]:g}-{p.catch_annulus[1]:g} of "
                   f"the {p.reach_radius_m:g} m reach radius, {p.swing_deg[0]:g}-"
                   f"{p.swing_deg[1]:g} deg, let go out of view")
@@ -130,9 +131,14 @@ class _Run(Study):
                         f"{len(errors)} missed catches with an intercept plan")
         self.metric("catch_ball_arm_contact_trials",
                     sum(r.contact_steps > 0 for r in catches), "",
-                    "catches in which the ball touched another body",
+                    "catches in which the ball touched the arm (or another body)",
                     f"of {len(catches)}; point contact of the ball's collision sphere against "
-                    "every body with collision geometry")
+                    "every body with collision geometry, other than a held ball's seat on the "
+                    "magnet's face")
+        self.metric("catch_struck_in_view_trials", sum(r.struck_in_view for r in catches), "",
+                    "catches in which the ball struck the arm while observed, before the estimate",
+                    f"of {len(catches)}; each contact restarts the observation window, so the "
+                    "swing is estimated from observations after the last one")
         self.figures.append(catch_figure(self.out_dir, results))
 
     def throws(self):

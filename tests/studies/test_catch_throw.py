@@ -7,7 +7,8 @@ from studies.catch_throw.text import differences
 from studies.cli import main
 
 REQUIRED = ["catch_success_rate_dir1", "catch_success_rate_dir2", "catch_baseline_success_rate",
-            "catch_pivot_error_mm_median", "catch_ball_arm_contact_trials", "throw_bins",
+            "catch_pivot_error_mm_median", "catch_ball_arm_contact_trials",
+            "catch_struck_in_view_trials", "throw_bins",
             "throw_reach_bound_m", "throw_first_attempt_success_rate",
             "throw_success_rate_after_corrections", "throw_corrections_max",
             "throw_klqr_tracking_success_rate", "throw_optimization_s"]
@@ -54,7 +55,8 @@ def test_a_bad_scenario_names_its_field(tmp_path, capsys):
 PARAMS = _Run.default_params()
 MET = {"catch_success_rate_dir1": 0.9, "catch_success_rate_dir2": 0.85,
        "catch_baseline_success_rate": 0.4, "catch_pivot_error_mm_median": 4.0,
-       "catch_ball_arm_contact_trials": 0, "catch_miss_tracking_error_mm_median": 60.0,
+       "catch_ball_arm_contact_trials": 0, "catch_struck_in_view_trials": 0,
+       "catch_miss_tracking_error_mm_median": 60.0,
        "catch_miss_prediction_error_mm_median": 10.0, "throw_bins": 4,
        "throw_reach_bound_m": 2.0, "throw_first_attempt_success_rate": 0.6,
        "throw_first_miss_mm_median": 40.0, "throw_release_velocity_error_mps_median": 0.1,
@@ -85,6 +87,10 @@ def test_the_catch_prose_blames_what_was_measured():
     flipped = text(catch_miss_tracking_error_mm_median=5.0)
     assert "prediction's error more than the arm's tracking" in flipped
     assert "struck" in text(catch_ball_arm_contact_trials=3)
+    assert "struck the waiting arm" in text(catch_ball_arm_contact_trials=3,
+                                            catch_struck_in_view_trials=2)
+    assert "waiting arm" not in text(catch_ball_arm_contact_trials=3,
+                                     catch_struck_in_view_trials=0)
     assert "In no catch" in text()
     assert "well inside the 3 cm capture radius" in text()
     assert "a large part of the 3 cm" in text(catch_pivot_error_mm_median=20.0)
