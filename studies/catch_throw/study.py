@@ -115,12 +115,17 @@ class _Run(Study):
                     "static-hold baseline: tip at the predicted lowest point, no timing",
                     f"the same {base.trials} swings, both directions"
                     + (f"; failures: {'; '.join(base.failures)}" if base.failures else ""))
-        errors = [r.pivot_error_mm for r in catches if r.pivot_error_mm is not None]
-        self.metric("catch_pivot_error_mm_median", float(np.median(errors)) if errors else None,
-                    "mm", "median distance of the estimated pivot from the true one",
-                    f"estimate_pendulum on {p.window_s:g} s of ball positions in view "
-                    f"({p.ball_noise_mm:g} mm noise); {len(errors)} of {len(catches)} swings "
-                    "gave an estimate")
+        estimated = [r for r in catches if r.pivot_error_mm is not None]
+        for key, struck, which in (("", False, "swings that did not strike the arm in view"),
+                                   ("_struck", True, "swings that struck the arm in view, "
+                                    "estimated from the observations after the contact")):
+            errors = [r.pivot_error_mm for r in estimated if r.struck_in_view == struck]
+            self.metric(f"catch_pivot_error{key}_mm_median",
+                        float(np.median(errors)) if errors else None, "mm",
+                        f"median distance of the estimated pivot from the true one, {which}",
+                        f"estimate_pendulum on {p.window_s:g} s of ball positions in view "
+                        f"({p.ball_noise_mm:g} mm noise); {len(errors)} of the "
+                        f"{len(estimated)} estimates of {len(catches)} swings")
         missed = [r for r in catches if not r.success and r.tracking_error_mm is not None]
         for key, name in (("tracking", "tip"), ("prediction", "ball")):
             errors = [getattr(r, f"{key}_error_mm") for r in missed]

@@ -56,6 +56,7 @@ PARAMS = _Run.default_params()
 MET = {"catch_success_rate_dir1": 0.9, "catch_success_rate_dir2": 0.85,
        "catch_baseline_success_rate": 0.4, "catch_pivot_error_mm_median": 4.0,
        "catch_ball_arm_contact_trials": 0, "catch_struck_in_view_trials": 0,
+       "catch_pivot_error_struck_mm_median": None,
        "catch_miss_tracking_error_mm_median": 60.0,
        "catch_miss_prediction_error_mm_median": 10.0, "throw_bins": 4,
        "throw_reach_bound_m": 2.0, "throw_first_attempt_success_rate": 0.6,
@@ -94,6 +95,11 @@ def test_the_catch_prose_blames_what_was_measured():
     assert "In no catch" in text()
     assert "well inside the 3 cm capture radius" in text()
     assert "a large part of the 3 cm" in text(catch_pivot_error_mm_median=20.0)
+    assert "more than the 3 cm" in text(catch_pivot_error_mm_median=40.0)
+    worse = text(catch_pivot_error_struck_mm_median=80.0)
+    assert "After a strike it lies 80.0 mm off" in worse and "fixes the pivot less" in worse
+    assert "as well fixed" in text(catch_pivot_error_struck_mm_median=5.0)
+    assert "After a strike" not in text(catch_pivot_error_struck_mm_median=None)
 
 
 def test_the_throw_prose_follows_the_bound_and_the_rates():
