@@ -101,6 +101,44 @@ def intercept(times, positions, bowl, max_radius: float, tolerance: float, earli
     i = int(np.argmin(np.where(ok, radius, np.inf)))
     return float(times[i]), positions[i].copy()
 
+class SwingWindow:
+    """The consecutive observations of a free swing that the estimate is made from.
+
+    An observation out of view, or a contact of the ball with the arm (or
+    anything else), ends the window: the next one starts afresh, since no
+    observation before a contact belongs to the pendulum after it.
+
+    Args:
+        size: observations in a full window.
+    """
+
+    def __init__(self, size: int):
+        if size < 1:
+            raise ValueError(f"size must be >= 1 observation, got {size}")
+        self.size = size
+        self.times, self.positions = [], []
+        self.struck_in_view = False
+
+    def observe(self, time: float, position, visible: bool, struck: bool) -> bool:
+        """Adds one observation; True once the window is full.
+
+        Args:
+            time: the observation's time (s).
+            position: (3,) the observed ball centre (m).
+            visible: the ball is in view.
+            struck: the ball touched another body since the last observation.
+        """
+        if struck:
+            self.struck_in_view |= bool(self.times)
+        if struck or not visible:
+            self.times.clear()
+            self.positions.clear()
+            return False
+        self.times.append(time)
+        self.positions.append(np.asarray(position, float))
+        return len(self.times) >= self.size
+
+
 @dc.dataclass
 class CatchSettings:
     """How the catch supervisor sees, reaches and judges (units in the names).
@@ -247,17 +285,17 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
     window = max(int(round(s.window_s / dt)), 9)
     neutral = np.array([0.0, 0.0, -trial.arm.length])
     surface = HoldSurface(trial.design.bowl, s.hold_offset_m)
-    seen_t, seen_p = [], []
+    seen = SwingWindow(window)
     # The magnet's gap, sampled where the supervisor runs; and the plant steps with
     # a ball contact so far, to restart the window after each contact.
     gap_t, gaps = [], []
-    contacts = {"steps": 0.0, "struck_in_view": False}
+    contacts = {"steps": 0.0}
     plan = {"target": None, "time": None, "pivot": None,
             "reason": "the ball never stayed in view for the whole window"}
 
     def estimate(k):
         try:
-            est = estimate_pendulum(np.array(seen_t), np.array(seen_p))
+            est = estimate_pendulum(np.array(seen.times), np.array(seen.positions))
         except ValueError as err:
             plan["reason"], plan["target"] = f"no estimate: {err}", neutral
             return
@@ -285,20 +323,12 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
         contacts["steps"] = steps
         if plan["target"] is None:
             ball = loop.output("ball_state")
-            if struck:
-                # A struck ball is off its free swing: no observation before the
-                # contact belongs to the pendulum after it.
-                contacts["struck_in_view"] |= bool(seen_t)
-                seen_t.clear()
-                seen_p.clear()
-            elif np.hypot(ball[0], ball[1]) <= s.visible_radius_m:
-                seen_t.append(loop.context.get_time())
-                seen_p.append(ball[:3] + s.ball_noise_mm * 1e-3 * rng.standard_normal(3))
-                if len(seen_t) >= window:
-                    estimate(k)
-            else:
-                seen_t.clear()
-                seen_p.clear()
+            visible = np.hypot(ball[0], ball[1]) <= s.visible_radius_m
+            # Noise only for an observation kept (the draws follow the kept ones).
+            observed = ball[:3] + (s.ball_noise_mm * 1e-3 * rng.standard_normal(3)
+                                   if visible and not struck else 0.0)
+            if seen.observe(loop.context.get_time(), observed, visible, struck):
+                estimate(k)
         return neutral if plan["target"] is None else plan["target"]
 
     # Run in pieces so that a ball held for hold_s ends the swing early.
@@ -339,7 +369,7 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
                          else 1e3 * float(np.linalg.norm(plan["pivot"] - trial.pivot)),
                          tip, ball, held_s=held[0],
                          contact_steps=int(loop.output("ball_contact_steps")[0]),
-                         struck_in_view=contacts["struck_in_view"], mode=trial.mode)
+                         struck_in_view=seen.struck_in_view, mode=trial.mode)
     if plan["time"] is not None:
         k = int(np.searchsorted(time, plan["time"]))
         if k < len(time):

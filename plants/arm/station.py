@@ -12,8 +12,9 @@ ball on a pendulum string. ``MakeArmStation`` builds the diagram:
 - with ``scenario.ball``: the ball (a free body), the tip magnet and the
   string from ``scenario.pivot_m``; input ``release`` (> 0.5 lets go),
   outputs ``ball_state`` (position, velocity), ``captured``, ``gap`` (ball
-  centre to tip point, m) and ``ball_contact_steps`` (plant steps on which
-  the ball touched another body's collision geometry);
+  centre to the magnet's face, ``magnet_face_offset``, m) and
+  ``ball_contact_steps`` (plant steps on which the ball touched another
+  body's collision geometry, other than a held ball's seat on the tip);
 - with ``controller`` (any System with a ``markers`` input and a ``duty``
   output, such as ``controllers.koopman_lqr.KoopmanLqrController``): the
   markers feed it and its duty cycles drive the valves; ``duty`` becomes an

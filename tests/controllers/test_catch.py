@@ -161,3 +161,29 @@ def test_hold_surface_pushes_the_bowl_out_along_its_normal():
     np.testing.assert_allclose(cone.tip_for(ball), tip, atol=1e-9)
     with pytest.raises(ValueError, match="offset_m"):
         HoldSurface(cone.bowl, -0.01)
+
+
+def test_a_contact_or_leaving_view_restarts_the_swing_window():
+    from controllers.arm_tasks.catch import SwingWindow
+
+    seen = SwingWindow(3)
+    point = np.zeros(3)
+    assert not seen.observe(0.0, point, visible=True, struck=False)
+    assert not seen.observe(0.1, point, visible=False, struck=False)   # out of view: restart
+    assert not seen.struck_in_view
+    assert not seen.observe(0.2, point, visible=True, struck=False)
+    assert not seen.observe(0.3, point, visible=True, struck=False)
+    # A strike drops the observations before it, and is remembered.
+    assert not seen.observe(0.4, point, visible=True, struck=True)
+    assert seen.times == [] and seen.struck_in_view
+    assert not seen.observe(0.5, point, visible=True, struck=False)
+    assert not seen.observe(0.6, point, visible=True, struck=False)
+    assert seen.observe(0.7, point + 1.0, visible=True, struck=False)
+    assert seen.times == [0.5, 0.6, 0.7]
+    np.testing.assert_allclose(seen.positions[-1], [1.0, 1.0, 1.0])
+    # A strike with nothing observed yet is no strike in view.
+    fresh = SwingWindow(3)
+    fresh.observe(0.0, point, visible=False, struck=True)
+    assert not fresh.struck_in_view
+    with pytest.raises(ValueError, match="size"):
+        SwingWindow(0)
