@@ -13,8 +13,11 @@ the tip reaches at that radius.
 arm waits at the neutral pose under Koopman-LQR, estimates the swing once the
 window is full, goes to the intercept (or, for the static-hold baseline, to
 the predicted lowest point of the swing, with no timing) and stays there. A
-catch is read off the simulated state: the ball's centre stays within the
-magnet's capture radius of the tip for at least ``hold_s``.
+ball that strikes the arm while in view is no longer on its free swing, so
+the window restarts after every contact: the estimate is made only from
+observations since the last one. A catch is read off the simulated state:
+the ball's centre stays within the magnet's capture radius of its face for
+at least ``hold_s``.
 """
 
 import dataclasses as dc
@@ -27,6 +30,55 @@ from plants.arm.ball import BallParams
 from plants.arm.simulation import ArmSimulationError
 
 MODES = ("intercept", "static")
+
+
+class HoldSurface:
+    """Where a held ball's centre can be: the tip's reachable surface pushed out by the hold.
+
+    The magnet holds the ball ``offset_m`` past the tip point along the tip's
+    axis, which is taken as the bowl's downward normal at the tip's radius (a
+    constant-curvature tip moves nearly across its own axis: the two differ by
+    a sixth of the bending angle). So a ball is caught below the tip, not at
+    the tip point, and the tip is sent to the ball's point less the offset.
+
+    Args:
+        bowl: the tip's reachable surface z(r) (m).
+        offset_m: the held ball's centre beyond the tip point (m, >= 0).
+    """
+
+    _STEP_M = 1e-3  # central difference for the bowl's slope
+
+    def __init__(self, bowl, offset_m: float):
+        if not offset_m >= 0:
+            raise ValueError(f"offset_m must be >= 0 m, got {offset_m}")
+        self.bowl, self.offset_m = bowl, float(offset_m)
+
+    def _normal(self, radius):
+        """(radial, vertical) parts of the bowl's unit downward normal at ``radius``."""
+        radius = np.asarray(radius, float)
+        slope = (self.bowl(radius + self._STEP_M) - self.bowl(radius - self._STEP_M)) \
+            / (2 * self._STEP_M)
+        norm = np.sqrt(1 + slope**2)
+        return slope / norm, -1.0 / norm
+
+    def __call__(self, radius):
+        """The held ball's height (m) where its centre lies ``radius`` (m) from the axis."""
+        radial, vertical = self._normal(radius)
+        tip_radius = np.maximum(np.asarray(radius, float) - self.offset_m * radial, 0.0)
+        return self.bowl(tip_radius) + self.offset_m * vertical
+
+    def ball_radius(self, tip_radius: float) -> float:
+        """The held ball's distance from the axis (m) with the tip ``tip_radius`` (m) from it."""
+        radial, _ = self._normal(tip_radius)
+        return float(tip_radius + self.offset_m * radial)
+
+    def tip_for(self, ball) -> np.ndarray:
+        """The tip point (3,) that holds a ball centred at ``ball`` (3,), m."""
+        ball = np.asarray(ball, float)
+        radius = float(np.hypot(ball[0], ball[1]))
+        radial, vertical = self._normal(radius)
+        outward = ball[:2] / radius if radius > 0 else np.zeros(2)
+        return ball - self.offset_m * np.array([*(radial * outward), vertical])
 
 
 def intercept(times, positions, bowl, max_radius: float, tolerance: float, earliest: float,
@@ -49,6 +101,44 @@ def intercept(times, positions, bowl, max_radius: float, tolerance: float, earli
     i = int(np.argmin(np.where(ok, radius, np.inf)))
     return float(times[i]), positions[i].copy()
 
+class SwingWindow:
+    """The consecutive observations of a free swing that the estimate is made from.
+
+    An observation out of view, or a contact of the ball with the arm (or
+    anything else), ends the window: the next one starts afresh, since no
+    observation before a contact belongs to the pendulum after it.
+
+    Args:
+        size: observations in a full window.
+    """
+
+    def __init__(self, size: int):
+        if size < 1:
+            raise ValueError(f"size must be >= 1 observation, got {size}")
+        self.size = size
+        self.times, self.positions = [], []
+        self.struck_in_view = False
+
+    def observe(self, time: float, position, visible: bool, struck: bool) -> bool:
+        """Adds one observation; True once the window is full.
+
+        Args:
+            time: the observation's time (s).
+            position: (3,) the observed ball centre (m).
+            visible: the ball is in view.
+            struck: the ball touched another body since the last observation.
+        """
+        if struck:
+            self.struck_in_view |= bool(self.times)
+        if struck or not visible:
+            self.times.clear()
+            self.positions.clear()
+            return False
+        self.times.append(time)
+        self.positions.append(np.asarray(position, float))
+        return len(self.times) >= self.size
+
+
 @dc.dataclass
 class CatchSettings:
     """How the catch supervisor sees, reaches and judges (units in the names).
@@ -60,10 +150,14 @@ class CatchSettings:
         window_s: consecutive observations in view before the swing is estimated
             (a window cut short by the ball leaving view starts again).
         reach_radius_m, reach_tolerance_m: the reachable surface (see ``intercept``).
+        hold_offset_m: the held ball's centre beyond the tip point, along the
+            tip's axis (``plants.arm.station.held_ball_offset``): the ball is
+            met there (``HoldSurface``).
         lead_s: the arm's time to reach the intercept.
         span_s: how long after the first reachable point others are weighed
             (``intercept``'s ``span``).
-        hold_s: a catch holds the ball within the capture radius this long.
+        hold_s: a catch holds the ball within the capture radius of the magnet's
+            face this long.
         catch_s: the longest a swing is run.
     """
 
@@ -73,6 +167,7 @@ class CatchSettings:
     window_s: float = 0.3
     reach_radius_m: float = 0.22
     reach_tolerance_m: float = 0.01
+    hold_offset_m: float = 0.0
     lead_s: float = 0.4
     span_s: float = 0.3
     hold_s: float = 1.0
@@ -117,10 +212,14 @@ class CatchResult:
         capture_time, tip_speed: when the hold began and the tip's speed then
             (s, m/s; None without a catch).
         held_s: the longest the ball stayed within the capture radius (s).
-        contact_steps: plant steps on which the ball touched another body.
+        contact_steps: plant steps on which the ball touched another body (other
+            than its seat on the magnet while held).
+        struck_in_view: the ball touched the arm (or anything) while in view
+            before the swing was estimated, which restarted the window.
         tracking_error_mm, prediction_error_mm: at the planned intercept time, the
-            tip's and the ball's distances from the intercept point (None
-            without an intercept plan inside the run).
+            tip's distance from the tip point that holds a ball at the intercept
+            point, and the ball's from the intercept point (None without an
+            intercept plan inside the run).
     """
 
     label: str
@@ -134,17 +233,18 @@ class CatchResult:
     tip_speed: float | None = None
     held_s: float = 0.0
     contact_steps: int = 0
+    struck_in_view: bool = False
     mode: str = "intercept"
     tracking_error_mm: float | None = None
     prediction_error_mm: float | None = None
 
 
-def longest_hold(times, tip, ball, radius_m: float) -> tuple[float, int | None]:
-    """(duration, first sample) of the longest run with the ball within ``radius_m`` of the tip.
+def longest_hold(times, gaps, radius_m: float) -> tuple[float, int | None]:
+    """(duration, first sample) of the longest run with the ball within ``radius_m`` of the magnet.
 
     Args:
         times: (T,) sample times (s), equally spaced.
-        tip, ball: (T, 3) positions (m).
+        gaps: (T,) distances of the ball's centre from the magnet's face (m).
         radius_m: the capture radius.
 
     Returns:
@@ -152,7 +252,7 @@ def longest_hold(times, tip, ball, radius_m: float) -> tuple[float, int | None]:
         or (0, None) if the ball never came that close.
     """
     times = np.asarray(times, float)
-    near = np.linalg.norm(np.asarray(ball) - np.asarray(tip), axis=1) <= radius_m
+    near = np.asarray(gaps, float) <= radius_m
     if not near.any():
         return 0.0, None
     step = float(np.mean(np.diff(times))) if times.size > 1 else 0.0
@@ -184,40 +284,51 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
     # estimate_pendulum's fewest samples: its 7-sample local fits and two more.
     window = max(int(round(s.window_s / dt)), 9)
     neutral = np.array([0.0, 0.0, -trial.arm.length])
-    seen_t, seen_p = [], []
+    surface = HoldSurface(trial.design.bowl, s.hold_offset_m)
+    seen = SwingWindow(window)
+    # The magnet's gap, sampled where the supervisor runs; and the plant steps with
+    # a ball contact so far, to restart the window after each contact.
+    gap_t, gaps = [], []
+    contacts = {"steps": 0.0}
     plan = {"target": None, "time": None, "pivot": None,
             "reason": "the ball never stayed in view for the whole window"}
 
     def estimate(k):
         try:
-            est = estimate_pendulum(np.array(seen_t), np.array(seen_p))
+            est = estimate_pendulum(np.array(seen.times), np.array(seen.positions))
         except ValueError as err:
             plan["reason"], plan["target"] = f"no estimate: {err}", neutral
             return
         plan["pivot"] = est.pivot
         if trial.mode == "static":
-            plan["target"], plan["reason"] = est.pivot - [0.0, 0.0, est.length], ""
+            plan["target"] = surface.tip_for(est.pivot - [0.0, 0.0, est.length])
+            plan["reason"] = ""
             return
         times, path = predict_pendulum(est.pivot, est.position, est.velocity, 3.0, dt / 4)
-        hit = intercept(times, path, trial.design.bowl, s.reach_radius_m, s.reach_tolerance_m,
-                        s.lead_s, s.span_s)
+        hit = intercept(times, path, surface, surface.ball_radius(s.reach_radius_m),
+                        s.reach_tolerance_m, s.lead_s, s.span_s)
         if hit is None:
             plan["reason"] = "the predicted swing never enters the reachable workspace"
             plan["target"] = neutral
         else:
-            plan["target"], plan["time"], plan["reason"] = hit[1], k * dt + hit[0], ""
+            plan["target"] = surface.tip_for(hit[1])
+            plan["time"], plan["reason"] = k * dt + hit[0], ""
+            plan["ball"] = hit[1]
 
     def reference(k, loop):
+        gap_t.append(loop.context.get_time())
+        gaps.append(loop.output("gap")[0])
+        steps = loop.output("ball_contact_steps")[0]
+        struck = steps > contacts["steps"]
+        contacts["steps"] = steps
         if plan["target"] is None:
             ball = loop.output("ball_state")
-            if np.hypot(ball[0], ball[1]) <= s.visible_radius_m:
-                seen_t.append(loop.context.get_time())
-                seen_p.append(ball[:3] + s.ball_noise_mm * 1e-3 * rng.standard_normal(3))
-                if len(seen_t) >= window:
-                    estimate(k)
-            else:
-                seen_t.clear()
-                seen_p.clear()
+            visible = np.hypot(ball[0], ball[1]) <= s.visible_radius_m
+            # Noise only for an observation kept (the draws follow the kept ones).
+            observed = ball[:3] + (s.ball_noise_mm * 1e-3 * rng.standard_normal(3)
+                                   if visible and not struck else 0.0)
+            if seen.observe(loop.context.get_time(), observed, visible, struck):
+                estimate(k)
         return neutral if plan["target"] is None else plan["target"]
 
     # Run in pieces so that a ball held for hold_s ends the swing early.
@@ -232,10 +343,7 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
             records.append(loop.run(lambda k, lp, o=offset: reference(o + k, lp),
                                     periods=periods))
             offset += periods
-            time = np.concatenate([r.time for r in records])
-            tip = np.concatenate([r.tip for r in records])
-            ball = np.concatenate([r.ball for r in records])[:, :3]
-            held = longest_hold(time, tip, ball, radius)
+            held = longest_hold(gap_t, gaps, radius)
             if held[0] >= s.hold_s:
                 break
     except ArmSimulationError as err:
@@ -243,6 +351,9 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
     if meshcat is not None:
         loop.visualizer.StopRecording()
         loop.visualizer.PublishRecording()
+    time = np.concatenate([r.time for r in records])
+    tip = np.concatenate([r.tip for r in records])
+    ball = np.concatenate([r.ball for r in records])[:, :3]
     velocity = np.concatenate([r.tip_velocity for r in records])
     success = held[0] >= s.hold_s
     if success:
@@ -258,15 +369,17 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
                          else 1e3 * float(np.linalg.norm(plan["pivot"] - trial.pivot)),
                          tip, ball, held_s=held[0],
                          contact_steps=int(loop.output("ball_contact_steps")[0]),
-                         mode=trial.mode)
+                         struck_in_view=seen.struck_in_view, mode=trial.mode)
     if plan["time"] is not None:
         k = int(np.searchsorted(time, plan["time"]))
         if k < len(time):
             result.tracking_error_mm = 1e3 * float(np.linalg.norm(tip[k] - plan["target"]))
-            result.prediction_error_mm = 1e3 * float(np.linalg.norm(ball[k] - plan["target"]))
+            result.prediction_error_mm = 1e3 * float(np.linalg.norm(ball[k] - plan["ball"]))
     if success:
-        result.capture_time = float(time[held[1]])
-        result.tip_speed = float(np.linalg.norm(velocity[held[1]]))
+        # gap sample i is the state at the end of record i - 1.
+        first = max(held[1] - 1, 0)
+        result.capture_time = float(gap_t[held[1]])
+        result.tip_speed = float(np.linalg.norm(velocity[first]))
     return result
 
 
@@ -296,13 +409,14 @@ def random_swing(rng: np.random.Generator, bowl, string_length_m: float, spread:
 
     The lowest point is uniform over the annulus ``spread.annulus`` of
     ``reach_radius_m`` (its bearing uniform), lifted by a uniform draw of
-    ``spread.lift_m`` above ``bowl`` there; the amplitude is uniform in
+    ``spread.lift_m`` above ``bowl`` there (the surface the ball is met on,
+    a ``HoldSurface``); the amplitude is uniform in
     ``spread.swing_deg``; the ball starts at rest at the turning point on the
     side away from the arm's axis, so it swings in towards the arm.
 
     Args:
         rng: draws, in order, the radius, the bearing, the lift and the amplitude.
-        bowl: the tip's reachable surface z(r) (m).
+        bowl: where a held ball's centre can be, z(r) (m).
         string_length_m: the string's length (m).
         spread: how the swing is randomized.
         direction: 1 swings along y, 2 along x.
@@ -348,7 +462,8 @@ def catch_trials(arm, markers, design, settings: CatchSettings, spread: SwingSpr
     jobs = []
     for direction in (1, 2):
         for i in range(trials):
-            pivot, start, velocity = random_swing(rng, design.bowl,
+            pivot, start, velocity = random_swing(rng, HoldSurface(design.bowl,
+                                                               settings.hold_offset_m),
                                                   settings.ball.string_length_cm * 1e-2,
                                                   spread, direction, settings.reach_radius_m,
                                                   settings.visible_radius_m)

@@ -23,7 +23,9 @@ from controllers.arm_tasks import (
     summarize_throws,
     throw_trials,
 )
+from controllers.arm_tasks.catch import HoldSurface
 from plants.arm.data import EpisodeJob, episodes, training_episodes
+from plants.arm.station import held_ball_offset
 from plants.common.parallel import process_map
 from studies.catch_throw.figures import (
     catch_figure,
@@ -74,9 +76,10 @@ class _Run(Study):
         self.reach = reach_bound(records, p.bin_height_m)
         self.setup_s = time.perf_counter() - start
         self.rng = np.random.default_rng(seed)
-        self.catch_settings = CatchSettings(p.ball, p.visible_radius_m, p.ball_noise_mm,
-                                            p.window_s, p.reach_radius_m, p.reach_tolerance_m,
-                                            p.lead_s, p.span_s, p.hold_s, p.catch_s)
+        self.catch_settings = CatchSettings(
+            p.ball, p.visible_radius_m, p.ball_noise_mm, p.window_s, p.reach_radius_m,
+            p.reach_tolerance_m, held_ball_offset(self.arm, p.ball), p.lead_s, p.span_s,
+            p.hold_s, p.catch_s)
         self.throw_settings = ThrowSettings(p.ball, p.bin_height_m, p.bin_radius_m,
                                             p.horizon_steps, p.max_corrections)
         self.spread = SwingSpread(tuple(p.catch_annulus), tuple(p.catch_lift_m),
@@ -92,7 +95,8 @@ class _Run(Study):
                             p.catch_trials, self.rng)
         results = process_map(run_catch, jobs, "catches", "trial")
         catches = [r for r in results if r.mode == "intercept"]
-        held = f"held within {p.ball.capture_radius_cm:g} cm of the tip for {p.hold_s:g} s"
+        held = (f"held within {p.ball.capture_radius_cm:g} cm of the magnet's face for "
+                f"{p.hold_s:g} s")
         swings = (f"lowest point uniform over {p.catch_annulus[0]:g}-{p.catch_annulus[1]:g} of "
                   f"the {p.reach_radius_m:g} m reach radius, {p.swing_deg[0]:g}-"
                   f"{p.swing_deg[1]:g} deg, let go out of view")
@@ -111,12 +115,17 @@ class _Run(Study):
                     "static-hold baseline: tip at the predicted lowest point, no timing",
                     f"the same {base.trials} swings, both directions"
                     + (f"; failures: {'; '.join(base.failures)}" if base.failures else ""))
-        errors = [r.pivot_error_mm for r in catches if r.pivot_error_mm is not None]
-        self.metric("catch_pivot_error_mm_median", float(np.median(errors)) if errors else None,
-                    "mm", "median distance of the estimated pivot from the true one",
-                    f"estimate_pendulum on {p.window_s:g} s of ball positions in view "
-                    f"({p.ball_noise_mm:g} mm noise); {len(errors)} of {len(catches)} swings "
-                    "gave an estimate")
+        estimated = [r for r in catches if r.pivot_error_mm is not None]
+        for key, struck, which in (("", False, "swings that did not strike the arm in view"),
+                                   ("_struck", True, "swings that struck the arm in view, "
+                                    "estimated from the observations after the contact")):
+            errors = [r.pivot_error_mm for r in estimated if r.struck_in_view == struck]
+            self.metric(f"catch_pivot_error{key}_mm_median",
+                        float(np.median(errors)) if errors else None, "mm",
+                        f"median distance of the estimated pivot from the true one, {which}",
+                        f"estimate_pendulum on {p.window_s:g} s of ball positions in view "
+                        f"({p.ball_noise_mm:g} mm noise); {len(errors)} of the "
+                        f"{len(estimated)} estimates of {len(catches)} swings")
         missed = [r for r in catches if not r.success and r.tracking_error_mm is not None]
         for key, name in (("tracking", "tip"), ("prediction", "ball")):
             errors = [getattr(r, f"{key}_error_mm") for r in missed]
@@ -127,9 +136,14 @@ class _Run(Study):
                         f"{len(errors)} missed catches with an intercept plan")
         self.metric("catch_ball_arm_contact_trials",
                     sum(r.contact_steps > 0 for r in catches), "",
-                    "catches in which the ball touched another body",
+                    "catches in which the ball touched the arm (or another body)",
                     f"of {len(catches)}; point contact of the ball's collision sphere against "
-                    "every body with collision geometry")
+                    "every body with collision geometry, other than a held ball's seat on the "
+                    "magnet's face")
+        self.metric("catch_struck_in_view_trials", sum(r.struck_in_view for r in catches), "",
+                    "catches in which the ball struck the arm while observed, before the estimate",
+                    f"of {len(catches)}; each contact restarts the observation window, so the "
+                    "swing is estimated from observations after the last one")
         self.figures.append(catch_figure(self.out_dir, results))
 
     def throws(self):
@@ -267,7 +281,8 @@ class _Run(Study):
 
         p = self.p
         links = []
-        pivot, start, velocity = random_swing(self.rng, self.bowl,
+        surface = HoldSurface(self.bowl, self.catch_settings.hold_offset_m)
+        pivot, start, velocity = random_swing(self.rng, surface,
                                               p.ball.string_length_cm * 1e-2, self.spread, 1,
                                               p.reach_radius_m, p.visible_radius_m)
         meshcat = Meshcat()
