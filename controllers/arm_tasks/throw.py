@@ -33,7 +33,7 @@ from pydrake.systems.analysis import InitializeParams
 from controllers.arm_tasks.loop import ArmLoop
 from plants.arm.ball import BallParams
 from plants.arm.simulation import ArmSimulation
-from plants.arm.station import ArmScenario, MakeArmStation, set_ball
+from plants.arm.station import ArmScenario, MakeArmStation, held_ball_offset, set_ball
 
 GRAVITY = 9.81
 
@@ -497,7 +497,8 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
     for iteration in range(s.max_corrections + 1):
         try:
             plan = plan_throw(trial.model, z0, aim, s.bin_height_m, s.horizon_steps,
-                              trial.arm.duty_range, ball_offset_m=s.ball.radius,
+                              trial.arm.duty_range,
+                              ball_offset_m=held_ball_offset(trial.arm, s.ball),
                               bowl=trial.bowl, at_rest=True)
         except ValueError as err:
             return ThrowResult(trial.label, False, str(err), attempts, iteration)
