@@ -142,7 +142,9 @@ def coverage_figure(out_dir: Path, tips: dict[str, np.ndarray]) -> Figure:
             ax.plot(100 * tip[:, i], 100 * tip[:, j], ",", color="tab:blue", alpha=0.4)
             ax.set_xlabel(f"tip {names.split(', ')[0]} (cm)")
             ax.set_ylabel(f"tip {names.split(', ')[1]} (cm)")
-            ax.set_aspect("equal")
+            # The data limits give way, not the box: an arm that bends in one plane
+            # visits a line, whose zero extent the box could not be fitted to.
+            ax.set_aspect("equal", adjustable="datalim")
             ax.set_title(f"{label}: {names}", fontsize=8)
     return save(fig, out_dir, "training_coverage.png",
                 "Workspace coverage: the simulated tip positions of every training sample, from "

@@ -90,4 +90,4 @@ def test_training_prose_names_a_deviation_from_the_text():
     fixed = dc.replace(params, training=dc.replace(params.training, hold="fixed",
                                                    levels="pressure"))
     text = differences({}, fixed)
-    assert "A deviation" in text and "steady muscle pressure" in text and "held 6 s" in text
+    assert "A deviation" in text and "steady muscle pressure" in text and "held 10 s" in text
