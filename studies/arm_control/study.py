@@ -398,6 +398,13 @@ class _Run(Study):
                         f"controller built in {build:.2f} s from its own "
                         f"{p.dissertation.training_minutes:g} minutes of steps; {cells_text}"
                         + diverged_note(diverged, len(grid.runs)), arm=name)
+            slowest = min(p.circle_frequencies_hz)
+            slow, diverged = worst_case(v for (_, f), v in grid.pct_radius().items()
+                                        if f == slowest)
+            self.metric("circle_rms_pct_radius_slowest", slow, "%",
+                        f"{name}: worst RMS circle error at the slowest frequency, % of the radius",
+                        f"{slowest:g} Hz, every radius"
+                        + diverged_note(diverged, len(grid.radii_mm)), arm=name)
 
     def workspace(self):
         """Movies S1 and S5: held targets from low to high deflection; the largest reached."""
@@ -427,6 +434,10 @@ class _Run(Study):
                 f"{len(angles)} targets from {angles.min():.0f} to {angles.max():.0f} deg "
                 "(settled training poses); held angle / error: " + ", ".join(
                     f"{a:.0f} deg {1000 * e:.0f} mm" for a, e in zip(h.angle_deg, h.error_m)))
+            self.metric("workspace_hold_error_mm_median", float(1000 * np.median(h.error_m)), "mm",
+                        f"{name}: median tip error at the workspace tour's held targets",
+                        f"mean distance over each hold's last second, {len(angles)} targets",
+                        arm=name)
         self.figures.append(workspace_figure(self.out_dir, holds, p.workspace_tolerance_mm))
 
     def recording(self):

@@ -91,3 +91,15 @@ def test_training_prose_names_a_deviation_from_the_text():
                                                    levels="pressure"))
     text = differences({}, fixed)
     assert "A deviation" in text and "steady muscle pressure" in text and "held 10 s" in text
+
+
+def test_robot2_prose_says_whether_its_error_grows_with_frequency():
+    params = Params()
+    base = {"r2_circle_rms_pct_radius_max": 64.0, "circle_rms_pct_radius_max": 10.0,
+            "r2_workspace_hold_error_mm_median": 21.0, "workspace_hold_error_mm_median": 8.0}
+    text = differences({**base, "r2_circle_rms_pct_radius_slowest": 16.0}, params)
+    assert "grows with the circle frequency: at 0.1 Hz it is at worst 16 %" in text
+    assert "misses by a median 21 mm (Robot 1: 8 mm)" in text
+    text = differences({**base, "r2_circle_rms_pct_radius_slowest": 63.0}, params)
+    assert "already 63 %: the error does not come from the circles' speed" in text
+    assert "grows with" not in text
