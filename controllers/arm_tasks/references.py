@@ -105,11 +105,12 @@ def workspace_tour(records, targets: int, hold_s: float, ramp_s: float, rate_hz:
         raise ValueError(f"targets must be at least 2, got {targets}")
     if hold_s < 1.0:
         raise ValueError(f"hold_s must be at least 1 s (the scored last second), got {hold_s}")
+    records = [r for r in records if np.any(r["settled"])]
+    if not records:
+        raise ValueError("records must hold settled samples, got none")
     tips = np.concatenate([r["tip"][r["settled"]] for r in records])
     angles = np.concatenate([tip_tangent_angle_deg(r["markers"][r["settled"]])
                              for r in records])
-    if len(tips) == 0:
-        raise ValueError("records must hold settled samples, got none")
     levels = np.linspace(angles.min(), angles.max(), targets)
     picks = [int(np.argmin(np.abs(angles - level))) for level in levels]
     per, move = int(round(hold_s * rate_hz)), int(round(ramp_s * rate_hz))

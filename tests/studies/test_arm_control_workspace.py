@@ -39,6 +39,9 @@ def test_tour_runs_from_the_least_to_the_most_bent_settled_pose():
         workspace_tour([rec], targets=1, hold_s=2.0, ramp_s=0.5, rate_hz=RATE)
     with pytest.raises(ValueError, match="hold_s"):
         workspace_tour([rec], targets=2, hold_s=0.5, ramp_s=0.5, rate_hz=RATE)
+    unsettled = {**rec, "settled": np.zeros(5, bool)}
+    with pytest.raises(ValueError, match="settled samples"):
+        workspace_tour([unsettled], targets=2, hold_s=2.0, ramp_s=0.5, rate_hz=RATE)
 
 
 def test_holds_read_the_angle_and_error_and_count_only_reached_targets():
