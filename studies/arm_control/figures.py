@@ -8,29 +8,38 @@ from studies.plotting import new_figure, save
 from studies.report import Figure
 
 
-def circles_figure(out_dir: Path, grid, dt: float) -> Figure:
-    """Fig. 4.9: per radius, tip x against its reference and muscle 1's input split, with
-    the frequencies in turn (``grid``: a CircleGrid; ``dt``: the period, s)."""
-    radii, frequencies = grid.radii_mm, grid.frequencies_hz
-    fig, axes = new_figure(ncols=2, nrows=len(radii), width=6.5, height=2.4)
-    for i, R in enumerate(radii):
+def _circles_in_turn(grid, dt: float):
+    """(row, time axis, run) of each finished circle: one row per radius, its frequencies laid
+    end to end in time with 0.5 s between them (``grid``: a CircleGrid; ``dt``: period, s)."""
+    for i, R in enumerate(grid.radii_mm):
         t0 = 0.0
-        for f in frequencies:
+        for f in grid.frequencies_hz:
             run = grid.runs[(R, f)]
-            rec = run.record
-            if rec.diverged:
+            if run.record.diverged:
                 continue
             t = t0 + np.arange(len(run.reference)) * dt
-            axes[i, 0].plot(t, 1000 * run.reference[:, 0], color="tab:blue", lw=0.8)
-            axes[i, 0].plot(t, 1000 * rec.tip[:, 0], color="tab:red", lw=0.8)
-            axes[i, 1].plot(t, rec.duty[:, 0], color="tab:blue", lw=0.7)
-            axes[i, 1].plot(t, rec.u_static[:, 0], color="goldenrod", lw=0.7)
-            axes[i, 1].plot(t, 0.575 + rec.u_dynamic[:, 0], color="tab:red", lw=0.7)
+            yield i, t, run
             t0 = t[-1] + 0.5
+
+
+def circles_figure(out_dir: Path, grid, dt: float, mid: float) -> Figure:
+    """Fig. 4.9: per radius, tip x against its reference and muscle 1's input split, with
+    the frequencies in turn (``grid``: a CircleGrid; ``dt``: the period, s; ``mid``: the
+    middle of the command range, about which the dynamic input is drawn)."""
+    radii, frequencies = grid.radii_mm, grid.frequencies_hz
+    fig, axes = new_figure(ncols=2, nrows=len(radii), width=6.5, height=2.4)
+    for i, t, run in _circles_in_turn(grid, dt):
+        rec = run.record
+        axes[i, 0].plot(t, 1000 * run.reference[:, 0], color="tab:blue", lw=0.8)
+        axes[i, 0].plot(t, 1000 * rec.tip[:, 0], color="tab:red", lw=0.8)
+        axes[i, 1].plot(t, rec.duty[:, 0], color="tab:blue", lw=0.7)
+        axes[i, 1].plot(t, rec.u_static[:, 0], color="goldenrod", lw=0.7)
+        axes[i, 1].plot(t, mid + rec.u_dynamic[:, 0], color="tab:red", lw=0.7)
+    for i, R in enumerate(radii):
         axes[i, 0].set_ylabel(f"R = {R:g} mm\ntip x (mm)")
         axes[i, 1].set_ylabel("muscle 1 input")
     axes[0, 0].set_title("reference (blue), tip (red); frequencies in turn")
-    axes[0, 1].set_title("total (blue), static G z_ref (yellow), 0.575 + dynamic (red)")
+    axes[0, 1].set_title(f"total (blue), static G z_ref (yellow), {mid:g} + dynamic (red)")
     axes[-1, 0].set_xlabel("time (s)")
     return save(fig, out_dir, "circles.png", "Fig. 4.9 analogue: circles in the X-Y plane at "
                 f"{frequencies} Hz, the dissertation's controller")
@@ -110,18 +119,11 @@ def yz_figure(out_dir: Path, grid, dt: float) -> Figure:
     """Fig. A.3: per radius, the tip's y and z against their references, frequencies in turn."""
     radii, frequencies = grid.radii_mm, grid.frequencies_hz
     fig, axes = new_figure(ncols=2, nrows=len(radii), width=6.5, height=2.4)
+    for i, t, run in _circles_in_turn(grid, dt):
+        for j in (0, 1):
+            axes[i, j].plot(t, 1000 * run.reference[:, j + 1], "--", color="tab:blue", lw=0.8)
+            axes[i, j].plot(t, 1000 * run.record.tip[:, j + 1], color="tab:red", lw=0.8)
     for i, R in enumerate(radii):
-        t0 = 0.0
-        for f in frequencies:
-            run = grid.runs[(R, f)]
-            if run.record.diverged:
-                continue
-            t = t0 + np.arange(len(run.reference)) * dt
-            for j in (0, 1):
-                axes[i, j].plot(t, 1000 * run.reference[:, j + 1], "--", color="tab:blue",
-                                lw=0.8)
-                axes[i, j].plot(t, 1000 * run.record.tip[:, j + 1], color="tab:red", lw=0.8)
-            t0 = t[-1] + 0.5
         axes[i, 0].set_ylabel(f"R = {R:g} mm\ntip y (mm)")
         axes[i, 1].set_ylabel("tip z (mm)")
     axes[0, 0].set_title("Y: reference (dashed), tip (solid)")

@@ -238,7 +238,8 @@ class _Run(Study):
                         f"{R:g} mm/{f:g} Hz y {y:.1f}, z {z:.1f} mm"
                         for (R, f), (y, z) in sorted(yz.items(), key=lambda kv: -max(kv[1]))[:3])
                     + diverged_note(diverged, len(table.runs)))
-        self.figures.append(circles_figure(self.out_dir, table, self.dt))
+        self.figures.append(circles_figure(self.out_dir, table, self.dt,
+                                           float(np.mean(self.arms[self.main].duty_range))))
         self.figures.append(yz_figure(self.out_dir, table, self.dt))
         self.figures.append(circle_grid_figure(self.out_dir, self.grid))
 

@@ -41,7 +41,12 @@ def test_full_model_is_compared_with_standing_still():
     text = differences(_with(e_rms_full_model=1.2), params)
     assert "does no better than standing still" in text
     text = differences(_with(e_rms_full_model=0.3), params)
-    assert "well beyond standing still" in text and "mostly noise" not in text
+    assert "well beyond standing still" in text and "Robot 1's circles" not in text
+    # Robot 1's circles, the other e_RMS with a no-motion baseline, are quoted beside a miss.
+    text = differences(_with(erms_delay10_pct=1.1, erms_no_motion_pct=2.6), params)
+    assert "0.42 of standing still's, so there the models do beat it" in text
+    text = differences(_with(erms_delay10_pct=2.0, erms_no_motion_pct=2.6), params)
+    assert "0.77 of standing still's." in text and "do beat it" not in text
 
 
 def test_best_reduced_model_sentence_follows_its_ratio():
