@@ -75,6 +75,57 @@ def no_motion_errors(episodes, observables: Observables, floor: float,
             length_normalized_rms_pct(previous, actual, length))
 
 
+def noise_floor_error(episodes, observables: Observables, noise_std: float,
+                      floor: float) -> float:
+    """The Sec. 4.2.6 e_RMS of a predictor that knew the noise-free next state, estimated.
+
+    Such a predictor still misses the measured x+ by that sample's marker
+    noise, whose squared norm is n sigma^2 in expectation (n coordinates,
+    each with standard deviation ``noise_std``), while the error divides by
+    the measured step. So e_i^2 ~ n sigma^2 / ||x+ - x||^2 over the samples a
+    model is scored on: no model scores below this on noisy data.
+
+    Args:
+        noise_std: the markers' noise standard deviation (m).
+        floor: steps shorter than this (m) are left out, as in ``step_error``.
+    """
+    if not noise_std >= 0:
+        raise ValueError(f"noise_std must be >= 0 (m), got {noise_std!r}")
+    Z, Zn, _, _ = snapshot_matrices(episodes, observables)
+    n = episodes[0].state_dim
+    step = np.linalg.norm(Zn[:, :n] - Z[:, :n], axis=1)
+    keep = step > floor
+    if not keep.any():
+        raise ValueError(f"no sample moved more than floor = {floor} m")
+    return float(np.sqrt(np.mean(n * noise_std**2 / step[keep] ** 2)))
+
+
+def settled_poses(episodes) -> tuple[np.ndarray, np.ndarray]:
+    """Each settled step of ``episodes``: its mean state (K, n) and its held input (K, p)."""
+    poses, inputs = [], []
+    for e in episodes:
+        if e.settled is None:
+            continue
+        for label in np.unique(e.step[e.settled]):
+            mine = e.settled & (e.step == label)
+            poses.append(e.states[mine].mean(axis=0))
+            inputs.append(e.inputs[mine].mean(axis=0))
+    if not poses:
+        raise ValueError("no episode has settled samples (Episode.settled)")
+    return np.array(poses), np.array(inputs)
+
+
+def affine_steady_map(episodes) -> np.ndarray:
+    """W (p + 1, n): the least-squares affine map x = [u, 1] W of held inputs to settled states.
+
+    The best steady map any model linear in its inputs (with a constant) can
+    have on these settled steps; a Koopman model's C (I - A)^-1 B u is one.
+    """
+    poses, inputs = settled_poses(episodes)
+    return np.linalg.lstsq(np.hstack([inputs, np.ones((len(inputs), 1))]), poses,
+                           rcond=None)[0]
+
+
 def length_error_pct(model, episodes, length: float) -> float:
     """One-step e_RMS of App. A (percent of ``length``, m) of ``model`` over ``episodes``."""
     pred, actual, _ = model.one_step(episodes)

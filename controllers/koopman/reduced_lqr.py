@@ -1,16 +1,24 @@
 """LQR on a reduced Koopman model (Sec. 4.2.6, Fig. 4.1 bottom) as a Drake LeafSystem.
 
 The reduced model psi+ = A psi + B u, x = C psi, psi = P z (``ReducedModel``)
-is driven to a static tip target p_ref by
+is driven to a static target pose x_ref (every marker coordinate, m) by
 
-    u = u_ref - K (P z - psi_ref),   psi_ref = (I - A)^-1 B u_ref,
+    u = u_ref - K (P z - P z_ref),   u_ref = G z_ref,
 
-with K the discrete LQR gain of (A, B) for Q = q_tip C_tip^T C_tip (+ a small
+with z_ref the target lifted as a settled pose (x_ref in every delay slot),
+K the discrete LQR gain of (A, B) for Q = q_tip C_tip^T C_tip (+ a small
 weight on every reduced coordinate, so that Q is positive definite) and
-R = r I, and u_ref the input in the duty range whose steady tip the reduced
-model puts closest to p_ref (bounded least squares on the model's steady
-gain). Sec. 4.2 has no static Koopman operator and no integral action: the
-steady tip error is the reduced model's own steady error.
+R = r I, and G the static Koopman operator (eq. 4.30) of settled poses to
+held inputs: the pregain of Sec. 4.3.5, u_ref clipped to the duty range.
+
+Why a pregain and not the reduced model's own steady state (I - A)^-1 B u:
+the reduced model's steady gain is a truncation of the full model's, whose
+own steady map of a held input is linear in it, while the arm's is not; on
+the Sec. 4.2 arm it misses held-out settled poses by far more than the
+transient the LQR is there for. With u_ref from data and psi_ref the
+target's own reduced coordinates, the target pose is an equilibrium of the
+loop whenever the arm settles there under u_ref, whatever the reduced
+model's steady gain. Sec. 4.2 does not say how its LQR set the steady input.
 """
 
 import dataclasses as dc
@@ -18,9 +26,9 @@ import dataclasses as dc
 import numpy as np
 from pydrake.systems.controllers import DiscreteTimeLinearQuadraticRegulator
 from pydrake.systems.framework import BasicVector, LeafSystem
-from scipy.optimize import lsq_linear
 
 from controllers.koopman.spectrum import ReducedModel
+from controllers.koopman.static import StaticOperator
 
 
 @dc.dataclass
@@ -30,40 +38,47 @@ class ReducedLqrDesign:
     Attributes:
         rom: the reduced model.
         K: LQR gain on the reduced coordinates (p, r).
-        steady: (I - A)^-1 B, reduced coordinates per unit of held input (r, p).
+        pregain: the static operator u_ref = G z_ref, on the reduced model's lifting.
+        steady: (I - A)^-1 B, the reduced model's steady coordinates per unit of
+            held input (r, p); not used by the control law (module docstring).
         duty_range: [low, high] of the inputs.
         tip: the state coordinates of the tip marker.
     """
 
     rom: ReducedModel
     K: np.ndarray
+    pregain: StaticOperator
     steady: np.ndarray
     duty_range: tuple[float, float]
     tip: slice
 
-    def reference_input(self, tip_target) -> np.ndarray:
-        """u_ref in the duty range whose steady reduced-model tip is closest to ``tip_target``."""
-        target = np.asarray(tip_target, dtype=float)
-        if target.shape != (3,):
-            raise ValueError(f"tip_target must be a 3-vector (m), got shape {target.shape}")
-        gain = self.rom.C[self.tip] @ self.steady
-        low, high = self.duty_range
-        return lsq_linear(gain, target, bounds=(low, high)).x
+    def reference(self, target_pose) -> tuple[np.ndarray, np.ndarray]:
+        """(z_ref, u_ref) for a target pose: its settled lift and the clipped pregain input."""
+        pose = np.asarray(target_pose, dtype=float)
+        n = self.rom.C.shape[0]
+        if pose.shape != (n,):
+            raise ValueError(f"target_pose must hold the {n} marker coordinates (m), got shape "
+                             f"{pose.shape}")
+        z_ref = self.rom.observables.lift_history(np.tile(pose, (self.rom.observables.delays
+                                                                 + 1, 1)))
+        return z_ref, np.clip(self.pregain(z_ref), *self.duty_range)
 
-    def control(self, z: np.ndarray, tip_target) -> np.ndarray:
-        """The clipped duty cycles for the lifted state ``z`` and the tip target (m)."""
-        u_ref = self.reference_input(tip_target)
-        u = u_ref - self.K @ (self.rom.projection @ z - self.steady @ u_ref)
+    def control(self, z: np.ndarray, target_pose) -> np.ndarray:
+        """The clipped duty cycles for the lifted state ``z`` and the target pose (m)."""
+        z_ref, u_ref = self.reference(target_pose)
+        u = u_ref - self.K @ (self.rom.projection @ (np.asarray(z, dtype=float) - z_ref))
         if not np.all(np.isfinite(u)):
             raise ValueError(f"the controller's output is not finite: {u}")
         return np.clip(u, *self.duty_range)
 
 
-def design_reduced_lqr(rom: ReducedModel, duty_range, q_tip: float = 1.0, r: float = 1.0,
-                       q_floor: float = 1e-6, tip: slice | None = None) -> ReducedLqrDesign:
-    """The LQR gain and steady map of ``rom`` (module docstring).
+def design_reduced_lqr(rom: ReducedModel, pregain: StaticOperator, duty_range,
+                       q_tip: float = 1.0, r: float = 1.0, q_floor: float = 1e-6,
+                       tip: slice | None = None) -> ReducedLqrDesign:
+    """The LQR gain of ``rom`` with the static ``pregain`` (module docstring).
 
     Args:
+        pregain: static operator fitted on the same observables as ``rom``.
         duty_range: [low, high] of the inputs.
         q_tip: Q weight on the tip marker's coordinates (m^-2).
         r: R = r I on the duty cycles.
@@ -71,8 +86,9 @@ def design_reduced_lqr(rom: ReducedModel, duty_range, q_tip: float = 1.0, r: flo
         tip: the state coordinates of the tip marker (default: the last three).
 
     Raises:
-        ValueError: for bad weights or when the Riccati equation has no
-            stabilizing solution.
+        ValueError: for bad weights, a pregain on other observables or of
+            other shape, or when the Riccati equation has no stabilizing
+            solution.
     """
     for key, value in (("q_tip", q_tip), ("r", r), ("q_floor", q_floor)):
         if not value > 0:
@@ -80,6 +96,13 @@ def design_reduced_lqr(rom: ReducedModel, duty_range, q_tip: float = 1.0, r: flo
     if rom.observables.order != 1:
         raise ValueError(f"the controller lifts by delays only; the model's observables have "
                          f"monomials to order {rom.observables.order}")
+    if pregain.observables != rom.observables:
+        raise ValueError(f"pregain's observables ({pregain.observables.label()}) must be the "
+                         f"reduced model's ({rom.observables.label()})")
+    p, m = rom.B.shape[1], rom.projection.shape[1]
+    if pregain.G.shape != (p, m):
+        raise ValueError(f"pregain.G must have shape ({p}, {m}) (inputs x lifted states), got "
+                         f"{pregain.G.shape}")
     low, high = (float(v) for v in duty_range)
     if not low < high:
         raise ValueError(f"duty_range must be [low, high] with low < high, got {duty_range}")
@@ -88,12 +111,12 @@ def design_reduced_lqr(rom: ReducedModel, duty_range, q_tip: float = 1.0, r: flo
     C_tip = rom.C[tip]
     Q = q_tip * C_tip.T @ C_tip + q_floor * np.eye(rom.order)
     try:
-        K, _ = DiscreteTimeLinearQuadraticRegulator(rom.A, rom.B, Q, r * np.eye(rom.B.shape[1]))
+        K, _ = DiscreteTimeLinearQuadraticRegulator(rom.A, rom.B, Q, r * np.eye(p))
     except RuntimeError as err:
         raise ValueError(f"the Riccati equation of the reduced model has no stabilizing "
                          f"solution: {err}") from err
     steady = np.linalg.solve(np.eye(rom.order) - rom.A, rom.B)
-    return ReducedLqrDesign(rom, K, steady, (low, high), tip)
+    return ReducedLqrDesign(rom, K, pregain, steady, (low, high), tip)
 
 
 class ReducedLqrController(LeafSystem):
@@ -101,7 +124,7 @@ class ReducedLqrController(LeafSystem):
 
     Input ports:
         markers: the measured marker coordinates (n).
-        reference: the tip target (3, m, world).
+        reference: the target pose, every marker coordinate (n, m, world).
     Output ports:
         duty: valve duty cycles, clipped to the duty range.
 
@@ -120,7 +143,7 @@ class ReducedLqrController(LeafSystem):
         self._p = design.rom.B.shape[1]
         self._d = obs.delays
         self._markers = self.DeclareVectorInputPort("markers", self._n)
-        self._reference = self.DeclareVectorInputPort("reference", 3)
+        self._reference = self.DeclareVectorInputPort("reference", self._n)
         self._z = self.DeclareDiscreteState(self._m)
         self._out = self.DeclareDiscreteState(np.full(self._p, np.mean(design.duty_range)))
         self.DeclareInitializationDiscreteUpdateEvent(self._initialize)

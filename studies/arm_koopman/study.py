@@ -27,7 +27,9 @@ from controllers.koopman import (
     split_samples,
 )
 from controllers.koopman.episodes import Episode
+from controllers.koopman.errors import length_normalized_rms_pct
 from controllers.koopman.evaluation import (
+    affine_steady_map,
     budget_sweep,
     check_reduced_model,
     first_within,
@@ -35,11 +37,13 @@ from controllers.koopman.evaluation import (
     held_out_static_error,
     mode_curve,
     no_motion_errors,
+    noise_floor_error,
     observables_errors,
     oscillatory_modes_in_band,
     reconstruct,
     relative_difference,
     sample_sweep,
+    settled_poses,
     split_by_step,
     steady_output,
 )
@@ -120,9 +124,11 @@ def halves(episode: Episode) -> tuple[Episode, Episode]:
     return episode.head(half), skip_samples([episode], half)[0]
 
 
-def run_reduced_lqr(arm, markers, design, target, duration_s: float, rate_hz: float,
+def run_reduced_lqr(arm, markers, design, target_pose, duration_s: float, rate_hz: float,
                     seed: int) -> dict:
-    """Fig. 4.1 bottom: the arm under ``ReducedLqrController`` from rest toward ``target``.
+    """Fig. 4.1 bottom: the arm under ``ReducedLqrController`` from rest toward ``target_pose``.
+
+    ``target_pose`` holds every marker coordinate (m).
 
     Returns:
         dict of arrays sampled at ``rate_hz``: time (s), tip (simulated, m),
@@ -132,7 +138,8 @@ def run_reduced_lqr(arm, markers, design, target, duration_s: float, rate_hz: fl
                              controller=ReducedLqrController(design))
     simulator = Simulator(station.diagram)
     context = simulator.get_mutable_context()
-    station.diagram.GetInputPort("reference").FixValue(context, np.asarray(target, float))
+    station.diagram.GetInputPort("reference").FixValue(context,
+                                                       np.asarray(target_pose, float))
     station.diagram.GetInputPort("tip_force").FixValue(context, np.zeros(3))
     simulator.Initialize()
     tip_port = station.diagram.GetOutputPort("tip_state")
@@ -144,19 +151,6 @@ def run_reduced_lqr(arm, markers, design, target, duration_s: float, rate_hz: fl
         out["tip"].append(tip_port.Eval(context)[:3].copy())
         out["duty"].append(duty_port.Eval(context).copy())
     return {key: np.asarray(v) for key, v in out.items()}
-
-
-def settled_steps(episodes) -> tuple[np.ndarray, np.ndarray]:
-    """Each settled step: the tip marker's mean position (K, 3) and its held input (K, p)."""
-    tips, inputs = [], []
-    for e in episodes:
-        if e.settled is None:
-            continue
-        for label in np.unique(e.step[e.settled]):
-            mine = e.settled & (e.step == label)
-            tips.append(e.states[mine, -3:].mean(axis=0))
-            inputs.append(e.inputs[mine].mean(axis=0))
-    return np.array(tips), np.array(inputs)
 
 
 @register(NAME)
@@ -316,6 +310,13 @@ class _Run(Study):
         self.metric("e_rms_no_motion_baseline", still, "",
                     "e_RMS of predicting no motion (x+ = x) on the same samples",
                     f"1 by the error's definition; in % of the arm length {still_pct:.3g} %")
+        noise_mm = self.markers42.noise_mm
+        self.metric("e_rms_noise_floor",
+                    noise_floor_error(self.s42_valid, model.observables, 1e-3 * noise_mm,
+                                      self.floor), "",
+                    "e_RMS of a predictor that knew the noise-free next pose, on the same samples",
+                    f"estimated: each sample's error is the {noise_mm:g} mm marker noise of x+ "
+                    f"({self.s42_valid[0].state_dim} coordinates) over the measured step")
         self.metric("rom35_error_ratio", c.modal_error / c.full_error, "",
                     f"{c.order}-mode model's one-step e_RMS over the full model's",
                     f"{held_out}; full {c.full_error:.3g}, reduced {c.modal_error:.3g}")
@@ -373,30 +374,41 @@ class _Run(Study):
         ranking = power if selection == "power" else output_weighted_power(spec, power, model.C)
         rom = reduce_model(model, spec, select_modes(spec, ranking, self.p.reduced_modes),
                            projection)
-        design = design_reduced_lqr(rom, self.s42.duty_range, self.p.rom_lqr_q_tip,
+        # The pregain of Sec. 4.3.5: the static operator of the training half's settled steps.
+        pregain = fit_static_operator(self.s42_train, model.observables)
+        design = design_reduced_lqr(rom, pregain, self.s42.duty_range, self.p.rom_lqr_q_tip,
                                     self.p.rom_lqr_r)
-        # The target: a settled pose of the held-out steps, the one of median reach.
-        targets, held = settled_steps(self.s42_valid)
+        # The target: a settled pose of the held-out steps, the one of median tip reach.
+        poses, held = settled_poses(self.s42_valid)
+        targets = poses[:, -3:]
         rest = np.array([0.0, 0.0, -self.s42.length])
         reach = np.linalg.norm(targets - rest, axis=1)
         pick = np.argsort(reach)[len(reach) // 2]
         target = targets[pick]
-        # Where the reduced model's steady state puts the tip under each held-out step's input.
+        # Where the reduced model's own steady state puts the tip under each held-out input.
         steady_tips = (design.rom.C[design.tip] @ design.steady @ held.T).T
         self.metric("rom_steady_tip_error_mm_median",
                     1e3 * float(np.median(np.linalg.norm(steady_tips - targets, axis=1))), "mm",
                     "the reduced model's steady tip under a held-out step's input, distance to "
                     "where the arm settled (median)", f"{len(targets)} held-out settled steps; "
-                    "C (I - A)^-1 B u of the reduced model")
-        run = run_reduced_lqr(self.s42, self.markers42, design, target, self.p.rom_lqr_s,
+                    "C (I - A)^-1 B u of the reduced model, which the controller does not use")
+        pregain_error, steps = held_out_static_error(pregain, self.s42_valid, model.observables)
+        self.metric("rom_pregain_input_rms_error", pregain_error, "duty",
+                    "the pregain's RMS input error on the held-out settled steps",
+                    f"static operator (eq. 4.30) from {pregain.columns} training steps, "
+                    f"{model.observables.label()}; tested on {steps} held-out steps; target "
+                    f"step: {np.abs(design.reference(poses[pick])[1] - held[pick]).max():.3f} "
+                    "duty off at most")
+        samples = int(round(self.p.rom_lqr_s * self.p.rate_hz))
+        last = np.arange(1, samples + 1) / self.p.rate_hz >= self.p.rom_lqr_s - 1.0
+        run = run_reduced_lqr(self.s42, self.markers42, design, poses[pick], self.p.rom_lqr_s,
                               self.p.rate_hz, self.seed)
         error = np.linalg.norm(run["tip"] - target, axis=1)
-        last = run["time"] >= run["time"][-1] - 1.0
         final_mm = 1e3 * float(error[last].mean())
         note = (f"{self.who42}, {rom.order}-state reduced model ({selection}-ranked modes, "
                 f"{projection} projection), Q = {self.p.rom_lqr_q_tip:g} on the tip, "
-                f"R = {self.p.rom_lqr_r:g} I; target: a held-out settled pose "
-                f"{1e3 * reach[np.argsort(reach)[len(reach) // 2]]:.0f} mm from the rest tip")
+                f"R = {self.p.rom_lqr_r:g} I, static pregain; target: a held-out settled pose "
+                f"{1e3 * reach[pick]:.0f} mm from the rest tip")
         self.metric("rom_lqr_final_error_mm", final_mm, "mm",
                     "tip distance to the target over the last second", note)
         self.metric("rom_lqr_initial_error_mm", 1e3 * float(error[0]), "mm",
@@ -405,10 +417,17 @@ class _Run(Study):
         pinned = np.any((run["duty"] <= low) | (run["duty"] >= high), axis=1)
         self.metric("rom_lqr_saturated_fraction", float(pinned.mean()), "",
                     "share of control samples with an input at an end of the duty range", "")
+        # What the feedback adds: the same loop with K = 0 holds the pregain's input.
+        alone = run_reduced_lqr(self.s42, self.markers42,
+                                dc.replace(design, K=np.zeros_like(design.K)), poses[pick],
+                                self.p.rom_lqr_s, self.p.rate_hz, self.seed)
+        self.metric("rom_lqr_pregain_only_error_mm",
+                    1e3 * float(np.linalg.norm(alone["tip"][last] - target, axis=1).mean()),
+                    "mm", "the pregain's input alone (K = 0): tip distance to the target over "
+                    "the last second", "")
         # Is the target a function of the input? Hold the target step's own input from rest.
         replay = ArmSimulation(self.s42, self.markers42, seed=self.seed).run(
-            np.tile(held[pick], (int(round(self.p.rom_lqr_s * self.p.rate_hz)), 1)),
-            self.p.rate_hz)
+            np.tile(held[pick], (samples, 1)), self.p.rate_hz)
         replay_mm = 1e3 * float(np.linalg.norm(replay["tip"][last] - target, axis=1).mean())
         self.metric("rom_lqr_target_input_replay_error_mm", replay_mm, "mm",
                     "the target step's own input held from rest: tip distance to the target "
@@ -494,6 +513,27 @@ class _Run(Study):
                     "cm", "the model's steady tip height at the middle input, minus the true -L",
                     "(I - A)^-1 B u for the input that holds the real arm straight")
         worst = np.unravel_index(np.argmax(errors), errors.shape)
+        # Is the worst cell's error a constant offset, and is it the steady map's?
+        cell = runs[list(runs)[worst[0]]][worst[1]]
+        offset = np.linalg.norm((cell.predicted - cell.measured).mean(axis=0))
+        self.metric("reconstruction_worst_offset_pct", 100 * float(offset) / self.r1.length, "%",
+                    "the worst cell's time-mean error, % of the arm length",
+                    "the part of the worst cell's error that is a constant offset")
+        segment = self.circle_segments[list(runs)[worst[0]]][worst[1]]
+        held = segment.inputs[d:]  # inputs[k] holds over the step from sample k
+        steady = np.array([steady_output(model, u) for u in held])
+        self.metric("reconstruction_worst_steady_map_pct",
+                    length_normalized_rms_pct(steady, cell.measured, self.r1.length), "%",
+                    "the model's steady state under the worst cell's inputs against the "
+                    "measured circle, % of the arm length", "C (I - A)^-1 B u(t)")
+        W = affine_steady_map(self.control_train)
+        affine = np.hstack([held, np.ones((len(held), 1))]) @ W
+        self.metric("reconstruction_worst_affine_fit_pct",
+                    length_normalized_rms_pct(affine, cell.measured, self.r1.length), "%",
+                    "the least-squares affine map of the training's held inputs to settled "
+                    "poses, on the worst cell", f"{len(settled_poses(self.control_train)[0])} "
+                    "settled training steps; the best steady map any model linear in the "
+                    "inputs has on them")
         self.metric("reconstruction_error_pct_length_max", float(errors.max()), "%",
                     "worst multi-step reconstruction error over every Fig. A.2 cell",
                     f"{errors.size} cells ({len(runs)} deflections x {len(freqs)} frequencies); "

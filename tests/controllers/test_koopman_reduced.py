@@ -1,5 +1,7 @@
 """Reduced Koopman models: mode rankings, the error-vs-modes curve, no-motion baselines, LQR."""
 
+import dataclasses as dc
+
 import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
@@ -14,8 +16,17 @@ from controllers.koopman import (
     select_modes,
     spectrum,
 )
-from controllers.koopman.evaluation import mode_curve, no_motion_errors, reconstruct
+from controllers.koopman.errors import step_normalized_rms
+from controllers.koopman.evaluation import (
+    affine_steady_map,
+    mode_curve,
+    no_motion_errors,
+    noise_floor_error,
+    reconstruct,
+    settled_poses,
+)
 from controllers.koopman.reduced_lqr import ReducedLqrController, design_reduced_lqr
+from controllers.koopman.static import StaticOperator
 from tests.controllers.test_koopman_evaluation import delayed_system, episodes
 
 
@@ -83,30 +94,57 @@ def test_reconstruction_still_baseline_holds_the_starting_state():
     assert seg.error_pct < 1e-6 < seg.still_pct
 
 
-def exact_design(duty_range=(-50.0, 50.0)):
+def exact_pregain(system):
+    """u = B^-1 (I - A0 - A1) x of a settled x, as a static operator on [x; x_prev]."""
+    A0, A1, B = system
+    G = np.hstack([np.linalg.solve(B, np.eye(3) - A0 - A1), np.zeros((3, 3))])
+    return StaticOperator(G, Observables(1, 1), columns=0, rank=3, condition=1.0)
+
+
+def exact_design(duty_range=(-50.0, 50.0), input_scale=1.0):
+    """The LQR on the full-order model; ``input_scale`` scales the model's B (a wrong model)."""
     system = delayed_system(7)
     model = fit_hdmdc(episodes(system), Observables(1, 1), dt=0.1)
     rom = reduce_model(model, spectrum(model), range(model.lifted_dim), "pseudo_inverse")
-    return system, design_reduced_lqr(rom, duty_range, q_tip=10.0, r=0.1)
+    rom = dc.replace(rom, B=input_scale * rom.B)
+    return system, design_reduced_lqr(rom, exact_pregain(system), duty_range, q_tip=10.0,
+                                      r=0.1)
 
 
-def test_reduced_lqr_drives_an_exact_model_to_a_reachable_target():
-    (A0, A1, B), design = exact_design()
-    u_star = np.array([0.4, -0.3, 0.2])
-    target = np.linalg.solve(np.eye(3) - A0 - A1, B @ u_star)
+def run_loop(system, design, target, steps=300):
+    A0, A1, B = system
     x, prev = np.zeros(3), np.zeros(3)
-    for _ in range(300):
+    for _ in range(steps):
         u = design.control(np.concatenate([x, prev]), target)
         x, prev = A0 @ x + A1 @ prev + B @ u, x
-    np.testing.assert_allclose(x, target, atol=1e-6)
-    np.testing.assert_allclose(design.reference_input(target), u_star, atol=1e-6)
+    return x
+
+
+@pytest.mark.parametrize("input_scale", [1.0, 1.4])
+def test_reduced_lqr_drives_the_system_to_a_reachable_target(input_scale):
+    # With the pregain, the target is the loop's equilibrium even when the model's
+    # steady gain is wrong (its B 40 % too large).
+    system, design = exact_design(input_scale=input_scale)
+    A0, A1, B = system
+    u_star = np.array([0.4, -0.3, 0.2])
+    target = np.linalg.solve(np.eye(3) - A0 - A1, B @ u_star)
+    np.testing.assert_allclose(run_loop(system, design, target), target, atol=1e-6)
+    z_ref, u_ref = design.reference(target)
+    np.testing.assert_allclose(z_ref, np.tile(target, 2))
+    np.testing.assert_allclose(u_ref, u_star, atol=1e-9)
+    if input_scale != 1.0:  # the model's own steady state under u_star is elsewhere
+        steady = design.rom.C @ design.steady @ u_star
+        assert np.linalg.norm(steady - target) > 0.1 * np.linalg.norm(target)
 
 
 def test_reduced_lqr_reference_input_respects_the_duty_range():
     (A0, A1, B), design = exact_design(duty_range=(0.0, 0.1))
     far = np.linalg.solve(np.eye(3) - A0 - A1, B @ np.array([5.0, 5.0, 5.0]))
-    u = design.reference_input(far)
+    _, u = design.reference(far)
     assert np.all((u >= 0.0) & (u <= 0.1))
+    assert np.all(design.control(np.zeros(6), far) <= 0.1)
+    with pytest.raises(ValueError, match="target_pose"):
+        design.reference(far[:2])
 
 
 def test_reduced_lqr_controller_lifts_the_measurements_it_is_given():
@@ -124,12 +162,55 @@ def test_reduced_lqr_controller_lifts_the_measurements_it_is_given():
                                design.control(np.tile(x0, 2), target))
 
 
+def test_reduced_lqr_pregain_must_match_the_model():
+    system, design = exact_design()
+    wrong = dc.replace(exact_pregain(system), observables=Observables(2, 1))
+    with pytest.raises(ValueError, match="observables"):
+        design_reduced_lqr(design.rom, wrong, (0.0, 1.0))
+    short = dc.replace(exact_pregain(system), G=np.zeros((3, 4)))
+    with pytest.raises(ValueError, match="shape"):
+        design_reduced_lqr(design.rom, short, (0.0, 1.0))
+
+
 def test_reduced_lqr_needs_delay_observables_and_positive_weights():
     system = delayed_system(7)
     model = fit_hdmdc(episodes(system), Observables(0, 2), dt=0.1)
     rom = reduce_model(model, spectrum(model), range(model.lifted_dim), "pseudo_inverse")
     with pytest.raises(ValueError, match="monomials"):
-        design_reduced_lqr(rom, (0.0, 1.0))
+        design_reduced_lqr(rom, exact_pregain(system), (0.0, 1.0))
     _, design = exact_design()
     with pytest.raises(ValueError, match="q_tip"):
-        design_reduced_lqr(design.rom, (0.0, 1.0), q_tip=0.0)
+        design_reduced_lqr(design.rom, design.pregain, (0.0, 1.0), q_tip=0.0)
+
+
+def test_noise_floor_matches_a_predictor_that_knows_the_noise_free_pose():
+    # A still arm seen through noise: the oracle predicts the true (constant) pose, and its
+    # error is the noise of x+ over the noisy step; E[1 / chi^2_n] = 1 / (n - 2) gives
+    # e_RMS^2 = n / (2 (n - 2)).
+    n, sigma, T = 45, 5e-4, 4000
+    rng = np.random.default_rng(0)
+    truth = np.tile(rng.normal(size=n), (T, 1))
+    noisy = truth + sigma * rng.normal(size=(T, n))
+    episode = [Episode(noisy, np.zeros((T, 1)), name="still")]
+    floor = noise_floor_error(episode, Observables(0, 1), sigma, 0.0)
+    assert floor == pytest.approx(np.sqrt(n / (2 * (n - 2))), rel=0.02)
+    oracle = step_normalized_rms(truth[1:], noisy[1:], noisy[:-1])
+    assert floor == pytest.approx(oracle, rel=0.03)
+    with pytest.raises(ValueError, match="noise_std"):
+        noise_floor_error(episode, Observables(0, 1), -1.0, 0.0)
+
+
+def test_affine_steady_map_recovers_an_affine_static_map():
+    rng = np.random.default_rng(2)
+    W = rng.normal(size=(3, 4))  # two inputs and a constant -> four coordinates
+    steps, hold = 12, 5
+    u = np.repeat(rng.uniform(size=(steps, 2)), hold, axis=0)
+    x = np.hstack([u, np.ones((len(u), 1))]) @ W
+    label = np.repeat(np.arange(steps), hold)
+    settled = np.tile(np.arange(hold) >= 2, steps)
+    episode = Episode(x, u, settled=settled, step=label)
+    np.testing.assert_allclose(affine_steady_map([episode]), W, atol=1e-10)
+    poses, inputs = settled_poses([episode])
+    assert poses.shape == (steps, 4) and inputs.shape == (steps, 2)
+    with pytest.raises(ValueError, match="settled"):
+        settled_poses([Episode(x, u)])
