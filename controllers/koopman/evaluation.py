@@ -245,6 +245,8 @@ class ReducedModelCheck:
         modal_error: the same of the reduced model lifted by modal coordinates V^-1 z.
         least_squares_error: the same, lifted by least squares T^+ z.
         reconstruction_pct: RMS error of x from the reduced coordinates, percent of the length.
+        span_miss_median: median distance of x from its least-squares rebuild in the
+            kept modes' span (m), the least any lift onto these modes misses it by.
         mode_matrix_condition: condition number of the full model's mode matrix V.
     """
 
@@ -253,6 +255,7 @@ class ReducedModelCheck:
     modal_error: float
     least_squares_error: float
     reconstruction_pct: float
+    span_miss_median: float
     mode_matrix_condition: float
 
 
@@ -268,12 +271,29 @@ def check_reduced_model(model: KoopmanModel, spec: KoopmanSpectrum, modes, valid
     rom = reduce_model(model, spec, modes)
     lsq = reduce_model(model, spec, modes, "least_squares")
     Z = snapshot_matrices(valid, model.observables)[0]
+    x = Z[:, :model.state_dim]
     back = Z @ rom.projection.T @ rom.C.T
+    span = Z @ lsq.projection.T @ lsq.C.T
     return ReducedModelCheck(
         rom.order, step_error(model, valid, floor), step_error(rom, valid, floor),
-        step_error(lsq, valid, floor),
-        length_normalized_rms_pct(back, Z[:, :model.state_dim], length),
-        float(np.linalg.cond(spec.modes)))
+        step_error(lsq, valid, floor), length_normalized_rms_pct(back, x, length),
+        float(np.median(np.linalg.norm(span - x, axis=1))), float(np.linalg.cond(spec.modes)))
+
+
+def pod_miss_median(train, valid, observables: Observables, count: int) -> float:
+    """Median distance (m) of x in ``valid`` from its rebuild in ``count`` POD directions.
+
+    The directions are the leading right singular vectors of the training
+    lift: the best ``count``-dimensional subspace for the training data, a
+    yardstick for the span of as many Koopman modes.
+    """
+    Z = snapshot_matrices(train, observables)[0]
+    if not 1 <= count <= Z.shape[1]:
+        raise ValueError(f"count must be in [1, {Z.shape[1]}], got {count}")
+    basis = np.linalg.svd(Z, full_matrices=False)[2][:count].T
+    Zv = snapshot_matrices(valid, observables)[0]
+    n = valid[0].state_dim
+    return float(np.median(np.linalg.norm((Zv @ basis @ basis.T - Zv)[:, :n], axis=1)))
 
 
 SELECTIONS = ("power", "output")

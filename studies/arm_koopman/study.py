@@ -40,6 +40,7 @@ from controllers.koopman.evaluation import (
     noise_floor_error,
     observables_errors,
     oscillatory_modes_in_band,
+    pod_miss_median,
     reconstruct,
     relative_difference,
     sample_sweep,
@@ -328,6 +329,13 @@ class _Run(Study):
                     f"RMS error of x from its {c.order} modal coordinates, % of the arm length",
                     f"the condition number of the mode matrix V is "
                     f"{c.mode_matrix_condition:.3g}")
+        self.metric("rom35_span_miss_mm_median", 1e3 * c.span_miss_median, "mm",
+                    f"x rebuilt by least squares from the {c.order} kept modes: median miss",
+                    f"{held_out}; the least any lift onto these modes misses the pose by")
+        self.metric("rom35_pod_miss_mm_median", 1e3 * pod_miss_median(
+            self.s42_train, self.s42_valid, model.observables, c.order), "mm",
+                    f"x rebuilt from {c.order} POD directions of the training lift: median miss",
+                    "the best subspace of that size for the training data, for comparison")
         self.metric("rom35_mode_matrix_condition", c.mode_matrix_condition, "",
                     "condition number of the mode matrix V of the full model",
                     f"{self.who42}, {model.observables.label()}; large: dropped modes still "

@@ -20,6 +20,7 @@ from controllers.koopman.evaluation import (
     held_out_static_error,
     observables_errors,
     oscillatory_modes_in_band,
+    pod_miss_median,
     reconstruct,
     relative_difference,
     sample_sweep,
@@ -113,9 +114,22 @@ def test_reduced_model_of_every_mode_matches_the_full_model():
     assert check.modal_error == pytest.approx(check.full_error, abs=1e-9)
     assert check.least_squares_error == pytest.approx(check.full_error, abs=1e-9)
     assert check.reconstruction_pct < 1e-8
+    assert check.span_miss_median < 1e-10
     assert check.mode_matrix_condition >= 1.0
     few = select_modes(spec, np.arange(model.lifted_dim, 0, -1.0), 2)
-    assert check_reduced_model(model, spec, few, valid, 0.0, 1.0).reconstruction_pct > 1e-3
+    small = check_reduced_model(model, spec, few, valid, 0.0, 1.0)
+    assert small.reconstruction_pct > 1e-3 and small.span_miss_median > 1e-3
+
+
+def test_pod_miss_falls_with_its_directions_to_zero():
+    system = delayed_system(4)
+    train, valid = episodes(system), episodes(system, count=1, seed=3)
+    obs = Observables(1, 1)
+    assert pod_miss_median(train, valid, obs, 6) < 1e-10
+    misses = [pod_miss_median(train, valid, obs, k) for k in (1, 3, 5)]
+    assert misses[0] > misses[1] > misses[2] > 0
+    with pytest.raises(ValueError, match="count"):
+        pod_miss_median(train, valid, obs, 0)
 
 
 def test_reconstruct_an_exact_model_and_split_by_step():

@@ -13,6 +13,7 @@ REQUIRED = [
     "rom35_error_ratio", "fit_time_s", "pipeline_time_s", "pydmd_rel_diff", "pykoop_rel_diff",
     "training_saturated_fraction", "reconstruction_error_pct_length_max", "e_rms_full_model",
     "e_rms_no_motion_baseline", "rom35_error_ratio_best", "rom_lqr_final_error_mm",
+    "e_rms_noise_floor", "rom_lqr_pregain_only_error_mm", "reconstruction_worst_offset_pct",
 ]
 
 
@@ -39,6 +40,7 @@ def test_summary(quick_run):
     assert len(list(out.glob("*.png"))) == 8
     # Predicting no motion scores 1 on the Sec. 4.2.6 error by its definition.
     assert m["e_rms_no_motion_baseline"] == 1.0
+    assert 0 < m["e_rms_noise_floor"] < 1  # the data move more than their noise
     assert 0 <= m["training_saturated_fraction"] <= 1
     # The best reduced model is no worse than the text's modal-coordinate one.
     assert m["rom35_error_ratio_best"] <= m["rom35_error_ratio"]

@@ -56,22 +56,64 @@ def test_best_reduced_model_sentence_follows_its_ratio():
     assert "close to the full model" in text and "do not carry" not in text
 
 
+def test_noise_floor_sentence_follows_the_floor():
+    params = Params()
+    text = differences(_with(e_rms_noise_floor=0.64), params)
+    assert "would still score about 0.64" in text
+    assert "no model reaches half of standing still's error" in text
+    assert "1.52 times the floor" in text
+    text = differences(_with(e_rms_noise_floor=0.25), params)
+    assert "no model reaches half" not in text and "3.89 times the floor" in text
+    assert "noise-free next pose" not in differences(VALUES, params)
+
+
+def test_reduced_span_sentence_compares_with_pod():
+    params = Params()
+    text = differences(_with(rom35_span_miss_mm_median=13.4, rom35_pod_miss_mm_median=3.6), params)
+    assert "misses the pose by a median 13.4 mm" in text and "3.6 mm" in text
+    assert "the ranking, not the model's order" in text
+    text = differences(_with(rom35_span_miss_mm_median=4.0, rom35_pod_miss_mm_median=3.6), params)
+    assert "the model's order sets this error" in text and "the ranking" not in text
+    assert "POD directions" not in differences(VALUES, params)
+
+
 def test_reduced_lqr_sentence_follows_the_final_error_and_its_cause():
     params = Params()
     text = differences(VALUES, params)
     assert "leaves the tip 45 mm from it" in text and "60 % of the samples" in text
+    assert "static operator of Sec. 4.3.5" in text
     assert "a median 150 mm from where the arm settled" in text
-    assert "within 16 mm of the target" in text and "the miss is the model's" in text
+    assert "within 16 mm of the target" in text and "the miss is the controller's" in text
     text = differences(_with(rom_lqr_target_input_replay_error_mm=90.0), params)
-    assert "leaves the tip\n90 mm away" not in text and "90 mm away" in text
-    assert "the miss is the model's" not in text
+    assert "90 mm away" in text and "the miss is the controller's" not in text
     text = differences(_with(rom_lqr_saturated_fraction=0.0, rom_steady_tip_error_mm_median=5.0),
                        params)
     assert "end of the duty range in" not in text
-    assert "where the arm settled" not in text
-    text = differences(_with(rom_lqr_final_error_mm=8.0), params)
+    assert "arm settled under" not in text
+    text = differences(_with(rom_lqr_pregain_only_error_mm=61.0,
+                             rom_pregain_input_rms_error=0.066), params)
+    assert "alone (no feedback) leaves it 61 mm away, so the feedback takes off 16 mm" in text
+    assert "an RMS of 0.07 duty" in text
+    text = differences(_with(rom_lqr_pregain_only_error_mm=30.0), params)
+    assert "does not help" in text and "takes off" not in text
+    text = differences(_with(rom_lqr_final_error_mm=8.0, rom_lqr_pregain_only_error_mm=61.0),
+                       params)
     assert "closely aligned with the target as in Fig. 4.1" in text
-    assert "where the arm settled" not in text
+    assert "no feedback" not in text and "within 16 mm" not in text
+
+
+def test_worst_cell_sentence_reads_its_offset_and_steady_maps():
+    params = Params()
+    worst = dict(reconstruction_worst_offset_pct=26.0, reconstruction_worst_steady_map_pct=32.2,
+                 reconstruction_worst_affine_fit_pct=32.0)
+    text = differences(_with(**worst), params)
+    assert "26 % of the arm length, most of it" in text
+    assert "the same: on these steps no model linear" in text
+    text = differences(_with(**dict(worst, reconstruction_worst_offset_pct=5.0)), params)
+    assert "most of it" not in text
+    text = differences(_with(**dict(worst, reconstruction_worst_steady_map_pct=45.0)), params)
+    assert "the same:" not in text and "steady map is worse than the best affine one" in text
+    assert "the time-mean error" not in differences(VALUES, params)
 
 
 def test_fig_a2_cells_are_compared_with_holding_still():
