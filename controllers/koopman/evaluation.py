@@ -100,6 +100,16 @@ def noise_floor_error(episodes, observables: Observables, noise_std: float,
     return float(np.sqrt(np.mean(n * noise_std**2 / step[keep] ** 2)))
 
 
+def scored_fraction(episodes, observables: Observables, floor: float) -> float:
+    """The share of snapshot pairs whose measured step is longer than ``floor`` (m).
+
+    Those are the samples the Sec. 4.2.6 error scores (``step_error``).
+    """
+    Z, Zn, _, _ = snapshot_matrices(episodes, observables)
+    n = episodes[0].state_dim
+    return float(np.mean(np.linalg.norm(Zn[:, :n] - Z[:, :n], axis=1) > floor))
+
+
 def settled_poses(episodes) -> tuple[np.ndarray, np.ndarray]:
     """Each settled step of ``episodes``: its mean state (K, n) and its held input (K, p)."""
     poses, inputs = [], []

@@ -44,6 +44,7 @@ from controllers.koopman.evaluation import (
     reconstruct,
     relative_difference,
     sample_sweep,
+    scored_fraction,
     settled_poses,
     split_by_step,
     steady_output,
@@ -311,6 +312,10 @@ class _Run(Study):
         self.metric("e_rms_no_motion_baseline", still, "",
                     "e_RMS of predicting no motion (x+ = x) on the same samples",
                     f"1 by the error's definition; in % of the arm length {still_pct:.3g} %")
+        self.metric("e_rms_scored_fraction",
+                    scored_fraction(self.s42_valid, model.observables, self.floor), "",
+                    "share of the held-out samples the e_RMS scores",
+                    f"those whose measured step exceeds the {self.p.step_floor_mm:g} mm floor")
         noise_mm = self.markers42.noise_mm
         self.metric("e_rms_noise_floor",
                     noise_floor_error(self.s42_valid, model.observables, 1e-3 * noise_mm,

@@ -23,6 +23,7 @@ from controllers.koopman.evaluation import (
     no_motion_errors,
     noise_floor_error,
     reconstruct,
+    scored_fraction,
     settled_poses,
 )
 from controllers.koopman.reduced_lqr import ReducedLqrController, design_reduced_lqr
@@ -196,6 +197,8 @@ def test_noise_floor_matches_a_predictor_that_knows_the_noise_free_pose():
     assert floor == pytest.approx(np.sqrt(n / (2 * (n - 2))), rel=0.02)
     oracle = step_normalized_rms(truth[1:], noisy[1:], noisy[:-1])
     assert floor == pytest.approx(oracle, rel=0.03)
+    assert scored_fraction(episode, Observables(0, 1), 0.0) == 1.0
+    assert scored_fraction(episode, Observables(0, 1), 1.0) == 0.0
     with pytest.raises(ValueError, match="noise_std"):
         noise_floor_error(episode, Observables(0, 1), -1.0, 0.0)
 

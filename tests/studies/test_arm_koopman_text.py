@@ -56,6 +56,16 @@ def test_best_reduced_model_sentence_follows_its_ratio():
     assert "close to the full model" in text and "do not carry" not in text
 
 
+def test_step_floor_sentence_reads_how_many_samples_it_leaves_out():
+    params = Params()
+    text = differences(_with(e_rms_scored_fraction=1.0), params)
+    assert "that leaves out none" in text and "every sample is scored" in text
+    text = differences(_with(e_rms_scored_fraction=0.8), params)
+    assert "that leaves out 20 % of the held-out half" in text and "leaves out none" not in text
+    text = differences(VALUES, params)
+    assert "how it handled them)." in text and "leaves out" not in text
+
+
 def test_noise_floor_sentence_follows_the_floor():
     params = Params()
     text = differences(_with(e_rms_noise_floor=0.64), params)
