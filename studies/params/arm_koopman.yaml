@@ -41,7 +41,8 @@ delays: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 early_delays: 10                 # Sec. 4.2.6: 10 delays, 495 lifted states
 reduced_modes: 35                # Sec. 4.2.6
 mode_counts: [5, 10, 20, 35, 50, 70, 100, 200]   # the error-vs-modes curve
-# Fig. 4.1 bottom: LQR on the reduced model, from rest to a held-out settled pose
+# Fig. 4.1 bottom: LQR on the reduced model with the static pregain of Sec. 4.3.5 (fitted on
+# the training half's settled steps), from rest to a held-out settled pose
 rom_lqr_s: 8.0
 rom_lqr_q_tip: 1.0               # Q = q C_tip^T C_tip on the tip marker (m^-2), R = rom_lqr_r I
 rom_lqr_r: 1.0
