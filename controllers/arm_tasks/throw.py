@@ -16,7 +16,8 @@ feasible plan of least cost wins.
 ``execute_throw`` runs a plan open loop on the Drake arm holding the ball,
 ``track_throw`` runs it instead by tracking the planned tip path with
 Koopman-LQR, and ``run_throw`` plans, executes and corrects the aim by the miss
-(``next_aim``).
+(``next_aim``); a tracked throw can also run its first plan open loop, so the
+two executions of the very same plan can be compared.
 
 Before any throw, ``reach_bound`` bounds how far the arm can throw at all: a
 ball let go at the arm's peak tip speed, at the best angle, from the highest
@@ -316,6 +317,9 @@ class ThrowTrial:
             (``track_throw``); None runs the planned inputs open loop.
         bowl: the tip's reachable surface the plans take the tip's height from
             (``plan_throw``); None takes it from the model.
+        open_loop_baseline: with ``tracking``, the first plan is also run open
+            loop (``execute_throw``, same seed) into ``ThrowResult.open_loop``;
+            that run does not steer the corrections.
     """
 
     arm: object
@@ -327,6 +331,7 @@ class ThrowTrial:
     label: str = ""
     tracking: object = None
     bowl: object = None
+    open_loop_baseline: bool = False
 
 
 @dc.dataclass
@@ -372,6 +377,8 @@ class ThrowResult:
         attempts: every plan executed, in order.
         iterations: corrections made.
         plan: the last plan (None if none was feasible).
+        open_loop: the first plan run open loop instead (``ThrowTrial.open_loop_baseline``;
+            else None).
     """
 
     label: str
@@ -380,6 +387,7 @@ class ThrowResult:
     attempts: list[ThrowAttempt]
     iterations: int
     plan: ThrowPlan | None = None
+    open_loop: ThrowAttempt | None = None
 
     def first_success(self, radius_m: float) -> bool:
         """The first attempt, before any correction, landed within ``radius_m``."""
@@ -434,23 +442,26 @@ def _landing(path: np.ndarray, height: float) -> np.ndarray | None:
 
 
 def track_throw(arm, markers, design, settings: ThrowSettings, plan: ThrowPlan,
-                seed: int) -> ThrowExecution:
+                seed: int, meshcat=None) -> ThrowExecution:
     """Runs ``plan`` by tracking its planned tip path with Koopman-LQR (``design``).
 
     The arm settles on the plan's first tip point under the controller, the
     ball is put in the magnet, each planned tip point is the reference for
     one period, the magnet lets go after the release step and the last point
     is held until the ball comes down to the rim (or ``hold_s`` passes).
+    With ``meshcat``, the throw (from the ball's placing on) is recorded there.
     """
     # A 10 m string from the mount stays slack: only the magnet holds the ball.
     ball = dc.replace(settings.ball, string_length_cm=1000.0)
-    loop = ArmLoop(arm, markers, design, seed, ball=ball, pivot=[0.0, 0.0, 0.0])
+    loop = ArmLoop(arm, markers, design, seed, meshcat, ball=ball, pivot=[0.0, 0.0, 0.0])
     rate = 1.0 / design.model.dt
     settle = np.tile(plan.tip[0], (int(settings.settle_s * rate), 1))
     # Far to the side while the arm settles, the ball falls clear of the tip's magnet.
     loop.set_ball([5.0, 0.0, 0.0])
     loop.run(settle)
     loop.set_ball(loop.output("tip_state")[:3])
+    if meshcat is not None:
+        loop.visualizer.StartRecording()
     record = loop.run(plan.tip[1:])
     hold = np.tile(plan.tip[-1], (int(settings.hold_s * rate), 1))
     path = [loop.output("ball_state")]
@@ -459,6 +470,9 @@ def track_throw(arm, markers, design, settings: ThrowSettings, plan: ThrowPlan,
         path.append(loop.output("ball_state"))
         if path[-1][2] < settings.bin_height_m:
             break
+    if meshcat is not None:
+        loop.visualizer.StopRecording()
+        loop.visualizer.PublishRecording()
     path = np.array(path)
     return ThrowExecution(_landing(path, settings.bin_height_m), record.tip, path,
                           record.tip_velocity[-1])
@@ -483,6 +497,18 @@ def next_aim(bin_xy, aim, landing, previous=None) -> np.ndarray:
     return aim + (np.asarray(bin_xy, float) - landing) / gain
 
 
+def _attempt(plan: ThrowPlan, result: ThrowExecution, bin_xy) -> ThrowAttempt:
+    """The attempt record of ``plan`` run as ``result``, against the bin at ``bin_xy``."""
+    if result.landing is None:
+        return ThrowAttempt(plan.seconds, plan.status, np.inf, plan.tip, result.tip,
+                            result.ball)
+    return ThrowAttempt(plan.seconds, plan.status,
+                        float(np.linalg.norm(np.asarray(bin_xy) - result.landing)), plan.tip,
+                        result.tip, result.ball,
+                        float(np.linalg.norm(result.release_velocity - plan.tip_velocity)),
+                        result.landing)
+
+
 def run_throw(trial: ThrowTrial) -> ThrowResult:
     """Plan on the Koopman model, run on the Drake arm, correct the aim by the miss."""
     s = trial.settings
@@ -493,7 +519,7 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
     z0 = trial.model.observables.lift_history(rest[-(d + 1):])
     aim = np.asarray(trial.bin_xy, float).copy()
     attempts = []
-    previous = None
+    previous, open_loop = None, None
     for iteration in range(s.max_corrections + 1):
         try:
             plan = plan_throw(trial.model, z0, aim, s.bin_height_m, s.horizon_steps,
@@ -501,40 +527,44 @@ def run_throw(trial: ThrowTrial) -> ThrowResult:
                               ball_offset_m=held_ball_offset(trial.arm, s.ball),
                               bowl=trial.bowl, at_rest=True)
         except ValueError as err:
-            return ThrowResult(trial.label, False, str(err), attempts, iteration)
+            return ThrowResult(trial.label, False, str(err), attempts, iteration,
+                               open_loop=open_loop)
         if trial.tracking is None:
             result = execute_throw(trial.arm, trial.markers, s, plan, trial.seed, rate)
         else:
             result = track_throw(trial.arm, trial.markers, trial.tracking, s, plan, trial.seed)
+            if iteration == 0 and trial.open_loop_baseline:
+                open_loop = _attempt(plan, execute_throw(trial.arm, trial.markers, s, plan,
+                                                         trial.seed, rate), trial.bin_xy)
+        attempts.append(_attempt(plan, result, trial.bin_xy))
         if result.landing is None:
-            attempts.append(ThrowAttempt(plan.seconds, plan.status, np.inf))
             return ThrowResult(trial.label, False, "the ball never came down to the bin's rim",
-                               attempts, iteration)
-        miss = np.asarray(trial.bin_xy) - result.landing
-        attempts.append(ThrowAttempt(plan.seconds, plan.status, float(np.linalg.norm(miss)),
-                                     plan.tip, result.tip, result.ball, float(np.linalg.norm(
-                                         result.release_velocity - plan.tip_velocity)),
-                                     result.landing))
-        if np.linalg.norm(miss) <= s.bin_radius_m:
-            return ThrowResult(trial.label, True, "", attempts, iteration, plan)
+                               attempts, iteration, open_loop=open_loop)
+        if attempts[-1].error <= s.bin_radius_m:
+            return ThrowResult(trial.label, True, "", attempts, iteration, plan, open_loop)
         aim, previous = (next_aim(trial.bin_xy, aim, result.landing, previous),
                          (aim, result.landing))
     return ThrowResult(trial.label, False, f"still {1000 * attempts[-1].error:.0f} mm off "
                        f"after {s.max_corrections} corrections", attempts, s.max_corrections,
-                       plan)
+                       plan, open_loop)
 
 
 def throw_trials(arm, markers, model, settings: ThrowSettings, bins, trials: int,
                  rng: np.random.Generator, tracking=None, prefix: str = "bin",
-                 numbers=None, bowl=None) -> list[ThrowTrial]:
+                 numbers=None, bowl=None, open_loop_baseline: bool = False
+                 ) -> list[ThrowTrial]:
     """``trials`` throws into each fixed bin (labels ``bin1[i]``, ``bin2[i]``, ...).
 
     The bins do not move between trials; each trial draws its noise seed from
     ``rng``. With ``tracking`` (a KoopmanLqrDesign) the plans are tracked
-    in closed loop; ``prefix`` starts the labels and ``numbers`` numbers the
-    bins in them (default 1, 2, ...); ``bowl`` is the tip's reachable surface
-    the plans take the tip's height from (``plan_throw``).
+    in closed loop, and with ``open_loop_baseline`` too each first plan is
+    also run open loop (``ThrowTrial``); ``prefix`` starts the labels and
+    ``numbers`` numbers the bins in them (default 1, 2, ...); ``bowl`` is the
+    tip's reachable surface the plans take the tip's height from (``plan_throw``).
     """
+    if open_loop_baseline and tracking is None:
+        raise ValueError("open_loop_baseline needs tracking: an open-loop throw is its own "
+                         "baseline")
     numbers = list(range(1, len(bins) + 1)) if numbers is None else list(numbers)
     if len(numbers) != len(bins):
         raise ValueError(f"numbers must number each of the {len(bins)} bins, got {numbers}")
@@ -543,7 +573,7 @@ def throw_trials(arm, markers, model, settings: ThrowSettings, bins, trials: int
         for i in range(trials):
             jobs.append(ThrowTrial(arm, markers, model, settings, np.asarray(centre, float),
                                    int(rng.integers(2**31)), f"{prefix}{b}[{i}]", tracking,
-                                   bowl))
+                                   bowl, open_loop_baseline))
     return jobs
 
 

@@ -86,20 +86,24 @@ def throw_figure(out_dir: Path, results, bins, numbers, bin_radius_m: float,
         ax.set_ylabel("z (m)")
         ax.set_title(f"bin {b}: first (dotted) and last throw", fontsize=8)
     return save(fig, out_dir, "throws.png", "Fig. 4.12 analogue: planned tip (green dashed), "
-                "executed tip (blue) and the ball's flight (orange), first and last attempt")
+                "tip tracked by Koopman-LQR (blue) and the ball's flight (orange), first and "
+                "last attempt")
 
 
 def first_miss_figure(out_dir: Path, groups: dict, numbers, bin_radius_m: float) -> Figure:
-    """First-attempt misses per bin: open loop, Koopman-LQR tracking, the retrained model."""
+    """First-attempt misses per bin, one bar per group.
+
+    Args:
+        groups: {name: [(label such as ``bin1[0]``, first ThrowAttempt or None), ...]}.
+    """
     fig, axes = new_figure(width=6.0, height=3.8)
     ax = axes[0, 0]
     width = 0.8 / max(len(groups), 1)
-    for g, (name, results) in enumerate(groups.items()):
+    for g, (name, attempts) in enumerate(groups.items()):
         for column, b in enumerate(numbers):
-            misses = [1000 * r.attempts[0].error for r in results
-                      if r.label.split("[")[0].lstrip("abcdefghijklmnopqrstuvwxyz") == str(b)
-                      and r.attempts
-                      and np.isfinite(r.attempts[0].error)]
+            misses = [1000 * a.error for label, a in attempts
+                      if label.split("[")[0].lstrip("abcdefghijklmnopqrstuvwxyz") == str(b)
+                      and a is not None and np.isfinite(a.error)]
             if misses:
                 ax.bar(column + (g - (len(groups) - 1) / 2) * width, np.median(misses), width,
                        color=f"C{g}", label=name if column == 0 else None)
@@ -108,5 +112,5 @@ def first_miss_figure(out_dir: Path, groups: dict, numbers, bin_radius_m: float)
     ax.set_ylabel("first-attempt miss (mm, median)")
     ax.legend(fontsize=7)
     return save(fig, out_dir, "first_misses.png", "First throws per bin, before any correction: "
-                "planned on the Koopman model and run open loop, tracked by Koopman-LQR, or "
-                "planned on the model retrained on throw-like data")
+                "the same plans on the Koopman model run open loop and tracked by Koopman-LQR, "
+                "and plans on the model retrained on throw-like data, tracked")

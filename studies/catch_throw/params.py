@@ -37,7 +37,6 @@ class Params:
     bin_height_m: float = -1.0
     bin_radius_m: float = field(0.05, check=positive)
     throw_trials: int = field(2, check=integer_at_least(1))
-    klqr_trials: int = field(1, check=integer_at_least(0))
     retrain_trials: int = field(1, check=integer_at_least(0))
     retrain_seeds: list[int] = dc.field(default_factory=lambda: [301, 302])
     retrain_duration_s: float = field(20.0, check=positive)

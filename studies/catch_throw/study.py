@@ -11,21 +11,22 @@ from controllers.arm_tasks import (
     CatchTrial,
     SwingSpread,
     ThrowSettings,
+    bin_rim,
     catch_trials,
     design_arm_controller,
     random_swing,
     reach_bound,
     replay_catch,
-    replay_throw,
     run_catch,
     run_throw,
     summarize_catches,
     summarize_throws,
     throw_trials,
+    track_throw,
 )
 from controllers.arm_tasks.catch import HoldSurface
 from plants.arm.data import EpisodeJob, episodes, training_episodes
-from plants.arm.station import held_ball_offset
+from plants.arm.station import DrawPath, SetArmCamera, held_ball_offset
 from plants.common.parallel import process_map
 from studies.catch_throw.figures import (
     catch_figure,
@@ -50,15 +51,15 @@ class _Run(Study):
     @staticmethod
     def shrink(params: Params) -> Params:
         """``--quick``: one swing per direction, one throw per bin with two corrections (the
-        second is the first to use a measured landing gain), no K-LQR or retrained-model
-        throws, one throw replay, shorter plans, a minute of training."""
+        second is the first to use a measured landing gain), no retrained-model throws, one
+        throw replay, shorter plans, a minute of training."""
         scenario = dc.replace(
             params.scenario,
             training=dc.replace(params.scenario.training, steps=8, hold_s=10.0, settle_s=0.5),
             controller=dc.replace(params.scenario.controller, training_minutes=0.8))
-        return dc.replace(params, catch_trials=1, throw_trials=1, klqr_trials=0,
-                          retrain_trials=0, max_corrections=2, horizon_steps=24,
-                          throw_replays=1, scenario=scenario)
+        return dc.replace(params, catch_trials=1, throw_trials=1, retrain_trials=0,
+                          max_corrections=2, horizon_steps=24, throw_replays=1,
+                          scenario=scenario)
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
@@ -162,20 +163,21 @@ class _Run(Study):
                     f"z = {r.top_m:.2f} m: flight {r.flight_m:.2f} m beyond the farthest tip "
                     f"radius {r.radius_m:.2f} m")
         self.figures.append(reach_figure(self.out_dir, r, p.bins, p.bin_radius_m))
+        radius = p.bin_radius_m
+        # The default execution tracks each plan with Koopman-LQR; the first plan of each
+        # throw is also run open loop, the baseline the tracking is measured against.
         jobs = throw_trials(self.arm, self.markers, self.design.model, self.throw_settings,
-                            reachable, p.throw_trials, self.rng, numbers=numbers,
-                            bowl=self.bowl)
-        first_only = dc.replace(self.throw_settings, max_corrections=0)
-        jobs += throw_trials(self.arm, self.markers, self.design.model, first_only, reachable,
-                             p.klqr_trials, self.rng, tracking=self.design, prefix="klqr",
-                             numbers=numbers, bowl=self.bowl)
+                            reachable, p.throw_trials, self.rng, tracking=self.design,
+                            numbers=numbers, bowl=self.bowl, open_loop_baseline=True)
         if p.retrain_trials:
-            jobs += throw_trials(self.arm, self.markers, self.retrained_model(), first_only,
-                                 reachable, p.retrain_trials, self.rng, prefix="retrained",
-                                 numbers=numbers, bowl=self.bowl)
+            retrained = self.retrained_design()
+            jobs += throw_trials(self.arm, self.markers, retrained.model,
+                                 dc.replace(self.throw_settings, max_corrections=0), reachable,
+                                 p.retrain_trials, self.rng, tracking=retrained,
+                                 prefix="retrained", numbers=numbers, bowl=self.bowl,
+                                 open_loop_baseline=True)
         results = process_map(run_throw, jobs, "throws", "trial")
-        opened = [x for x in results if x.label.startswith("bin")]
-        tracked = [x for x in results if x.label.startswith("klqr")]
+        tracked = [x for x in results if x.label.startswith("bin")]
         retrained = [x for x in results if x.label.startswith("retrained")]
         self.throw_results = [(job.bin_xy, x) for job, x in zip(jobs, results)
                               if x.label.startswith("bin")]
@@ -186,42 +188,25 @@ class _Run(Study):
                             f"not thrown: {distances[b - 1]:.2f} m from the axis, beyond the "
                             f"reach bound {r.bound_m:.2f} m")
                 continue
-            s = summarize_throws([x for x in opened if x.label.startswith(f"bin{b}[")])
+            s = summarize_throws([x for x in tracked if x.label.startswith(f"bin{b}[")])
             self.metric(f"throw_success_rate_bin{b}", s.success_rate, "",
                         f"throws into bin {b} at {tuple(centre)} m",
-                        f"{s.trials} trials, at most {p.max_corrections} corrections"
+                        f"{s.trials} trials tracked by Koopman-LQR, at most "
+                        f"{p.max_corrections} corrections"
                         + (f"; failures: {'; '.join(s.failures)}" if s.failures else ""))
-        radius = p.bin_radius_m
-        firsts = [x.first_success(radius) for x in opened]
-        self.metric("throw_first_attempt_success_rate", float(np.mean(firsts)) if firsts
-                    else None, "", "first throws in the bin (no correction)",
-                    f"{len(firsts)} throws into the {len(reachable)} reachable bins, open loop")
-        misses = [x.attempts[0].error for x in opened if x.attempts]
-        self.metric("throw_first_miss_mm_median",
-                    1000 * float(np.median(misses)) if misses else None, "mm",
-                    "median miss of the first throws",
-                    "distance from the bin's centre at its rim height; inf: never came down")
-        speeds = [x.attempts[0].velocity_error_mps for x in opened
-                  if x.attempts and x.attempts[0].velocity_error_mps is not None]
-        self.metric("throw_release_velocity_error_mps_median",
-                    float(np.median(speeds)) if speeds else None, "m/s",
-                    "first throws: the tip's velocity at the release off the plan's (median)",
-                    "the Drake arm's against the Koopman model's, open loop")
-        ranges = [float(np.dot(x.attempts[0].landing, c) / np.dot(c, c))
-                  for c, x in self.throw_results
-                  if x.attempts and x.attempts[0].landing is not None]
-        self.metric("throw_first_range_ratio_median",
-                    float(np.median(ranges)) if ranges else None, "",
-                    "first throws: how far the ball came down along the bin's direction, over "
-                    "the bin's distance (median)",
-                    f"{len(ranges)} first throws that came down; 1 is on range, above 1 the "
-                    "ball flew farther than the Koopman model planned")
-        s = summarize_throws(opened)
+        centres = {x.label: job.bin_xy for job, x in zip(jobs, results)}
+        self.first_throw_metrics("", [(centres[x.label], x.attempts[0]) for x in tracked
+                                      if x.attempts], len(tracked), len(reachable),
+                                 "planned tip path tracked by Koopman-LQR (the default)")
+        self.first_throw_metrics("_open_loop", [(centres[x.label], x.open_loop) for x in tracked
+                                                if x.open_loop is not None], len(tracked),
+                                 len(reachable), "the same first plans run open loop")
+        s = summarize_throws(tracked)
         self.metric("throw_success_rate_after_corrections",
-                    s.success_rate if opened else None, "",
+                    s.success_rate if tracked else None, "",
                     f"throws in the bin after at most {p.max_corrections} corrections",
-                    f"{s.trials} throws" + (f"; failures: {'; '.join(s.failures)}"
-                                            if s.failures else ""))
+                    f"{s.trials} throws tracked by Koopman-LQR"
+                    + (f"; failures: {'; '.join(s.failures)}" if s.failures else ""))
         self.metric("throw_corrections_max", max(s.iterations) if s.iterations else None, "",
                     "most corrections a successful throw needed",
                     f"the cap is {p.max_corrections}; each correction moves the aim by the last "
@@ -229,34 +214,74 @@ class _Run(Study):
         k = [x.first_success(radius) for x in tracked]
         self.metric("throw_klqr_tracking_success_rate", float(np.mean(k)) if k else None, "",
                     "first throws in the bin, planned tip path tracked by Koopman-LQR",
-                    f"{len(k)} throws (no correction)" if k else
-                    "not run (klqr_trials = 0, as in --quick)")
-        k = [x.first_success(radius) for x in retrained]
-        self.metric("throw_retrained_first_attempt_success_rate", float(np.mean(k)) if k else None,
-                    "", "first throws in the bin, planned on a model retrained on throw-like data",
-                    f"{len(k)} throws (no correction); the model adds "
-                    f"{len(p.retrain_seeds)} x {p.retrain_duration_s:g} s of fast Gaussian-sum "
-                    "inputs to the training" if k else
-                    "not run (retrain_trials = 0, as in --quick)")
+                    f"{len(k)} throws (no correction): the study's default execution, the same "
+                    "throws as throw_first_attempt_success_rate")
+        for key, attempts, how in (
+                ("", [x.attempts[0] for x in retrained if x.attempts], "tracked by its own "
+                 "Koopman-LQR"),
+                ("_open_loop", [x.open_loop for x in retrained if x.open_loop is not None],
+                 "run open loop")):
+            k = [a.error <= radius for a in attempts]
+            self.metric(f"throw_retrained{key}_first_attempt_success_rate",
+                        float(np.mean(k)) if k else None, "",
+                        "first throws in the bin, planned on a model retrained on throw-like "
+                        f"data, {how}",
+                        f"{len(k)} throws (no correction); the model adds "
+                        f"{len(p.retrain_seeds)} x {p.retrain_duration_s:g} s of fast "
+                        "Gaussian-sum inputs to the training" if k else
+                        "not run (retrain_trials = 0, as in --quick)")
         self.figures.append(first_miss_figure(self.out_dir, {
-            "open loop": opened, "Koopman-LQR tracking": tracked, "retrained model": retrained},
+            "open loop": [(x.label, x.open_loop) for x in tracked],
+            "Koopman-LQR tracking": [(x.label, x.attempts[0] if x.attempts else None)
+                                     for x in tracked],
+            "retrained, tracked": [(x.label, x.attempts[0] if x.attempts else None)
+                                   for x in retrained]},
             numbers, p.bin_radius_m))
         median = s.median_landing_error_m
         self.metric("throw_landing_error_mm_median",
                     1000 * median if np.isfinite(median) else None, "mm",
                     "median landing error after the last correction",
                     "distance from the bin's centre at its rim height, over all "
-                    f"{s.trials} open-loop throws; {s.never_landed} never came down to the rim "
+                    f"{s.trials} tracked throws; {s.never_landed} never came down to the rim "
                     "(counted as the worst misses)")
         self.metric("throw_optimization_s", float(np.median(s.plan_s)) if s.plan_s else None,
                     "s", "median time of one throw plan (all release steps tried)",
                     f"CasADi Opti with IPOPT, {p.horizon_steps} steps; statuses: "
                     f"{', '.join(s.statuses)}")
-        self.figures.append(throw_figure(self.out_dir, opened, p.bins, numbers, p.bin_radius_m,
+        self.figures.append(throw_figure(self.out_dir, tracked, p.bins, numbers, p.bin_radius_m,
                                          p.bin_height_m))
 
-    def retrained_model(self):
-        """The Koopman model refit on the training plus throw-like data (fast Gaussian sums).
+    def first_throw_metrics(self, key: str, attempts, throws: int, bins: int, how: str):
+        """The first-attempt metrics ``throw{key}_...`` of ``attempts`` ((bin centre, attempt)
+        pairs, one per throw that made a plan) out of ``throws`` throws into ``bins`` bins."""
+        radius = self.p.bin_radius_m
+        firsts = [a.error <= radius for _, a in attempts]
+        self.metric(f"throw{key}_first_attempt_success_rate",
+                    float(np.mean(firsts)) if firsts else None, "",
+                    "first throws in the bin (no correction)",
+                    f"{len(firsts)} of {throws} throws into the {bins} reachable bins, {how}")
+        misses = [a.error for _, a in attempts]
+        self.metric(f"throw{key}_first_miss_mm_median",
+                    1000 * float(np.median(misses)) if misses else None, "mm",
+                    "median miss of the first throws",
+                    f"{how}; distance from the bin's centre at its rim height; inf: never came "
+                    "down")
+        speeds = [a.velocity_error_mps for _, a in attempts if a.velocity_error_mps is not None]
+        self.metric(f"throw{key}_release_velocity_error_mps_median",
+                    float(np.median(speeds)) if speeds else None, "m/s",
+                    "first throws: the tip's velocity at the release off the plan's (median)",
+                    f"the Drake arm's against the Koopman model's, {how}")
+        ranges = [float(np.dot(a.landing, c) / np.dot(c, c)) for c, a in attempts
+                  if a.landing is not None]
+        self.metric(f"throw{key}_first_range_ratio_median",
+                    float(np.median(ranges)) if ranges else None, "",
+                    "first throws: how far the ball came down along the bin's direction, over "
+                    "the bin's distance (median)",
+                    f"{len(ranges)} first throws that came down, {how}; 1 is on range, above 1 "
+                    "the ball flew farther than the Koopman model planned")
+
+    def retrained_design(self):
+        """Koopman-LQR refit on the training plus throw-like data (fast Gaussian sums).
 
         The throw-like records come first, so that the training minutes taken
         from the records are those records and then the same step data as the
@@ -269,14 +294,13 @@ class _Run(Study):
                             "gaussians": p.retrain_gaussians}) for seed in p.retrain_seeds]
         extra = episodes(jobs, desc="throw-like data")
         minutes = scenario.controller.training_minutes + len(jobs) * p.retrain_duration_s / 60
-        design = design_arm_controller(self.arm, extra + list(self.records),
-                                       dc.replace(scenario.controller, training_minutes=minutes),
-                                       scenario.rate_hz)
-        return design.model
+        return design_arm_controller(self.arm, extra + list(self.records),
+                                     dc.replace(scenario.controller, training_minutes=minutes),
+                                     scenario.rate_hz)
 
     def recordings(self):
         """Meshcat replays: one catch, and the last plan of the first throw into each of the
-        first ``throw_replays`` thrown bins."""
+        first ``throw_replays`` thrown bins, tracked by Koopman-LQR as the throws were."""
         from pydrake.geometry import Meshcat
 
         p = self.p
@@ -303,9 +327,13 @@ class _Run(Study):
                 links.append(f"{b}: no plan to replay ({result.reason})")
                 continue
             meshcat = Meshcat()
-            replay_throw(meshcat, self.arm, self.markers, self.throw_settings, result.plan,
-                         centre, self.seed, 1.0 / self.design.model.dt)
+            SetArmCamera(meshcat, self.arm)
+            DrawPath(meshcat, "bin", bin_rim(centre, p.bin_radius_m, p.bin_height_m),
+                     rgba=(0.1, 0.6, 0.2, 1.0), line_width=4.0)
+            execution = track_throw(self.arm, self.markers, self.design, self.throw_settings,
+                                    result.plan, self.seed, meshcat)
+            DrawPath(meshcat, "ball", execution.ball[:, :3], rgba=(1.0, 0.55, 0.0, 1.0))
             (self.out_dir / f"throw_{b}.html").write_text(meshcat.StaticHtml())
-            links.append(f"a throw into {b} (the bin's rim in green, the ball's flight in "
-                         f"orange): [throw_{b}.html](throw_{b}.html)")
+            links.append(f"a throw into {b}, tracked by Koopman-LQR (the bin's rim in green, the "
+                         f"ball's flight in orange): [throw_{b}.html](throw_{b}.html)")
         self.sections.append(("Replays", "- " + "\n- ".join(links)))

@@ -32,16 +32,17 @@ hold_s: 1.0                    # a catch holds the ball within the capture radiu
 catch_s: 3.0                   # the longest a swing is run
 reach_radius_m: 0.22           # the tip's reachable surface: up to this radius...
 reach_tolerance_m: 0.01        # ... and this close to the bowl height
-# Throw (Fig. 4.12): plan on the Koopman model, run open loop, correct by rollouts. The four bins
+# Throw (Fig. 4.12): plan on the Koopman model, track the plan with Koopman-LQR (each first plan
+# is also run open loop, the baseline), correct the aim by the miss. The four bins
 # are fixed here before any run (issue 20): 0.30 and 0.45 m from the axis along +x and along -y.
 bins: [[0.30, 0.0], [0.45, 0.0], [0.0, -0.30], [0.0, -0.45]]   # bin centres (x, y), m
 bin_height_m: -1.0                 # rim height (the mount is at z = 0)
 bin_radius_m: 0.05
-throw_trials: 2                    # per bin (marker noise seeds differ)
-klqr_trials: 1                     # per bin, the first plan tracked with Koopman-LQR
+throw_trials: 2                    # per bin (marker noise seeds differ), tracked
 # Retraining on throw-like data: fast smooth random inputs (the Gaussian sums of Sec. 4.2.5 over
 # a short record, so each bump lasts 0.2-1 s, like a throw's swing) added to the training.
-retrain_trials: 1                  # per bin, the first plan made on the retrained model
+retrain_trials: 1                  # per bin, the first plan made on the retrained model, tracked
+                                   # by its own Koopman-LQR (and run open loop)
 retrain_seeds: [301, 302]
 retrain_duration_s: 20.0
 retrain_gaussians: 50
