@@ -72,6 +72,15 @@ class HoldSurface:
         radial, _ = self._normal(tip_radius)
         return float(tip_radius + self.offset_m * radial)
 
+    def axis(self, ball) -> np.ndarray:
+        """(3,) unit vector along the tip's axis, out of the magnet's face, for a ball held at
+        ``ball`` (3,), m: the bowl's downward normal at the ball's radius."""
+        ball = np.asarray(ball, float)
+        radius = float(np.hypot(ball[0], ball[1]))
+        radial, vertical = self._normal(radius)
+        outward = ball[:2] / radius if radius > 0 else np.zeros(2)
+        return np.array([*(radial * outward), vertical])
+
     def tip_for(self, ball) -> np.ndarray:
         """The tip point (3,) that holds a ball centred at ``ball`` (3,), m."""
         ball = np.asarray(ball, float)
@@ -81,19 +90,72 @@ class HoldSurface:
         return ball - self.offset_m * np.array([*(radial * outward), vertical])
 
 
+@dc.dataclass
+class ArmEnd:
+    """The catcher's model of its own arm's end: what a ball must get past to reach the magnet.
+
+    The arm's collision geometry near the tip is a row of spheres along the
+    tip's axis (``plants.arm.plant``: one of the body's largest diameter at
+    each segment's middle); the magnet's face is on the last one's surface,
+    and a held ball's centre lies one ball radius out from the face. Straight
+    along the axis over ``spheres`` segments stands in for the arc (the arm
+    bends a few degrees per segment).
+
+    Attributes:
+        ball_radius_m: the ball's radius.
+        capture_radius_m: the magnet captures a ball centre this close to its face.
+        sphere_radius_m: the radius of the arm's contact spheres (0: no collision geometry).
+        spacing_m: between the spheres' centres (the segment length).
+        spheres: how many spheres back from the tip are checked.
+    """
+
+    ball_radius_m: float
+    capture_radius_m: float
+    sphere_radius_m: float = 0.0
+    spacing_m: float = 0.0
+    spheres: int = 3
+
+    def clear(self, path, held, axis) -> bool:
+        """Whether a ball on ``path`` ((K, 3), m, ending at the hold point ``held``) comes
+        within the capture radius of the face before it touches the arm held with its tip's
+        axis along ``axis`` (3,)."""
+        path = np.asarray(path, float)
+        face = np.asarray(held, float) - self.ball_radius_m * np.asarray(axis, float)
+        inside = np.linalg.norm(path - face, axis=1) < self.capture_radius_m
+        if not inside.any():
+            return False
+        if self.sphere_radius_m == 0:
+            return True
+        before = path[:int(np.argmax(inside)) + 1]
+        centres = face - np.outer(self.sphere_radius_m + self.spacing_m
+                                  * np.arange(self.spheres), axis)
+        gaps = np.linalg.norm(before[:, None] - centres[None], axis=2)
+        return bool(gaps.min() >= self.sphere_radius_m + self.ball_radius_m)
+
+
 def intercept(times, positions, bowl, max_radius: float, tolerance: float, earliest: float,
-              span: float = 0.0):
+              span: float = 0.0, end: ArmEnd | None = None, approach_s: float = 0.0):
     """(time, point) of the predicted point to meet the ball at, or None if none is reachable.
 
     A point is reachable when it comes no sooner than ``earliest`` (s), lies
     within ``max_radius`` of the axis and within ``tolerance`` of ``bowl`` at
-    its radius. Of the reachable points within ``span`` (s) of the first one,
-    the one nearest the axis is chosen: the tip tracks best near the axis, and
-    arriving early costs nothing when the arm waits there.
+    its radius, and, given the arm's ``end`` (and ``bowl`` a ``HoldSurface``),
+    the ball's predicted path over the ``approach_s`` (s) before it, while the
+    arm comes in and waits there, reaches the magnet's capture radius without
+    touching the arm (``ArmEnd.clear``): a ball that strikes the side of the
+    last segment first bounces off. Of the reachable points within ``span``
+    (s) of the first one, the one nearest the axis is chosen: the tip tracks
+    best near the axis, and arriving early costs nothing when the arm waits
+    there.
     """
     radius = np.hypot(positions[:, 0], positions[:, 1])
     ok = ((times >= earliest) & (radius <= max_radius)
           & (np.abs(positions[:, 2] - bowl(radius)) <= tolerance))
+    if end is not None:
+        back = int(np.ceil(approach_s / (times[1] - times[0]))) if times.size > 1 else 0
+        for i in np.nonzero(ok)[0]:
+            ok[i] = end.clear(positions[max(i - back, 0):i + 1], positions[i],
+                              bowl.axis(positions[i]))
     if not ok.any():
         return None
     first = times[int(np.argmax(ok))]
@@ -220,6 +282,10 @@ class CatchResult:
             tip's distance from the tip point that holds a ball at the intercept
             point, and the ball's from the intercept point (None without an
             intercept plan inside the run).
+        clear_approach: the intercept was chosen where the predicted ball reaches the
+            magnet without touching the arm's end first (``ArmEnd``); False: no such
+            point, so one the ball may strike the arm on the way to; None: no intercept
+            plan.
     """
 
     label: str
@@ -237,6 +303,7 @@ class CatchResult:
     mode: str = "intercept"
     tracking_error_mm: float | None = None
     prediction_error_mm: float | None = None
+    clear_approach: bool | None = None
 
 
 def longest_hold(times, gaps, radius_m: float) -> tuple[float, int | None]:
@@ -285,12 +352,16 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
     window = max(int(round(s.window_s / dt)), 9)
     neutral = np.array([0.0, 0.0, -trial.arm.length])
     surface = HoldSurface(trial.design.bowl, s.hold_offset_m)
+    arm = trial.arm
+    end = ArmEnd(s.ball.radius, s.ball.capture_radius_cm * 1e-2,
+                 arm.contact_diameter_cm * 1e-2 / 2 if arm.self_contact else 0.0,
+                 arm.segment_length)
     seen = SwingWindow(window)
     # The magnet's gap, sampled where the supervisor runs; and the plant steps with
     # a ball contact so far, to restart the window after each contact.
     gap_t, gaps = [], []
     contacts = {"steps": 0.0}
-    plan = {"target": None, "time": None, "pivot": None,
+    plan = {"target": None, "time": None, "pivot": None, "clear": None,
             "reason": "the ball never stayed in view for the whole window"}
 
     def estimate(k):
@@ -305,15 +376,27 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
             plan["reason"] = ""
             return
         times, path = predict_pendulum(est.pivot, est.position, est.velocity, 3.0, dt / 4)
-        hit = intercept(times, path, surface, surface.ball_radius(s.reach_radius_m),
-                        s.reach_tolerance_m, s.lead_s, s.span_s)
+        reach = (times, path, surface, surface.ball_radius(s.reach_radius_m),
+                 s.reach_tolerance_m, s.lead_s, s.span_s)
+        hit = intercept(*reach, end=end, approach_s=s.lead_s)
+        plan["clear"] = hit is not None
+        if hit is None:
+            # No point the ball reaches the magnet at cleanly: meet it anyway, at the point
+            # the rule picks without the arm's end in the way.
+            hit = intercept(*reach)
         if hit is None:
             plan["reason"] = "the predicted swing never enters the reachable workspace"
             plan["target"] = neutral
-        else:
-            plan["target"] = surface.tip_for(hit[1])
-            plan["time"], plan["reason"] = k * dt + hit[0], ""
-            plan["ball"] = hit[1]
+            return
+        plan["target"] = surface.tip_for(hit[1])
+        plan["time"], plan["reason"] = k * dt + hit[0], ""
+        plan["ball"] = hit[1]
+        # Go at once if the ball would not strike the arm waiting there, else one lead time
+        # before the intercept: an earlier pass of the swing may come from behind the arm.
+        i = int(np.searchsorted(times, hit[0]))
+        plan["depart"] = plan["time"] - s.lead_s
+        if not plan["clear"] or end.clear(path[:i + 1], hit[1], surface.axis(hit[1])):
+            plan["depart"] = k * dt
 
     def reference(k, loop):
         gap_t.append(loop.context.get_time())
@@ -329,7 +412,9 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
                                    if visible and not struck else 0.0)
             if seen.observe(loop.context.get_time(), observed, visible, struck):
                 estimate(k)
-        return neutral if plan["target"] is None else plan["target"]
+        if plan["target"] is None or loop.context.get_time() < plan.get("depart", 0.0):
+            return neutral
+        return plan["target"]
 
     # Run in pieces so that a ball held for hold_s ends the swing early.
     chunk = max(1, int(round(0.25 / dt)))
@@ -369,7 +454,8 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
                          else 1e3 * float(np.linalg.norm(plan["pivot"] - trial.pivot)),
                          tip, ball, held_s=held[0],
                          contact_steps=int(loop.output("ball_contact_steps")[0]),
-                         struck_in_view=seen.struck_in_view, mode=trial.mode)
+                         struck_in_view=seen.struck_in_view, mode=trial.mode,
+                         clear_approach=plan["clear"])
     if plan["time"] is not None:
         k = int(np.searchsorted(time, plan["time"]))
         if k < len(time):
