@@ -116,17 +116,19 @@ class ArmEnd:
     spheres: int = 3
 
     def clear(self, path, held, axis) -> bool:
-        """Whether a ball on ``path`` ((K, 3), m, ending at the hold point ``held``) comes
-        within the capture radius of the face before it touches the arm held with its tip's
-        axis along ``axis`` (3,)."""
+        """Whether a ball on ``path`` ((K, 3), m, from outside the capture radius to the hold
+        point ``held``) comes within the capture radius of the face before it touches the
+        arm held with its tip's axis along ``axis`` (3,)."""
         path = np.asarray(path, float)
         face = np.asarray(held, float) - self.ball_radius_m * np.asarray(axis, float)
         inside = np.linalg.norm(path - face, axis=1) < self.capture_radius_m
-        if not inside.any():
+        # A ball at the magnet when the path starts is one the arm comes down onto, from
+        # wherever; a ball never there is not caught.
+        if inside[0] or not inside.any():
             return False
         if self.sphere_radius_m == 0:
             return True
-        before = path[:int(np.argmax(inside)) + 1]
+        before = path[:int(np.argmax(inside))]
         centres = face - np.outer(self.sphere_radius_m + self.spacing_m
                                   * np.arange(self.spheres), axis)
         gaps = np.linalg.norm(before[:, None] - centres[None], axis=2)
@@ -286,6 +288,12 @@ class CatchResult:
             magnet without touching the arm's end first (``ArmEnd``); False: no such
             point, so one the ball may strike the arm on the way to; None: no intercept
             plan.
+        struck_before_magnet: after the estimate, the ball touched the arm before (or
+            without) coming within the capture radius of the magnet's face (None without
+            an estimate).
+        free_prediction_error_mm: the predicted ball's distance from the ball at the last
+            supervisor sample up to the planned intercept time at which the ball had
+            touched nothing since the estimate (None without such a sample).
     """
 
     label: str
@@ -304,6 +312,8 @@ class CatchResult:
     tracking_error_mm: float | None = None
     prediction_error_mm: float | None = None
     clear_approach: bool | None = None
+    struck_before_magnet: bool | None = None
+    free_prediction_error_mm: float | None = None
 
 
 def longest_hold(times, gaps, radius_m: float) -> tuple[float, int | None]:
@@ -361,6 +371,10 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
     # a ball contact so far, to restart the window after each contact.
     gap_t, gaps = [], []
     contacts = {"steps": 0.0}
+    radius = s.ball.capture_radius_cm * 1e-2
+    # After the estimate: when the ball first touched the arm, first came within the
+    # capture radius, and the prediction's last error while it swung free.
+    outcome = {}
     plan = {"target": None, "time": None, "pivot": None, "clear": None,
             "reason": "the ball never stayed in view for the whole window"}
 
@@ -390,7 +404,7 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
             return
         plan["target"] = surface.tip_for(hit[1])
         plan["time"], plan["reason"] = k * dt + hit[0], ""
-        plan["ball"] = hit[1]
+        plan["ball"], plan["path"] = hit[1], (k * dt, times[1] - times[0], path)
         # Go at once if the ball would not strike the arm waiting there, else one lead time
         # before the intercept: an earlier pass of the swing may come from behind the arm.
         i = int(np.searchsorted(times, hit[0]))
@@ -412,6 +426,18 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
                                    if visible and not struck else 0.0)
             if seen.observe(loop.context.get_time(), observed, visible, struck):
                 estimate(k)
+        else:
+            now = loop.context.get_time()
+            if struck and "struck_at" not in outcome:
+                outcome["struck_at"] = now
+            if gaps[-1] <= radius and "near_at" not in outcome:
+                outcome["near_at"] = now
+            if "path" in plan and "struck_at" not in outcome and now <= plan["time"]:
+                # The prediction against the ball while it still swings free.
+                start, step, path = plan["path"]
+                i = min(int(round((now - start) / step)), len(path) - 1)
+                ball = loop.output("ball_state")[:3]
+                outcome["free_error"] = float(np.linalg.norm(ball - path[i]))
         if plan["target"] is None or loop.context.get_time() < plan.get("depart", 0.0):
             return neutral
         return plan["target"]
@@ -419,7 +445,6 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
     # Run in pieces so that a ball held for hold_s ends the swing early.
     chunk = max(1, int(round(0.25 / dt)))
     total = int(round(s.catch_s / dt))
-    radius = s.ball.capture_radius_cm * 1e-2
     records, held = [], (0.0, None)
     offset = 0
     try:
@@ -455,7 +480,12 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
                          tip, ball, held_s=held[0],
                          contact_steps=int(loop.output("ball_contact_steps")[0]),
                          struck_in_view=seen.struck_in_view, mode=trial.mode,
-                         clear_approach=plan["clear"])
+                         clear_approach=plan["clear"],
+                         struck_before_magnet=None if plan["pivot"] is None else
+                         "struck_at" in outcome and outcome["struck_at"]
+                         < outcome.get("near_at", np.inf),
+                         free_prediction_error_mm=1e3 * outcome["free_error"]
+                         if "free_error" in outcome else None)
     if plan["time"] is not None:
         k = int(np.searchsorted(time, plan["time"]))
         if k < len(time):

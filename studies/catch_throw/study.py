@@ -141,6 +141,28 @@ class _Run(Study):
                     f"of {len(catches)}; point contact of the ball's collision sphere against "
                     "every body with collision geometry, other than a held ball's seat on the "
                     "magnet's face")
+        planned = [r for r in catches if r.clear_approach is not None]
+        self.metric("catch_clear_approach_trials", sum(bool(r.clear_approach) for r in planned),
+                    "", "intercepts chosen where the predicted ball reaches the magnet before "
+                    "touching the arm",
+                    f"of {len(planned)} intercept plans; the catcher's model of its arm's end "
+                    "(the last contact spheres along the tip's axis, the magnet's face on the "
+                    "last) against the predicted path over the lead time; the rest meet the "
+                    "ball at the point chosen without it")
+        base_struck = sum(bool(r.struck_before_magnet) for r in results if r.mode == "static")
+        self.metric("catch_struck_before_magnet_trials",
+                    sum(bool(r.struck_before_magnet) for r in catches), "",
+                    "catches in which the ball struck the arm before it came within the capture "
+                    "radius of the magnet's face (after the estimate)",
+                    f"of {len(catches)}; the static-hold baseline: {base_struck}")
+        free = [r.free_prediction_error_mm for r in catches
+                if r.free_prediction_error_mm is not None]
+        self.metric("catch_free_prediction_error_mm_median",
+                    float(np.median(free)) if free else None, "mm",
+                    "the prediction's error while the ball swings free (median)",
+                    f"{len(free)} intercept plans; the predicted ball against the ball at the "
+                    "last sample up to the planned intercept at which it had touched nothing "
+                    "since the estimate")
         self.metric("catch_struck_in_view_trials", sum(r.struck_in_view for r in catches), "",
                     "catches in which the ball struck the arm while observed, before the estimate",
                     f"of {len(catches)}; each contact restarts the observation window, so the "

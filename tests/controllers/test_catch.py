@@ -187,3 +187,63 @@ def test_a_contact_or_leaving_view_restarts_the_swing_window():
     assert not fresh.struck_in_view
     with pytest.raises(ValueError, match="size"):
         SwingWindow(0)
+
+
+def test_the_arms_end_lets_a_ball_in_from_the_front_only():
+    from controllers.arm_tasks.catch import ArmEnd
+
+    # A 3 cm sphere with the face at its bottom (z = 0), the tip's axis straight down; a
+    # 2 cm ball held at z = -0.02.
+    end = ArmEnd(ball_radius_m=0.02, capture_radius_m=0.03, sphere_radius_m=0.03,
+                 spacing_m=0.04)
+    held, down = np.array([0.0, 0.0, -0.02]), np.array([0.0, 0.0, -1.0])
+    # Paths held + s u, s from -0.2 to 0 m: the ball moving along u ends at the hold point.
+    s = np.linspace(-0.2, 0.0, 201)[:, None]
+    # Rising straight into the face: clear.
+    assert end.clear(held + s * [0.0, 0.0, 1.0], held, down)
+    # Coming down through the arm: not.
+    assert not end.clear(held + s * [0.0, 0.0, -1.0], held, down)
+    # Across the face at the held height: captured as it grazes the sphere, so clear...
+    assert end.clear(held + s * [1.0, 0.0, 0.0], held, down)
+    # ... but 1.5 cm higher the ball meets the sphere's side 3.4 cm from the face, outside
+    # the capture radius (sqrt(5^2 - 3.5^2) = 3.6 cm out, 0.5 cm below the face).
+    assert not end.clear(held + [0.0, 0.0, 0.015] + s * [1.0, 0.0, 0.0], held, down)
+    # The same sphere with the axis tilted 60 deg out along +x: a level ball moving out
+    # (along the lean) comes from behind the face and strikes the sphere, one moving in
+    # meets the face.
+    tilted = np.array([np.sin(np.radians(60)), 0.0, -np.cos(np.radians(60))])
+    held = 0.02 * tilted
+    assert not end.clear(held + s * [1.0, 0.0, 0.0], held, tilted)
+    assert end.clear(held + s * [-1.0, 0.0, 0.0], held, tilted)
+    # An arm without collision geometry only needs the ball within the capture radius.
+    bare = ArmEnd(0.02, 0.03)
+    assert bare.clear(held + s * [1.0, 0.0, 0.0], held, tilted)
+    assert not bare.clear(held + [0.0, 0.05, 0.0] + s * [1.0, 0.0, 0.0], held, tilted)
+
+
+def test_hold_surface_axis_is_the_bowls_downward_normal():
+    from controllers.arm_tasks.catch import HoldSurface
+
+    cone = HoldSurface(lambda r: -0.4 + np.asarray(r, float), 0.03)
+    np.testing.assert_allclose(cone.axis([0.0, 0.2, -0.3]), [0.0, 1, -1] / np.sqrt(2),
+                               atol=1e-9)
+    flat = HoldSurface(lambda r: np.full_like(np.asarray(r, float), -0.4), 0.03)
+    np.testing.assert_allclose(flat.axis([0.1, 0.0, -0.43]), [0.0, 0.0, -1.0])
+
+
+def test_intercept_skips_a_pass_that_would_strike_the_arm_from_behind():
+    from controllers.arm_tasks.catch import ArmEnd, HoldSurface
+
+    # A cone bowl (the tip's axis tilts 45 deg out): a level ball goes out along +x over
+    # 0.5 s and comes back. Going out it comes from behind the face; coming back it meets
+    # the face, but an arm there 0.3 s ahead is struck from behind by the ball's way out (or
+    # comes down onto the ball) until the way out has passed the point 0.3 s earlier.
+    surface = HoldSurface(lambda r: -0.4 + np.asarray(r, float), 0.02)
+    times = np.arange(0, 1.0, 0.01)
+    x = np.where(times < 0.5, 0.2 * times, 0.2 * (1.0 - times))
+    path = np.column_stack([x, np.zeros_like(x), np.full_like(x, surface(0.05))])
+    end = ArmEnd(0.02, 0.03, 0.03, 0.04)
+    first = intercept(times, path, surface, 0.1, 0.05, earliest=0.0)
+    assert first[0] < 0.5
+    clear = intercept(times, path, surface, 0.1, 0.05, earliest=0.0, end=end, approach_s=0.3)
+    assert 0.65 < clear[0] <= 0.7
