@@ -149,12 +149,14 @@ class _Run(Study):
                     "(the last contact spheres along the tip's axis, the magnet's face on the "
                     "last) against the predicted path over the lead time; the rest meet the "
                     "ball at the point chosen without it")
-        base_struck = sum(bool(r.struck_before_magnet) for r in results if r.mode == "static")
-        self.metric("catch_struck_before_magnet_trials",
-                    sum(bool(r.struck_before_magnet) for r in catches), "",
-                    "catches in which the ball struck the arm before it came within the capture "
-                    "radius of the magnet's face (after the estimate)",
-                    f"of {len(catches)}; the static-hold baseline: {base_struck}")
+        for key, rows, which in (("", catches, "intercept catches"),
+                                 ("_baseline", [r for r in results if r.mode == "static"],
+                                  "static-hold baseline")):
+            self.metric(f"catch{key}_struck_before_magnet_trials",
+                        sum(bool(r.struck_before_magnet) for r in rows), "",
+                        f"{which} in which the ball struck the arm before it came within the "
+                        "capture radius of the magnet's face (after the estimate)",
+                        f"of {len(rows)}")
         free = [r.free_prediction_error_mm for r in catches
                 if r.free_prediction_error_mm is not None]
         self.metric("catch_free_prediction_error_mm_median",

@@ -64,7 +64,15 @@ MET = {"catch_success_rate_dir1": 0.9, "catch_success_rate_dir2": 0.85,
        "throw_success_rate_after_corrections": 0.9, "throw_corrections_max": 2,
        "throw_klqr_tracking_success_rate": 0.75,
        "throw_retrained_first_attempt_success_rate": 0.5,
-       "throw_first_range_ratio_median": 1.3}
+       "throw_first_range_ratio_median": 1.3,
+       "throw_open_loop_first_attempt_success_rate": 0.25,
+       "throw_open_loop_first_miss_mm_median": 240.0,
+       "throw_open_loop_release_velocity_error_mps_median": 0.5,
+       "throw_open_loop_first_range_ratio_median": 1.6,
+       "throw_retrained_open_loop_first_attempt_success_rate": 0.0,
+       "catch_clear_approach_trials": 20, "catch_struck_before_magnet_trials": 2,
+       "catch_baseline_struck_before_magnet_trials": 12,
+       "catch_free_prediction_error_mm_median": 4.0}
 
 
 def text(**changes):
@@ -83,9 +91,28 @@ def test_the_catch_prose_follows_the_rates_and_the_baseline():
     assert "None of the" in text(catch_success_rate_dir1=0.0, catch_success_rate_dir2=0.0)
 
 
+def test_the_catch_prose_follows_the_approach_and_the_free_prediction():
+    met = text()
+    assert "Every swing had a point where the ball reaches the magnet first" in met
+    assert "in 2 of the 20 intercepts, against 12 with the tip held still" in met
+    assert "as often as" in text(catch_baseline_struck_before_magnet_trials=2)
+    assert "more often than" in text(catch_baseline_struck_before_magnet_trials=1)
+    some = text(catch_clear_approach_trials=14)
+    assert "14 of the 20 swings had a point" in some and "Every swing" not in some
+    assert "prediction is 4.0 mm off it" in met
+    assert "a large part of the 3 cm" in text(catch_free_prediction_error_mm_median=20.0)
+    # A miss's ball far beyond the free prediction's error was knocked off its swing.
+    knocked = text(catch_miss_tracking_error_mm_median=5.0,
+                   catch_miss_prediction_error_mm_median=40.0)
+    assert "knocked off its swing" in knocked
+    assert "prediction's error more than" in text(catch_miss_tracking_error_mm_median=5.0,
+                                                  catch_free_prediction_error_mm_median=8.0)
+
+
 def test_the_catch_prose_blames_what_was_measured():
     assert "tracking error more than the prediction's" in text()
-    flipped = text(catch_miss_tracking_error_mm_median=5.0)
+    flipped = text(catch_miss_tracking_error_mm_median=5.0,
+                   catch_free_prediction_error_mm_median=None)
     assert "prediction's error more than the arm's tracking" in flipped
     assert "struck" in text(catch_ball_arm_contact_trials=3)
     assert "struck the waiting arm" in text(catch_ball_arm_contact_trials=3,
@@ -105,14 +132,12 @@ def test_the_catch_prose_blames_what_was_measured():
 def test_the_throw_prose_follows_the_bound_and_the_rates():
     met = text()
     assert "rules out no bin" in met and "meeting the 50% goal" in met
-    assert "better than open loop" in met
+    assert "Koopman-LQR tracks that path" in met and "a deviation" in met
     short = text(throw_first_attempt_success_rate=0.25, throw_success_rate_after_corrections=0.5,
-                 throw_klqr_tracking_success_rate=0.0, throw_reach_bound_m=0.4)
+                 throw_reach_bound_m=0.4)
     assert "25% short of the 50% goal" in short and "30% short of the 80% goal" in short
-    assert "miss by 40 mm" in short and "0.10 m/s off" in short
-    assert "worse than open loop" in short
+    assert "missing by 40 mm" in short and "0.10 m/s off" in short
     assert "2 bins lie beyond it" in short and "rules out no bin" not in short
-    assert "not run here" in text(throw_klqr_tracking_success_rate=None)
     assert "No throw into bins 1, 2 landed" in text(throw_success_rate_bin1=0.0,
                                                     throw_success_rate_bin2=0.0,
                                                     throw_success_rate_bin3=1.0)
@@ -124,13 +149,31 @@ def test_the_throw_prose_follows_the_bound_and_the_rates():
         throw_retrained_first_attempt_success_rate=None)
 
 
+def test_the_throw_prose_sets_the_tracked_throws_against_the_same_plans_open_loop():
+    met = text()
+    assert "the same first plans land 25%, fewer than tracked" in met
+    assert "miss by 240 mm" in met and "0.50 m/s off the plan's (the tracking brings it" in met
+    assert "Open loop they come down 1.60 times" in met
+    worse = text(throw_open_loop_first_attempt_success_rate=0.75,
+                 throw_open_loop_release_velocity_error_mps_median=0.05)
+    assert "land 75%, more than tracked" in worse and "brings it no closer" in worse
+    assert "as many as tracked" in text(throw_open_loop_first_attempt_success_rate=0.6)
+    assert "was not run here" in text(throw_open_loop_first_attempt_success_rate=None)
+    assert "more than the step-trained model's open loop" in text(
+        throw_retrained_open_loop_first_attempt_success_rate=0.5)
+    assert "fewer than the step-trained model's open loop" in text()
+
+
 def test_the_throw_prose_says_whether_first_throws_overshoot():
-    assert "1.30 times the bin's distance out" in text() and "overshoot" in text()
-    short = text(throw_first_range_ratio_median=0.7)
+    assert "They come down 1.30 times the bin's distance out" in text()
+    short = text(throw_first_range_ratio_median=0.7, throw_open_loop_first_range_ratio_median=0.8)
     assert "falls short" in short and "overshoot" not in short
-    level = text(throw_first_range_ratio_median=1.02)
+    level = text(throw_first_range_ratio_median=1.02,
+                 throw_open_loop_first_range_ratio_median=None)
     assert "on range, 1.02 times" in level and "overshoot" not in level
-    assert "times the bin's distance" not in text(throw_first_range_ratio_median=None)
+    assert "They come down" not in text(throw_first_range_ratio_median=None)
+    assert "times the bin's distance" not in text(throw_first_range_ratio_median=None,
+                                                  throw_open_loop_first_range_ratio_median=None)
 
 
 @pytest.mark.parametrize("key", sorted(MET))
