@@ -29,7 +29,8 @@ span_s: 0.3                    # of the reachable points this soon after the fir
                                # the axis is the intercept (the tip tracks best there)
 visible_radius_m: 0.3          # the ball is seen within this distance of the axis
 hold_s: 1.0                    # a catch holds the ball within the capture radius this long
-catch_s: 3.0                   # the longest a swing is run
+catch_s: 3.5                   # the longest a swing is run: a catch on the return pass, about
+                               # 2 s in, still has the whole hold time
 reach_radius_m: 0.22           # the tip's reachable surface: up to this radius...
 reach_tolerance_m: 0.01        # ... and this close to the bowl height
 # Throw (Fig. 4.12): plan on the Koopman model, track the plan with Koopman-LQR (each first plan
