@@ -5,14 +5,22 @@ with noise, only within a visible radius of the arm's axis; from a window of
 those observations ``estimate_pendulum`` recovers the pivot, the string and
 the ball's state, and the prediction integrates the spherical pendulum (RK4).
 The intercept is the first predicted point, no sooner than a lead time the
-arm needs to get there, that lies on the arm's reachable surface: within
+arm needs to get there, that lies on the arm's reachable surface (within
 ``max_radius`` of the axis and within ``tolerance`` of the bowl height z(r)
-the tip reaches at that radius.
+the tip reaches at that radius) and that the ball reaches the magnet at
+before it touches the arm (``ArmEnd``: the catcher's model of its own end,
+the last contact spheres along the tip's axis with the magnet's face on the
+last). The tip's axis leans out with the bowl's normal, so a ball moving
+out along the lean comes at the magnet from behind and strikes the side of
+the last segment; one moving in meets the face.
 
 ``run_catch`` is the supervisor of one swing in the Drake catch scene: the
 arm waits at the neutral pose under Koopman-LQR, estimates the swing once the
-window is full, goes to the intercept (or, for the static-hold baseline, to
-the predicted lowest point of the swing, with no timing) and stays there. A
+window is full (and again on the grown window after each further window, up
+to ``refits`` times, while it still waits), goes to the intercept (or, for
+the static-hold baseline, to the predicted lowest point of the swing, with
+no timing) and stays there. When an earlier pass of the swing would strike
+the arm waiting at the intercept, it sets off only one lead time before. A
 ball that strikes the arm while in view is no longer on its free swing, so
 the window restarts after every contact: the estimate is made only from
 observations since the last one. A catch is read off the simulated state:
@@ -223,6 +231,9 @@ class CatchSettings:
         hold_s: a catch holds the ball within the capture radius of the magnet's
             face this long.
         catch_s: the longest a swing is run.
+        refits: while the arm still waits at the neutral pose, the swing is estimated
+            again on the grown window each time another window of observations has come
+            in, at most this many times.
     """
 
     ball: BallParams = dc.field(default_factory=BallParams)
@@ -236,6 +247,7 @@ class CatchSettings:
     span_s: float = 0.3
     hold_s: float = 1.0
     catch_s: float = 3.0
+    refits: int = 2
 
 
 @dc.dataclass
@@ -342,6 +354,7 @@ def longest_hold(times, gaps, radius_m: float) -> tuple[float, int | None]:
 def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
     """One swing: wait at the neutral pose, estimate the swing from a window in view, go, hold.
 
+    See the module docstring for when the arm estimates, refits and sets off.
     The run stops once the ball has been held for ``hold_s``, or at ``catch_s``.
     With ``meshcat``, the swing is recorded and published there.
     """
@@ -400,7 +413,9 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
             hit = intercept(*reach)
         if hit is None:
             plan["reason"] = "the predicted swing never enters the reachable workspace"
-            plan["target"] = neutral
+            plan["target"], plan["time"], plan["clear"] = neutral, None, None
+            plan.pop("path", None)
+            plan.pop("depart", None)
             return
         plan["target"] = surface.tip_for(hit[1])
         plan["time"], plan["reason"] = k * dt + hit[0], ""
@@ -418,16 +433,23 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
         steps = loop.output("ball_contact_steps")[0]
         struck = steps > contacts["steps"]
         contacts["steps"] = steps
-        if plan["target"] is None:
+        now = loop.context.get_time()
+        # The arm is committed once it leaves the neutral pose for a plan (the baseline at
+        # once); until then it keeps watching, and refits the swing on the grown window
+        # each time it holds another window's worth of observations (up to refits times).
+        committed = plan["target"] is not None and (trial.mode == "static"
+                                                    or now >= plan.get("depart", np.inf))
+        if not committed:
             ball = loop.output("ball_state")
             visible = np.hypot(ball[0], ball[1]) <= s.visible_radius_m
             # Noise only for an observation kept (the draws follow the kept ones).
             observed = ball[:3] + (s.ball_noise_mm * 1e-3 * rng.standard_normal(3)
                                    if visible and not struck else 0.0)
-            if seen.observe(loop.context.get_time(), observed, visible, struck):
+            if (seen.observe(now, observed, visible, struck)
+                    and len(seen.times) % window == 0
+                    and len(seen.times) <= window * (1 + s.refits)):
                 estimate(k)
         else:
-            now = loop.context.get_time()
             if struck and "struck_at" not in outcome:
                 outcome["struck_at"] = now
             if gaps[-1] <= radius and "near_at" not in outcome:
@@ -438,7 +460,7 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
                 i = min(int(round((now - start) / step)), len(path) - 1)
                 ball = loop.output("ball_state")[:3]
                 outcome["free_error"] = float(np.linalg.norm(ball - path[i]))
-        if plan["target"] is None or loop.context.get_time() < plan.get("depart", 0.0):
+        if plan["target"] is None or now < plan.get("depart", 0.0):
             return neutral
         return plan["target"]
 

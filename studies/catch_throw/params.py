@@ -30,6 +30,7 @@ class Params:
     visible_radius_m: float = field(0.3, check=positive)
     hold_s: float = field(1.0, check=positive)
     catch_s: float = field(3.5, check=positive)
+    refits: int = field(2, check=integer_at_least(0))
     reach_radius_m: float = field(0.22, check=positive)
     reach_tolerance_m: float = field(0.01, check=positive)
     bins: list[list[float]] = dc.field(default_factory=lambda: [[0.30, 0.0], [0.45, 0.0],

@@ -80,7 +80,7 @@ class _Run(Study):
         self.catch_settings = CatchSettings(
             p.ball, p.visible_radius_m, p.ball_noise_mm, p.window_s, p.reach_radius_m,
             p.reach_tolerance_m, held_ball_offset(self.arm, p.ball), p.lead_s, p.span_s,
-            p.hold_s, p.catch_s)
+            p.hold_s, p.catch_s, p.refits)
         self.throw_settings = ThrowSettings(p.ball, p.bin_height_m, p.bin_radius_m,
                                             p.horizon_steps, p.max_corrections)
         self.spread = SwingSpread(tuple(p.catch_annulus), tuple(p.catch_lift_m),
@@ -124,8 +124,10 @@ class _Run(Study):
             self.metric(f"catch_pivot_error{key}_mm_median",
                         float(np.median(errors)) if errors else None, "mm",
                         f"median distance of the estimated pivot from the true one, {which}",
-                        f"estimate_pendulum on {p.window_s:g} s of ball positions in view "
-                        f"({p.ball_noise_mm:g} mm noise); {len(errors)} of the "
+                        f"the last estimate_pendulum before the arm set off, on {p.window_s:g} "
+                        f"s of ball positions in view or, refit, up to "
+                        f"{(1 + p.refits) * p.window_s:g} s ({p.ball_noise_mm:g} mm noise); "
+                        f"{len(errors)} of the "
                         f"{len(estimated)} estimates of {len(catches)} swings")
         missed = [r for r in catches if not r.success and r.tracking_error_mm is not None]
         for key, name in (("tracking", "tip"), ("prediction", "ball")):
