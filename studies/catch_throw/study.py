@@ -168,7 +168,8 @@ class _Run(Study):
                     "last sample up to the planned intercept at which it had touched nothing "
                     "since the estimate")
         self.metric("catch_struck_in_view_trials", sum(r.struck_in_view for r in catches), "",
-                    "catches in which the ball struck the arm while observed, before the estimate",
+                    "catches in which the ball struck the arm while observed, before the arm "
+                    "set off",
                     f"of {len(catches)}; each contact restarts the observation window, so the "
                     "swing is estimated from observations after the last one")
         self.figures.append(catch_figure(self.out_dir, results))
@@ -223,10 +224,10 @@ class _Run(Study):
         centres = {x.label: job.bin_xy for job, x in zip(jobs, results)}
         self.first_throw_metrics("", [(centres[x.label], x.attempts[0]) for x in tracked
                                       if x.attempts], len(tracked), len(reachable),
-                                 "planned tip path tracked by Koopman-LQR (the default)")
+                                 "the plan tracked by Koopman-LQR (the default)")
         self.first_throw_metrics("_open_loop", [(centres[x.label], x.open_loop) for x in tracked
                                                 if x.open_loop is not None], len(tracked),
-                                 len(reachable), "the same first plans run open loop")
+                                 len(reachable), "the same plans run open loop")
         s = summarize_throws(tracked)
         self.metric("throw_success_rate_after_corrections",
                     s.success_rate if tracked else None, "",
@@ -284,26 +285,26 @@ class _Run(Study):
         firsts = [a.error <= radius for _, a in attempts]
         self.metric(f"throw{key}_first_attempt_success_rate",
                     float(np.mean(firsts)) if firsts else None, "",
-                    "first throws in the bin (no correction)",
+                    f"first throws in the bin (no correction), {how}",
                     f"{len(firsts)} of {throws} throws into the {bins} reachable bins, {how}")
         misses = [a.error for _, a in attempts]
         self.metric(f"throw{key}_first_miss_mm_median",
                     1000 * float(np.median(misses)) if misses else None, "mm",
-                    "median miss of the first throws",
-                    f"{how}; distance from the bin's centre at its rim height; inf: never came "
-                    "down")
+                    f"median miss of the first throws, {how}",
+                    "distance from the bin's centre at its rim height; inf: never came down")
         speeds = [a.velocity_error_mps for _, a in attempts if a.velocity_error_mps is not None]
         self.metric(f"throw{key}_release_velocity_error_mps_median",
                     float(np.median(speeds)) if speeds else None, "m/s",
-                    "first throws: the tip's velocity at the release off the plan's (median)",
+                    f"first throws, {how}: the tip's velocity at the release off the plan's "
+                    "(median)",
                     f"the Drake arm's against the Koopman model's, {how}")
         ranges = [float(np.dot(a.landing, c) / np.dot(c, c)) for c, a in attempts
                   if a.landing is not None]
         self.metric(f"throw{key}_first_range_ratio_median",
                     float(np.median(ranges)) if ranges else None, "",
-                    "first throws: how far the ball came down along the bin's direction, over "
-                    "the bin's distance (median)",
-                    f"{len(ranges)} first throws that came down, {how}; 1 is on range, above 1 "
+                    f"first throws, {how}: how far the ball came down along the bin's "
+                    "direction, over the bin's distance (median)",
+                    f"{len(ranges)} first throws that came down; 1 is on range, above 1 "
                     "the ball flew farther than the Koopman model planned")
 
     def retrained_design(self):

@@ -101,6 +101,72 @@ def test_throw_trials_keep_the_bins_fixed():
     with pytest.raises(ValueError, match="numbers"):
         throw_trials(None, None, None, ThrowSettings(), bins, 1, np.random.default_rng(0),
                      numbers=[1])
+    baseline = throw_trials(None, None, None, ThrowSettings(), bins, 1,
+                            np.random.default_rng(1), tracking="design",
+                            open_loop_baseline=True)
+    assert all(j.open_loop_baseline for j in baseline)
+    with pytest.raises(ValueError, match="open_loop_baseline needs tracking"):
+        throw_trials(None, None, None, ThrowSettings(), bins, 1, np.random.default_rng(0),
+                     open_loop_baseline=True)
+
+
+def test_a_tracked_throw_runs_its_first_plan_open_loop_beside_and_corrects_on_the_tracking(
+        monkeypatch):
+    """The corrections follow the tracked landings only; the open-loop run of the first plan
+    is kept apart (stand-ins for the arm, the plan and the two executions)."""
+    from types import SimpleNamespace
+
+    from controllers.arm_tasks import throw
+    from controllers.arm_tasks.throw import (
+        ThrowExecution,
+        ThrowPlan,
+        ThrowSettings,
+        ThrowTrial,
+        run_throw,
+    )
+
+    aims = []
+
+    def plan(model, z0, aim, *args, **kwargs):
+        aims.append(np.array(aim, float))
+        return ThrowPlan(np.zeros((3, 2)), 3, 0.3, np.zeros((4, 3)), np.zeros(3), 0.0,
+                         "Solve_Succeeded", 0.1, {3: True})
+
+    def landed(xy, velocity=(0.0, 0.0, 0.0)):
+        return ThrowExecution(np.array(xy, float), np.zeros((3, 3)), np.zeros((2, 6)),
+                              np.array(velocity, float))
+
+    # Tracked: 0.2 m short of the aim along x (the aim then moves by the miss); open loop:
+    # 0.5 m past it, 1 m/s too fast at the release.
+    tracked = lambda arm, markers, design, s, p, seed: landed(aims[-1] - [0.2, 0.0])  # noqa: E731
+    opened = lambda arm, markers, s, p, seed, rate: landed(aims[-1] + [0.5, 0.0],  # noqa: E731
+                                                          (1.0, 0.0, 0.0))
+    monkeypatch.setattr(throw, "plan_throw", plan)
+    monkeypatch.setattr(throw, "track_throw", tracked)
+    monkeypatch.setattr(throw, "execute_throw", opened)
+    monkeypatch.setattr(throw, "ArmSimulation", lambda *args: None)
+    monkeypatch.setattr(throw, "_settle", lambda *args: {"markers": np.zeros((3, 3))})
+    monkeypatch.setattr(throw, "held_ball_offset", lambda arm, ball: 0.0)
+    model = SimpleNamespace(dt=1 / 60, observables=SimpleNamespace(
+        delays=1, lift_history=lambda rows: np.zeros(6)))
+    arm = SimpleNamespace(duty_range=[0.0, 1.0])
+    result = run_throw(ThrowTrial(arm, None, model, ThrowSettings(max_corrections=3),
+                                  np.array([0.3, 0.0]), tracking="design",
+                                  open_loop_baseline=True))
+    # First tracked throw 0.2 m short; the aim moves out by 0.2 m and the second lands.
+    assert result.success and result.iterations == 1
+    np.testing.assert_allclose(aims, [[0.3, 0.0], [0.5, 0.0]])
+    assert result.attempts[0].error == pytest.approx(0.2)
+    assert result.attempts[1].error == pytest.approx(0.0)
+    # The open-loop run of the first plan only, 0.5 m past and 1 m/s off.
+    assert result.open_loop.error == pytest.approx(0.5)
+    assert result.open_loop.velocity_error_mps == pytest.approx(1.0)
+    np.testing.assert_allclose(result.open_loop.landing, [0.8, 0.0])
+    # Without the baseline, no open-loop run.
+    aims.clear()
+    alone = run_throw(ThrowTrial(arm, None, model, ThrowSettings(), np.array([0.3, 0.0]),
+                                 tracking="design"))
+    assert alone.open_loop is None and alone.success
 
 
 def test_ballistic_reach_against_hand_values():
