@@ -5,14 +5,22 @@ with noise, only within a visible radius of the arm's axis; from a window of
 those observations ``estimate_pendulum`` recovers the pivot, the string and
 the ball's state, and the prediction integrates the spherical pendulum (RK4).
 The intercept is the first predicted point, no sooner than a lead time the
-arm needs to get there, that lies on the arm's reachable surface: within
+arm needs to get there, that lies on the arm's reachable surface (within
 ``max_radius`` of the axis and within ``tolerance`` of the bowl height z(r)
-the tip reaches at that radius.
+the tip reaches at that radius) and that the ball reaches the magnet at
+before it touches the arm (``ArmEnd``: the catcher's model of its own end,
+the last contact spheres along the tip's axis with the magnet's face on the
+last). The tip's axis leans out with the bowl's normal, so a ball moving
+out along the lean comes at the magnet from behind and strikes the side of
+the last segment; one moving in meets the face.
 
 ``run_catch`` is the supervisor of one swing in the Drake catch scene: the
 arm waits at the neutral pose under Koopman-LQR, estimates the swing once the
-window is full, goes to the intercept (or, for the static-hold baseline, to
-the predicted lowest point of the swing, with no timing) and stays there. A
+window is full (and again on the grown window after each further window, up
+to ``refits`` times, while it still waits), goes to the intercept (or, for
+the static-hold baseline, to the predicted lowest point of the swing, with
+no timing) and stays there. When an earlier pass of the swing would strike
+the arm waiting at the intercept, it sets off only one lead time before. A
 ball that strikes the arm while in view is no longer on its free swing, so
 the window restarts after every contact: the estimate is made only from
 observations since the last one. A catch is read off the simulated state:
@@ -72,6 +80,15 @@ class HoldSurface:
         radial, _ = self._normal(tip_radius)
         return float(tip_radius + self.offset_m * radial)
 
+    def axis(self, ball) -> np.ndarray:
+        """(3,) unit vector along the tip's axis, out of the magnet's face, for a ball held at
+        ``ball`` (3,), m: the bowl's downward normal at the ball's radius."""
+        ball = np.asarray(ball, float)
+        radius = float(np.hypot(ball[0], ball[1]))
+        radial, vertical = self._normal(radius)
+        outward = ball[:2] / radius if radius > 0 else np.zeros(2)
+        return np.array([*(radial * outward), vertical])
+
     def tip_for(self, ball) -> np.ndarray:
         """The tip point (3,) that holds a ball centred at ``ball`` (3,), m."""
         ball = np.asarray(ball, float)
@@ -81,19 +98,74 @@ class HoldSurface:
         return ball - self.offset_m * np.array([*(radial * outward), vertical])
 
 
+@dc.dataclass
+class ArmEnd:
+    """The catcher's model of its own arm's end: what a ball must get past to reach the magnet.
+
+    The arm's collision geometry near the tip is a row of spheres along the
+    tip's axis (``plants.arm.plant``: one of the body's largest diameter at
+    each segment's middle); the magnet's face is on the last one's surface,
+    and a held ball's centre lies one ball radius out from the face. Straight
+    along the axis over ``spheres`` segments stands in for the arc (the arm
+    bends a few degrees per segment).
+
+    Attributes:
+        ball_radius_m: the ball's radius.
+        capture_radius_m: the magnet captures a ball centre this close to its face.
+        sphere_radius_m: the radius of the arm's contact spheres (0: no collision geometry).
+        spacing_m: between the spheres' centres (the segment length).
+        spheres: how many spheres back from the tip are checked.
+    """
+
+    ball_radius_m: float
+    capture_radius_m: float
+    sphere_radius_m: float = 0.0
+    spacing_m: float = 0.0
+    spheres: int = 3
+
+    def clear(self, path, held, axis) -> bool:
+        """Whether a ball on ``path`` ((K, 3), m, from outside the capture radius to the hold
+        point ``held``) comes within the capture radius of the face before it touches the
+        arm held with its tip's axis along ``axis`` (3,)."""
+        path = np.asarray(path, float)
+        face = np.asarray(held, float) - self.ball_radius_m * np.asarray(axis, float)
+        inside = np.linalg.norm(path - face, axis=1) < self.capture_radius_m
+        # A ball at the magnet when the path starts is one the arm comes down onto, from
+        # wherever; a ball never there is not caught.
+        if inside[0] or not inside.any():
+            return False
+        if self.sphere_radius_m == 0:
+            return True
+        before = path[:int(np.argmax(inside))]
+        centres = face - np.outer(self.sphere_radius_m + self.spacing_m
+                                  * np.arange(self.spheres), axis)
+        gaps = np.linalg.norm(before[:, None] - centres[None], axis=2)
+        return bool(gaps.min() >= self.sphere_radius_m + self.ball_radius_m)
+
+
 def intercept(times, positions, bowl, max_radius: float, tolerance: float, earliest: float,
-              span: float = 0.0):
+              span: float = 0.0, end: ArmEnd | None = None, approach_s: float = 0.0):
     """(time, point) of the predicted point to meet the ball at, or None if none is reachable.
 
     A point is reachable when it comes no sooner than ``earliest`` (s), lies
     within ``max_radius`` of the axis and within ``tolerance`` of ``bowl`` at
-    its radius. Of the reachable points within ``span`` (s) of the first one,
-    the one nearest the axis is chosen: the tip tracks best near the axis, and
-    arriving early costs nothing when the arm waits there.
+    its radius, and, given the arm's ``end`` (and ``bowl`` a ``HoldSurface``),
+    the ball's predicted path over the ``approach_s`` (s) before it, while the
+    arm comes in and waits there, reaches the magnet's capture radius without
+    touching the arm (``ArmEnd.clear``): a ball that strikes the side of the
+    last segment first bounces off. Of the reachable points within ``span``
+    (s) of the first one, the one nearest the axis is chosen: the tip tracks
+    best near the axis, and arriving early costs nothing when the arm waits
+    there.
     """
     radius = np.hypot(positions[:, 0], positions[:, 1])
     ok = ((times >= earliest) & (radius <= max_radius)
           & (np.abs(positions[:, 2] - bowl(radius)) <= tolerance))
+    if end is not None:
+        back = int(np.ceil(approach_s / (times[1] - times[0]))) if times.size > 1 else 0
+        for i in np.nonzero(ok)[0]:
+            ok[i] = end.clear(positions[max(i - back, 0):i + 1], positions[i],
+                              bowl.axis(positions[i]))
     if not ok.any():
         return None
     first = times[int(np.argmax(ok))]
@@ -159,6 +231,9 @@ class CatchSettings:
         hold_s: a catch holds the ball within the capture radius of the magnet's
             face this long.
         catch_s: the longest a swing is run.
+        refits: while the arm still waits at the neutral pose, the swing is estimated
+            again on the grown window each time another window of observations has come
+            in, at most this many times.
     """
 
     ball: BallParams = dc.field(default_factory=BallParams)
@@ -172,6 +247,7 @@ class CatchSettings:
     span_s: float = 0.3
     hold_s: float = 1.0
     catch_s: float = 3.0
+    refits: int = 2
 
 
 @dc.dataclass
@@ -220,6 +296,16 @@ class CatchResult:
             tip's distance from the tip point that holds a ball at the intercept
             point, and the ball's from the intercept point (None without an
             intercept plan inside the run).
+        clear_approach: the intercept was chosen where the predicted ball reaches the
+            magnet without touching the arm's end first (``ArmEnd``); False: no such
+            point, so one the ball may strike the arm on the way to; None: no intercept
+            plan.
+        struck_before_magnet: after the estimate, the ball touched the arm before (or
+            without) coming within the capture radius of the magnet's face (None without
+            an estimate).
+        free_prediction_error_mm: the predicted ball's distance from the ball at the last
+            supervisor sample up to the planned intercept time at which the ball had
+            touched nothing since the estimate (None without such a sample).
     """
 
     label: str
@@ -237,6 +323,9 @@ class CatchResult:
     mode: str = "intercept"
     tracking_error_mm: float | None = None
     prediction_error_mm: float | None = None
+    clear_approach: bool | None = None
+    struck_before_magnet: bool | None = None
+    free_prediction_error_mm: float | None = None
 
 
 def longest_hold(times, gaps, radius_m: float) -> tuple[float, int | None]:
@@ -265,6 +354,7 @@ def longest_hold(times, gaps, radius_m: float) -> tuple[float, int | None]:
 def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
     """One swing: wait at the neutral pose, estimate the swing from a window in view, go, hold.
 
+    See the module docstring for when the arm estimates, refits and sets off.
     The run stops once the ball has been held for ``hold_s``, or at ``catch_s``.
     With ``meshcat``, the swing is recorded and published there.
     """
@@ -285,12 +375,20 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
     window = max(int(round(s.window_s / dt)), 9)
     neutral = np.array([0.0, 0.0, -trial.arm.length])
     surface = HoldSurface(trial.design.bowl, s.hold_offset_m)
+    arm = trial.arm
+    end = ArmEnd(s.ball.radius, s.ball.capture_radius_cm * 1e-2,
+                 arm.contact_diameter_cm * 1e-2 / 2 if arm.self_contact else 0.0,
+                 arm.segment_length)
     seen = SwingWindow(window)
     # The magnet's gap, sampled where the supervisor runs; and the plant steps with
     # a ball contact so far, to restart the window after each contact.
     gap_t, gaps = [], []
     contacts = {"steps": 0.0}
-    plan = {"target": None, "time": None, "pivot": None,
+    radius = s.ball.capture_radius_cm * 1e-2
+    # After the estimate: when the ball first touched the arm, first came within the
+    # capture radius, and the prediction's last error while it swung free.
+    outcome = {}
+    plan = {"target": None, "time": None, "pivot": None, "clear": None,
             "reason": "the ball never stayed in view for the whole window"}
 
     def estimate(k):
@@ -305,15 +403,29 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
             plan["reason"] = ""
             return
         times, path = predict_pendulum(est.pivot, est.position, est.velocity, 3.0, dt / 4)
-        hit = intercept(times, path, surface, surface.ball_radius(s.reach_radius_m),
-                        s.reach_tolerance_m, s.lead_s, s.span_s)
+        reach = (times, path, surface, surface.ball_radius(s.reach_radius_m),
+                 s.reach_tolerance_m, s.lead_s, s.span_s)
+        hit = intercept(*reach, end=end, approach_s=s.lead_s)
+        plan["clear"] = hit is not None
+        if hit is None:
+            # No point the ball reaches the magnet at cleanly: meet it anyway, at the point
+            # the rule picks without the arm's end in the way.
+            hit = intercept(*reach)
         if hit is None:
             plan["reason"] = "the predicted swing never enters the reachable workspace"
-            plan["target"] = neutral
-        else:
-            plan["target"] = surface.tip_for(hit[1])
-            plan["time"], plan["reason"] = k * dt + hit[0], ""
-            plan["ball"] = hit[1]
+            plan["target"], plan["time"], plan["clear"] = neutral, None, None
+            plan.pop("path", None)
+            plan.pop("depart", None)
+            return
+        plan["target"] = surface.tip_for(hit[1])
+        plan["time"], plan["reason"] = k * dt + hit[0], ""
+        plan["ball"], plan["path"] = hit[1], (k * dt, times[1] - times[0], path)
+        # Go at once if the ball would not strike the arm waiting there, else one lead time
+        # before the intercept: an earlier pass of the swing may come from behind the arm.
+        i = int(np.searchsorted(times, hit[0]))
+        plan["depart"] = plan["time"] - s.lead_s
+        if not plan["clear"] or end.clear(path[:i + 1], hit[1], surface.axis(hit[1])):
+            plan["depart"] = k * dt
 
     def reference(k, loop):
         gap_t.append(loop.context.get_time())
@@ -321,20 +433,40 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
         steps = loop.output("ball_contact_steps")[0]
         struck = steps > contacts["steps"]
         contacts["steps"] = steps
-        if plan["target"] is None:
+        now = loop.context.get_time()
+        # The arm is committed once it leaves the neutral pose for a plan (the baseline at
+        # once); until then it keeps watching, and refits the swing on the grown window
+        # each time it holds another window's worth of observations (up to refits times).
+        committed = plan["target"] is not None and (trial.mode == "static"
+                                                    or now >= plan.get("depart", np.inf))
+        if not committed:
             ball = loop.output("ball_state")
             visible = np.hypot(ball[0], ball[1]) <= s.visible_radius_m
             # Noise only for an observation kept (the draws follow the kept ones).
             observed = ball[:3] + (s.ball_noise_mm * 1e-3 * rng.standard_normal(3)
                                    if visible and not struck else 0.0)
-            if seen.observe(loop.context.get_time(), observed, visible, struck):
+            if (seen.observe(now, observed, visible, struck)
+                    and len(seen.times) % window == 0
+                    and len(seen.times) <= window * (1 + s.refits)):
                 estimate(k)
-        return neutral if plan["target"] is None else plan["target"]
+        else:
+            if struck and "struck_at" not in outcome:
+                outcome["struck_at"] = now
+            if gaps[-1] <= radius and "near_at" not in outcome:
+                outcome["near_at"] = now
+            if "path" in plan and "struck_at" not in outcome and now <= plan["time"]:
+                # The prediction against the ball while it still swings free.
+                start, step, path = plan["path"]
+                i = min(int(round((now - start) / step)), len(path) - 1)
+                ball = loop.output("ball_state")[:3]
+                outcome["free_error"] = float(np.linalg.norm(ball - path[i]))
+        if plan["target"] is None or now < plan.get("depart", 0.0):
+            return neutral
+        return plan["target"]
 
     # Run in pieces so that a ball held for hold_s ends the swing early.
     chunk = max(1, int(round(0.25 / dt)))
     total = int(round(s.catch_s / dt))
-    radius = s.ball.capture_radius_cm * 1e-2
     records, held = [], (0.0, None)
     offset = 0
     try:
@@ -369,7 +501,13 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
                          else 1e3 * float(np.linalg.norm(plan["pivot"] - trial.pivot)),
                          tip, ball, held_s=held[0],
                          contact_steps=int(loop.output("ball_contact_steps")[0]),
-                         struck_in_view=seen.struck_in_view, mode=trial.mode)
+                         struck_in_view=seen.struck_in_view, mode=trial.mode,
+                         clear_approach=plan["clear"],
+                         struck_before_magnet=None if plan["pivot"] is None else
+                         "struck_at" in outcome and outcome["struck_at"]
+                         < outcome.get("near_at", np.inf),
+                         free_prediction_error_mm=1e3 * outcome["free_error"]
+                         if "free_error" in outcome else None)
     if plan["time"] is not None:
         k = int(np.searchsorted(time, plan["time"]))
         if k < len(time):

@@ -29,7 +29,8 @@ class Params:
     span_s: float = field(0.3, check=nonnegative)
     visible_radius_m: float = field(0.3, check=positive)
     hold_s: float = field(1.0, check=positive)
-    catch_s: float = field(3.0, check=positive)
+    catch_s: float = field(3.5, check=positive)
+    refits: int = field(2, check=integer_at_least(0))
     reach_radius_m: float = field(0.22, check=positive)
     reach_tolerance_m: float = field(0.01, check=positive)
     bins: list[list[float]] = dc.field(default_factory=lambda: [[0.30, 0.0], [0.45, 0.0],
@@ -37,7 +38,6 @@ class Params:
     bin_height_m: float = -1.0
     bin_radius_m: float = field(0.05, check=positive)
     throw_trials: int = field(2, check=integer_at_least(1))
-    klqr_trials: int = field(1, check=integer_at_least(0))
     retrain_trials: int = field(1, check=integer_at_least(0))
     retrain_seeds: list[int] = dc.field(default_factory=lambda: [301, 302])
     retrain_duration_s: float = field(20.0, check=positive)
