@@ -16,6 +16,7 @@ from controllers.arm_tasks.throw import (
     ThrowSettings,
     bin_rim,
     execute_throw,
+    track_throw,
 )
 from plants.arm.station import DrawPath, DrawPoint, SetArmCamera
 
@@ -55,12 +56,16 @@ def replay_catch(meshcat, trial: CatchTrial) -> CatchResult:
 
 
 def replay_throw(meshcat, arm, markers, settings: ThrowSettings, plan: ThrowPlan, bin_xy,
-                 seed: int = 0, rate: float = 60.0) -> ThrowExecution:
-    """``plan`` run open loop (``execute_throw``) recorded into ``meshcat``, with the rim of
-    the bin at ``bin_xy`` (m) and the ball's flight."""
+                 seed: int = 0, rate: float = 60.0, design=None) -> ThrowExecution:
+    """``plan`` recorded into ``meshcat``, with the rim of the bin at ``bin_xy`` (m) and the
+    ball's flight: tracked by the Koopman-LQR ``design`` (``track_throw``, the study's
+    execution) when one is given, else run open loop at ``rate`` (``execute_throw``)."""
     SetArmCamera(meshcat, arm)
     DrawPath(meshcat, "bin", bin_rim(bin_xy, settings.bin_radius_m, settings.bin_height_m),
              rgba=(0.1, 0.6, 0.2, 1.0), line_width=4.0)
-    execution = execute_throw(arm, markers, settings, plan, seed, rate, meshcat)
+    if design is None:
+        execution = execute_throw(arm, markers, settings, plan, seed, rate, meshcat)
+    else:
+        execution = track_throw(arm, markers, design, settings, plan, seed, meshcat)
     DrawPath(meshcat, "ball", execution.ball[:, :3], rgba=BALL_RGBA)
     return execution

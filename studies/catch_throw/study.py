@@ -11,22 +11,21 @@ from controllers.arm_tasks import (
     CatchTrial,
     SwingSpread,
     ThrowSettings,
-    bin_rim,
     catch_trials,
     design_arm_controller,
     random_swing,
     reach_bound,
     replay_catch,
+    replay_throw,
     run_catch,
     run_throw,
     summarize_catches,
     summarize_throws,
     throw_trials,
-    track_throw,
 )
 from controllers.arm_tasks.catch import HoldSurface
 from plants.arm.data import EpisodeJob, episodes, training_episodes
-from plants.arm.station import DrawPath, SetArmCamera, held_ball_offset
+from plants.arm.station import held_ball_offset
 from plants.common.parallel import process_map
 from studies.catch_throw.figures import (
     catch_figure,
@@ -354,12 +353,8 @@ class _Run(Study):
                 links.append(f"{b}: no plan to replay ({result.reason})")
                 continue
             meshcat = Meshcat()
-            SetArmCamera(meshcat, self.arm)
-            DrawPath(meshcat, "bin", bin_rim(centre, p.bin_radius_m, p.bin_height_m),
-                     rgba=(0.1, 0.6, 0.2, 1.0), line_width=4.0)
-            execution = track_throw(self.arm, self.markers, self.design, self.throw_settings,
-                                    result.plan, self.seed, meshcat)
-            DrawPath(meshcat, "ball", execution.ball[:, :3], rgba=(1.0, 0.55, 0.0, 1.0))
+            replay_throw(meshcat, self.arm, self.markers, self.throw_settings, result.plan,
+                         centre, self.seed, design=self.design)
             (self.out_dir / f"throw_{b}.html").write_text(meshcat.StaticHtml())
             links.append(f"a throw into {b}, tracked by Koopman-LQR (the bin's rim in green, the "
                          f"ball's flight in orange): [throw_{b}.html](throw_{b}.html)")

@@ -88,3 +88,25 @@ def test_replay_throw_draws_the_rim_and_the_flight(monkeypatch, meshcat, arm):
     execution = replay.replay_throw(meshcat, arm, None, ThrowSettings(), None, [0.35, 0.0])
     np.testing.assert_allclose(execution.landing, [0.3, 0.0])
     assert meshcat.HasPath("/paths/bin") and meshcat.HasPath("/paths/ball")
+
+
+def test_replay_throw_tracks_the_plan_when_given_a_design(monkeypatch, meshcat, arm):
+    flight = np.column_stack([np.linspace(0, 0.3, 10), np.zeros(10), np.linspace(-0.4, -1.1, 10),
+                              np.zeros((10, 3))])
+    design = object()
+    calls = []
+
+    def track_throw(arm, markers, d, settings, plan, seed, mc):
+        calls.append((d, mc))
+        return ThrowExecution(np.array([0.2, 0.1]), np.zeros((5, 3)), flight, np.zeros(3))
+
+    def execute_throw(*args):
+        raise AssertionError("a design was given, so the plan must be tracked, not run open loop")
+
+    monkeypatch.setattr(replay, "track_throw", track_throw)
+    monkeypatch.setattr(replay, "execute_throw", execute_throw)
+    execution = replay.replay_throw(meshcat, arm, None, ThrowSettings(), None, [0.35, 0.0],
+                                    design=design)
+    np.testing.assert_allclose(execution.landing, [0.2, 0.1])
+    assert calls == [(design, meshcat)]
+    assert meshcat.HasPath("/paths/bin") and meshcat.HasPath("/paths/ball")
