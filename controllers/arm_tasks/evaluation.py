@@ -145,7 +145,7 @@ def rises_with(x, y) -> bool:
 
 def run_circle_grids(arm, markers, designs: dict, bowl, cells, rate_hz: float, hold_s: float,
                      min_s: float, rng: np.random.Generator,
-                     desc: str = "circle grid") -> dict[str, CircleGrid]:
+                     desc: str = "circle grid", tip_map=None) -> dict[str, CircleGrid]:
     """Every controller of ``designs`` on every circle of ``cells``, in worker processes.
 
     Args:
@@ -155,12 +155,14 @@ def run_circle_grids(arm, markers, designs: dict, bowl, cells, rate_hz: float, h
         cells: (radius (mm), frequency (Hz)) of each circle.
         rate_hz, hold_s, min_s: see ``references.circle``.
         rng: draws each run's noise seed, controller by controller, cell by cell.
+        desc: the progress label.
+        tip_map: optional tip -> tip-marker map of the references (``ArmLoop``).
 
     Returns:
         controller name -> its CircleGrid.
     """
     refs = [circle(bowl, R / 1000, f, rate_hz, hold_s, min_s) for R, f in cells]
-    jobs = [LoopRun(arm, markers, d, ref, None, int(rng.integers(2**31)))
+    jobs = [LoopRun(arm, markers, d, ref, None, int(rng.integers(2**31)), tip_map=tip_map)
             for d in designs.values() for ref, _ in refs]
     records = iter(run_loops(jobs, desc=desc))
     return {name: CircleGrid({(R, f): CircleRun(R, f, ref, mask, next(records))
@@ -400,3 +402,64 @@ def yz_rms_mm(run: CircleRun) -> tuple[float, float]:
     e = run.record.tip[run.mask] - run.reference[run.mask]
     return (float(1000 * np.sqrt(np.mean(e[:, 1] ** 2))),
             float(1000 * np.sqrt(np.mean(e[:, 2] ** 2))))
+
+
+def model_plant_tips(design, reference: np.ndarray, x0: np.ndarray, tip_map=None) -> np.ndarray:
+    """The controller's law of eq. 4.31 run on its own Koopman model as the plant.
+
+    What the controller believes it achieves: the lifted state starts as
+    ``x0`` held forever and moves by z+ = A z + B u under the clipped input
+    the controller computes from it (no noise), with the reference lifted as
+    in ``KoopmanLqrController``.
+
+    Args:
+        design: the KoopmanLqrDesign.
+        reference: (T, 3) tip reference (m).
+        x0: (n,) the marker state at the start.
+        tip_map: optional tip -> tip-marker map of the reference (``ArmLoop``).
+
+    Returns:
+        (T, 3) the model's tip marker after each period.
+    """
+    model = design.model
+    n, m, d = model.state_dim, model.lifted_dim, model.observables.delays
+    tip = design.reference_map.tip
+    low, high = design.params.duty_range
+    targets = np.asarray(reference, float) if tip_map is None else tip_map(reference)
+    z = np.tile(np.asarray(x0, float), d + 1)
+    z_ref = np.tile(design.reference_map(targets[0]), d + 1)
+    tips = np.empty((len(targets), 3))
+    for k, target in enumerate(targets):
+        x_ref = design.reference_map(target)
+        settled = np.tile(x_ref, d + 1)
+        z_ref = (np.concatenate([x_ref, z_ref[:m - n]])
+                 if design.params.reference == "history" else settled)
+        u = np.clip(design.G @ settled - design.K @ (z - z_ref), low, high)
+        z = model.A @ z + model.B @ u
+        tips[k] = z[:n][tip]
+    return tips
+
+
+def prediction_error_mm(model, record: LoopRecord, horizon: int, stride: int = 3) -> float:
+    """RMS tip-marker error (mm) of the model's ``horizon``-step predictions along a run.
+
+    From every ``stride``-th sample's measured lift the model runs ``horizon``
+    periods under the run's own commands; NaN if the run diverged.
+    """
+    if record.diverged:
+        return float("nan")
+    if horizon < 1:
+        raise ValueError(f"horizon must be >= 1, got {horizon}")
+    n, d = model.state_dim, model.observables.delays
+    lifted = model.lift(record.markers)
+    starts = np.arange(0, len(lifted) - horizon, stride)
+    if starts.size == 0:
+        raise ValueError(f"a run of {len(record.markers)} samples is too short for "
+                         f"{horizon}-step predictions with {d} delays")
+    z = lifted[starts]
+    for j in range(horizon):
+        # The command computed at sample s + d acts over the period after it.
+        z = model.step(z, record.duty[starts + d + j])
+    truth = record.markers[starts + d + horizon][:, n - 3:n]
+    error = np.linalg.norm(z[:, n - 3:n] - truth, axis=1)
+    return float(1000 * np.sqrt(np.mean(error**2)))

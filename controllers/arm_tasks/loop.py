@@ -4,7 +4,9 @@
 markers feed it, its duty cycles drive the valves) and steps it one control
 period at a time under a tip reference; ``run`` returns a ``LoopRecord``.
 ``run_loops`` runs many ``LoopRun`` jobs in worker processes and reports a
-diverged run in its record instead of raising.
+diverged run in its record instead of raising. A loop given a ``tip_map``
+(``references.TipMarkerMap``) hands the controller the marker position for
+each tip reference; its record keeps the tip reference it was asked for.
 """
 
 import dataclasses as dc
@@ -65,11 +67,14 @@ class ArmLoop:
         seed: the marker noise seed.
         meshcat: optional Meshcat to draw into.
         ball, pivot: optional BallParams and string pivot (m): the catch scene.
+        tip_map: optional tip -> tip-marker map applied to every reference row
+            (None: the controller gets the tip reference as it is).
     """
 
     def __init__(self, arm, markers, design: KoopmanLqrDesign, seed: int = 0, meshcat=None,
-                 ball=None, pivot=None):
+                 ball=None, pivot=None, tip_map=None):
         self.arm = arm
+        self.tip_map = tip_map
         self.has_ball = ball is not None
         controller = KoopmanLqrController(design, offset_s=arm.time_step_ms * 1e-3)
         controller.set_name("koopman_lqr")
@@ -143,7 +148,8 @@ class ArmLoop:
         out = {k: [] for k in names}
         for k in range(periods):
             row = np.asarray(source(k, self), dtype=float)
-            self._reference.FixValue(self.context, row)
+            self._reference.FixValue(self.context,
+                                     row if self.tip_map is None else self.tip_map(row))
             if release is not None:
                 self.diagram.GetInputPort("release").FixValue(self.context, [release[k]])
             if tip_force is not None:
@@ -186,6 +192,7 @@ class LoopRun:
         tip_force: optional (T, 3) external tip force.
         seed: the marker noise seed.
         label: for results and messages.
+        tip_map: optional tip -> tip-marker map of the reference (``ArmLoop``).
     """
 
     arm: object
@@ -195,11 +202,12 @@ class LoopRun:
     tip_force: np.ndarray | None = None
     seed: int = 0
     label: str = ""
+    tip_map: object = None
 
 
 def run_loop(job: LoopRun) -> LoopRecord:
     """The record of ``job``; a diverged run keeps only its error and clipped count."""
-    loop = ArmLoop(job.arm, job.markers, job.design, job.seed)
+    loop = ArmLoop(job.arm, job.markers, job.design, job.seed, tip_map=job.tip_map)
     try:
         return loop.run(job.reference, job.tip_force)
     except ArmSimulationError as err:

@@ -25,9 +25,12 @@ class Params:
 
     ``arms`` names the arms to run (from ``arms_file``): the first gets every
     part of the study, each further one the full circle grid, the moving
-    target and the workspace tour with the dissertation's controller.
-    ``markers`` and ``training_episodes`` are per arm (an arm not listed gets
-    a backbone marker every third segment and one episode). ``circle_radii_mm`` and
+    target and the workspace tour with its entry of ``arm_controllers`` (an
+    arm not listed: the dissertation's controller), and Robot 2 also with the
+    dissertation's as its first attempt. ``markers``, ``training_episodes``,
+    ``arm_controllers`` and ``tip_map_degree`` are per arm (an arm not listed
+    gets a backbone marker every third segment, one episode and no tip map: its
+    controller is handed the tip reference as it is). ``circle_radii_mm`` and
     ``pointing_radii_mm`` null: fractions of each arm's reach.
     """
 
@@ -42,6 +45,8 @@ class Params:
     dissertation: KoopmanLqrParams = dc.field(default_factory=lambda: KoopmanLqrParams(
         q_other=1.0, r=3.0, reference="tiled"))
     improved: KoopmanLqrParams = dc.field(default_factory=KoopmanLqrParams)
+    arm_controllers: dict[str, KoopmanLqrParams] = dc.field(default_factory=dict)
+    tip_map_degree: dict[str, int] = dc.field(default_factory=dict)
     lqi_weight: float = field(0.01, check=positive)
     circle_radii_mm: Optional[list[float]] = field(default_factory=lambda: [100, 180, 220],
                                                    check=POSITIVE_LIST)
@@ -72,6 +77,9 @@ class Params:
     workspace_hold_s: float = field(3.0, check=in_range(1.0, 60.0))
     workspace_ramp_s: float = field(1.0, check=in_range(0.0, 60.0))
     workspace_tolerance_mm: float = field(30.0, check=positive)
+    workspace_beyond_duty: dict[str, list[list[float]]] = dc.field(default_factory=dict)
+    workspace_beyond_settle_s: float = field(6.0, check=in_range(1.0, 60.0))
+    prediction_horizon_s: float = field(0.25, check=in_range(0.01, 5.0))
 
 
 def validate(params: Params) -> None:
@@ -94,10 +102,24 @@ def validate(params: Params) -> None:
     def budget(name):
         return params.training_episodes.get(name, 1) * t.steps * t.hold_s / 60
 
-    checks = [("dissertation", name) for name in params.arms] + [("improved", main)]
-    for key, name in checks:
-        validate_lqr_params(getattr(params, key), f"{key}.")
-        minutes = getattr(params, key).training_minutes
+    for name, duties in params.workspace_beyond_duty.items():
+        if name in params.arms and not all(
+                len(d) == len(load_arms([name], params.arms_file)[name].muscles)
+                and all(0 <= v <= 1 for v in d) for d in duties):
+            raise ValueError(f"workspace_beyond_duty.{name} must list commands of one duty in "
+                             f"[0, 1] per muscle, got {duties}")
+    for name in params.arms:
+        degree = params.tip_map_degree.get(name, 1)
+        if int(degree) != degree or not 1 <= degree <= 4:
+            raise ValueError(f"tip_map_degree.{name} must be an integer in [1, 4], "
+                             f"got {degree!r}")
+    checks = ([("dissertation", params.dissertation, name) for name in params.arms]
+              + [("improved", params.improved, main)]
+              + [(f"arm_controllers.{name}", params.arm_controllers[name], name)
+                 for name in params.arms if name in params.arm_controllers])
+    for key, lqr, name in checks:
+        validate_lqr_params(lqr, f"{key}.")
+        minutes = lqr.training_minutes
         if minutes > budget(name) + 1e-9:
             raise ValueError(f"{key}.training_minutes must be <= {budget(name):g} (the "
                              f"training minutes simulated for {name}), got {minutes:g}")

@@ -29,6 +29,8 @@ from controllers.arm_tasks import (
     worst_case,
     yz_rms_mm,
 )
+from controllers.arm_tasks.evaluation import model_plant_tips, prediction_error_mm
+from controllers.arm_tasks.references import TipMarkerMap, static_poses, tip_bowl
 from controllers.linearized_lqr import LinearizedLqr, hold_targets, linearize_arm
 from plants.arm.data import EpisodeJob, episodes
 from plants.arm.params import ARM_PARAMS_FILE, default_markers, load_arm
@@ -96,11 +98,14 @@ class _Run(Study):
             params, training=t, training_episodes={params.arms[0]: 2},
             dissertation=dc.replace(params.dissertation, training_minutes=1.3),
             improved=dc.replace(params.improved, training_minutes=1.3),
+            arm_controllers={name: dc.replace(c, training_minutes=1.3)
+                             for name, c in params.arm_controllers.items()},
             circle_radii_mm=[180], circle_frequencies_hz=[0.5, 1.1], circle_min_s=2.0,
             circle_hold_s=1.0, baseline_frequencies_hz=[1.1], pointing_targets=2,
             pointing_hold_s=2.0, sweep_delays=[0, 2], sweep_minutes=[0.4, 0.8],
             disturbance_gap_s=1.5, moving_duration_s=3.0, workspace_targets=4,
-            workspace_hold_s=2.0, workspace_ramp_s=0.5)
+            workspace_hold_s=2.0, workspace_ramp_s=0.5,
+            workspace_beyond_duty={k: v[-1:] for k, v in params.workspace_beyond_duty.items()})
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
@@ -118,8 +123,15 @@ class _Run(Study):
         records = iter(episodes([j for group in jobs.values() for j in group],
                                 desc=f"{NAME} training data"))
         self.records = {name: [next(records) for _ in group] for name, group in jobs.items()}
-        self.bowls = {}
+        # An arm whose tip marker is off its axis (Robot 2's LEDs on the muscles): its
+        # controller is handed the marker's position for each tip reference, and its
+        # references lie on the surface of its true tips.
+        self.tip_maps = {name: TipMarkerMap.fit(self.records[name], p.tip_map_degree[name])
+                         for name in p.arms if name in p.tip_map_degree}
+        self.bowls = {name: tip_bowl(self.records[name], self.arms[name].length)
+                      for name in self.tip_maps}
         self.d_others = {}
+        self.d_first = {}
         self.rng = np.random.default_rng(seed)
 
     def parts(self):
@@ -151,17 +163,21 @@ class _Run(Study):
         self.bowls.setdefault(arm_name, design.bowl)
         return design
 
-    def job(self, arm_name, design, reference, force=None, label=""):
+    def job(self, arm_name, design, reference, force=None, label="", mapped=True):
+        """A loop run; ``mapped`` False hands the controller the tip reference as it is."""
         return LoopRun(self.arms[arm_name], self.markers[arm_name], design, reference, force,
-                       int(self.rng.integers(2**31)), label)
+                       int(self.rng.integers(2**31)), label,
+                       self.tip_maps.get(arm_name) if mapped else None)
 
-    def circle_grids(self, arm_name, designs, frequencies, desc):
-        """Every design of ``designs`` on the arm's radii at ``frequencies``."""
+    def circle_grids(self, arm_name, designs, frequencies, desc, mapped=True, rng=None):
+        """Every design of ``designs`` on the arm's radii at ``frequencies`` (noise seeds from
+        ``rng``, default the study's)."""
         p = self.p
         cells = [(R, f) for R in self.radii_mm(arm_name) for f in frequencies]
         return run_circle_grids(self.arms[arm_name], self.markers[arm_name], designs,
                                 self.bowls[arm_name], cells, p.rate_hz, p.circle_hold_s,
-                                p.circle_min_s, self.rng, desc)
+                                p.circle_min_s, rng or self.rng, desc,
+                                self.tip_maps.get(arm_name) if mapped else None)
 
     def pointing(self, arm_name=None):
         """Static targets across the workspace, each held; the reference for steady errors."""
@@ -381,24 +397,33 @@ class _Run(Study):
                                           p.moving_speed_mps))
 
     def other_arms(self):
-        """Movie S5: every further arm (Robot 2) with only its parameter set changed, on the
-        full circle grid."""
+        """Movie S5: every further arm (Robot 2) with its own controller on the full circle
+        grid; and its first attempt, the dissertation's controller handed the tip reference
+        as it is, on the baseline frequencies, with the same law run on its own model."""
         p = self.p
         for name in self.others:
+            lqr = p.arm_controllers.get(name, p.dissertation)
             start = time.perf_counter()
-            self.d_others[name] = self.design(name, p.dissertation)
+            self.d_others[name] = self.design(name, lqr)
             build = time.perf_counter() - start
-            grid = self.circle_grids(name, {name: self.d_others[name]},
-                                     p.circle_frequencies_hz, f"{name} circles")[name]
+            designs = {name: self.d_others[name]}
+            if lqr != p.dissertation or name in self.tip_maps:
+                self.d_first[name] = self.design(name, p.dissertation)
+            grid = self.circle_grids(name, designs, p.circle_frequencies_hz,
+                                     f"{name} circles")[name]
+            tip_map = self.tip_maps.get(name)
             cells_text = ", ".join(f"{R:g} mm/{f:g} Hz {v:.1f} %"
                                    for (R, f), v in grid.pct_radius().items())
             worst, diverged = grid.worst_pct_radius()
             self.metric("circle_rms_pct_radius_max", worst, "%",
                         f"{name}: worst RMS circle error, % of the radius",
-                        f"{len(grid.runs)} circles at {p.circle_frequencies_hz} Hz; the "
-                        f"controller built in {build:.2f} s from its own "
-                        f"{p.dissertation.training_minutes:g} minutes of steps; {cells_text}"
-                        + diverged_note(diverged, len(grid.runs)), arm=name)
+                        f"{len(grid.runs)} circles at {p.circle_frequencies_hz} Hz; delays "
+                        f"{lqr.delays}, reference {lqr.reference}, q_other {lqr.q_other:g}, "
+                        f"r {lqr.r:g}"
+                        + ("" if tip_map is None else ", tip reference mapped to the tip marker")
+                        + f"; built in {build:.2f} s from {lqr.training_minutes:g} minutes of "
+                        f"steps; {cells_text}" + diverged_note(diverged, len(grid.runs)),
+                        arm=name)
             slowest = min(p.circle_frequencies_hz)
             slow, diverged = worst_case(v for (_, f), v in grid.pct_radius().items()
                                         if f == slowest)
@@ -406,37 +431,127 @@ class _Run(Study):
                         f"{name}: worst RMS circle error at the slowest frequency, % of the radius",
                         f"{slowest:g} Hz, every radius"
                         + diverged_note(diverged, len(grid.radii_mm)), arm=name)
+            if tip_map is not None:
+                self.metric("tip_marker_offset_mm", 1000 * tip_map.offset_m, "mm",
+                            f"{name}: RMS distance of the controller's tip marker from the tip",
+                            "settled training samples; the tip map's fit: "
+                            f"{1000 * tip_map.residual_m:.1f} mm RMS", arm=name)
+            if name in self.d_first:
+                self.first_attempt(name)
+
+    def first_attempt(self, name):
+        """The dissertation's controller on the arm, the tip reference as it is: its circle
+        errors on the plant and on its own model, and its model's prediction error."""
+        p = self.p
+        design = self.d_first[name]
+        # Its own noise seeds: the runs after it keep theirs.
+        grid = self.circle_grids(name, {name: design}, p.baseline_frequencies_hz,
+                                 f"{name} first attempt", mapped=False,
+                                 rng=np.random.default_rng([self.seed, 31]))[name]
+        worst, diverged = grid.worst_pct_radius()
+        self.metric("first_attempt_circle_rms_pct_radius_max", worst, "%",
+                    f"{name}: worst RMS circle error of the first attempt, % of the radius",
+                    f"the dissertation's controller, the tip reference handed to the tip "
+                    f"marker as it is; {len(grid.runs)} circles at {p.baseline_frequencies_hz} Hz: "
+                    + ", ".join(f"{R:g} mm/{f:g} Hz {v:.1f} %"
+                                for (R, f), v in grid.pct_radius().items())
+                    + diverged_note(diverged, len(grid.runs)), arm=name)
+        believed, horizon = {}, int(round(p.prediction_horizon_s * p.rate_hz))
+        predicted = {}
+        for (R, f), run in grid.runs.items():
+            if run.record.diverged:
+                continue
+            tips = model_plant_tips(design, run.reference, run.record.markers[0])
+            e = np.linalg.norm(tips[run.mask] - run.reference[run.mask], axis=1)
+            believed[(R, f)] = float(100 * np.sqrt(np.mean(e**2)) / (R / 1000))
+            predicted[(R, f)] = prediction_error_mm(design.model, run.record, horizon)
+        if not believed:
+            return
+        fast, slow = max(p.baseline_frequencies_hz), min(p.baseline_frequencies_hz)
+
+        def worst_at(values, f):
+            return max(v for (_, g), v in values.items() if g == f)
+
+        self.metric("model_plant_circle_rms_pct_radius_max", max(believed.values()), "%",
+                    f"{name}: the first attempt's worst circle error with its Koopman model as "
+                    "the plant, % of the radius",
+                    "what the controller believes it achieves on the same circles: "
+                    + ", ".join(f"{R:g} mm/{f:g} Hz {v:.1f} %" for (R, f), v in believed.items()),
+                    arm=name)
+        self.metric("model_plant_circle_rms_pct_radius_slowest", worst_at(believed, slow), "%",
+                    f"{name}: the same on its own model at {slow:g} Hz", "every radius", arm=name)
+        self.metric("first_attempt_circle_rms_pct_radius_slowest",
+                    worst_at(grid.pct_radius(), slow), "%",
+                    f"{name}: the first attempt's worst circle error at {slow:g} Hz",
+                    "every radius, on the plant", arm=name)
+        for key, f in (("slowest", slow), ("fastest", fast)):
+            self.metric(f"prediction_error_mm_{key}", worst_at(predicted, f), "mm",
+                        f"{name}: the model's {p.prediction_horizon_s:g} s ahead tip-marker "
+                        f"error along the first attempt's {f:g} Hz circles",
+                        f"{horizon} steps from each measured lift under the run's own commands, "
+                        "worst radius", arm=name)
 
     def workspace(self):
-        """Movies S1 and S5: held targets from low to high deflection; the largest reached."""
+        """Movies S1 and S5: held targets from low to high deflection; the largest reached.
+
+        An arm with a first attempt (``other_arms``) also runs the tour with it."""
         p = self.p
         names = [self.main] + self.others
         designs = {self.main: self.d_diss, **self.d_others}
+        # Poses beyond the training's most bent settled one: the arm's rest under chosen
+        # commands, asked of the same controller as every other target.
+        beyond = {name: static_poses(self.arms[name], self.markers[name], duties,
+                                     p.workspace_beyond_settle_s, p.rate_hz, self.seed)
+                  for name, duties in p.workspace_beyond_duty.items() if name in names}
         tours = {name: workspace_tour(self.records[name], p.workspace_targets,
-                                      p.workspace_hold_s, p.workspace_ramp_s, p.rate_hz)
+                                      p.workspace_hold_s, p.workspace_ramp_s, p.rate_hz,
+                                      beyond.get(name))
                  for name in names}
-        records = run_loops([self.job(name, designs[name], tours[name][0]) for name in names],
-                            desc="workspace tour")
+        runs = [(name, "", True) for name in names] + [(name, "first_attempt_", False)
+                                                       for name in self.d_first]
+        records = run_loops([self.job(name, self.d_first[name] if prefix else designs[name],
+                                      tours[name][0], mapped=mapped)
+                             for name, prefix, mapped in runs], desc="workspace tour")
         tolerance = p.workspace_tolerance_mm / 1000
         holds = {}
-        for name, rec in zip(names, records):
+
+        def beyond_note(name):
+            extra = len(tours[name][2]) - p.workspace_targets
+            return (f", then {extra} rest pose(s) under held commands beyond them"
+                    if extra else "")
+
+        for (name, prefix, _), rec in zip(runs, records):
             ref, last, angles = tours[name]
-            holds[name] = workspace_holds(rec, ref, last, angles)
-            h = holds[name]
-            key = ("r1_" if name == "robot1" else metric_prefix(name)) \
-                + "closed_loop_deflection_deg_max"
+            h = workspace_holds(rec, ref, last, angles)
+            if not prefix:
+                holds[name] = h
+            key = (("r1_" if name == "robot1" else metric_prefix(name)) + prefix
+                   + "closed_loop_deflection_deg_max")
+            what = "the first attempt's" if prefix else "the"
             if rec.diverged:
-                super().metric(key, None, "deg", f"{name}: largest held tip angle", rec.error)
+                super().metric(key, None, "deg", f"{name}: {what} largest held tip angle",
+                               rec.error)
                 continue
             super().metric(
                 key, h.max_deflection_deg(tolerance), "deg",
-                f"{name}: largest tip angle held at a workspace target reached within "
+                f"{name}: {what} largest tip angle held at a workspace target reached within "
                 f"{p.workspace_tolerance_mm:g} mm",
                 f"{len(angles)} targets from {angles.min():.0f} to {angles.max():.0f} deg "
-                "(settled training poses); held angle / error: " + ", ".join(
+                f"(settled training poses{beyond_note(name)}); held angle / error: " + ", ".join(
                     f"{a:.0f} deg {1000 * e:.0f} mm" for a, e in zip(h.angle_deg, h.error_m)))
-            self.metric("workspace_hold_error_mm_median", float(1000 * np.median(h.error_m)), "mm",
-                        f"{name}: median tip error at the workspace tour's held targets",
+            extra = len(angles) - p.workspace_targets
+            if extra and not prefix:
+                self.metric("beyond_training_error_mm_min",
+                            float(1000 * h.error_m[-extra:].min()), "mm",
+                            f"{name}: smallest tip error at a target beyond the most bent "
+                            "settled training pose", f"{extra} rest pose(s) under held commands, "
+                            + ", ".join(f"{a:.0f} deg" for a in angles[-extra:])
+                            + f"; the most bent settled pose: {angles[-extra - 1]:.0f} deg",
+                            arm=name)
+            self.metric(prefix + "workspace_hold_error_mm_median",
+                        float(1000 * np.median(h.error_m[:p.workspace_targets])), "mm",
+                        f"{name}: median tip error at the workspace tour's settled-pose targets"
+                        + (" (first attempt)" if prefix else ""),
                         f"mean distance over each hold's last second, {len(angles)} targets",
                         arm=name)
         self.figures.append(workspace_figure(self.out_dir, holds, p.workspace_tolerance_mm))

@@ -26,6 +26,26 @@ dissertation: {delays: 2, training_minutes: 5.0, q_tip: 1.0, q_other: 1.0, r: 3.
 # Beyond it: the reference's own history in the delay slots, Q on the tip only.
 improved: {delays: 2, training_minutes: 5.0, q_tip: 1.0, q_other: 0.0, r: 1.0,
            reference: history}
+# Robot 2's own controller (Movie S5: Robot 2 under the same method, its parameters its own).
+# The dissertation's set above is its first attempt, reported beside it. Measured on the
+# 100 and 220 mm circles at 0.1, 0.5, 1.1 Hz and the workspace tour (worst circle % of the
+# radius / largest held angle within 30 mm; seed 0, 5 minutes): the dissertation's set
+# 64 % / 113 deg; with the tip map below 60 % / 115; history reference, r 3: 29 % / 115;
+# r 1: 15 % / 115; r 0.3: 8 % / 116; r 0.1: 16 % / 19 (the bent holds are lost);
+# r 0.3 with 1 delay 9 % / 114, with 3 delays 8 % / 51; tiled, r 0.3: 43 % / 84; Q on the
+# tip only, r 0.01: 12 % / 85; 10 minutes of steps did not lower the held-target error.
+# Chosen: the smallest r on the factor-3 ladder whose next step down still holds the
+# tour (a step of margin): r 1, history reference (a tiled reference looks stationary to
+# the LQR, which then damps the circling it is asked for), 2 delays, Q on every entry.
+arm_controllers:
+  robot2: {delays: 2, training_minutes: 5.0, q_tip: 1.0, q_other: 1.0, r: 1.0,
+           reference: history}
+# Arms whose controller's tip marker is off the tip: Robot 2's last LED sits on a muscle,
+# 16 mm from the tip, so its controller is handed the marker's position for each tip
+# reference (a polynomial of this degree in the tip, fitted to the settled training
+# samples, 1.4 mm RMS); without it the marker is held on the target and the tip 16 mm off.
+tip_map_degree: {robot2: 2}
+prediction_horizon_s: 0.25       # the model's multi-step error along the first attempt's circles
 lqi_weight: 0.01                 # integrator weight of the LQI baseline
 circle_radii_mm: [100, 180, 220]   # Fig. 4.9; null: 45, 80 and 100 % of each arm's reach
 circle_frequencies_hz: [0.1, 0.3, 0.5, 0.7, 0.9, 1.1]
@@ -52,3 +72,9 @@ workspace_targets: 8
 workspace_hold_s: 3.0
 workspace_ramp_s: 1.0
 workspace_tolerance_mm: 30.0
+# Targets beyond the training's most bent settled pose (122 deg for Robot 2): the arm's rest
+# under one muscle held at 0.85 and at 1.0 (127 and 147 deg), each held for
+# workspace_beyond_settle_s from the straight pose; the tour asks for them last.
+workspace_beyond_duty:
+  robot2: [[0.85, 0.0, 0.0], [1.0, 0.0, 0.0]]
+workspace_beyond_settle_s: 6.0
