@@ -79,6 +79,9 @@ class Params:
     workspace_tolerance_mm: float = field(30.0, check=positive)
     workspace_beyond_duty: dict[str, list[list[float]]] = dc.field(default_factory=dict)
     workspace_beyond_settle_s: float = field(6.0, check=in_range(1.0, 60.0))
+    first_attempt_radius_mm: float = field(180.0, check=positive)
+    first_attempt_frequencies_hz: list[float] = field(default_factory=lambda: [0.1, 1.1],
+                                                      check=POSITIVE_LIST)
     prediction_horizon_s: float = field(0.25, check=in_range(0.01, 5.0))
 
 

@@ -105,7 +105,8 @@ class _Run(Study):
             pointing_hold_s=2.0, sweep_delays=[0, 2], sweep_minutes=[0.4, 0.8],
             disturbance_gap_s=1.5, moving_duration_s=3.0, workspace_targets=4,
             workspace_hold_s=2.0, workspace_ramp_s=0.5,
-            workspace_beyond_duty={k: v[-1:] for k, v in params.workspace_beyond_duty.items()})
+            workspace_beyond_duty={k: v[-1:] for k, v in params.workspace_beyond_duty.items()},
+            first_attempt_frequencies_hz=[0.5, 1.1])
 
     def __init__(self, params: Params, quick: bool, seed: int, out_dir: Path):
         super().__init__(params, quick, seed, out_dir)
@@ -163,21 +164,18 @@ class _Run(Study):
         self.bowls.setdefault(arm_name, design.bowl)
         return design
 
-    def job(self, arm_name, design, reference, force=None, label="", mapped=True):
-        """A loop run; ``mapped`` False hands the controller the tip reference as it is."""
+    def job(self, arm_name, design, reference, force=None, label=""):
+        """A loop run; an arm with a tip map hands its controller the marker's reference."""
         return LoopRun(self.arms[arm_name], self.markers[arm_name], design, reference, force,
-                       int(self.rng.integers(2**31)), label,
-                       self.tip_maps.get(arm_name) if mapped else None)
+                       int(self.rng.integers(2**31)), label, self.tip_maps.get(arm_name))
 
-    def circle_grids(self, arm_name, designs, frequencies, desc, mapped=True, rng=None):
-        """Every design of ``designs`` on the arm's radii at ``frequencies`` (noise seeds from
-        ``rng``, default the study's)."""
+    def circle_grids(self, arm_name, designs, frequencies, desc):
+        """Every design of ``designs`` on the arm's radii at ``frequencies``."""
         p = self.p
         cells = [(R, f) for R in self.radii_mm(arm_name) for f in frequencies]
         return run_circle_grids(self.arms[arm_name], self.markers[arm_name], designs,
                                 self.bowls[arm_name], cells, p.rate_hz, p.circle_hold_s,
-                                p.circle_min_s, rng or self.rng, desc,
-                                self.tip_maps.get(arm_name) if mapped else None)
+                                p.circle_min_s, self.rng, desc, self.tip_maps.get(arm_name))
 
     def pointing(self, arm_name=None):
         """Static targets across the workspace, each held; the reference for steady errors."""
@@ -445,14 +443,16 @@ class _Run(Study):
         p = self.p
         design = self.d_first[name]
         # Its own noise seeds: the runs after it keep theirs.
-        grid = self.circle_grids(name, {name: design}, p.baseline_frequencies_hz,
-                                 f"{name} first attempt", mapped=False,
-                                 rng=np.random.default_rng([self.seed, 31]))[name]
+        cells = [(p.first_attempt_radius_mm, f) for f in p.first_attempt_frequencies_hz]
+        grid = run_circle_grids(self.arms[name], self.markers[name], {name: design},
+                                self.bowls[name], cells, p.rate_hz, p.circle_hold_s,
+                                p.circle_min_s, np.random.default_rng([self.seed, 31]),
+                                f"{name} first attempt")[name]
         worst, diverged = grid.worst_pct_radius()
         self.metric("first_attempt_circle_rms_pct_radius_max", worst, "%",
                     f"{name}: worst RMS circle error of the first attempt, % of the radius",
                     f"the dissertation's controller, the tip reference handed to the tip "
-                    f"marker as it is; {len(grid.runs)} circles at {p.baseline_frequencies_hz} Hz: "
+                    f"marker as it is; {len(grid.runs)} circles: "
                     + ", ".join(f"{R:g} mm/{f:g} Hz {v:.1f} %"
                                 for (R, f), v in grid.pct_radius().items())
                     + diverged_note(diverged, len(grid.runs)), arm=name)
@@ -467,10 +467,11 @@ class _Run(Study):
             predicted[(R, f)] = prediction_error_mm(design.model, run.record, horizon)
         if not believed:
             return
-        fast, slow = max(p.baseline_frequencies_hz), min(p.baseline_frequencies_hz)
+        fast, slow = max(p.first_attempt_frequencies_hz), min(p.first_attempt_frequencies_hz)
 
         def worst_at(values, f):
-            return max(v for (_, g), v in values.items() if g == f)
+            at = [v for (_, g), v in values.items() if g == f and np.isfinite(v)]
+            return max(at) if at else None
 
         self.metric("model_plant_circle_rms_pct_radius_max", max(believed.values()), "%",
                     f"{name}: the first attempt's worst circle error with its Koopman model as "
@@ -479,22 +480,20 @@ class _Run(Study):
                     + ", ".join(f"{R:g} mm/{f:g} Hz {v:.1f} %" for (R, f), v in believed.items()),
                     arm=name)
         self.metric("model_plant_circle_rms_pct_radius_slowest", worst_at(believed, slow), "%",
-                    f"{name}: the same on its own model at {slow:g} Hz", "every radius", arm=name)
+                    f"{name}: the same on its own model at {slow:g} Hz", "", arm=name)
         self.metric("first_attempt_circle_rms_pct_radius_slowest",
                     worst_at(grid.pct_radius(), slow), "%",
-                    f"{name}: the first attempt's worst circle error at {slow:g} Hz",
-                    "every radius, on the plant", arm=name)
+                    f"{name}: the first attempt's circle error at {slow:g} Hz", "on the plant",
+                    arm=name)
         for key, f in (("slowest", slow), ("fastest", fast)):
             self.metric(f"prediction_error_mm_{key}", worst_at(predicted, f), "mm",
                         f"{name}: the model's {p.prediction_horizon_s:g} s ahead tip-marker "
                         f"error along the first attempt's {f:g} Hz circles",
-                        f"{horizon} steps from each measured lift under the run's own commands, "
-                        "worst radius", arm=name)
+                        f"{horizon} steps from each measured lift under the run's own commands",
+                        arm=name)
 
     def workspace(self):
-        """Movies S1 and S5: held targets from low to high deflection; the largest reached.
-
-        An arm with a first attempt (``other_arms``) also runs the tour with it."""
+        """Movies S1 and S5: held targets from low to high deflection; the largest reached."""
         p = self.p
         names = [self.main] + self.others
         designs = {self.main: self.d_diss, **self.d_others}
@@ -507,53 +506,41 @@ class _Run(Study):
                                       p.workspace_hold_s, p.workspace_ramp_s, p.rate_hz,
                                       beyond.get(name))
                  for name in names}
-        runs = [(name, "", True) for name in names] + [(name, "first_attempt_", False)
-                                                       for name in self.d_first]
-        records = run_loops([self.job(name, self.d_first[name] if prefix else designs[name],
-                                      tours[name][0], mapped=mapped)
-                             for name, prefix, mapped in runs], desc="workspace tour")
+        records = run_loops([self.job(name, designs[name], tours[name][0]) for name in names],
+                            desc="workspace tour")
         tolerance = p.workspace_tolerance_mm / 1000
         holds = {}
-
-        def beyond_note(name):
-            extra = len(tours[name][2]) - p.workspace_targets
-            return (f", then {extra} rest pose(s) under held commands beyond them"
-                    if extra else "")
-
-        for (name, prefix, _), rec in zip(runs, records):
+        for name, rec in zip(names, records):
             ref, last, angles = tours[name]
-            h = workspace_holds(rec, ref, last, angles)
-            if not prefix:
-                holds[name] = h
-            key = (("r1_" if name == "robot1" else metric_prefix(name)) + prefix
-                   + "closed_loop_deflection_deg_max")
-            what = "the first attempt's" if prefix else "the"
+            holds[name] = h = workspace_holds(rec, ref, last, angles)
+            key = ("r1_" if name == "robot1" else metric_prefix(name)) \
+                + "closed_loop_deflection_deg_max"
             if rec.diverged:
-                super().metric(key, None, "deg", f"{name}: {what} largest held tip angle",
-                               rec.error)
+                super().metric(key, None, "deg", f"{name}: largest held tip angle", rec.error)
                 continue
+            extra = len(angles) - p.workspace_targets
             super().metric(
                 key, h.max_deflection_deg(tolerance), "deg",
-                f"{name}: {what} largest tip angle held at a workspace target reached within "
+                f"{name}: largest tip angle held at a workspace target reached within "
                 f"{p.workspace_tolerance_mm:g} mm",
                 f"{len(angles)} targets from {angles.min():.0f} to {angles.max():.0f} deg "
-                f"(settled training poses{beyond_note(name)}); held angle / error: " + ", ".join(
+                "(settled training poses"
+                + (f", then {extra} rest pose(s) under held commands beyond them" if extra else "")
+                + "); held angle / error: " + ", ".join(
                     f"{a:.0f} deg {1000 * e:.0f} mm" for a, e in zip(h.angle_deg, h.error_m)))
-            extra = len(angles) - p.workspace_targets
-            if extra and not prefix:
+            if extra:
                 self.metric("beyond_training_error_mm_min",
                             float(1000 * h.error_m[-extra:].min()), "mm",
                             f"{name}: smallest tip error at a target beyond the most bent "
                             "settled training pose", f"{extra} rest pose(s) under held commands, "
                             + ", ".join(f"{a:.0f} deg" for a in angles[-extra:])
-                            + f"; the most bent settled pose: {angles[-extra - 1]:.0f} deg",
+                            + f"; the most bent settled target: {angles[-extra - 1]:.0f} deg",
                             arm=name)
-            self.metric(prefix + "workspace_hold_error_mm_median",
+            self.metric("workspace_hold_error_mm_median",
                         float(1000 * np.median(h.error_m[:p.workspace_targets])), "mm",
-                        f"{name}: median tip error at the workspace tour's settled-pose targets"
-                        + (" (first attempt)" if prefix else ""),
-                        f"mean distance over each hold's last second, {len(angles)} targets",
-                        arm=name)
+                        f"{name}: median tip error at the workspace tour's settled-pose targets",
+                        f"mean distance over each hold's last second, {p.workspace_targets} "
+                        "targets", arm=name)
         self.figures.append(workspace_figure(self.out_dir, holds, p.workspace_tolerance_mm))
 
     def recording(self):

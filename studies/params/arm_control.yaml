@@ -45,6 +45,12 @@ arm_controllers:
 # reference (a polynomial of this degree in the tip, fitted to the settled training
 # samples, 1.4 mm RMS); without it the marker is held on the target and the tip 16 mm off.
 tip_map_degree: {robot2: 2}
+# Robot 2's first attempt (the dissertation's controller, the tip reference as it is) on one
+# circle at the slowest and fastest frequency, on the plant and on its own Koopman model
+# (the full grid's first attempt: 64 % at worst, the workspace tour 113 deg; full run of
+# main c717a9f).
+first_attempt_radius_mm: 180.0
+first_attempt_frequencies_hz: [0.1, 1.1]
 prediction_horizon_s: 0.25       # the model's multi-step error along the first attempt's circles
 lqi_weight: 0.01                 # integrator weight of the LQI baseline
 circle_radii_mm: [100, 180, 220]   # Fig. 4.9; null: 45, 80 and 100 % of each arm's reach

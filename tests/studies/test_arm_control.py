@@ -36,6 +36,14 @@ def test_summary(quick_run):
     # Robot 2 runs the whole circle grid (Fig. A.3 / Movie S5), not only the baselines.
     r2_note = summary["metrics"]["r2_circle_rms_pct_radius_max"]["note"]
     assert "2 circles at [0.5, 1.1] Hz" in r2_note
+    # Robot 2's own controller is reported beside its first attempt, the dissertation's, and
+    # its controller regulates the LED on a muscle, about 16 mm from the tip.
+    for key in ("r2_first_attempt_circle_rms_pct_radius_max",
+                "r2_first_attempt_closed_loop_deflection_deg_max",
+                "r2_model_plant_circle_rms_pct_radius_max", "r2_prediction_error_mm_fastest",
+                "r2_beyond_training_error_mm_min"):
+        assert key in m, key
+    assert 10 < m["r2_tip_marker_offset_mm"] < 25
     assert "Baselines" in (out / "report.md").read_text()
 
 
@@ -65,3 +73,26 @@ def test_seeds_and_metric_keys_follow_the_arm_names():
     assert len(set(training_seeds(0, 2, 3) + training_seeds(0, 0, 2))) == 5
     assert (metric_prefix("robot1"), metric_prefix("robot2"), metric_prefix("arm3")) == (
         "", "r2_", "arm3_")
+
+
+def test_robot2_design_parameters_are_checked():
+    import dataclasses as dc
+
+    from controllers.koopman_lqr import KoopmanLqrParams
+    from studies.arm_control.params import Params, validate
+
+    params = Params()
+    validate(dc.replace(params, tip_map_degree={"robot2": 2},
+                        arm_controllers={"robot2": KoopmanLqrParams(r=1.0)},
+                        workspace_beyond_duty={"robot2": [[1.0, 0.0, 0.0]]}))
+    with pytest.raises(ValueError, match="tip_map_degree.robot2"):
+        validate(dc.replace(params, tip_map_degree={"robot2": 7}))
+    with pytest.raises(ValueError, match="arm_controllers.robot2.r"):
+        validate(dc.replace(params, arm_controllers={"robot2": KoopmanLqrParams(r=-1.0)}))
+    with pytest.raises(ValueError, match="arm_controllers.robot2.training_minutes"):
+        validate(dc.replace(params, arm_controllers={
+            "robot2": KoopmanLqrParams(training_minutes=10.0)}))
+    with pytest.raises(ValueError, match="workspace_beyond_duty.robot2"):
+        validate(dc.replace(params, workspace_beyond_duty={"robot2": [[1.0, 0.0]]}))
+    with pytest.raises(ValueError, match="workspace_beyond_duty.robot2"):
+        validate(dc.replace(params, workspace_beyond_duty={"robot2": [[1.5, 0.0, 0.0]]}))

@@ -98,11 +98,53 @@ def test_training_prose_names_a_deviation_from_the_text():
 
 def test_robot2_prose_says_whether_its_error_grows_with_frequency():
     params = Params()
-    base = {"r2_circle_rms_pct_radius_max": 64.0, "circle_rms_pct_radius_max": 10.0,
+    base = {"r2_circle_rms_pct_radius_max": 24.0, "circle_rms_pct_radius_max": 10.0,
             "r2_workspace_hold_error_mm_median": 21.0, "workspace_hold_error_mm_median": 8.0}
-    text = differences({**base, "r2_circle_rms_pct_radius_slowest": 16.0}, params)
-    assert "grows with the circle frequency: at 0.1 Hz it is at worst 16 %" in text
+    text = differences({**base, "r2_circle_rms_pct_radius_slowest": 6.0,
+                        "r2_first_attempt_circle_rms_pct_radius_slowest": 19.0}, params)
+    assert "grows with the circle frequency: at 0.1 Hz it is at worst 6 % (the first attempt: " \
+        "19 % on its circle)" in text
     assert "misses by a median 21 mm (Robot 1: 8 mm)" in text
-    text = differences({**base, "r2_circle_rms_pct_radius_slowest": 63.0}, params)
-    assert "already 63 %: the error does not come from the circles' speed" in text
-    assert "grows with" not in text
+    assert "worse than Robot 1's 10 %" in text
+    text = differences({**base, "r2_circle_rms_pct_radius_slowest": 23.5,
+                        "r2_circle_rms_pct_radius_max": 9.8}, params)
+    assert "already 23.5 %: the error does not come from the circles' speed" in text
+    assert "grows with" not in text and "no worse than Robot 1's 10 %" in text
+
+
+FIRST = {"r2_first_attempt_circle_rms_pct_radius_max": 64.0,
+         "r2_first_attempt_circle_rms_pct_radius_slowest": 14.0,
+         "r2_model_plant_circle_rms_pct_radius_max": 72.0,
+         "r2_model_plant_circle_rms_pct_radius_slowest": 22.0,
+         "r2_prediction_error_mm_slowest": 20.0, "r2_prediction_error_mm_fastest": 35.0}
+
+
+def test_robot2_first_attempt_names_the_cause_the_model_plant_run_shows():
+    params = Params()
+    text = differences(FIRST, params)
+    assert "first attempt) its error on the 180 mm circle is at worst 64 % of the radius over " \
+        "0.1, 1.1 Hz, rising from 14 % at the slowest" in text
+    assert "the same controller does 72 % (22 % at the slowest): it lags the circles" in text
+    assert "comes from the controller itself (a tiled reference and R = 3)" in text
+    assert "20 mm at the slowest and 35 mm at the fastest: the model also degrades" in text
+    # The controller tracks well on its model: the model's mismatch is to blame.
+    text = differences({**FIRST, "r2_model_plant_circle_rms_pct_radius_max": 20.0,
+                        "r2_prediction_error_mm_fastest": 20.5}, params)
+    assert "far better, so most of the error comes from the model's mismatch" in text
+    assert "controller itself" not in text and "the model does not degrade with speed" in text
+    # As bad on the model but flat with frequency there: neither explanation alone.
+    text = differences({**FIRST, "r2_model_plant_circle_rms_pct_radius_slowest": 71.0}, params)
+    assert "neither explains it alone" in text and "controller itself" not in text
+
+
+def test_robot2_tip_map_and_beyond_training_targets_follow_the_numbers():
+    params = Params()
+    values = {"r2_tip_marker_offset_mm": 16.0, "r2_closed_loop_deflection_deg_max": 115.0,
+              "r2_beyond_training_error_mm_min": 45.0}
+    text = differences(values, params)
+    assert "last LED, 16 mm from the tip on a muscle, so it is handed" in text
+    assert "it reaches none: the nearest is missed by 45 mm" in text
+    text = differences({**values, "r2_tip_marker_offset_mm": None,
+                        "r2_beyond_training_error_mm_min": 12.0}, params)
+    assert "last LED" not in text
+    assert "it reaches at least one (within 12 mm)" in text and "reaches none" not in text

@@ -203,11 +203,11 @@ def test_control_deflection_is_compared_with_110_deg():
 def test_control_improved_reference_and_robot2_follow_the_numbers():
     params = ControlParams()
     text = control_text(CONTROL, params)
-    assert "brings that down to 20 %" in text and "excites resonance" in text
+    assert "brings that down to 20 %" in text and "worse than Robot 1's 40 %" in text
     text = control_text(_with(CONTROL, improved_circle_rms_pct_radius_max=60.0,
                               r2_circle_rms_pct_radius_max=30.0), params)
     assert "brings that down" not in text and "does worse here: 60 %" in text
-    assert "excites resonance" not in text and "no worse than Robot 1's" in text
+    assert "no worse than Robot 1's" in text
 
 
 def test_control_diverged_worst_case_is_not_a_number():
