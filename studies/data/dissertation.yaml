@@ -107,7 +107,6 @@ arm-control:
   max_curvature_closed_loop_deg: {paper: 110, source: "Sec. 4.3.1-4.3.3 (Robot 1, over 110 deg)"}
   r1_closed_loop_deflection_deg_max: {paper: 110, source: "Sec. 4.3.5, Table 4.1, Movie S1 (Robot 1, low to high deflection)", bound: lower}
   r2_closed_loop_deflection_deg_max: {paper: 180, source: "Movie S5 (Robot 2, nearly 180 deg, tracked across the range)", bound: lower}
-  r2_first_attempt_closed_loop_deflection_deg_max: {paper: 180, source: "Movie S5 (Robot 2, nearly 180 deg, tracked across the range)", bound: lower}
   lqr_share_rises_with_frequency: {paper: true, source: "Fig. 4.9 (right)"}
   zero_delays_stable: {paper: false, source: "Fig. 4.13B"}
   delays_needed: {paper: 2, source: "Fig. 4.13B"}

@@ -39,7 +39,7 @@ def test_summary(quick_run):
     # Robot 2's own controller is reported beside its first attempt, the dissertation's, and
     # its controller regulates the LED on a muscle, about 16 mm from the tip.
     for key in ("r2_first_attempt_circle_rms_pct_radius_max",
-                "r2_first_attempt_closed_loop_deflection_deg_max",
+                "r2_first_attempt_circle_rms_pct_radius_slowest",
                 "r2_model_plant_circle_rms_pct_radius_max", "r2_prediction_error_mm_fastest",
                 "r2_beyond_training_error_mm_min"):
         assert key in m, key
