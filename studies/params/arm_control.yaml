@@ -27,13 +27,15 @@ dissertation: {delays: 2, training_minutes: 5.0, q_tip: 1.0, q_other: 1.0, r: 3.
 improved: {delays: 2, training_minutes: 5.0, q_tip: 1.0, q_other: 0.0, r: 1.0,
            reference: history}
 # Robot 2's own controller (Movie S5: Robot 2 under the same method, its parameters its own).
-# The dissertation's set above is its first attempt, reported beside it. Measured on the
-# 100 and 220 mm circles at 0.1, 0.5, 1.1 Hz and the workspace tour (worst circle % of the
-# radius / largest held angle within 30 mm; seed 0, 5 minutes): the dissertation's set
-# 64 % / 113 deg; with the tip map below 60 % / 115; history reference, r 3: 29 % / 115;
-# r 1: 15 % / 115; r 0.3: 8 % / 116; r 0.1: 16 % / 19 (the bent holds are lost);
-# r 0.3 with 1 delay 9 % / 114, with 3 delays 8 % / 51; tiled, r 0.3: 43 % / 84; Q on the
-# tip only, r 0.01: 12 % / 85; 10 minutes of steps did not lower the held-target error.
+# The dissertation's set above is its first attempt, reported beside it. Tried, in order
+# (worst circle error in % of the radius over 100 and 220 mm at 0.1, 0.5, 1.1 Hz / largest
+# angle held within 30 mm on the workspace tour; seed 0, 5 minutes of steps): the
+# dissertation's set 64 % (full 3 x 6 grid) / 113 deg; the same with the tip map below
+# 60 % / 115; and with the map: history reference, r 3: 29 % / 115; r 1: 15 % / 115;
+# r 0.3: 8 % / 116; r 0.1: 16 % / 19 (the bent holds are lost); r 0.3 with 1 delay
+# 9 % / 114, with 3 delays 8 % / 51; tiled reference, r 0.3: 43 % / 84; Q on the tip only,
+# r 0.01: 12 % / 85. Before the map, 10 minutes of steps instead of 5 left the held-target
+# error at 16-18 mm (the marker offset), so the 5 minutes stay.
 # Chosen: the smallest r on the factor-3 ladder whose next step down still holds the
 # tour (a step of margin): r 1, history reference (a tiled reference looks stationary to
 # the LQR, which then damps the circling it is asked for), 2 delays, Q on every entry.
