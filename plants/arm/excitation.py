@@ -11,6 +11,16 @@ force law has thresholds. ``complementary`` sets each antagonist to the
 mirror of its partner within the duty range; ``floor`` keeps one muscle of
 each pair at the floor.
 
+Sector steps: each step draws a bending direction uniformly around the
+axis and a magnitude uniformly in [0, 1], the share of the way from rest to
+the edge of the duty range in that direction ("steps of randomly distributed
+magnitude" read on the bend rather than on each muscle). The two muscles
+either side of the direction pull in the shares whose sum of pulls points
+along it, the larger at ``magnitude`` of the range. Uniform duty cycles on
+three muscles 120 deg apart mostly cancel each other: one muscle high with
+the others low, the arm's most bent poses, is a corner of the input cube and
+rare; sector steps reach the range's edge in every direction as often.
+
 Gaussian sum: 150 Gaussians of random centre, width and sign superimposed
 per muscle and scaled into the duty range, a smooth signal that explores the
 configuration space without overshoot (Sec. 4.2.5).
@@ -31,7 +41,7 @@ import numpy as np
 from plants.common.validation import require_positive
 
 CO_CONTRACTION = ("independent", "complementary", "floor")
-LEVELS = ("duty", "pressure")
+LEVELS = ("duty", "pressure", "sector")
 HOLDS = ("fixed", "settle")
 
 
@@ -46,8 +56,9 @@ class StepTraining:
         settle_s: the last part of each hold that counts as settled
             (``settle``: how long the tip must stay slow).
         co_contraction: ``independent``, ``complementary`` or ``floor``.
-        levels: ``duty`` (uniform duty cycles, the dissertation) or
-            ``pressure`` (uniform steady pressures).
+        levels: ``duty`` (uniform duty cycles, the dissertation),
+            ``pressure`` (uniform steady pressures) or ``sector`` (a uniform
+            bending direction and magnitude, module docstring).
         hold: ``fixed`` or ``settle`` (module docstring).
         settle_speed_mps: the tip speed (m/s) below which ``settle`` calls
             the arm at rest.
@@ -100,8 +111,43 @@ def _pairs_ok(pairs, muscles: int):
                              f"among {muscles}")
 
 
+def sector_shares(rng: np.random.Generator, angles_deg, steps: int) -> np.ndarray:
+    """Shares in [0, 1] of ``steps`` random bends, (steps, muscles) (module docstring).
+
+    Args:
+        angles_deg: each muscle's angle around the body (deg); the gap between
+            neighbouring muscles must be under 180 deg, or some directions
+            cannot be pulled towards.
+    """
+    if steps < 1:
+        raise ValueError(f"steps must be >= 1, got {steps}")
+    angles = np.mod(np.radians(np.asarray(angles_deg, dtype=float)), 2 * np.pi)
+    order = np.argsort(angles)
+    ring = angles[order]
+    gaps = np.diff(np.concatenate([ring, ring[:1] + 2 * np.pi]))
+    if len(ring) < 3 or not np.all((gaps > 0) & (gaps < np.pi)):
+        raise ValueError(f"angles_deg must place muscles less than 180 deg apart all around "
+                         f"the body (at least three, no two at one angle), got {list(angles_deg)}")
+    direction = rng.uniform(0.0, 2 * np.pi, steps)
+    magnitude = rng.uniform(0.0, 1.0, steps)
+    # The muscle at or before each direction in the ring, and the one after it.
+    before = (np.searchsorted(ring, direction, side="right") - 1) % len(ring)
+    after = (before + 1) % len(ring)
+    offset = np.mod(direction - ring[before], 2 * np.pi)
+    gap = gaps[before]
+    # Sine rule: a e(before) + b e(after) points along the direction.
+    a, b = np.sin(gap - offset), np.sin(offset)
+    scale = magnitude / np.maximum(a, b)
+    shares = np.zeros((steps, len(ring)))
+    rows = np.arange(steps)
+    shares[rows, order[before]] = a * scale
+    shares[rows, order[after]] = b * scale
+    return shares
+
+
 def step_levels(rng: np.random.Generator, muscles: int, steps: int, duty_range,
-                co_contraction: str = "independent", pairs=(), level_map=None) -> np.ndarray:
+                co_contraction: str = "independent", pairs=(), level_map=None,
+                sector_angles_deg=None) -> np.ndarray:
     """The duty cycles of ``steps`` random steps, (steps, muscles).
 
     Args:
@@ -111,6 +157,10 @@ def step_levels(rng: np.random.Generator, muscles: int, steps: int, duty_range,
             duty cycle, uniform duty cycles mostly land on the flat ends;
             mapping uniform pressures back to duty cycles spreads the steps
             over the workspace instead.
+        sector_angles_deg: the muscles' angles around the body (deg) to draw
+            sector steps (``sector_shares``, then ``level_map`` or linear
+            into the range); None: each muscle on its own. Sector steps set
+            every muscle, so they take no antagonist co-contraction rule.
     """
     if steps < 1:
         raise ValueError(f"steps must be >= 1, got {steps}")
@@ -118,7 +168,17 @@ def step_levels(rng: np.random.Generator, muscles: int, steps: int, duty_range,
         raise ValueError(f"co_contraction must be one of {CO_CONTRACTION}, got {co_contraction!r}")
     _pairs_ok(pairs, muscles)
     low, high = duty_range
-    levels = rng.uniform(low, high, size=(steps, muscles))
+    if sector_angles_deg is None:
+        levels = rng.uniform(low, high, size=(steps, muscles))
+    else:
+        if len(sector_angles_deg) != muscles:
+            raise ValueError(f"sector_angles_deg must give one angle per muscle ({muscles}), "
+                             f"got {list(sector_angles_deg)}")
+        if pairs and co_contraction != "independent":
+            raise ValueError(f"sector steps set every muscle from the bend; co_contraction must "
+                             f"be 'independent' with antagonist pairs, got {co_contraction!r}")
+        shares = sector_shares(rng, sector_angles_deg, steps)
+        levels = low + (high - low) * shares
     if level_map is not None:
         levels = np.asarray(level_map((levels - low) / (high - low)), dtype=float)
     for a, b in pairs:
@@ -133,7 +193,8 @@ def step_levels(rng: np.random.Generator, muscles: int, steps: int, duty_range,
 
 def step_inputs(rng: np.random.Generator, muscles: int, steps: int, hold_s: float,
                 rate_hz: float, duty_range, settle_s: float = 1.0,
-                co_contraction: str = "independent", pairs=(), level_map=None):
+                co_contraction: str = "independent", pairs=(), level_map=None,
+                sector_angles_deg=None):
     """Held random steps at ``rate_hz``, each held ``hold_s`` (``step_levels`` draws them).
 
     Returns:
@@ -143,7 +204,8 @@ def step_inputs(rng: np.random.Generator, muscles: int, steps: int, hold_s: floa
     require_positive("rate_hz", rate_hz)
     if not 0 <= settle_s < hold_s:
         raise ValueError(f"settle_s must lie in [0, hold_s), got {settle_s}")
-    levels = step_levels(rng, muscles, steps, duty_range, co_contraction, pairs, level_map)
+    levels = step_levels(rng, muscles, steps, duty_range, co_contraction, pairs, level_map,
+                         sector_angles_deg)
     per_step = int(round(hold_s * rate_hz))
     settled_from = per_step - int(round(settle_s * rate_hz))
     inputs = np.repeat(levels, per_step, axis=0)

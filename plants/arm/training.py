@@ -65,7 +65,9 @@ def step_episode(arm: ArmParams, markers: MarkerParams, seed: int, steps: int, h
     """Runs held random steps (Sec. 4.3.5) and returns the episode.
 
     ``levels``: ``duty`` draws duty cycles uniformly (the dissertation);
-    ``pressure`` draws steady muscle pressures uniformly (``pressure_levels``).
+    ``pressure`` draws steady muscle pressures uniformly (``pressure_levels``);
+    ``sector`` draws a bending direction and magnitude (``sector_shares``),
+    linear in the duty range.
     ``hold``: ``fixed`` holds each step ``hold_s`` and marks its last
     ``settle_s`` settled; ``settle`` holds it until the simulated tip has
     moved slower than ``settle_speed_mps`` (m/s) for ``settle_s``, at most
@@ -79,22 +81,24 @@ def step_episode(arm: ArmParams, markers: MarkerParams, seed: int, steps: int, h
     seeds = np.random.SeedSequence(seed).spawn(2)
     rng = np.random.default_rng(seeds[0])
     level_map = pressure_levels(arm) if levels == "pressure" else None
+    angles = [m.angle_deg for m in arm.muscles] if levels == "sector" else None
     sim = ArmSimulation(arm, markers, seed=int(seeds[1].generate_state(1)[0]))
     if hold == "fixed":
         inputs, settled, step = step_inputs(rng, len(arm.muscles), steps, hold_s, rate_hz,
                                             arm.duty_range, settle_s, co_contraction,
-                                            arm.antagonist_pairs, level_map)
+                                            arm.antagonist_pairs, level_map, angles)
         episode = sim.run(inputs, rate_hz)
     else:
         episode, settled, step = _settling_steps(sim, rng, arm, steps, hold_s, rate_hz, settle_s,
-                                                 co_contraction, level_map, settle_speed_mps)
+                                                 co_contraction, level_map, angles,
+                                                 settle_speed_mps)
     episode.update(settled=settled, step=step, clipped=np.array(sim.clipped_inputs()))
     return episode
 
 
 def _settling_steps(sim: ArmSimulation, rng, arm: ArmParams, steps: int, hold_s: float,
                     rate_hz: float, settle_s: float, co_contraction: str, level_map,
-                    speed_mps: float):
+                    sector_angles_deg, speed_mps: float):
     """Steps held until the simulated tip is slow for ``settle_s`` (or ``hold_s`` has passed)."""
     require_positive("hold_s", hold_s)
     require_positive("rate_hz", rate_hz)
@@ -105,7 +109,7 @@ def _settling_steps(sim: ArmSimulation, rng, arm: ArmParams, steps: int, hold_s:
     budget = steps * cap
     # Enough levels for the shortest possible holds; one draw keeps the seed's sequence.
     levels = step_levels(rng, len(arm.muscles), budget // window + 1, arm.duty_range,
-                         co_contraction, arm.antagonist_pairs, level_map)
+                         co_contraction, arm.antagonist_pairs, level_map, sector_angles_deg)
     parts, settled, index, total = [], [], [], 0
     for k, level in enumerate(levels):
         if total >= budget:

@@ -4,7 +4,7 @@ import dataclasses as dc
 from typing import Optional
 
 from controllers.koopman_lqr import KoopmanLqrParams, validate_lqr_params
-from plants.arm.excitation import StepTraining, validate_step_training
+from plants.arm.excitation import LEVELS, StepTraining, validate_step_training
 from plants.arm.params import load_arms
 from plants.arm.sensors import MarkerParams, validate_markers
 from plants.common.validation import (
@@ -28,9 +28,10 @@ class Params:
     target and the workspace tour with its entry of ``arm_controllers`` (an
     arm not listed: the dissertation's controller), and Robot 2 also with the
     dissertation's as its first attempt. ``markers``, ``training_episodes``,
-    ``arm_controllers`` and ``tip_map_degree`` are per arm (an arm not listed
-    gets a backbone marker every third segment, one episode and no tip map: its
-    controller is handed the tip reference as it is). ``circle_radii_mm`` and
+    ``arm_controllers``, ``tip_map_degree`` and ``training_levels`` are per arm
+    (an arm not listed gets a backbone marker every third segment, one episode,
+    no tip map: its controller is handed the tip reference as it is, and the
+    step levels of ``training``). ``circle_radii_mm`` and
     ``pointing_radii_mm`` null: fractions of each arm's reach.
     """
 
@@ -47,6 +48,7 @@ class Params:
     improved: KoopmanLqrParams = dc.field(default_factory=KoopmanLqrParams)
     arm_controllers: dict[str, KoopmanLqrParams] = dc.field(default_factory=dict)
     tip_map_degree: dict[str, int] = dc.field(default_factory=dict)
+    training_levels: dict[str, str] = dc.field(default_factory=dict)
     lqi_weight: float = field(0.01, check=positive)
     circle_radii_mm: Optional[list[float]] = field(default_factory=lambda: [100, 180, 220],
                                                    check=POSITIVE_LIST)
@@ -112,6 +114,9 @@ def validate(params: Params) -> None:
             raise ValueError(f"workspace_beyond_duty.{name} must list commands of one duty in "
                              f"[0, 1] per muscle, got {duties}")
     for name in params.arms:
+        levels = params.training_levels.get(name, t.levels)
+        if levels not in LEVELS:
+            raise ValueError(f"training_levels.{name} must be one of {LEVELS}, got {levels!r}")
         degree = params.tip_map_degree.get(name, 1)
         if int(degree) != degree or not 1 <= degree <= 4:
             raise ValueError(f"tip_map_degree.{name} must be an integer in [1, 4], "

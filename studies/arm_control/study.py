@@ -71,6 +71,12 @@ def episode_count(p: Params, arm_name: str) -> int:
     return p.training_episodes.get(arm_name, 1)
 
 
+def training_options(p: Params, arm_name: str) -> dict:
+    """The arm's step-episode options: ``training`` with the arm's ``training_levels``."""
+    levels = p.training_levels.get(arm_name, p.training.levels)
+    return dc.replace(p.training, levels=levels).options(p.rate_hz)
+
+
 def training_seeds(seed: int, index: int, count: int) -> list[int]:
     """Training seeds of the ``index``-th arm from one stream of the study's seed.
 
@@ -117,8 +123,8 @@ class _Run(Study):
         self.markers = {name: p.markers.get(name) or default_markers(self.arms[name], p.rate_hz)
                         for name in p.arms}
         self.dt = 1.0 / p.rate_hz
-        options = p.training.options(p.rate_hz)
-        jobs = {name: [EpisodeJob(self.arms[name], self.markers[name], "steps", s, options)
+        jobs = {name: [EpisodeJob(self.arms[name], self.markers[name], "steps", s,
+                                  training_options(p, name))
                        for s in training_seeds(seed, i, episode_count(p, name))]
                 for i, name in enumerate(p.arms)}
         records = iter(episodes([j for group in jobs.values() for j in group],

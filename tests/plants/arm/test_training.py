@@ -82,3 +82,62 @@ def test_saturated_samples_on_the_flow_pair_follow_its_flat_ends():
     np.testing.assert_array_equal(got, flat)
     with pytest.raises(ValueError, match="tolerance"):
         saturated_samples(duty[:, None], arm, tolerance=0.6)
+
+
+ROBOT2_ANGLES = [0.0, 120.0, 240.0]
+
+
+def _pull(levels, angles_deg):
+    """The sum of the muscles' unit pulls weighted by their levels, (steps, 2)."""
+    a = np.radians(angles_deg)
+    return levels @ np.stack([np.cos(a), np.sin(a)], axis=1)
+
+
+def test_sector_steps_reach_the_corners_that_uniform_duty_cycles_miss():
+    rng = np.random.default_rng(1)
+    sector = step_levels(rng, 3, 4000, [0.0, 1.0], sector_angles_deg=ROBOT2_ANGLES)
+    uniform = step_levels(np.random.default_rng(1), 3, 4000, [0.0, 1.0])
+
+    def bent(levels):
+        """Share of steps whose pull is at least 0.9 of one muscle at full duty: near a
+        corner of the input cube (one muscle high, the others low), the most bent poses."""
+        return np.mean(np.linalg.norm(_pull(levels, ROBOT2_ANGLES), axis=1) >= 0.9)
+
+    assert bent(sector) > 3 * bent(uniform)
+    # At most two neighbours pull, never all three (no co-contraction).
+    assert np.all((sector > 0).sum(axis=1) <= 2)
+    # The direction is uniform: each muscle's third of the circle gets a third of the steps.
+    pull = _pull(sector, ROBOT2_ANGLES)
+    third = np.floor(np.mod(np.degrees(np.arctan2(pull[:, 1], pull[:, 0])) + 60, 360) / 120)
+    np.testing.assert_allclose(np.bincount(third.astype(int)) / 4000, 1 / 3, atol=0.03)
+
+
+def test_sector_steps_stay_in_the_duty_range_and_point_where_drawn():
+    low, high = 0.3, 0.85
+    levels = step_levels(np.random.default_rng(2), 4, 500, [low, high],
+                         sector_angles_deg=[0.0, 90.0, 180.0, 270.0])
+    assert levels.min() >= low - 1e-12 and levels.max() <= high + 1e-12
+    # The larger of the two pulling muscles spans the range's whole width as magnitude does.
+    share = (levels.max(axis=1) - low) / (high - low)
+    assert share.max() > 0.99 and share.min() < 0.01
+    # Opposite muscles never pull together (the bend needs no antagonist).
+    assert np.all(np.minimum(levels[:, 0], levels[:, 2]) == low)
+    assert np.all(np.minimum(levels[:, 1], levels[:, 3]) == low)
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(muscles=3, sector_angles_deg=[0.0, 120.0]), "sector_angles_deg"),
+    (dict(muscles=3, sector_angles_deg=[0.0, 90.0, 150.0]), "angles_deg"),
+    (dict(muscles=3, sector_angles_deg=[0.0, 0.0, 180.0]), "angles_deg"),
+    (dict(muscles=4, sector_angles_deg=[0.0, 90.0, 180.0, 270.0], co_contraction="complementary",
+          pairs=[[0, 2], [1, 3]]), "co_contraction"),
+])
+def test_bad_sector_steps(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        step_levels(np.random.default_rng(0), steps=5, duty_range=[0.0, 1.0], **kwargs)
+
+
+def test_sector_levels_are_a_training_option_and_the_default_keeps_its_key():
+    assert "levels" not in StepTraining().options(60.0)
+    assert StepTraining(levels="sector").options(60.0)["levels"] == "sector"
+    validate_step_training(StepTraining(levels="sector"))
