@@ -12,14 +12,16 @@ mirror of its partner within the duty range; ``floor`` keeps one muscle of
 each pair at the floor.
 
 Sector steps: each step draws a bending direction uniformly around the
-axis and a magnitude uniformly in [0, 1], the share of the way from rest to
-the edge of the duty range in that direction ("steps of randomly distributed
+axis and a magnitude uniformly in [0, 1] ("steps of randomly distributed
 magnitude" read on the bend rather than on each muscle). The two muscles
 either side of the direction pull in the shares whose sum of pulls points
-along it, the larger at ``magnitude`` of the range. Uniform duty cycles on
-three muscles 120 deg apart mostly cancel each other: one muscle high with
-the others low, the arm's most bent poses, is a corner of the input cube and
-rare; sector steps reach the range's edge in every direction as often.
+along it, the larger at ``magnitude`` of the range above a co-contraction
+floor that every muscle shares, drawn uniformly in what the magnitude leaves
+of the range. Every point of the duty range is some direction, magnitude and
+floor; uniform duty cycles draw the same floor given the magnitude, but the
+magnitude (the spread of the duty cycles) with density 6 m (1 - m) on three
+muscles, so one muscle high with the others low, the arm's most bent poses,
+is rare: a corner of the input cube.
 
 Gaussian sum: 150 Gaussians of random centre, width and sign superimposed
 per muscle and scaled into the duty range, a smooth signal that explores the
@@ -138,10 +140,10 @@ def sector_shares(rng: np.random.Generator, angles_deg, steps: int) -> np.ndarra
     # Sine rule: a e(before) + b e(after) points along the direction.
     a, b = np.sin(gap - offset), np.sin(offset)
     scale = magnitude / np.maximum(a, b)
-    shares = np.zeros((steps, len(ring)))
+    shares = np.repeat(rng.uniform(0.0, 1.0 - magnitude)[:, None], len(ring), axis=1)
     rows = np.arange(steps)
-    shares[rows, order[before]] = a * scale
-    shares[rows, order[after]] = b * scale
+    shares[rows, order[before]] += a * scale
+    shares[rows, order[after]] += b * scale
     return shares
 
 

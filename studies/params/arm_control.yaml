@@ -17,6 +17,8 @@ training:                        # Sec. 4.3.5: steps of random magnitude to the 
   levels: duty                   # uniform commands (on the regulators, uniform set points)
   hold: settle
   settle_speed_mps: 0.01
+training_levels:                 # per arm (an arm not listed: training.levels)
+  robot2: sector
 training_episodes:               # per arm (an arm not listed: 1 episode)
   robot1: 2                      # 10 minutes, for the training-minutes sweep (Fig. 4.13B)
 # The dissertation's controller (Sec. 4.3.5): 2 delays, 5 minutes, diagonal Q on

@@ -96,3 +96,18 @@ def test_robot2_design_parameters_are_checked():
         validate(dc.replace(params, workspace_beyond_duty={"robot2": [[1.0, 0.0]]}))
     with pytest.raises(ValueError, match="workspace_beyond_duty.robot2"):
         validate(dc.replace(params, workspace_beyond_duty={"robot2": [[1.5, 0.0, 0.0]]}))
+
+
+def test_training_levels_are_per_arm_and_checked():
+    import dataclasses as dc
+
+    from studies.arm_control.params import Params, validate
+    from studies.arm_control.study import training_options
+
+    params = Params(training_levels={"robot2": "sector"})
+    validate(params)
+    # Only the named arm's episodes change (and their cache keys); the rest keep theirs.
+    assert training_options(params, "robot2")["levels"] == "sector"
+    assert "levels" not in training_options(params, "robot1")
+    with pytest.raises(ValueError, match="training_levels.robot2"):
+        validate(dc.replace(params, training_levels={"robot2": "corners"}))

@@ -104,8 +104,12 @@ def test_sector_steps_reach_the_corners_that_uniform_duty_cycles_miss():
         return np.mean(np.linalg.norm(_pull(levels, ROBOT2_ANGLES), axis=1) >= 0.9)
 
     assert bent(sector) > 3 * bent(uniform)
-    # At most two neighbours pull, never all three (no co-contraction).
-    assert np.all((sector > 0).sum(axis=1) <= 2)
+    # Above the shared floor at most two neighbours pull, never all three.
+    assert np.all((sector - sector.min(axis=1, keepdims=True) > 0).sum(axis=1) <= 2)
+    # The spread is uniform in [0, 1]; uniform duty cycles draw it with density 6 m (1 - m).
+    spread = np.ptp(sector, axis=1)
+    np.testing.assert_allclose(np.histogram(spread, bins=4, range=(0, 1))[0] / 4000, 0.25,
+                               atol=0.03)
     # The direction is uniform: each muscle's third of the circle gets a third of the steps.
     pull = _pull(sector, ROBOT2_ANGLES)
     third = np.floor(np.mod(np.degrees(np.arctan2(pull[:, 1], pull[:, 0])) + 60, 360) / 120)
@@ -117,12 +121,13 @@ def test_sector_steps_stay_in_the_duty_range_and_point_where_drawn():
     levels = step_levels(np.random.default_rng(2), 4, 500, [low, high],
                          sector_angles_deg=[0.0, 90.0, 180.0, 270.0])
     assert levels.min() >= low - 1e-12 and levels.max() <= high + 1e-12
-    # The larger of the two pulling muscles spans the range's whole width as magnitude does.
-    share = (levels.max(axis=1) - low) / (high - low)
+    # The spread of the duty cycles spans the range's whole width as the magnitude does.
+    share = np.ptp(levels, axis=1) / (high - low)
     assert share.max() > 0.99 and share.min() < 0.01
-    # Opposite muscles never pull together (the bend needs no antagonist).
-    assert np.all(np.minimum(levels[:, 0], levels[:, 2]) == low)
-    assert np.all(np.minimum(levels[:, 1], levels[:, 3]) == low)
+    # Opposite muscles never pull above the floor together (the bend needs no antagonist).
+    floor = levels.min(axis=1)
+    np.testing.assert_allclose(np.minimum(levels[:, 0], levels[:, 2]), floor)
+    np.testing.assert_allclose(np.minimum(levels[:, 1], levels[:, 3]), floor)
 
 
 @pytest.mark.parametrize("kwargs, match", [
