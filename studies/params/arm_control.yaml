@@ -17,8 +17,16 @@ training:                        # Sec. 4.3.5: steps of random magnitude to the 
   levels: duty                   # uniform commands (on the regulators, uniform set points)
   hold: settle
   settle_speed_mps: 0.01
-training_levels:                 # per arm (an arm not listed: training.levels)
-  robot2: sector
+# Step levels per arm (an arm not listed: training.levels). Tried for Robot 2 with its
+# controller below (seed 0, full run; uniform duty cycles, kept: most bent settled training
+# pose 122 deg, largest angle held within 30 mm on the workspace tour 115 deg, worst circle
+# error 15.2 % of the radius): `sector` (a uniform bending direction and magnitude, a shared
+# co-contraction floor in what the magnitude leaves) bends the settled poses to 143 deg but
+# holds 97 deg (the targets at 99 and 110 deg missed by 63 and 113 mm), circles 17.9 %; the
+# same without the floor 144 / 95 deg, 17.8 %; with the floor and 10 minutes (2 episodes)
+# 143 / 82 deg, 16.6 %. More bent training poses fit the model over a wider range and the
+# controller then holds the bent targets worse, so Robot 2 keeps uniform duty cycles.
+training_levels: {}
 training_episodes:               # per arm (an arm not listed: 1 episode)
   robot1: 2                      # 10 minutes, for the training-minutes sweep (Fig. 4.13B)
 # The dissertation's controller (Sec. 4.3.5): 2 delays, 5 minutes, diagonal Q on
