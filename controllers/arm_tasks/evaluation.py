@@ -463,3 +463,38 @@ def prediction_error_mm(model, record: LoopRecord, horizon: int, stride: int = 3
     truth = record.markers[starts + d + horizon][:, n - 3:n]
     error = np.linalg.norm(z[:, n - 3:n] - truth, axis=1)
     return float(1000 * np.sqrt(np.mean(error**2)))
+
+
+def steady_move_angle_deg(model, tip: slice, duty_a, duty_b, marker_a, marker_b) -> float:
+    """Angle (deg) between the model's and the plant's steady move of the tip marker.
+
+    The plant's move is measured: its tip marker at rest under ``duty_b``
+    minus at rest under ``duty_a``. The model's is its steady gain
+    C (I - A)^-1 B applied to the same change of command. The controller's
+    feedback corrects a tip error along the model's direction, so where the
+    angle exceeds 90 deg it moves the tip away from a target it means to
+    approach.
+
+    Args:
+        model: a KoopmanModel (z+ = A z + B u, the markers first in z).
+        tip: the tip marker's coordinates in the marker state.
+        duty_a, duty_b: the two held commands (p,).
+        marker_a, marker_b: the plant's tip marker at rest under each (3,) (m).
+
+    Raises:
+        ValueError: if the model has no steady state (I - A singular) or
+            either move is zero.
+    """
+    n = model.state_dim
+    change = np.asarray(duty_b, float) - np.asarray(duty_a, float)
+    try:
+        gain = np.linalg.solve(np.eye(model.lifted_dim) - model.A, model.B)
+    except np.linalg.LinAlgError as err:
+        raise ValueError(f"the model has no steady state (I - A is singular): {err}") from err
+    predicted = gain[:n][tip] @ change
+    measured = np.asarray(marker_b, float) - np.asarray(marker_a, float)
+    norms = np.linalg.norm(predicted) * np.linalg.norm(measured)
+    if not norms > 0:
+        raise ValueError(f"both moves must be nonzero, got the model's {predicted} and the "
+                         f"plant's {measured} for the command change {change}")
+    return float(np.degrees(np.arccos(np.clip(predicted @ measured / norms, -1.0, 1.0))))

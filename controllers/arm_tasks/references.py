@@ -220,7 +220,7 @@ def static_poses(arm, markers, duties, settle_s: float, rate_hz: float, seed: in
         rate_hz: the sampling rate.
 
     Returns:
-        (tips (K, 3) m, tip angles (K,) deg from the last two markers).
+        (tips (K, 3) m, tip angles (K,) deg from the last two markers, markers (K, n) m).
     """
     duties = np.atleast_2d(np.asarray(duties, dtype=float))
     if duties.shape[1] != len(arm.muscles):
@@ -229,9 +229,10 @@ def static_poses(arm, markers, duties, settle_s: float, rate_hz: float, seed: in
     if settle_s < 1.0:
         raise ValueError(f"settle_s must be at least 1 s, got {settle_s}")
     samples, tail = int(round(settle_s * rate_hz)), int(round(0.5 * rate_hz))
-    tips, angles = [], []
+    tips, angles, rests = [], [], []
     for duty in duties:
         run = ArmSimulation(arm, markers, seed).run(np.tile(duty, (samples, 1)), rate_hz)
         tips.append(run["tip"][-tail:].mean(axis=0))
-        angles.append(float(tip_tangent_angle_deg(run["markers"][-tail:].mean(axis=0)[None])[0]))
-    return np.array(tips), np.array(angles)
+        rests.append(run["markers"][-tail:].mean(axis=0))
+        angles.append(float(tip_tangent_angle_deg(rests[-1][None])[0]))
+    return np.array(tips), np.array(angles), np.array(rests)

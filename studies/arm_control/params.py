@@ -81,6 +81,7 @@ class Params:
     workspace_tolerance_mm: float = field(30.0, check=positive)
     workspace_beyond_duty: dict[str, list[list[float]]] = dc.field(default_factory=dict)
     workspace_beyond_settle_s: float = field(6.0, check=in_range(1.0, 60.0))
+    gain_check_duty: dict[str, dict[str, list[list[float]]]] = dc.field(default_factory=dict)
     first_attempt_radius_mm: float = field(180.0, check=positive)
     first_attempt_frequencies_hz: list[float] = field(default_factory=lambda: [0.1, 1.1],
                                                       check=POSITIVE_LIST)
@@ -113,6 +114,17 @@ def validate(params: Params) -> None:
                 and all(0 <= v <= 1 for v in d) for d in duties):
             raise ValueError(f"workspace_beyond_duty.{name} must list commands of one duty in "
                              f"[0, 1] per muscle, got {duties}")
+    for name, pairs in params.gain_check_duty.items():
+        if name not in params.arms:
+            continue
+        muscles = len(load_arms([name], params.arms_file)[name].muscles)
+        if set(pairs) != {"mild", "bent"} or not all(
+                len(pair) == 2 and all(len(d) == muscles and all(0 <= v <= 1 for v in d)
+                                       for d in pair) and pair[0] != pair[1]
+                for pair in pairs.values()):
+            raise ValueError(f"gain_check_duty.{name} must give 'mild' and 'bent', each two "
+                             f"different commands of one duty in [0, 1] per muscle "
+                             f"({muscles}), got {pairs}")
     for name in params.arms:
         levels = params.training_levels.get(name, t.levels)
         if levels not in LEVELS:

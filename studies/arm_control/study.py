@@ -29,7 +29,11 @@ from controllers.arm_tasks import (
     worst_case,
     yz_rms_mm,
 )
-from controllers.arm_tasks.evaluation import model_plant_tips, prediction_error_mm
+from controllers.arm_tasks.evaluation import (
+    model_plant_tips,
+    prediction_error_mm,
+    steady_move_angle_deg,
+)
 from controllers.arm_tasks.references import TipMarkerMap, static_poses, tip_bowl
 from controllers.linearized_lqr import LinearizedLqr, hold_targets, linearize_arm
 from plants.arm.data import EpisodeJob, episodes
@@ -510,7 +514,7 @@ class _Run(Study):
                   for name, duties in p.workspace_beyond_duty.items() if name in names}
         tours = {name: workspace_tour(self.records[name], p.workspace_targets,
                                       p.workspace_hold_s, p.workspace_ramp_s, p.rate_hz,
-                                      beyond.get(name))
+                                      beyond[name][:2] if name in beyond else None)
                  for name in names}
         records = run_loops([self.job(name, designs[name], tours[name][0]) for name in names],
                             desc="workspace tour")
@@ -548,6 +552,49 @@ class _Run(Study):
                         f"mean distance over each hold's last second, {p.workspace_targets} "
                         "targets", arm=name)
         self.figures.append(workspace_figure(self.out_dir, holds, p.workspace_tolerance_mm))
+        for name, pairs in p.gain_check_duty.items():
+            if name in names:
+                self.gain_check(name, designs[name], pairs)
+
+    def gain_check(self, name, design, pairs):
+        """Where the controller's model and pregain stop matching the plant: near straight, bent.
+
+        For each pair of held commands, the plant's rest poses give (a) the angle between
+        the model's and the plant's steady tip-marker move, and (b) how far the pregain's
+        steady input for the second rest tip (the controller asked for that tip) is from
+        the command that holds the plant there.
+        """
+        p = self.p
+        tip, tip_map = design.reference_map.tip, self.tip_maps.get(name)
+        delays = design.model.observables.delays
+        low, high = design.params.duty_range
+        for kind in ("mild", "bent"):
+            duties = np.asarray(pairs[kind], dtype=float)
+            tips, angles, rests = static_poses(self.arms[name], self.markers[name], duties,
+                                               p.workspace_beyond_settle_s, p.rate_hz,
+                                               self.seed)
+            angle = steady_move_angle_deg(design.model, tip, duties[0], duties[1],
+                                          rests[0][tip], rests[1][tip])
+            where = "near straight" if kind == "mild" else "strongly bent"
+            poses = (f"command {duties[0].tolist()} -> {duties[1].tolist()}, rest tip angles "
+                     f"{angles[0]:.0f} -> {angles[1]:.0f} deg")
+            self.metric(f"model_move_angle_deg_{kind}", angle, "deg",
+                        f"{name}: angle between the model's and the plant's steady tip-marker "
+                        f"move, {where}", f"{poses}; the model's move is C (I - A)^-1 B times "
+                        "the command change", arm=name)
+            target = tips[1] if tip_map is None else tip_map(tips[1])
+            steady = np.clip(design.G @ np.tile(design.reference_map(target), delays + 1),
+                             low, high)
+            rest_tip, rest_angle, _ = static_poses(self.arms[name], self.markers[name],
+                                                   steady[None], p.workspace_beyond_settle_s,
+                                                   p.rate_hz, self.seed)
+            self.metric(f"pregain_rest_error_mm_{kind}",
+                        float(1000 * np.linalg.norm(rest_tip[0] - tips[1])), "mm",
+                        f"{name}: where the pregain's steady input alone rests the tip, from "
+                        f"the rest tip it was asked for, {where}",
+                        f"{poses}; asked for the second, the pregain gives "
+                        f"{np.round(steady, 2).tolist()}, which rests the tip at "
+                        f"{rest_angle[0]:.0f} deg", arm=name)
 
     def recording(self):
         """Meshcat replay of the fastest circle and the closed-loop diagram."""

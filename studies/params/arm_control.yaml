@@ -96,3 +96,10 @@ workspace_tolerance_mm: 30.0
 workspace_beyond_duty:
   robot2: [[0.85, 0.0, 0.0], [1.0, 0.0, 0.0]]
 workspace_beyond_settle_s: 6.0
+# Does the controller's model move the tip the plant's way where the arm is bent? Rest poses
+# of the plant under two commands a step apart, near straight (mild) and strongly bent (bent),
+# each held workspace_beyond_settle_s from the straight pose, against the model's steady move
+# for the same step: the angle between the two moves (over 90 deg, the feedback drives the tip
+# away from where the plant would go).
+gain_check_duty:
+  robot2: {mild: [[0.2, 0.0, 0.0], [0.35, 0.0, 0.0]], bent: [[0.85, 0.0, 0.0], [1.0, 0.0, 0.0]]}

@@ -106,8 +106,11 @@ def test_static_poses_bend_under_a_muscle_and_check_their_commands():
     arm = load_arm("robot2")
     markers = MarkerParams(layout="muscles", count=2)
     rest_and_bent = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]])
-    tips, angles = static_poses(arm, markers, rest_and_bent, 1.0, RATE)
+    tips, angles, rests = static_poses(arm, markers, rest_and_bent, 1.0, RATE)
     assert tips.shape == (2, 3) and angles[0] < 5.0 < 20.0 < angles[1]
+    # The last marker sits on a muscle near the tip, so it follows the tip.
+    assert rests.shape == (2, 3 * markers.count * len(arm.muscles))
+    assert np.linalg.norm(rests[:, -3:] - tips, axis=1).max() < 0.03
     assert np.hypot(*tips[1, :2]) > np.hypot(*tips[0, :2]) + 0.05
     with pytest.raises(ValueError, match="columns"):
         static_poses(arm, markers, [[1.0, 0.0]], 1.0, RATE)

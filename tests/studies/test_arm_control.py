@@ -43,6 +43,10 @@ def test_summary(quick_run):
                 "r2_model_plant_circle_rms_pct_radius_max", "r2_prediction_error_mm_fastest",
                 "r2_beyond_training_error_mm_min"):
         assert key in m, key
+    # The model's steady move against the plant's, near straight and bent: angles in [0, 180].
+    for kind in ("mild", "bent"):
+        assert 0 <= m[f"r2_model_move_angle_deg_{kind}"] <= 180
+        assert m[f"r2_pregain_rest_error_mm_{kind}"] >= 0
     assert 10 < m["r2_tip_marker_offset_mm"] < 25
     assert "Baselines" in (out / "report.md").read_text()
 
@@ -96,6 +100,14 @@ def test_robot2_design_parameters_are_checked():
         validate(dc.replace(params, workspace_beyond_duty={"robot2": [[1.0, 0.0]]}))
     with pytest.raises(ValueError, match="workspace_beyond_duty.robot2"):
         validate(dc.replace(params, workspace_beyond_duty={"robot2": [[1.5, 0.0, 0.0]]}))
+    good = {"mild": [[0.2, 0.0, 0.0], [0.35, 0.0, 0.0]], "bent": [[0.85, 0.0, 0.0],
+                                                                [1.0, 0.0, 0.0]]}
+    validate(dc.replace(params, gain_check_duty={"robot2": good}))
+    for bad in ({"mild": good["mild"]}, {**good, "bent": [[0.85, 0.0, 0.0]] * 2},
+                {**good, "mild": [[0.2, 0.0], [0.35, 0.0]]},
+                {**good, "bent": [[0.85, 0.0, 0.0], [1.2, 0.0, 0.0]]}):
+        with pytest.raises(ValueError, match="gain_check_duty.robot2"):
+            validate(dc.replace(params, gain_check_duty={"robot2": bad}))
 
 
 def test_training_levels_are_per_arm_and_checked():

@@ -148,3 +148,51 @@ def test_robot2_tip_map_and_beyond_training_targets_follow_the_numbers():
                         "r2_beyond_training_error_mm_min": 12.0}, params)
     assert "last LED" not in text
     assert "it reaches at least one (within 12 mm)" in text and "reaches none" not in text
+
+
+def test_robot2_model_move_angles_follow_the_numbers():
+    params = Params()
+    values = {"r2_closed_loop_deflection_deg_max": 115.0, "r2_model_move_angle_deg_mild": 12.0,
+              "r2_model_move_angle_deg_bent": 120.0}
+    text = differences(values, params)
+    assert "moves Robot 2's tip marker 12 deg off the plant's move near the straight pose and " \
+        "120 deg off it at a strongly bent one: there its feedback drives the tip away" in text
+    text = differences({**values, "r2_model_move_angle_deg_bent": 60.0}, params)
+    assert "it errs more where the arm is bent, but by less than 90 deg" in text
+    assert "drives the tip away" not in text
+    text = differences({**values, "r2_model_move_angle_deg_bent": 20.0}, params)
+    assert "the model's direction is no worse at the bent pose" in text
+    assert "errs more" not in text and "drives the tip away" not in text
+    assert "tip marker" not in differences({**values, "r2_model_move_angle_deg_bent": None},
+                                           params)
+    # The pregain's steady input at the same rest poses.
+    text = differences({**values, "r2_pregain_rest_error_mm_mild": 12.0,
+                        "r2_pregain_rest_error_mm_bent": 260.0}, params)
+    assert "the plant rests 12 mm from it near the straight pose and 260 mm at the bent " \
+        "one: the steady input the controller starts from is wrong where the arm is bent" in text
+    text = differences({**values, "r2_pregain_rest_error_mm_mild": 12.0,
+                        "r2_pregain_rest_error_mm_bent": 20.0}, params)
+    assert "and 20 mm at the bent one." in text and "starts from is wrong" not in text
+
+
+def test_steady_move_angle_compares_the_model_with_the_plant():
+    from controllers.arm_tasks.evaluation import steady_move_angle_deg
+    from controllers.koopman.hdmdc import KoopmanModel
+    from controllers.koopman.observables import Observables
+
+    # One marker (3 states), no delays: z+ = 0.5 z + B u, steady move 2 B du.
+    B = np.array([[0.1, 0.0], [0.0, 0.0], [0.0, 0.1]])
+    model = KoopmanModel(0.5 * np.eye(3), B, np.eye(3), Observables(delays=0), 1 / RATE)
+    tip = slice(0, 3)
+    # The plant moves along +x for muscle 1 as the model does: 0 deg.
+    assert steady_move_angle_deg(model, tip, [0, 0], [0.5, 0], [0, 0, 0], [0.1, 0, 0]) \
+        == pytest.approx(0.0, abs=1e-6)
+    # The plant curls back (-x, +z) where the model goes +x: 135 deg.
+    assert steady_move_angle_deg(model, tip, [0, 0], [0.5, 0], [0, 0, 0], [-0.1, 0, 0.1]) \
+        == pytest.approx(135.0)
+    with pytest.raises(ValueError, match="nonzero"):
+        steady_move_angle_deg(model, tip, [0, 0], [0.5, 0], [0, 0, 0], [0, 0, 0])
+    with pytest.raises(ValueError, match="no steady state"):
+        steady_move_angle_deg(KoopmanModel(np.eye(3), B, np.eye(3), Observables(delays=0),
+                                           1 / RATE), tip, [0, 0], [0.5, 0], [0, 0, 0],
+                              [0.1, 0, 0])
