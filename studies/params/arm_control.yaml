@@ -25,7 +25,13 @@ training:                        # Sec. 4.3.5: steps of random magnitude to the 
 # holds 97 deg (the targets at 99 and 110 deg missed by 63 and 113 mm), circles 17.9 %; the
 # same without the floor 144 / 95 deg, 17.8 %; with the floor and 10 minutes (2 episodes)
 # 143 / 82 deg, 16.6 %. More bent training poses fit the model over a wider range and the
-# controller then holds the bent targets worse, so Robot 2 keeps uniform duty cycles.
+# controller then holds the bent targets worse, so Robot 2 keeps uniform duty cycles. Why,
+# from gain_check_duty below (sector with the floor, 5 minutes, against uniform): the model's
+# steady tip move at the bent pose turns 116 deg off the plant's (uniform: 70), so there the
+# feedback pushes the tip the wrong way, and the pregain's input for the 147 deg rest tip
+# rests the plant at 95 deg, 183 mm off (uniform: 118 deg, 134 mm). Past about 120 deg more
+# pressure curls the tip up and back, and a model linear in the input fitted across that
+# turn averages the two responses.
 training_levels: {}
 training_episodes:               # per arm (an arm not listed: 1 episode)
   robot1: 2                      # 10 minutes, for the training-minutes sweep (Fig. 4.13B)
