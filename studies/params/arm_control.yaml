@@ -30,8 +30,9 @@ training:                        # Sec. 4.3.5: steps of random magnitude to the 
 # steady tip move at the bent pose turns 116 deg off the plant's (uniform: 70), so there the
 # feedback pushes the tip the wrong way, and the pregain's input for the 147 deg rest tip
 # rests the plant at 95 deg, 183 mm off (uniform: 118 deg, 134 mm). Past about 120 deg more
-# pressure curls the tip up and back, and a model linear in the input fitted across that
-# turn averages the two responses.
+# pressure curls the tip up and back toward the axis (muscle 1 from 0.85 to 1.0 moves it
+# 36 mm in and 79 mm up; from 0.2 to 0.35, 83 mm out and 42 mm up), and a model linear in
+# the input fitted across that turn averages the two responses.
 training_levels: {}
 training_episodes:               # per arm (an arm not listed: 1 episode)
   robot1: 2                      # 10 minutes, for the training-minutes sweep (Fig. 4.13B)
