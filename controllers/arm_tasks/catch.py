@@ -173,6 +173,16 @@ def intercept(times, positions, bowl, max_radius: float, tolerance: float, earli
     i = int(np.argmin(np.where(ok, radius, np.inf)))
     return float(times[i]), positions[i].copy()
 
+
+def estimate_due(observations: int, window: int, refits: int) -> bool:
+    """Whether the swing is (re-)estimated once the window holds ``observations``: when it
+    first holds ``window`` of them, then after each further ``window``, ``refits`` times."""
+    if window < 1 or refits < 0:
+        raise ValueError(f"window must be >= 1 and refits >= 0, got {window} and {refits}")
+    return observations > 0 and observations % window == 0 \
+        and observations <= window * (1 + refits)
+
+
 class SwingWindow:
     """The consecutive observations of a free swing that the estimate is made from.
 
@@ -446,8 +456,7 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
             observed = ball[:3] + (s.ball_noise_mm * 1e-3 * rng.standard_normal(3)
                                    if visible and not struck else 0.0)
             if (seen.observe(now, observed, visible, struck)
-                    and len(seen.times) % window == 0
-                    and len(seen.times) <= window * (1 + s.refits)):
+                    and estimate_due(len(seen.times), window, s.refits)):
                 estimate(k)
         else:
             if struck and "struck_at" not in outcome:

@@ -247,3 +247,17 @@ def test_intercept_skips_a_pass_that_would_strike_the_arm_from_behind():
     assert first[0] < 0.5
     clear = intercept(times, path, surface, 0.1, 0.05, earliest=0.0, end=end, approach_s=0.3)
     assert 0.65 < clear[0] <= 0.7
+
+
+def test_the_swing_is_refit_on_each_further_window_up_to_refits_times():
+    from controllers.arm_tasks.catch import estimate_due
+
+    due = [n for n in range(1, 60) if estimate_due(n, window=9, refits=2)]
+    # The first estimate once the window is full, then two refits on the grown window.
+    assert due == [9, 18, 27]
+    assert [n for n in range(1, 60) if estimate_due(n, 9, 0)] == [9]
+    assert not estimate_due(0, 9, 2)
+    with pytest.raises(ValueError, match="window"):
+        estimate_due(9, 0, 2)
+    with pytest.raises(ValueError, match="refits"):
+        estimate_due(9, 9, -1)
