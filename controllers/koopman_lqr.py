@@ -115,7 +115,7 @@ def validate_lqr_params(p: KoopmanLqrParams, prefix: str = "") -> None:
         raise ValueError(f"{prefix}duty_range must be [low, high] in [0, 1], got {p.duty_range}")
 
 
-def _poly_features(points: np.ndarray, degree: int) -> np.ndarray:
+def poly_features(points: np.ndarray, degree: int) -> np.ndarray:
     """Every monomial of the columns of ``points`` (2 or 3) up to ``degree``."""
     points = np.atleast_2d(points)
     powers = [e for e in itertools.product(range(degree + 1), repeat=points.shape[1])
@@ -143,7 +143,7 @@ class ReferenceMap:
     @classmethod
     def fit(cls, settled_states: np.ndarray, degree: int, tip: slice,
             axes: int = 3) -> "ReferenceMap":
-        features = _poly_features(settled_states[:, tip][:, :axes], degree)
+        features = poly_features(settled_states[:, tip][:, :axes], degree)
         if len(features) < features.shape[1]:
             raise ValueError(f"{len(features)} settled poses cannot fit a degree-{degree} "
                              f"reference map ({features.shape[1]} terms)")
@@ -152,7 +152,7 @@ class ReferenceMap:
 
     def __call__(self, tip_position) -> np.ndarray:
         point = np.asarray(tip_position, float)[:self.axes][None]
-        return (_poly_features(point, self.degree) @ self.coefficients)[0]
+        return (poly_features(point, self.degree) @ self.coefficients)[0]
 
 
 @dc.dataclass

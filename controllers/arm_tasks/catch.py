@@ -243,7 +243,8 @@ class CatchSettings:
         catch_s: the longest a swing is run.
         refits: while the arm still waits at the neutral pose, the swing is estimated
             again on the grown window each time another window of observations has come
-            in, at most this many times.
+            in, at most this many times per window: a contact empties the window, and the
+            estimates then start over from the observations after it.
     """
 
     ball: BallParams = dc.field(default_factory=BallParams)
@@ -300,8 +301,9 @@ class CatchResult:
         held_s: the longest the ball stayed within the capture radius (s).
         contact_steps: plant steps on which the ball touched another body (other
             than its seat on the magnet while held).
-        struck_in_view: the ball touched the arm (or anything) while in view
-            before the swing was estimated, which restarted the window.
+        struck_in_view: the ball touched the arm (or anything) while in view and
+            while the arm still watched (before or after an estimate), which emptied
+            the window.
         tracking_error_mm, prediction_error_mm: at the planned intercept time, the
             tip's distance from the tip point that holds a ball at the intercept
             point, and the ball's from the intercept point (None without an
@@ -405,7 +407,11 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
         try:
             est = estimate_pendulum(np.array(seen.times), np.array(seen.positions))
         except ValueError as err:
+            # Nothing of an earlier estimate's plan survives a failed refit.
             plan["reason"], plan["target"] = f"no estimate: {err}", neutral
+            plan["time"], plan["clear"] = None, None
+            for key in ("path", "depart", "ball"):
+                plan.pop(key, None)
             return
         plan["pivot"] = est.pivot
         if trial.mode == "static":
@@ -458,11 +464,15 @@ def run_catch(trial: CatchTrial, meshcat=None) -> CatchResult:
             if (seen.observe(now, observed, visible, struck)
                     and estimate_due(len(seen.times), window, s.refits)):
                 estimate(k)
-        else:
+        if plan["pivot"] is not None:
+            # From the first estimate on, in either mode (so the intercept and the static
+            # baseline are counted over the same stretch): the first strike, the first
+            # time the ball is within the capture radius.
             if struck and "struck_at" not in outcome:
                 outcome["struck_at"] = now
             if gaps[-1] <= radius and "near_at" not in outcome:
                 outcome["near_at"] = now
+        if committed:
             if "path" in plan and "struck_at" not in outcome and now <= plan["time"]:
                 # The prediction against the ball while it still swings free.
                 start, step, path = plan["path"]

@@ -421,6 +421,9 @@ def model_plant_tips(design, reference: np.ndarray, x0: np.ndarray, tip_map=None
     Returns:
         (T, 3) the model's tip marker after each period.
     """
+    if design.params.integral_weight > 0:
+        raise ValueError(f"model_plant_tips runs the law without integral action; the design "
+                         f"has integral_weight = {design.params.integral_weight}")
     model = design.model
     n, m, d = model.state_dim, model.lifted_dim, model.observables.delays
     tip = design.reference_map.tip

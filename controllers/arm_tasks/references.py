@@ -5,12 +5,11 @@ task scores only part of it, a mask of the scored samples.
 """
 
 import dataclasses as dc
-import itertools
 
 import numpy as np
 
 from controllers.koopman.hdmdc import solve_least_squares
-from controllers.koopman_lqr import Bowl
+from controllers.koopman_lqr import Bowl, poly_features
 from plants.arm.sensors import tip_tangent_angle_deg
 from plants.arm.simulation import ArmSimulation
 
@@ -144,13 +143,6 @@ def workspace_tour(records, targets: int, hold_s: float, ramp_s: float, rate_hz:
     return np.concatenate(pieces), np.concatenate(masks), angles[picks]
 
 
-def _monomials(points: np.ndarray, degree: int) -> np.ndarray:
-    """(T, terms): every monomial of the three columns of ``points`` up to ``degree``."""
-    powers = sorted((e for e in itertools.product(range(degree + 1), repeat=3)
-                     if sum(e) <= degree), key=lambda e: (sum(e), e))
-    return np.stack([np.prod(points ** np.array(e), axis=1) for e in powers], axis=1)
-
-
 def _settled(records, key):
     parts = [r[key][r["settled"]] for r in records if np.any(r["settled"])]
     if not parts:
@@ -188,7 +180,7 @@ class TipMarkerMap:
         if int(degree) != degree or not 1 <= degree <= 4:
             raise ValueError(f"degree must be an integer in [1, 4], got {degree!r}")
         tips, marker = _settled(records, "tip"), _settled(records, "markers")[:, -3:]
-        features = _monomials(tips, int(degree))
+        features = poly_features(tips, int(degree))
         if len(features) < 2 * features.shape[1]:
             raise ValueError(f"{len(features)} settled samples are too few for a degree-"
                              f"{degree} tip map ({features.shape[1]} terms)")
@@ -201,7 +193,7 @@ class TipMarkerMap:
     def __call__(self, tip) -> np.ndarray:
         """The marker reference for tip points (3,) or (T, 3) (m)."""
         tip = np.asarray(tip, dtype=float)
-        out = _monomials(np.atleast_2d(tip), self.degree) @ self.coefficients
+        out = poly_features(np.atleast_2d(tip), self.degree) @ self.coefficients
         return out[0] if tip.ndim == 1 else out
 
 

@@ -150,4 +150,5 @@ def workspace_figure(out_dir: Path, holds: dict, tolerance_mm: float) -> Figure:
     for ax in axes[0]:
         ax.legend(fontsize=8)
     return save(fig, out_dir, "workspace_tour.png", "Movies S1/S5 analogue: targets across the "
-                "workspace from low to high deflection, the dissertation's controller")
+                "workspace from low to high deflection; each arm under its own controller "
+                "(the dissertation's unless `arm_controllers` sets one)")

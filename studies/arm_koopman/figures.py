@@ -173,14 +173,14 @@ def mode_curve_figure(out_dir: Path, who: str, curve, no_motion: float) -> Figur
 def rom_lqr_figure(out_dir: Path, who: str, run: dict, target, error) -> Figure:
     """Fig. 4.1 bottom: the tip's path to the target, the commanded inputs, the tip error."""
     fig, axes = new_figure(ncols=3, width=4.0, height=3.6)
-    tip = 100 * run["tip"]
+    tip = 100 * run["marker"]
     ax = axes[0, 0]
-    ax.plot(tip[:, 0], tip[:, 2], color="tab:orange", lw=1.0, label="tip path")
+    ax.plot(tip[:, 0], tip[:, 2], color="tab:orange", lw=1.0, label="tip marker path")
     ax.plot(*tip[0, [0, 2]], "o", color="tab:purple", label="initial")
     ax.plot(*tip[-1, [0, 2]], "o", color="tab:blue", label="final")
     ax.plot(100 * target[0], 100 * target[2], "x", color="tab:red", ms=9, label="target")
-    ax.set_xlabel("tip x (cm)")
-    ax.set_ylabel("tip z (cm)")
+    ax.set_xlabel("tip marker x (cm)")
+    ax.set_ylabel("tip marker z (cm)")
     ax.set_aspect("equal")
     ax.legend(fontsize=7)
     ax.set_title(f"{who}: LQR on the reduced model", fontsize=9)
@@ -189,7 +189,7 @@ def rom_lqr_figure(out_dir: Path, who: str, run: dict, target, error) -> Figure:
     axes[0, 1].set_ylabel("commanded duty cycle")
     axes[0, 2].plot(run["time"], 1e3 * np.asarray(error))
     axes[0, 2].set_xlabel("time (s)")
-    axes[0, 2].set_ylabel("tip distance to target (mm)")
+    axes[0, 2].set_ylabel("tip marker to target (mm)")
     return save(fig, out_dir, "rom_lqr.png",
                 "Fig. 4.1 bottom analogue: LQR on the reduced Koopman model drives the arm from "
                 "rest (purple) through a transient to its final pose (blue), next to the target "

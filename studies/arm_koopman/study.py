@@ -134,7 +134,8 @@ def run_reduced_lqr(arm, markers, design, target_pose, duration_s: float, rate_h
 
     Returns:
         dict of arrays sampled at ``rate_hz``: time (s), tip (simulated, m),
-        duty (the commanded inputs).
+        marker (the measured tip marker, the last three coordinates of the
+        pose the controller regulates, m), duty (the commanded inputs).
     """
     station = MakeArmStation(ArmScenario(arm=arm.name, markers=markers, seed=seed), arm=arm,
                              controller=ReducedLqrController(design))
@@ -146,11 +147,13 @@ def run_reduced_lqr(arm, markers, design, target_pose, duration_s: float, rate_h
     simulator.Initialize()
     tip_port = station.diagram.GetOutputPort("tip_state")
     duty_port = station.diagram.GetOutputPort("duty")
-    out = {"time": [], "tip": [], "duty": []}
+    marker_port = station.diagram.GetOutputPort("markers")
+    out = {"time": [], "tip": [], "marker": [], "duty": []}
     for k in range(1, int(round(duration_s * rate_hz)) + 1):
         simulator.AdvanceTo(k / rate_hz)
         out["time"].append(context.get_time())
         out["tip"].append(tip_port.Eval(context)[:3].copy())
+        out["marker"].append(marker_port.Eval(context)[-3:].copy())
         out["duty"].append(duty_port.Eval(context).copy())
     return {key: np.asarray(v) for key, v in out.items()}
 
@@ -350,12 +353,17 @@ class _Run(Study):
         curve = mode_curve(model, spec, self.s42_train, self.s42_valid, counts, self.floor)
         self.curve = curve
         ratios = curve.ratio(self.p.reduced_modes)
-        best = min(ratios, key=ratios.get)
+        # The variant is chosen on the training half (modes and errors both from it), so
+        # that the held-out ratio reported for it is not itself picked on held-out data.
+        fitted = mode_curve(model, spec, self.s42_train, self.s42_train,
+                            [self.p.reduced_modes], self.floor).ratio(self.p.reduced_modes)
+        best = min(fitted, key=fitted.get)
         self.rom_variant = best
         self.metric("rom35_error_ratio_best", float(ratios[best]), "",
-                    f"{self.p.reduced_modes}-mode model over the full model, best of the "
-                    "selections and projections", f"{held_out}; best: {best[0]}-ranked modes, "
-                    f"{best[1]} projection; " + ", ".join(
+                    f"{self.p.reduced_modes}-mode model over the full model, the selection "
+                    "and projection best on the training half",
+                    f"{held_out}; chosen on the training half: {best[0]}-ranked modes, "
+                    f"{best[1]} projection; held out: " + ", ".join(
                         f"{sel}/{proj} {r:.3g}" for (sel, proj), r in ratios.items()))
         self.metric("rom35_pinv_error_ratio", float(ratios["power", "pseudo_inverse"]), "",
                     f"{self.p.reduced_modes} most powerful modes, the text's A~ = V^-1 A V, "
@@ -392,9 +400,12 @@ class _Run(Study):
         design = design_reduced_lqr(rom, pregain, self.s42.duty_range, self.p.rom_lqr_q_tip,
                                     self.p.rom_lqr_r)
         # The target: a settled pose of the held-out steps, the one of median tip reach.
+        # Every distance below is the tip marker's (the pose's last three coordinates, the
+        # point the controller regulates), not the axis tip's: on this arm's muscle LEDs
+        # the two are about 16 mm apart.
         poses, held = settled_poses(self.s42_valid)
         targets = poses[:, -3:]
-        rest = np.array([0.0, 0.0, -self.s42.length])
+        rest = np.array([0.0, 0.0, -self.s42.length])      # ranks the targets' reach only
         reach = np.linalg.norm(targets - rest, axis=1)
         pick = np.argsort(reach)[len(reach) // 2]
         target = targets[pick]
@@ -416,16 +427,16 @@ class _Run(Study):
         last = np.arange(1, samples + 1) / self.p.rate_hz >= self.p.rom_lqr_s - 1.0
         run = run_reduced_lqr(self.s42, self.markers42, design, poses[pick], self.p.rom_lqr_s,
                               self.p.rate_hz, self.seed)
-        error = np.linalg.norm(run["tip"] - target, axis=1)
+        error = np.linalg.norm(run["marker"] - target, axis=1)
         final_mm = 1e3 * float(error[last].mean())
         note = (f"{self.who42}, {rom.order}-state reduced model ({selection}-ranked modes, "
                 f"{projection} projection), Q = {self.p.rom_lqr_q_tip:g} on the tip, "
                 f"R = {self.p.rom_lqr_r:g} I, static pregain; target: a held-out settled pose "
                 f"{1e3 * reach[pick]:.0f} mm from the rest tip")
         self.metric("rom_lqr_final_error_mm", final_mm, "mm",
-                    "tip distance to the target over the last second", note)
+                    "tip-marker distance to the target over the last second", note)
         self.metric("rom_lqr_initial_error_mm", 1e3 * float(error[0]), "mm",
-                    "tip distance to the target at the start", "")
+                    "tip-marker distance to the target at the start", "")
         low, high = self.s42.duty_range
         pinned = np.any((run["duty"] <= low) | (run["duty"] >= high), axis=1)
         self.metric("rom_lqr_saturated_fraction", float(pinned.mean()), "",
@@ -435,17 +446,19 @@ class _Run(Study):
                                 dc.replace(design, K=np.zeros_like(design.K)), poses[pick],
                                 self.p.rom_lqr_s, self.p.rate_hz, self.seed)
         self.metric("rom_lqr_pregain_only_error_mm",
-                    1e3 * float(np.linalg.norm(alone["tip"][last] - target, axis=1).mean()),
-                    "mm", "the pregain's input alone (K = 0): tip distance to the target over "
-                    "the last second", "")
+                    1e3 * float(np.linalg.norm(alone["marker"][last] - target, axis=1).mean()),
+                    "mm", "the pregain's input alone (K = 0): tip-marker distance to the target "
+                    "over the last second", "")
         # Is the target a function of the input? Hold the target step's own input from rest.
         replay = ArmSimulation(self.s42, self.markers42, seed=self.seed).run(
             np.tile(held[pick], (samples, 1)), self.p.rate_hz)
-        replay_mm = 1e3 * float(np.linalg.norm(replay["tip"][last] - target, axis=1).mean())
+        replay_mm = 1e3 * float(np.linalg.norm(replay["markers"][last, -3:] - target,
+                                               axis=1).mean())
         self.metric("rom_lqr_target_input_replay_error_mm", replay_mm, "mm",
-                    "the target step's own input held from rest: tip distance to the target "
-                    "over the last second", "large: the arm's pose under that input depends on "
-                    "where it came from, so no static map reaches the target")
+                    "the target step's own input held from rest: tip-marker distance to the "
+                    "target over the last second", f"held {self.p.rom_lqr_s:g} s from the straight "
+                    "pose; a pose that depends on where the arm came from is out of any static "
+                    "map's reach")
         self.figures.append(rom_lqr_figure(self.out_dir, self.who42, run, target, error))
 
     def delays_and_minutes(self):

@@ -117,8 +117,8 @@ class _Run(Study):
                     + (f"; failures: {'; '.join(base.failures)}" if base.failures else ""))
         estimated = [r for r in catches if r.pivot_error_mm is not None]
         for key, struck, which in (("", False, "swings that did not strike the arm in view"),
-                                   ("_struck", True, "swings that struck the arm in view, "
-                                    "estimated from the observations after the contact")):
+                                   ("_struck", True, "swings that struck the arm in view "
+                                    "while it watched")):
             errors = [r.pivot_error_mm for r in estimated if r.struck_in_view == struck]
             self.metric(f"catch_pivot_error{key}_mm_median",
                         float(np.median(errors)) if errors else None, "mm",
@@ -240,8 +240,9 @@ class _Run(Study):
         k = [x.first_success(radius) for x in tracked]
         self.metric("throw_klqr_tracking_success_rate", float(np.mean(k)) if k else None, "",
                     "first throws in the bin, planned tip path tracked by Koopman-LQR",
-                    f"{len(k)} throws (no correction): the study's default execution, the same "
-                    "throws as throw_first_attempt_success_rate")
+                    f"{len(k)} throws (no correction), a throw without a plan counted as a "
+                    "miss: the study's default execution, so the same throws as "
+                    "throw_first_attempt_success_rate, which leaves plan-less throws out")
         for key, attempts, how in (
                 ("", [x.attempts[0] for x in retrained if x.attempts], "tracked by its own "
                  "Koopman-LQR"),

@@ -25,7 +25,8 @@ swing_deg: [32.0, 42.0]        # amplitude range; let go from rest at the outer 
 ball_noise_mm: 0.5             # tracking noise of each observed ball position
 window_s: 0.3                  # observations in view before the swing is estimated
 refits: 2                      # estimated again on the grown window after each further window,
-                               # while the arm still waits at the neutral pose
+                               # while the arm still waits at the neutral pose (per window:
+                               # a contact empties it and the count starts over)
 lead_s: 0.4                    # the arm's time to reach the intercept
 span_s: 0.3                    # of the reachable points this soon after the first, the nearest
                                # the axis is the intercept (the tip tracks best there)

@@ -1,6 +1,8 @@
 """Robot 2's closed-loop tools: the tip-marker map, the true-tip bowl, the controller on its
 own model, the model's multi-step error, and rest poses beyond the training."""
 
+import dataclasses as dc
+
 import numpy as np
 import pytest
 
@@ -69,6 +71,11 @@ def test_model_plant_tips_follow_the_law_on_the_model():
     # Clipped commands stop it short: u <= 0.02 holds x at <= 0.04.
     clipped = model_plant_tips(first_order_design((-0.02, 0.02)), ref, np.zeros(3))
     assert clipped[-1, 0] == pytest.approx(0.04) and clipped[-1, 2] == pytest.approx(-0.04)
+    # The law run here has no integrators, so an LQI design is refused, not misrepresented.
+    lqi = first_order_design()
+    lqi.params = dc.replace(lqi.params, integral_weight=0.01)
+    with pytest.raises(ValueError, match="integral_weight"):
+        model_plant_tips(lqi, ref, np.zeros(3))
 
 
 def test_prediction_error_is_zero_for_the_true_model_and_grows_with_the_horizon():

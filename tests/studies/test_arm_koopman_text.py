@@ -90,7 +90,7 @@ def test_reduced_span_sentence_compares_with_pod():
 def test_reduced_lqr_sentence_follows_the_final_error_and_its_cause():
     params = Params()
     text = differences(VALUES, params)
-    assert "leaves the tip 45 mm from it" in text and "60 % of the samples" in text
+    assert "leaves the tip marker 45 mm from it" in text and "60 % of the samples" in text
     assert "static operator of Sec. 4.3.5" in text
     assert "a median 150 mm from where the arm settled" in text
     assert "within 16 mm of the target" in text and "the miss is the controller's" in text

@@ -111,6 +111,20 @@ def test_plant_self_contact_and_largest_bend_follow_the_numbers():
                             r2_max_curvature_any_input_deg=358.0), params)
     assert "does not pass through" not in text and "up to 12.0 mm, more than the 1 mm" in text
     assert "within the text's" not in text and "past the text's" in text
+    # PLANT's one-muscle bend is 180 deg: at 185 deg the other muscles add little (a strap).
+    assert "one muscle alone bends it 180 deg, so the other muscles add little" in \
+        plant_text(held, params)
+    text = plant_text(_with(held, r2_max_curvature_any_input_deg=120.0), params)
+    assert "short of the text's" in text and "within the text's" not in text
+    text = plant_text(_with(held, r2_max_curvature_any_input_deg=250.0), params)
+    assert "the muscles together fold it further than one does" in text
+    assert "add little" not in text
+
+
+def test_plant_valves_quote_the_arms_regulator():
+    params = PlantParams()
+    text = plant_text(_with(PLANT, valve_model="regulator"), params)
+    assert "modelled from 1 to 200 kPa with a 10 ms lag" in text
 
 
 def test_plant_names_a_third_arm(tmp_path):

@@ -124,7 +124,8 @@ def test_the_catch_prose_blames_what_was_measured():
     assert "a large part of the 3 cm" in text(catch_pivot_error_mm_median=20.0)
     assert "more than the 3 cm" in text(catch_pivot_error_mm_median=40.0)
     worse = text(catch_pivot_error_struck_mm_median=80.0)
-    assert "After a strike it lies 80.0 mm off" in worse and "fixes the pivot less" in worse
+    assert "After a strike it lies 80.0 mm off" in worse
+    assert "fixed less well than a free one" in worse
     assert "as well fixed" in text(catch_pivot_error_struck_mm_median=5.0)
     assert "After a strike" not in text(catch_pivot_error_struck_mm_median=None)
 
